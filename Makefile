@@ -1,0 +1,40 @@
+# Reproduction of Wang & Menon (arXiv:0710.3758). See README.md.
+CARGO  ?= cargo
+REPRO  := target/release/repro
+JOBS   ?=
+JOBSFLAG := $(if $(JOBS),--jobs $(JOBS),)
+
+.PHONY: all figures quick test bench report clean
+
+all: figures
+
+$(REPRO): FORCE
+	$(CARGO) build --release --locked
+
+FORCE:
+
+## Rebuild every figure at paper quality, then the numbers in the report.
+figures: $(REPRO)
+	$(REPRO) run --all --quality paper $(JOBSFLAG)
+	$(REPRO) report
+
+## The same at quick quality into target/quick (nothing committed changes).
+quick: $(REPRO)
+	$(REPRO) run --all --quality quick --out target/quick $(JOBSFLAG)
+
+## Regression and physics tests (what CI runs).
+test:
+	$(CARGO) test --locked
+
+## Engine benchmarks.
+bench: $(REPRO)
+	$(REPRO) bench model2
+	$(REPRO) bench model2 --selection relative-speed --collisions 50000000
+
+## Rewrite the generated numbers of paper/REPRODUCTION.md from figures/.
+report: $(REPRO)
+	$(REPRO) report
+
+## Remove build output (not the committed figures).
+clean:
+	$(CARGO) clean

@@ -1,0 +1,287 @@
+//! `repro`: the command line of the reproduction (see README.md).
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use repro::golden;
+use repro::output::write_atomic;
+use repro::registry::{self, RunContext, TARGETS, Target};
+use repro::scene::{self, Quality};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(
+    name = "repro",
+    version,
+    about = "Rebuild and check the figures of Wang & Menon (arXiv:0710.3758)"
+)]
+struct Cli {
+    /// Project root holding paper/, figures/ and golden/.
+    #[arg(long, global = true, default_value_os_t = registry::project_root())]
+    root: PathBuf,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the registered targets with their rough cost at each quality.
+    List,
+    /// Run targets and write <id>.{png,svg,csv,summary.yaml}.
+    Run(RunArgs),
+    /// Recompute targets at quick quality and compare with golden/<id>.snap (Markdown table).
+    Diff(DiffArgs),
+    /// Rewrite the generated parts of paper/REPRODUCTION.md from figures/*.summary.yaml.
+    Report(ReportArgs),
+    /// Benchmark an engine.
+    Bench(BenchArgs),
+}
+
+#[derive(Args)]
+struct RunArgs {
+    /// Target ids (see `repro list`).
+    ids: Vec<String>,
+    /// Run every registered target.
+    #[arg(long, conflicts_with = "ids")]
+    all: bool,
+    /// Quality profile of the scene.
+    #[arg(long, value_enum, default_value_t = Quality::Paper)]
+    quality: Quality,
+    /// Output directory [default: <root>/figures].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads [default: all cores]; results do not depend on it.
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+#[derive(Args)]
+struct DiffArgs {
+    /// Target ids [default: all].
+    ids: Vec<String>,
+    /// Worker threads [default: all cores].
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+#[derive(Args)]
+struct ReportArgs {
+    /// Directory holding the summaries [default: <root>/figures].
+    #[arg(long)]
+    figures: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Engine {
+    /// Model 2, the random-collision model.
+    Model2,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SelectionArg {
+    Uniform,
+    RelativeSpeed,
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// Which engine.
+    #[arg(value_enum)]
+    engine: Engine,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Collisions to time.
+    #[arg(long, default_value_t = 200_000_000)]
+    collisions: u64,
+    /// System size 2N.
+    #[arg(long, default_value_t = 200)]
+    n: usize,
+    /// q_avg (collisions a step with H = 2).
+    #[arg(long, default_value_t = 100)]
+    q_avg: u64,
+    /// Pair selection rule.
+    #[arg(long, value_enum, default_value_t = SelectionArg::Uniform)]
+    selection: SelectionArg,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match dispatch(&cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn dispatch(cli: &Cli) -> Result<ExitCode> {
+    match &cli.command {
+        Command::List => list(&cli.root),
+        Command::Run(a) => run(&cli.root, a),
+        Command::Diff(a) => diff(&cli.root, a),
+        Command::Report(a) => {
+            let figures = a
+                .figures
+                .clone()
+                .unwrap_or_else(|| cli.root.join("figures"));
+            let report = cli.root.join("paper").join("REPRODUCTION.md");
+            let ids =
+                repro::report::update(&report, &figures, &cli.root.join("paper").join("scenes"))?;
+            eprintln!("updated {} from {}", report.display(), ids.join(", "));
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Bench(a) => bench(a),
+    }
+}
+
+fn set_threads(jobs: Option<usize>) -> Result<()> {
+    if let Some(n) = jobs {
+        if n == 0 {
+            bail!("--jobs must be at least 1");
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()?;
+    }
+    Ok(())
+}
+
+fn selected(ids: &[String], all_if_empty: bool) -> Result<Vec<&'static Target>> {
+    if ids.is_empty() {
+        if all_if_empty {
+            return Ok(TARGETS.iter().collect());
+        }
+        bail!("name at least one target or pass --all (see `repro list`)");
+    }
+    ids.iter().map(|id| Ok(registry::find(id)?)).collect()
+}
+
+fn list(root: &Path) -> Result<ExitCode> {
+    println!("{:<8} {:>12} {:>12}  description", "id", "quick", "paper");
+    for t in TARGETS {
+        let path = registry::scene_path(root, t.id);
+        let text = scene::read(&path)?;
+        let q = (t.cost)(&text, &path, Quality::Quick)?;
+        let p = (t.cost)(&text, &path, Quality::Paper)?;
+        println!(
+            "{:<8} {:>10.1} s {:>10.1} s  {}",
+            t.id, q.core_seconds, p.core_seconds, t.description
+        );
+    }
+    println!("(cost in core-seconds, estimated from the work count at the nominal engine speed)");
+    Ok(ExitCode::SUCCESS)
+}
+
+fn progress_bar(id: &str) -> ProgressBar {
+    let pb = ProgressBar::new(0);
+    pb.set_style(
+        ProgressStyle::with_template(
+            "{prefix:>6} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}",
+        )
+        .expect("static template")
+        .progress_chars("=> "),
+    );
+    pb.set_prefix(id.to_string());
+    pb
+}
+
+fn run_target(root: &Path, t: &Target, quality: Quality) -> Result<registry::TargetOutput> {
+    let scene_file = registry::scene_path(root, t.id);
+    let scene_text = scene::read(&scene_file)?;
+    let progress = progress_bar(t.id);
+    let out = (t.run)(&RunContext {
+        scene_file,
+        scene_text,
+        quality,
+        progress: progress.clone(),
+    });
+    progress.finish_and_clear();
+    out
+}
+
+fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
+    set_threads(a.jobs)?;
+    let targets = selected(&a.ids, a.all)?;
+    let out = a.out.clone().unwrap_or_else(|| root.join("figures"));
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    for t in targets {
+        let start = Instant::now();
+        let result = run_target(root, t, a.quality)?;
+        let base = |ext: &str| out.join(format!("{}.{ext}", t.id));
+        repro::render::png(&result.figure, &base("png"))?;
+        write_atomic(&base("svg"), repro::render::svg(&result.figure)?.as_bytes())?;
+        write_atomic(&base("csv"), &result.figure.to_csv()?)?;
+        write_atomic(
+            &base("summary.yaml"),
+            serde_yaml_ng::to_string(&result.summary)?.as_bytes(),
+        )?;
+        eprintln!(
+            "{}: {} quality in {:.1} s on {} threads -> {}",
+            t.id,
+            a.quality,
+            start.elapsed().as_secs_f64(),
+            rayon::current_num_threads(),
+            base("{png,svg,csv,summary.yaml}").display()
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn diff(root: &Path, a: &DiffArgs) -> Result<ExitCode> {
+    set_threads(a.jobs)?;
+    let mut all_pass = true;
+    for t in selected(&a.ids, true)? {
+        let golden = golden::read(&golden::path(root, t.id))?;
+        let new = run_target(root, t, Quality::Quick)?;
+        let rows = golden::compare_all(
+            &golden,
+            &golden::Snapshot::from(&new.summary),
+            golden::K_SIGMA,
+        );
+        all_pass &= rows.iter().all(|r| r.cmp.pass);
+        println!("{}", golden::markdown(t.id, &rows, golden::K_SIGMA));
+    }
+    Ok(if all_pass {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn bench(a: &BenchArgs) -> Result<ExitCode> {
+    match a.engine {
+        Engine::Model2 => {
+            if a.n < 4 || !a.n.is_multiple_of(2) {
+                bail!("--n must be an even number >= 4 (2N, N >= 2 per species)");
+            }
+            if a.q_avg == 0 {
+                bail!("--q-avg must be at least 1");
+            }
+            let selection = match a.selection {
+                SelectionArg::Uniform => repro::models::random_collision::PairSelection::Uniform,
+                SelectionArg::RelativeSpeed => {
+                    repro::models::random_collision::PairSelection::RelativeSpeed
+                }
+            };
+            let b = repro::bench::model2(a.n, a.q_avg, a.collisions, selection);
+            if a.json {
+                println!("{}", serde_json::to_string(&b)?);
+            } else {
+                println!(
+                    "model2 2N={} q_avg={} {}: {} collisions in {:.3} s = {:.1} M collisions/s (one core)",
+                    b.n_total,
+                    b.q_avg,
+                    b.selection,
+                    b.collisions,
+                    b.seconds,
+                    b.collisions_per_second / 1e6
+                );
+            }
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

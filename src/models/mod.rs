@@ -1,0 +1,7 @@
+//! The physical models. They know nothing of figures, files or plots.
+
+pub mod mixture;
+pub mod random_collision;
+pub mod stochastic;
+
+pub use mixture::Mixture;

@@ -1,0 +1,256 @@
+//! What a target produces: a [`Summary`] of named statistics and the
+//! [`FigureData`] it plots, and their atomic writing to disk.
+
+use crate::scene::Quality;
+use crate::stats::Estimate;
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// One named statistic of a summary.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Statistic {
+    /// Dotted name, stable across runs (the key of golden comparisons).
+    pub name: String,
+    /// Estimate.
+    pub value: f64,
+    /// Standard error; 0 for an exact (closed-form) value.
+    pub stderr: f64,
+    /// The value the paper quotes, where it quotes one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub paper: Option<f64>,
+    /// Shown in the report's headline table.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub headline: bool,
+}
+
+impl Statistic {
+    /// A statistic from an estimate.
+    pub fn new(name: impl Into<String>, e: Estimate) -> Self {
+        Self {
+            name: name.into(),
+            value: e.value,
+            stderr: e.stderr,
+            paper: None,
+            headline: false,
+        }
+    }
+
+    /// Attaches the paper's quoted value (and marks the statistic headline).
+    pub fn paper(mut self, value: f64) -> Self {
+        self.paper = Some(value);
+        self.headline = true;
+        self
+    }
+
+    /// Marks the statistic for the report's headline table.
+    pub fn headline(mut self) -> Self {
+        self.headline = true;
+        self
+    }
+
+    /// The estimate.
+    pub fn estimate(&self) -> Estimate {
+        Estimate {
+            value: self.value,
+            stderr: self.stderr,
+        }
+    }
+}
+
+/// A target's summary: provenance and named statistics
+/// (written as `<id>.summary.yaml`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Summary {
+    /// Target id.
+    pub target: String,
+    /// Quality profile run.
+    pub quality: Quality,
+    /// Base seed of the scene.
+    pub seed: u64,
+    /// How the per-replica seeds derive from the base seed.
+    pub seeds: String,
+    /// Version of the code that produced it (crate version and git commit).
+    pub code_version: String,
+    /// Named statistics.
+    pub statistics: Vec<Statistic>,
+}
+
+impl Summary {
+    /// The statistic called `name`.
+    pub fn get(&self, name: &str) -> Option<&Statistic> {
+        self.statistics.iter().find(|s| s.name == name)
+    }
+}
+
+/// A panel's plotted series style.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mark {
+    /// Open circles with error bars.
+    Circle,
+    /// Crosses with error bars.
+    Cross,
+    /// Filled squares with error bars.
+    Square,
+    /// A solid line.
+    Solid,
+    /// A dashed line.
+    Dashed,
+    /// A dotted line.
+    Dotted,
+}
+
+impl Mark {
+    /// Whether the series is drawn as symbols (with error bars) rather than a line.
+    pub fn is_symbol(self) -> bool {
+        matches!(self, Self::Circle | Self::Cross | Self::Square)
+    }
+}
+
+/// One plotted point; `y_err` is a standard error (0 where exact).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Point {
+    /// Abscissa.
+    pub x: f64,
+    /// Ordinate.
+    pub y: f64,
+    /// Standard error of `y`.
+    pub y_err: f64,
+}
+
+/// A plotted series.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Series name (CSV `series` column), e.g. `model2`.
+    pub name: String,
+    /// Legend label; `None` keeps it out of the legend.
+    pub label: Option<String>,
+    /// Heating case `E_b/E_a`, which also picks the colour.
+    pub e_ratio: f64,
+    /// Colour index into the palette.
+    pub color: usize,
+    /// Symbol or line style.
+    pub mark: Mark,
+    /// The data.
+    pub points: Vec<Point>,
+}
+
+/// A text note drawn at data coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Note {
+    /// Position (data coordinates).
+    pub x: f64,
+    /// Position (data coordinates).
+    pub y: f64,
+    /// The text.
+    pub text: String,
+    /// Colour index into the palette.
+    pub color: usize,
+}
+
+/// One panel of a figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    /// Panel id (CSV `panel` column), e.g. `a`.
+    pub id: String,
+    /// Caption drawn above the panel.
+    pub title: String,
+    /// x-axis label.
+    pub x_label: String,
+    /// y-axis label.
+    pub y_label: String,
+    /// Logarithmic x axis.
+    pub x_log: bool,
+    /// x range.
+    pub x_range: (f64, f64),
+    /// y range.
+    pub y_range: (f64, f64),
+    /// Series, drawn in order.
+    pub series: Vec<Series>,
+    /// Text notes.
+    pub notes: Vec<Note>,
+}
+
+/// Everything a figure draws.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FigureData {
+    /// Target id.
+    pub target: String,
+    /// Panels, laid out side by side.
+    pub panels: Vec<Panel>,
+}
+
+impl FigureData {
+    /// The tidy CSV of every plotted point: `target,panel,series,e_ratio,x,y,y_err`.
+    pub fn to_csv(&self) -> anyhow::Result<Vec<u8>> {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.write_record(["target", "panel", "series", "e_ratio", "x", "y", "y_err"])?;
+        for p in &self.panels {
+            for s in &p.series {
+                for pt in &s.points {
+                    w.write_record([
+                        self.target.clone(),
+                        p.id.clone(),
+                        s.name.clone(),
+                        s.e_ratio.to_string(),
+                        pt.x.to_string(),
+                        pt.y.to_string(),
+                        pt.y_err.to_string(),
+                    ])?;
+                }
+            }
+        }
+        Ok(w.into_inner()?)
+    }
+}
+
+/// A temporary path beside `path`, with the same extension (plotters picks
+/// the image format from it).
+pub fn temp_path(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = path
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.tmp-{}{ext}", std::process::id()))
+}
+
+/// Writes `bytes` to `path` atomically: a temporary file beside it, then a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let tmp = temp_path(path);
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atomic_write_leaves_only_the_target() {
+        let dir = std::env::temp_dir().join(format!("repro-atomic-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("x.csv");
+        write_atomic(&p, b"a,b\n").unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"a,b\n");
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names.len(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

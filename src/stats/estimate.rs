@@ -1,0 +1,138 @@
+//! Estimators over independent replicas.
+
+use serde::{Deserialize, Serialize};
+
+/// A value with its standard error (0 where the value is exact).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    /// Best estimate.
+    pub value: f64,
+    /// One standard error of `value`; 0 for a value computed exactly.
+    pub stderr: f64,
+}
+
+impl Estimate {
+    /// An exact value (closed form), with zero standard error.
+    pub fn exact(value: f64) -> Self {
+        Self { value, stderr: 0.0 }
+    }
+}
+
+/// Mean of independent replica values, with the standard error of the mean.
+#[derive(Clone, Debug, Default)]
+pub struct MeanOfReplicas {
+    values: Vec<f64>,
+}
+
+impl MeanOfReplicas {
+    /// An empty estimator.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds one replica's value.
+    pub fn push(&mut self, x: f64) {
+        self.values.push(x);
+    }
+
+    /// Number of replicas.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True when no replica has been added.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// Mean and standard error (sample standard deviation / sqrt(n)).
+    /// With a single replica the error is unknown and reported as NaN.
+    pub fn estimate(&self) -> Estimate {
+        let n = self.values.len() as f64;
+        let mean = self.values.iter().sum::<f64>() / n;
+        let var = self.values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        Estimate {
+            value: mean,
+            stderr: (var / n).sqrt(),
+        }
+    }
+}
+
+/// Ratio of two pooled means, `sum(x_r) / sum(y_r)`, over replicas `r` of equal
+/// weight (e.g. gamma = mean energy of a / mean energy of b).
+///
+/// The standard error is the delta-method (linearised) error of a ratio
+/// estimator, computed from the replica residuals `x_r - R y_r`; it is
+/// asymptotically the same as the jackknife error and needs no resampling.
+#[derive(Clone, Debug, Default)]
+pub struct RatioOfReplicaMeans {
+    pairs: Vec<(f64, f64)>,
+}
+
+impl RatioOfReplicaMeans {
+    /// An empty estimator.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds one replica's (numerator, denominator) means.
+    pub fn push(&mut self, x: f64, y: f64) {
+        self.pairs.push((x, y));
+    }
+
+    /// Number of replicas.
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// True when no replica has been added.
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+
+    /// The pooled ratio and its standard error. Sums run in replica order,
+    /// so the result does not depend on which thread ran which replica.
+    pub fn estimate(&self) -> Estimate {
+        let n = self.pairs.len() as f64;
+        let sx: f64 = self.pairs.iter().map(|p| p.0).sum();
+        let sy: f64 = self.pairs.iter().map(|p| p.1).sum();
+        let r = sx / sy;
+        let ybar = sy / n;
+        let ss: f64 = self.pairs.iter().map(|(x, y)| (x - r * y).powi(2)).sum();
+        let var = ss / (n * (n - 1.0) * ybar * ybar);
+        Estimate {
+            value: r,
+            stderr: var.sqrt(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_of_replicas_matches_textbook() {
+        let mut m = MeanOfReplicas::new();
+        for x in [1.0, 2.0, 3.0, 4.0] {
+            m.push(x);
+        }
+        let e = m.estimate();
+        assert_eq!(e.value, 2.5);
+        // sample variance 5/3, stderr sqrt(5/12)
+        assert!((e.stderr - (5.0f64 / 12.0).sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn ratio_error_reduces_to_mean_error_for_constant_denominator() {
+        let mut r = RatioOfReplicaMeans::new();
+        let mut m = MeanOfReplicas::new();
+        for x in [1.0, 2.0, 3.0, 4.0] {
+            r.push(2.0 * x, 2.0);
+            m.push(x);
+        }
+        let (a, b) = (r.estimate(), m.estimate());
+        assert!((a.value - b.value).abs() < 1e-15);
+        assert!((a.stderr - b.stderr).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,13 @@
+//! Statistical estimates with honest standard errors.
+//!
+//! Every estimate in this project is built from *independent replicas*: each
+//! replica is one run with its own seed, and its time average is one sample.
+//! Correlated samples inside a run are never treated as independent
+//! (PHYSICS.md, "Sampling"). Replica-level sums are kept, so results from
+//! different threads or machines merge by concatenation.
+
+pub mod estimate;
+pub mod tolerance;
+
+pub use estimate::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
+pub use tolerance::{Comparison, compare};

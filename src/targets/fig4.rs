@@ -1,0 +1,541 @@
+//! Fig. 4: gamma against q_avg from model 2 (symbols) and model 3 (curves),
+//! with the large-N closure of model 2 as a reference and a second panel at
+//! larger 2N that separates the finite-size drift (PHYSICS.md, models 2-3).
+
+use crate::models::mixture;
+use crate::models::random_collision::{EnergyAverages, PairSelection, RandomCollisionModel};
+use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::output::{FigureData, Mark, Note, Panel, Point, Series, Statistic, Summary};
+use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
+use crate::scene::{
+    self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
+    check_positive,
+};
+use crate::seeds;
+use crate::stats::{Estimate, RatioOfReplicaMeans};
+use anyhow::Result;
+use rayon::prelude::*;
+use serde::Deserialize;
+use std::path::Path;
+
+/// The registry entry.
+pub const TARGET: Target = Target {
+    id: "fig4",
+    description: "gamma vs q_avg: random-collision model (symbols) and stochastic model (curves)",
+    run,
+    cost,
+};
+
+/// Mean of cos^2 of the impact angle for b ~ U(-1, 1): the factor between
+/// q_avg and the effective collision number in the large-N closure.
+const MEAN_COS2_IMPACT: f64 = 2.0 / 3.0;
+
+/// Engine speed assumed by `repro list` for cost estimates (collisions per
+/// core-second; `repro bench model2` measures the real one).
+const NOMINAL_COLLISIONS_PER_SECOND: f64 = 5.0e7;
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Scene {
+    target: String,
+    seed: u64,
+    physics: Physics,
+    model2: Model2,
+    model3: Model3,
+    quality: Profiles<Settings>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+enum Selection {
+    Uniform,
+    RelativeSpeed,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Model2 {
+    n_total: u64,
+    n_total_large: u64,
+    heatings_per_step: u64,
+    pair_selection: Selection,
+    q_avg: Vec<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+enum Partner {
+    OtherParticles,
+    Half,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Model3 {
+    partner: Partner,
+    curve_points: u64,
+    monte_carlo_q_avg: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Settings {
+    replicas: u64,
+    /// Warm-up, in heatings per particle (the relaxation time is about one).
+    warmup_heatings: f64,
+    /// Sampled heating events in all, whatever 2N: the variance of gamma
+    /// falls as 1/(N x heatings per particle), so a fixed total gives both
+    /// system sizes about the same error for the same collision count.
+    sample_heating_events: f64,
+    /// Floor on sampled collisions per replica: cheap low-q_avg points get
+    /// more heating events, since there gamma fluctuates most per event.
+    sample_collisions: f64,
+    monte_carlo_sweeps: u64,
+}
+
+fn check_system_size(field: &str, n_total: u64) -> Result<(), FieldError> {
+    check(
+        field,
+        n_total,
+        n_total >= 4 && n_total.is_multiple_of(2),
+        "even whole numbers >= 4 (N >= 2 per species)",
+    )
+}
+
+impl Validate for Scene {
+    fn validate(&self) -> Result<(), FieldError> {
+        check("target", &self.target, self.target == "fig4", "`fig4`")?;
+        self.physics.validate("physics")?;
+        let m2 = &self.model2;
+        check_system_size("model2.n_total", m2.n_total)?;
+        check_system_size("model2.n_total_large", m2.n_total_large)?;
+        check_at_least("model2.heatings_per_step", m2.heatings_per_step, 1)?;
+        check(
+            "model2.q_avg",
+            "[]",
+            !m2.q_avg.is_empty(),
+            "a non-empty list of positive numbers",
+        )?;
+        for (k, &q) in m2.q_avg.iter().enumerate() {
+            let field = format!("model2.q_avg[{k}]");
+            check_positive(&field, q)?;
+            let c = q * m2.heatings_per_step as f64 / 2.0;
+            check(
+                &field,
+                q,
+                c.fract() == 0.0,
+                "values with q_avg * heatings_per_step / 2 whole (C = q_avg H / 2 collisions a step)",
+            )?;
+        }
+        check_at_least("model3.curve_points", self.model3.curve_points, 2)?;
+        for (k, &q) in self.model3.monte_carlo_q_avg.iter().enumerate() {
+            check_positive(&format!("model3.monte_carlo_q_avg[{k}]"), q)?;
+        }
+        for (name, s) in [
+            ("quick", &self.quality.quick),
+            ("paper", &self.quality.paper),
+        ] {
+            let at = format!("quality.{name}");
+            check_at_least(&format!("{at}.replicas"), s.replicas, 2)?;
+            check(
+                &format!("{at}.warmup_heatings"),
+                s.warmup_heatings,
+                s.warmup_heatings.is_finite() && s.warmup_heatings >= 0.0,
+                "[0, inf)",
+            )?;
+            check_positive(
+                &format!("{at}.sample_heating_events"),
+                s.sample_heating_events,
+            )?;
+            check(
+                &format!("{at}.sample_collisions"),
+                s.sample_collisions,
+                s.sample_collisions.is_finite() && s.sample_collisions >= 0.0,
+                "[0, inf)",
+            )?;
+            check_at_least(&format!("{at}.monte_carlo_sweeps"), s.monte_carlo_sweeps, 1)?;
+        }
+        Ok(())
+    }
+}
+
+impl Scene {
+    fn model2(&self, ratio: f64, n_total: u64, q: f64) -> RandomCollisionModel {
+        let h = self.model2.heatings_per_step;
+        RandomCollisionModel {
+            mixture: self.physics.mixture(ratio),
+            n_per_species: (n_total / 2) as usize,
+            collisions_per_step: (q * h as f64 / 2.0) as u64,
+            heatings_per_step: h,
+            selection: match self.model2.pair_selection {
+                Selection::Uniform => PairSelection::Uniform,
+                Selection::RelativeSpeed => PairSelection::RelativeSpeed,
+            },
+        }
+    }
+
+    fn sizes(&self) -> [u64; 2] {
+        [self.model2.n_total, self.model2.n_total_large]
+    }
+
+    fn partner(&self, n_total: u64) -> PartnerRule {
+        match self.model3.partner {
+            Partner::OtherParticles => PartnerRule::OtherParticles {
+                n_per_species: (n_total / 2) as usize,
+            },
+            Partner::Half => PartnerRule::Half,
+        }
+    }
+
+    fn model3(&self, ratio: f64, n_total: u64, rule: UpdateRule) -> StochasticModel {
+        StochasticModel::new(&self.physics.mixture(ratio), self.partner(n_total), rule)
+    }
+
+    /// The large-N closure of model 2: model 3 with p = 1/2 at q_eff = (2/3) q_avg.
+    fn closure(&self, ratio: f64) -> StochasticModel {
+        StochasticModel::new(
+            &self.physics.mixture(ratio),
+            PartnerRule::Half,
+            UpdateRule::OneDimensional,
+        )
+    }
+}
+
+/// One model-2 replica to run.
+#[derive(Clone, Copy)]
+struct Job {
+    size: usize,
+    case: usize,
+    point: usize,
+    replica: u64,
+}
+
+impl Job {
+    fn model(&self, scene: &Scene) -> RandomCollisionModel {
+        scene.model2(
+            scene.physics.energy_ratios[self.case],
+            scene.sizes()[self.size],
+            scene.model2.q_avg[self.point],
+        )
+    }
+
+    fn steps(&self, scene: &Scene, s: &Settings) -> (u64, u64) {
+        let m = self.model(scene);
+        let events = s
+            .sample_heating_events
+            .max(s.sample_collisions / (m.q_avg() / 2.0));
+        let per_particle = events / (2 * m.n_per_species) as f64;
+        (m.steps_for(s.warmup_heatings), m.steps_for(per_particle))
+    }
+
+    fn collisions(&self, scene: &Scene, s: &Settings) -> u64 {
+        let (w, n) = self.steps(scene, s);
+        (w + n) * self.model(scene).collisions_per_step
+    }
+}
+
+fn jobs(scene: &Scene, s: &Settings) -> Vec<Job> {
+    let mut jobs = Vec::new();
+    for size in 0..2 {
+        for case in 0..scene.physics.energy_ratios.len() {
+            for point in 0..scene.model2.q_avg.len() {
+                for replica in 0..s.replicas {
+                    jobs.push(Job {
+                        size,
+                        case,
+                        point,
+                        replica,
+                    });
+                }
+            }
+        }
+    }
+    jobs
+}
+
+/// Model-3 Monte Carlo warm-up: the slowest relaxation takes about
+/// `1/f = 1 + q_avg` sweeps; twenty of those are discarded.
+fn mc_warmup_sweeps(q: f64) -> u64 {
+    (20.0 * (1.0 + q)).ceil() as u64
+}
+
+fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
+    let scene: Scene = scene::parse(text, path)?;
+    let s = scene.quality.get(quality);
+    let collisions: u64 = jobs(&scene, s)
+        .iter()
+        .map(|j| j.collisions(&scene, s))
+        .sum();
+    Ok(Cost {
+        core_seconds: collisions as f64 / NOMINAL_COLLISIONS_PER_SECOND,
+    })
+}
+
+fn ratio_tag(r: f64) -> String {
+    format!("ratio_{r}")
+}
+
+fn q_tag(q: f64) -> String {
+    format!("q_{q}")
+}
+
+/// gamma of model 2 from the replica averages of one (size, case, point).
+fn gamma_of(replicas: &[EnergyAverages]) -> Estimate {
+    let mut est = RatioOfReplicaMeans::new();
+    for r in replicas {
+        est.push(r.mean_energy[mixture::A], r.mean_energy[mixture::B]);
+    }
+    est.estimate()
+}
+
+fn log_grid(x0: f64, x1: f64, n: u64) -> Vec<f64> {
+    (0..n)
+        .map(|k| x0 * (x1 / x0).powf(k as f64 / (n - 1) as f64))
+        .collect()
+}
+
+fn exact_points(xs: &[f64], f: impl Fn(f64) -> f64) -> Vec<Point> {
+    xs.iter()
+        .map(|&x| Point {
+            x,
+            y: f(x),
+            y_err: 0.0,
+        })
+        .collect()
+}
+
+/// The paper's symbols for the three heating cases (Fig. 4 caption).
+const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
+
+fn run(ctx: &RunContext) -> Result<TargetOutput> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let set = scene.quality.get(ctx.quality);
+    let ratios = &scene.physics.energy_ratios;
+    let qs = &scene.model2.q_avg;
+    let n_mc = scene.model2.n_total;
+
+    let jobs = jobs(&scene, set);
+    let mc_jobs: Vec<(usize, usize, u64)> = (0..ratios.len())
+        .flat_map(|c| {
+            (0..scene.model3.monte_carlo_q_avg.len())
+                .flat_map(move |k| (0..set.replicas).map(move |r| (c, k, r)))
+        })
+        .collect();
+    let mc_events = |k: usize| {
+        let q = scene.model3.monte_carlo_q_avg[k];
+        (mc_warmup_sweeps(q) + set.monte_carlo_sweeps) * n_mc
+    };
+    let total: u64 = jobs.iter().map(|j| j.collisions(&scene, set)).sum::<u64>()
+        + mc_jobs.iter().map(|&(_, k, _)| mc_events(k)).sum::<u64>();
+    ctx.progress.set_length(total);
+
+    // Model 2: replicas in parallel; each has its own seed and results are
+    // collected in job order, so the numbers do not depend on the threads.
+    let results: Vec<EnergyAverages> = jobs
+        .par_iter()
+        .map(|j| {
+            let (warm, samples) = j.steps(&scene, set);
+            let mut rng = seeds::rng(
+                scene.seed,
+                &[0, j.size as u64, j.case as u64, j.point as u64, j.replica],
+            );
+            let out = j.model(&scene).run(warm, samples, &mut rng);
+            ctx.progress.inc(out.collisions);
+            out
+        })
+        .collect();
+    let mc_results: Vec<[f64; 2]> = mc_jobs
+        .par_iter()
+        .map(|&(c, k, r)| {
+            let q = scene.model3.monte_carlo_q_avg[k];
+            let model = scene.model3(ratios[c], n_mc, UpdateRule::OneDimensional);
+            let mut rng = seeds::rng(scene.seed, &[1, c as u64, k as u64, r]);
+            let e = model.monte_carlo(
+                (n_mc / 2) as usize,
+                q,
+                scene.physics.mixture(ratios[c]).energy,
+                mc_warmup_sweeps(q),
+                set.monte_carlo_sweeps,
+                &mut rng,
+            );
+            ctx.progress.inc(mc_events(k));
+            e
+        })
+        .collect();
+
+    let reps = set.replicas as usize;
+    let gamma2 = |size: usize, case: usize, point: usize| {
+        let start = ((size * ratios.len() + case) * qs.len() + point) * reps;
+        gamma_of(&results[start..start + reps])
+    };
+
+    let mut stats = Vec::new();
+    let paper_limits = [(1.0, 0.926), (5.0, 0.798), (25.0, 0.755)];
+    for &r in ratios {
+        let e0 = scene.physics.mixture(r).energy;
+        let m3 = scene.model3(r, scene.model2.n_total, UpdateRule::OneDimensional);
+        let mut s = Statistic::new(
+            format!("model3.gamma_inf.{}", ratio_tag(r)),
+            Estimate::exact(m3.gamma_limit(e0)),
+        );
+        if let Some(&(_, p)) = paper_limits.iter().find(|(pr, _)| *pr == r) {
+            s = s.paper(p);
+        }
+        stats.push(s);
+        let lit = scene.model3(r, scene.model2.n_total, UpdateRule::PaperEq1Literal);
+        stats.push(
+            Statistic::new(
+                format!("model3_eq1_literal.gamma_inf.{}", ratio_tag(r)),
+                Estimate::exact(lit.gamma_limit(e0)),
+            )
+            .headline(),
+        );
+        let half = StochasticModel::new(
+            &scene.physics.mixture(r),
+            PartnerRule::Half,
+            UpdateRule::OneDimensional,
+        );
+        stats.push(Statistic::new(
+            format!("model3_p_half.gamma_inf.{}", ratio_tag(r)),
+            Estimate::exact(half.gamma_limit(e0)),
+        ));
+    }
+    for (c, &r) in ratios.iter().enumerate() {
+        let e0 = scene.physics.mixture(r).energy;
+        for (size, &n) in scene.sizes().iter().enumerate() {
+            for (k, &q) in qs.iter().enumerate() {
+                let mut s = Statistic::new(
+                    format!("model2.n{n}.{}.{}", ratio_tag(r), q_tag(q)),
+                    gamma2(size, c, k),
+                );
+                if q == 10.0 || q == 100.0 {
+                    s = s.headline();
+                }
+                stats.push(s);
+            }
+        }
+        for &q in qs.iter().filter(|&&q| q == 10.0 || q == 100.0) {
+            let m3 = scene.model3(r, scene.model2.n_total, UpdateRule::OneDimensional);
+            stats.push(Statistic::new(
+                format!("model3.gamma.{}.{}", ratio_tag(r), q_tag(q)),
+                Estimate::exact(m3.gamma(q, e0)),
+            ));
+            stats.push(Statistic::new(
+                format!("closure.gamma.{}.{}", ratio_tag(r), q_tag(q)),
+                Estimate::exact(scene.closure(r).gamma(MEAN_COS2_IMPACT * q, e0)),
+            ));
+        }
+        for (k, &q) in scene.model3.monte_carlo_q_avg.iter().enumerate() {
+            let mut est = RatioOfReplicaMeans::new();
+            for (idx, &(cc, kk, _)) in mc_jobs.iter().enumerate() {
+                if cc == c && kk == k {
+                    est.push(mc_results[idx][mixture::A], mc_results[idx][mixture::B]);
+                }
+            }
+            stats.push(Statistic::new(
+                format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
+                est.estimate(),
+            ));
+        }
+    }
+
+    let figure = figure(&scene, &gamma2);
+    Ok(TargetOutput {
+        summary: Summary {
+            target: TARGET.id.into(),
+            quality: ctx.quality,
+            seed: scene.seed,
+            seeds: seeds::DERIVATION.into(),
+            code_version: code_version(),
+            statistics: stats,
+        },
+        figure,
+    })
+}
+
+fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> FigureData {
+    let ratios = &scene.physics.energy_ratios;
+    let qs = &scene.model2.q_avg;
+    let q_min = qs.iter().cloned().fold(f64::INFINITY, f64::min);
+    let q_max = qs.iter().cloned().fold(0.0, f64::max);
+    let x_range = (q_min / 1.5, q_max * 1.5);
+    let grid = log_grid(x_range.0, x_range.1, scene.model3.curve_points);
+    let mut panels = Vec::new();
+    for (size, &n) in scene.sizes().iter().enumerate() {
+        let mut series = Vec::new();
+        let mut notes = Vec::new();
+        let mut y_lo = f64::INFINITY;
+        for (c, &r) in ratios.iter().enumerate() {
+            let e0 = scene.physics.mixture(r).energy;
+            let first = c == 0;
+            let m3 = scene.model3(r, n, UpdateRule::OneDimensional);
+            let closure = scene.closure(r);
+            let pts: Vec<Point> = (0..qs.len())
+                .map(|k| {
+                    let g = gamma2(size, c, k);
+                    Point {
+                        x: qs[k],
+                        y: g.value,
+                        y_err: g.stderr,
+                    }
+                })
+                .collect();
+            y_lo = pts.iter().map(|p| p.y - p.y_err).fold(y_lo, f64::min);
+            series.push(Series {
+                name: "model2".into(),
+                label: Some(format!("model 2, E_b/E_a = {r}")),
+                e_ratio: r,
+                color: c,
+                mark: SYMBOLS[c % SYMBOLS.len()],
+                points: pts,
+            });
+            series.push(Series {
+                name: "model3".into(),
+                label: first.then(|| "model 3 (closed form)".into()),
+                e_ratio: r,
+                color: c,
+                mark: Mark::Solid,
+                points: exact_points(&grid, |q| m3.gamma(q, e0)),
+            });
+            series.push(Series {
+                name: "closure_large_n".into(),
+                label: first.then(|| "large-N closure, q_eff = 2q/3".into()),
+                e_ratio: r,
+                color: c,
+                mark: Mark::Dashed,
+                points: exact_points(&grid, |q| closure.gamma(MEAN_COS2_IMPACT * q, e0)),
+            });
+            let limit = m3.gamma_limit(e0);
+            series.push(Series {
+                name: "model3_limit".into(),
+                label: first.then(|| "model 3, q_avg → ∞".into()),
+                e_ratio: r,
+                color: c,
+                mark: Mark::Dotted,
+                points: exact_points(&[x_range.1 / 20.0, x_range.1], |_| limit),
+            });
+            notes.push(Note {
+                x: x_range.0 * 1.1,
+                y: 1.19 - 0.045 * c as f64,
+                text: format!("E_b/E_a = {r}: model 3 γ(q_avg → ∞) = {limit:.3}"),
+                color: c,
+            });
+            y_lo = y_lo.min(m3.gamma(x_range.0, e0));
+        }
+        panels.push(Panel {
+            id: ["a", "b"][size].into(),
+            title: format!("({}) 2N = {n}", ["a", "b"][size]),
+            x_label: "q_avg = 2C/H".into(),
+            y_label: "γ = T_a / T_b".into(),
+            x_log: true,
+            x_range,
+            y_range: ((y_lo - 0.05).max(0.0), 1.2),
+            series,
+            notes,
+        });
+    }
+    FigureData {
+        target: TARGET.id.into(),
+        panels,
+    }
+}

@@ -1,0 +1,4 @@
+//! Figure targets: one file a figure. A target reads its scene, asks the
+//! models for the observables it draws, and returns a summary and figure data.
+
+pub mod fig4;
