@@ -17,13 +17,6 @@ pub struct Mixture {
 }
 
 impl Mixture {
-    /// `(1 + eta) m_t / (m_s + m_t)`: the fraction of the normal relative
-    /// velocity that a disc of species `s` loses in a collision with species
-    /// `t` (the collision rule of PHYSICS.md, model 1).
-    pub fn kick(&self, s: usize, t: usize) -> f64 {
-        (1.0 + self.eta) * self.mass[t] / (self.mass[s] + self.mass[t])
-    }
-
     /// Temperature ratio of a pair of species energies.
     pub fn gamma(energy: [f64; 2]) -> f64 {
         energy[A] / energy[B]

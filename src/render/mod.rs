@@ -2,7 +2,7 @@
 //! DejaVu Sans font (`src/render/fonts/`, Bitstream Vera licence) so that no
 //! system font is needed.
 
-use crate::output::{FigureData, Mark, Panel, temp_path};
+use crate::output::{FigureData, Mark, Panel, write_atomic};
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
@@ -47,24 +47,28 @@ fn size(fig: &FigureData) -> (u32, u32) {
     (PANEL_SIZE.0 * fig.panels.len().max(1) as u32, PANEL_SIZE.1)
 }
 
-/// Writes the figure as a PNG at `path`: drawn to a temporary file beside
-/// it, then renamed, so no half-written PNG is ever left.
+/// Writes the figure as a PNG at `path`: drawn into an RGB buffer, encoded
+/// with the `png` crate, and written atomically (temporary file, rename).
 pub fn png(fig: &FigureData, path: &Path) -> Result<()> {
     register_font()?;
-    let tmp = temp_path(path);
-    let result = (|| {
-        let root = BitMapBackend::new(&tmp, size(fig)).into_drawing_area();
+    let (w, h) = size(fig);
+    let mut rgb = vec![0u8; 3 * (w * h) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
         draw(&root, fig)?;
         root.present()
             .map_err(|e| anyhow!("rendering {}: {e}", path.display()))?;
-        drop(root);
-        std::fs::rename(&tmp, path)?;
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
     }
-    result
+    let mut bytes = Vec::new();
+    {
+        let mut enc = ::png::Encoder::new(&mut bytes, w, h);
+        enc.set_color(::png::ColorType::Rgb);
+        enc.set_depth(::png::BitDepth::Eight);
+        let mut writer = enc.write_header()?;
+        writer.write_image_data(&rgb)?;
+    }
+    write_atomic(path, &bytes)?;
+    Ok(())
 }
 
 /// The figure as an SVG document.
