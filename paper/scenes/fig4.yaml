@@ -36,7 +36,7 @@ quality:
     monte_carlo_sweeps: 2000
   paper:
     replicas: 16
-    warmup_heatings: 5
+    warmup_heatings: 3
     sample_heating_events: 20000
     sample_collisions: 500000
-    monte_carlo_sweeps: 10000
+    monte_carlo_sweeps: 4000
