@@ -58,3 +58,69 @@ pub fn model2(
         collisions_per_second: out.collisions as f64 / seconds,
     }
 }
+
+/// Result of the event-driven engine benchmark.
+#[derive(Clone, Debug, Serialize)]
+pub struct EdmdBench {
+    /// Discs.
+    pub n: usize,
+    /// Disc-disc collisions timed.
+    pub collisions: u64,
+    /// Wall events in the same run.
+    pub wall_events: u64,
+    /// Cell crossings in the same run.
+    pub cell_events: u64,
+    /// Stale events popped.
+    pub stale_events: u64,
+    /// Wall-clock seconds on one thread.
+    pub seconds: f64,
+    /// Disc-disc collisions per second.
+    pub collisions_per_second: f64,
+}
+
+/// The paper's event-driven system scaled to `n` discs at its area fraction
+/// (48 x 32 for 200 discs, same aspect ratio), eta = 0.93, gaussian walls,
+/// E_b/E_a = 5.
+pub fn paper_edmd_config(n: usize, cell_size: f64) -> crate::models::edmd::Config {
+    use crate::models::edmd::{Boundary, Config, WallKind};
+    let scale = (n as f64 / 200.0).sqrt();
+    Config {
+        lx: 48.0 * scale,
+        lz: 32.0 * scale,
+        diameter: 1.0,
+        n: [n / 2, n - n / 2],
+        mass: [1.0, 5.0],
+        eta: [[0.93; 2]; 2],
+        boundary: Boundary::Walls {
+            kind: WallKind::Gaussian,
+            energy: [1.0, 5.0],
+        },
+        tc: None,
+        cell_size,
+    }
+}
+
+/// Times `collisions` disc-disc collisions of [`paper_edmd_config`] after a
+/// warm-up of 20 collisions per disc, with no observers.
+pub fn edmd(n: usize, collisions: u64, cell_size: f64) -> anyhow::Result<EdmdBench> {
+    use crate::models::edmd::{Edmd, engine::Stop, init};
+    let cfg = paper_edmd_config(n, cell_size);
+    let mut rng = seeds::rng(2, &[n as u64]);
+    let placement = init::place(&cfg, [1.0, 5.0], &mut rng)?;
+    let mut sim = Edmd::new(cfg, placement.discs, rng);
+    sim.run(Stop::Collisions(20 * n as u64), &mut ())?;
+    let before = sim.counts();
+    let t = Instant::now();
+    sim.run(Stop::Collisions(collisions), &mut ())?;
+    let seconds = t.elapsed().as_secs_f64();
+    let after = sim.counts();
+    Ok(EdmdBench {
+        n,
+        collisions: after.collisions - before.collisions,
+        wall_events: after.wall_events - before.wall_events,
+        cell_events: after.cell_events - before.cell_events,
+        stale_events: after.stale_events - before.stale_events,
+        seconds,
+        collisions_per_second: (after.collisions - before.collisions) as f64 / seconds,
+    })
+}

@@ -77,6 +77,8 @@ struct ReportArgs {
 enum Engine {
     /// Model 2, the random-collision model.
     Model2,
+    /// Model 1, the event-driven hard-disc engine (paper scene, no observers).
+    Edmd,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -93,12 +95,15 @@ struct BenchArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
-    /// Collisions to time.
-    #[arg(long, default_value_t = 200_000_000)]
-    collisions: u64,
-    /// System size 2N.
+    /// Collisions to time [default: 2e8 for model2, 1e7 for edmd].
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// System size 2N (discs for edmd).
     #[arg(long, default_value_t = 200)]
     n: usize,
+    /// Minimum cell width of the event-driven engine, in diameters.
+    #[arg(long, default_value_t = repro::models::edmd::engine::DEFAULT_CELL_SIZE)]
+    cell_size: f64,
     /// q_avg (collisions a step with H = 2).
     #[arg(long, default_value_t = 100)]
     q_avg: u64,
@@ -267,7 +272,8 @@ fn bench(a: &BenchArgs) -> Result<ExitCode> {
                     repro::models::random_collision::PairSelection::RelativeSpeed
                 }
             };
-            let b = repro::bench::model2(a.n, a.q_avg, a.collisions, selection);
+            let b =
+                repro::bench::model2(a.n, a.q_avg, a.collisions.unwrap_or(200_000_000), selection);
             if a.json {
                 println!("{}", serde_json::to_string(&b)?);
             } else {
@@ -277,6 +283,29 @@ fn bench(a: &BenchArgs) -> Result<ExitCode> {
                     b.q_avg,
                     b.selection,
                     b.collisions,
+                    b.seconds,
+                    b.collisions_per_second / 1e6
+                );
+            }
+        }
+        Engine::Edmd => {
+            if a.n < 2 {
+                bail!("--n must be at least 2");
+            }
+            if a.cell_size.is_nan() || a.cell_size < 1.0 {
+                bail!("--cell-size must be at least 1 (diameters)");
+            }
+            let b = repro::bench::edmd(a.n, a.collisions.unwrap_or(10_000_000), a.cell_size)?;
+            if a.json {
+                println!("{}", serde_json::to_string(&b)?);
+            } else {
+                println!(
+                    "edmd N={}: {} collisions, {} wall events, {} cell events ({} stale) in {:.3} s = {:.2} M collisions/s (one core)",
+                    b.n,
+                    b.collisions,
+                    b.wall_events,
+                    b.cell_events,
+                    b.stale_events,
                     b.seconds,
                     b.collisions_per_second / 1e6
                 );

@@ -1,0 +1,160 @@
+//! A uniform grid of cells at least one diameter wide, as intrusive doubly
+//! linked lists, so that a disc's possible partners are in the 3 x 3 block
+//! of cells around its own and moving a disc between cells is O(1).
+
+/// Cell grid over `[0, lx) x [0, lz)`.
+#[derive(Clone, Debug)]
+pub struct CellList {
+    /// Cells along x.
+    pub nx: usize,
+    /// Cells along z.
+    pub nz: usize,
+    /// Cell width along x.
+    pub wx: f64,
+    /// Cell width along z.
+    pub wz: f64,
+    /// Whether z wraps (periodic in both directions).
+    pub periodic_z: bool,
+    head: Vec<u32>,
+    next: Vec<u32>,
+    prev: Vec<u32>,
+    /// The cell of each disc.
+    pub cell_of: Vec<u32>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl CellList {
+    /// A grid of cells at least `min_width` wide (and at least 3 a side, so
+    /// that the 3 x 3 block never holds a cell twice). Discs are added with
+    /// [`CellList::insert`].
+    pub fn new(lx: f64, lz: f64, min_width: f64, periodic_z: bool, n_discs: usize) -> Self {
+        let nx = ((lx / min_width).floor() as usize).max(1);
+        let nz = ((lz / min_width).floor() as usize).max(1);
+        Self {
+            nx,
+            nz,
+            wx: lx / nx as f64,
+            wz: lz / nz as f64,
+            periodic_z,
+            head: vec![NONE; nx * nz],
+            next: vec![NONE; n_discs],
+            prev: vec![NONE; n_discs],
+            cell_of: vec![NONE; n_discs],
+        }
+    }
+
+    /// The cell coordinates containing point `r` (clamped into the grid).
+    pub fn coords_of(&self, r: [f64; 2]) -> (usize, usize) {
+        let cx = ((r[0] / self.wx).floor().max(0.0) as usize).min(self.nx - 1);
+        let cz = ((r[1] / self.wz).floor().max(0.0) as usize).min(self.nz - 1);
+        (cx, cz)
+    }
+
+    /// Cell index of coordinates.
+    #[inline]
+    pub fn index(&self, cx: usize, cz: usize) -> usize {
+        cz * self.nx + cx
+    }
+
+    /// Coordinates of a cell index.
+    #[inline]
+    pub fn coords(&self, c: usize) -> (usize, usize) {
+        (c % self.nx, c / self.nx)
+    }
+
+    /// Adds disc `i` to cell `c`.
+    pub fn insert(&mut self, i: usize, c: usize) {
+        let h = self.head[c];
+        self.next[i] = h;
+        self.prev[i] = NONE;
+        if h != NONE {
+            self.prev[h as usize] = i as u32;
+        }
+        self.head[c] = i as u32;
+        self.cell_of[i] = c as u32;
+    }
+
+    /// Removes disc `i` from its cell.
+    pub fn remove(&mut self, i: usize) {
+        let (p, n) = (self.prev[i], self.next[i]);
+        if p != NONE {
+            self.next[p as usize] = n;
+        } else {
+            self.head[self.cell_of[i] as usize] = n;
+        }
+        if n != NONE {
+            self.prev[n as usize] = p;
+        }
+        self.cell_of[i] = NONE;
+    }
+
+    /// Moves disc `i` to cell `c`.
+    pub fn relocate(&mut self, i: usize, c: usize) {
+        self.remove(i);
+        self.insert(i, c);
+    }
+
+    /// Empties every cell.
+    pub fn clear(&mut self) {
+        self.head.fill(NONE);
+        self.cell_of.fill(NONE);
+    }
+
+    /// Calls `f` for every disc in cell `c`.
+    #[inline]
+    pub fn for_each_in(&self, c: usize, mut f: impl FnMut(usize)) {
+        let mut k = self.head[c];
+        while k != NONE {
+            f(k as usize);
+            k = self.next[k as usize];
+        }
+    }
+
+    /// The neighbour of `(cx, cz)` at offset `(dx, dz)` in {-1, 0, 1}, wrapping
+    /// periodic directions; `None` past a wall.
+    #[inline]
+    pub fn neighbour(&self, cx: usize, cz: usize, dx: isize, dz: isize) -> Option<usize> {
+        let x = (cx as isize + dx).rem_euclid(self.nx as isize) as usize;
+        let z = cz as isize + dz;
+        let z = if self.periodic_z {
+            z.rem_euclid(self.nz as isize) as usize
+        } else if z < 0 || z >= self.nz as isize {
+            return None;
+        } else {
+            z as usize
+        };
+        Some(self.index(x, z))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn insert_remove_relocate() {
+        let mut c = CellList::new(10.0, 10.0, 1.0, false, 4);
+        for i in 0..4 {
+            c.insert(i, 0);
+        }
+        c.relocate(2, 5);
+        c.remove(0);
+        let mut in0 = vec![];
+        c.for_each_in(0, |i| in0.push(i));
+        in0.sort();
+        assert_eq!(in0, vec![1, 3]);
+        let mut in5 = vec![];
+        c.for_each_in(5, |i| in5.push(i));
+        assert_eq!(in5, vec![2]);
+    }
+
+    #[test]
+    fn neighbours_wrap_in_x_and_stop_at_walls() {
+        let c = CellList::new(10.0, 10.0, 1.0, false, 0);
+        assert_eq!(c.neighbour(0, 0, -1, 0), Some(c.index(9, 0)));
+        assert_eq!(c.neighbour(0, 0, 0, -1), None);
+        let p = CellList::new(10.0, 10.0, 1.0, true, 0);
+        assert_eq!(p.neighbour(0, 0, 0, -1), Some(p.index(0, 9)));
+    }
+}

@@ -1,0 +1,585 @@
+//! The scheduler: pops the earliest valid event, advances the discs it
+//! involves, applies the rule of its kind (pair collision, wall, cell
+//! crossing), re-predicts, and reports to the observers. Snapshots for the
+//! observers are synchronisation points where every disc is advanced.
+
+use super::cell_list::CellList;
+use super::event_queue::{Event, EventQueue, Kind};
+use super::observers::{Observer, PairCollision, WallHit};
+use super::predict::{exit_time, minimum_image, pair_time};
+use super::state::Disc;
+use super::thermal_wall::{self, WallKind};
+use crate::seeds::ReplicaRng;
+
+/// What bounds the box in z.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Boundary {
+    /// Thermal walls at z = 0 and z = Lz heating species s with energy `energy[s]`.
+    Walls {
+        /// Form of the wall.
+        kind: WallKind,
+        /// Heating energies `[E_a, E_b]`.
+        energy: [f64; 2],
+    },
+    /// Periodic in z too (validation runs: equilibrium, homogeneous cooling).
+    Periodic,
+}
+
+/// Parameters of one event-driven system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Config {
+    /// Box width (periodic).
+    pub lx: f64,
+    /// Box height.
+    pub lz: f64,
+    /// Disc diameter (both species).
+    pub diameter: f64,
+    /// Discs of each species `[N_a, N_b]`.
+    pub n: [usize; 2],
+    /// Masses `[m_a, m_b]`.
+    pub mass: [f64; 2],
+    /// Restitution coefficient per species pair.
+    pub eta: [[f64; 2]; 2],
+    /// The z boundary.
+    pub boundary: Boundary,
+    /// TC-model guard (Luding and McNamara): a collision within `tc` of
+    /// either disc's previous one is elastic. `None` disables it.
+    pub tc: Option<f64>,
+    /// Minimum cell width, at least the diameter.
+    pub cell_size: f64,
+}
+
+impl Config {
+    /// Total number of discs.
+    pub fn n_total(&self) -> usize {
+        self.n[0] + self.n[1]
+    }
+
+    /// Area fraction `N pi d^2 / 4 / (Lx Lz)`.
+    pub fn area_fraction(&self) -> f64 {
+        self.n_total() as f64 * std::f64::consts::PI * self.diameter.powi(2)
+            / 4.0
+            / (self.lx * self.lz)
+    }
+}
+
+/// Counts of processed (valid) events.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct EventCounts {
+    /// Disc-disc collisions.
+    pub collisions: u64,
+    /// Wall hits.
+    pub wall_events: u64,
+    /// Cell crossings.
+    pub cell_events: u64,
+    /// Stale events popped and discarded.
+    pub stale_events: u64,
+    /// Pair events found receding at their time (round-off), not collided.
+    pub receding_pairs: u64,
+}
+
+/// Why a run stopped early.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EngineError {
+    /// Inelastic collapse: a disc suffered many collisions in vanishing time.
+    Collapse {
+        /// The disc.
+        disc: usize,
+        /// Absolute time.
+        time: f64,
+        /// Its consecutive rapid collisions.
+        collisions: u32,
+    },
+    /// No event is left to process (every disc at rest).
+    NoEvents,
+}
+
+impl std::fmt::Display for EngineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Collapse {
+                disc,
+                time,
+                collisions,
+            } => write!(
+                f,
+                "inelastic collapse: disc {disc} had {collisions} collisions less than {COLLAPSE_DT:e} apart \
+                 at t = {time:.6}; enable the TC guard (scene key `tc`) or raise eta"
+            ),
+            Self::NoEvents => write!(f, "no event left to process: every disc is at rest"),
+        }
+    }
+}
+
+impl std::error::Error for EngineError {}
+
+/// Collisions of one disc closer in time than this (in units of d / v, with
+/// v the initial speed scale) count as rapid.
+pub const COLLAPSE_DT: f64 = 1e-10;
+/// This many consecutive rapid collisions of one disc are a collapse.
+pub const COLLAPSE_COUNT: u32 = 10_000;
+/// Simulated time between time rebases (units of d / v).
+const REBASE_INTERVAL: f64 = 1000.0;
+/// Stale events per disc in the queue before it is rebuilt.
+const MAX_QUEUE_PER_DISC: usize = 64;
+
+/// Default minimum cell width, in diameters (chosen by `repro bench edmd
+/// --cell-size`: wider cells mean fewer crossings but more pair tests).
+pub const DEFAULT_CELL_SIZE: f64 = 1.0;
+
+/// When a run stops.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stop {
+    /// After this many more disc-disc collisions.
+    Collisions(u64),
+    /// After this much more simulated time.
+    Time(f64),
+}
+
+/// The event-driven simulation.
+pub struct Edmd {
+    cfg: Config,
+    discs: Vec<Disc>,
+    cells: CellList,
+    queue: EventQueue,
+    /// Time since the last rebase.
+    time: f64,
+    /// Absolute time of the last rebase.
+    origin: f64,
+    rng: ReplicaRng,
+    counts: EventCounts,
+    /// Scale of times: d / v with v the largest initial speed scale.
+    time_scale: f64,
+    next_sample: f64,
+}
+
+impl Edmd {
+    /// A simulation of `discs` (from [`super::init`]) with `cfg`.
+    pub fn new(cfg: Config, discs: Vec<Disc>, rng: ReplicaRng) -> Self {
+        let periodic_z = matches!(cfg.boundary, Boundary::Periodic);
+        let cells = CellList::new(
+            cfg.lx,
+            cfg.lz,
+            cfg.cell_size.max(cfg.diameter),
+            periodic_z,
+            discs.len(),
+        );
+        let v2 = discs.iter().map(Disc::speed2).fold(0.0, f64::max);
+        let time_scale = cfg.diameter / v2.sqrt().max(1e-300);
+        let mut sim = Self {
+            cfg,
+            discs,
+            cells,
+            queue: EventQueue::new(),
+            time: 0.0,
+            origin: 0.0,
+            rng,
+            counts: EventCounts::default(),
+            time_scale,
+            next_sample: f64::INFINITY,
+        };
+        sim.rebuild();
+        sim
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &Config {
+        &self.cfg
+    }
+
+    /// The discs, each at its own local time (see [`Edmd::position`]).
+    pub fn discs(&self) -> &[Disc] {
+        &self.discs
+    }
+
+    /// Absolute simulated time.
+    pub fn time(&self) -> f64 {
+        self.origin + self.time
+    }
+
+    /// Event counts so far.
+    pub fn counts(&self) -> EventCounts {
+        self.counts
+    }
+
+    /// Position of disc `i` now, wrapped into the box in x.
+    pub fn position(&self, i: usize) -> [f64; 2] {
+        let r = self.discs[i].position_at(self.time);
+        [r[0].rem_euclid(self.cfg.lx), r[1]]
+    }
+
+    /// Kinetic energy of disc `i`.
+    pub fn kinetic(&self, i: usize) -> f64 {
+        0.5 * self.cfg.mass[self.discs[i].species as usize] * self.discs[i].speed2()
+    }
+
+    /// Total momentum.
+    pub fn momentum(&self) -> [f64; 2] {
+        let mut p = [0.0; 2];
+        for d in &self.discs {
+            let m = self.cfg.mass[d.species as usize];
+            p[0] += m * d.v[0];
+            p[1] += m * d.v[1];
+        }
+        p
+    }
+
+    /// Advances every disc to the current time (a synchronisation point).
+    pub fn synchronise(&mut self) {
+        let t = self.time;
+        for d in &mut self.discs {
+            d.advance(t);
+        }
+    }
+
+    /// Moves the time origin to now and rebuilds the queue, so that times
+    /// stay small and keep their precision however long the run.
+    fn rebase(&mut self) {
+        self.synchronise();
+        let t = self.time;
+        for d in &mut self.discs {
+            d.t = 0.0;
+            d.t_last_collision -= t;
+        }
+        self.origin += t;
+        self.next_sample -= t;
+        self.time = 0.0;
+        self.rebuild();
+    }
+
+    /// Re-bins every disc and predicts every event afresh.
+    fn rebuild(&mut self) {
+        self.queue.clear();
+        self.cells.clear();
+        for i in 0..self.discs.len() {
+            let (cx, cz) = self.cells.coords_of(self.discs[i].position_at(self.time));
+            let c = self.cells.index(cx, cz);
+            self.cells.insert(i, c);
+        }
+        for i in 0..self.discs.len() {
+            self.predict_boundaries(i);
+            self.predict_pairs(i, None, None);
+        }
+    }
+
+    /// Predicts the wall and cell-crossing events of disc `i`.
+    fn predict_boundaries(&mut self, i: usize) {
+        let d = &self.discs[i];
+        let r = d.position_at(d.t);
+        let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
+        let (wx, wz) = (self.cells.wx, self.cells.wz);
+        let mut best: Option<(f64, Kind)> = None;
+        let mut consider = |t: f64, k: Kind| {
+            if best.is_none_or(|(bt, _)| t < bt) {
+                best = Some((t, k));
+            }
+        };
+        // The faces of the disc's cell. Round-off may leave the disc a hair
+        // outside them; the exit face is chosen by the velocity's sign, so
+        // that costs at most one immediate, harmless crossing.
+        let x0 = cx as f64 * wx;
+        if let Some((t, side)) = exit_time(r[0], d.v[0], x0, x0 + wx) {
+            consider(d.t + t, Kind::Cell(side as u8));
+        }
+        let walls = matches!(self.cfg.boundary, Boundary::Walls { .. });
+        let (z0, z1) = (cz as f64 * wz, (cz + 1) as f64 * wz);
+        let lo = if walls && cz == 0 {
+            f64::NEG_INFINITY
+        } else {
+            z0
+        };
+        let hi = if walls && cz + 1 == self.cells.nz {
+            f64::INFINITY
+        } else {
+            z1
+        };
+        if let Some((t, side)) = exit_time(r[1], d.v[1], lo, hi)
+            && t.is_finite()
+        {
+            consider(d.t + t, Kind::Cell(2 + side as u8));
+        }
+        if walls {
+            let half = 0.5 * self.cfg.diameter;
+            if let Some((t, side)) = exit_time(r[1], d.v[1], half, self.cfg.lz - half) {
+                consider(d.t + t, Kind::Wall(side as u8));
+            }
+        }
+        if let Some((t, kind)) = best {
+            self.queue.push(Event {
+                t: t.max(self.time),
+                i: i as u32,
+                epoch_i: self.discs[i].epoch,
+                kind,
+            });
+        }
+    }
+
+    /// Predicts collisions of disc `i` with the discs in its 3 x 3 block of
+    /// cells except `skip`, or, after a crossing in direction `entered`, only
+    /// with the three cells that have just become adjacent (pairs with the
+    /// rest were predicted when they last became adjacent or changed).
+    fn predict_pairs(&mut self, i: usize, skip: Option<usize>, entered: Option<(isize, isize)>) {
+        const ALL: [(isize, isize); 9] = [
+            (-1, -1),
+            (0, -1),
+            (1, -1),
+            (-1, 0),
+            (0, 0),
+            (1, 0),
+            (-1, 1),
+            (0, 1),
+            (1, 1),
+        ];
+        let new_row = |(dx, dz): (isize, isize)| -> [(isize, isize); 3] {
+            if dx != 0 {
+                [(dx, -1), (dx, 0), (dx, 1)]
+            } else {
+                [(-1, dz), (0, dz), (1, dz)]
+            }
+        };
+        let row;
+        let offsets: &[(isize, isize)] = match entered {
+            None => &ALL,
+            Some(dir) => {
+                row = new_row(dir);
+                &row
+            }
+        };
+        let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
+        let di = self.discs[i];
+        let dd = self.cfg.diameter;
+        let (lx, lz) = (self.cfg.lx, self.cfg.lz);
+        let periodic_z = self.cells.periodic_z;
+        for &(dx, dz) in offsets {
+            let Some(c) = self.cells.neighbour(cx, cz, dx, dz) else {
+                continue;
+            };
+            let (cells, discs, queue) = (&self.cells, &self.discs, &mut self.queue);
+            cells.for_each_in(c, |j| {
+                if j == i || Some(j) == skip {
+                    return;
+                }
+                let dj = &discs[j];
+                // Project j to i's local time.
+                let rj = dj.position_at(di.t);
+                let mut r = [minimum_image(di.r[0] - rj[0], lx), di.r[1] - rj[1]];
+                if periodic_z {
+                    r[1] = minimum_image(r[1], lz);
+                }
+                let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
+                if let Some(t) = pair_time(r, v, dd) {
+                    queue.push(Event {
+                        t: (di.t + t).max(self.time),
+                        i: i as u32,
+                        epoch_i: di.epoch,
+                        kind: Kind::Pair {
+                            j: j as u32,
+                            epoch_j: dj.epoch,
+                        },
+                    });
+                }
+            });
+        }
+    }
+
+    fn valid(&self, e: &Event) -> bool {
+        if self.discs[e.i as usize].epoch != e.epoch_i {
+            return false;
+        }
+        match e.kind {
+            Kind::Pair { j, epoch_j } => self.discs[j as usize].epoch == epoch_j,
+            _ => true,
+        }
+    }
+
+    /// Runs until `stop`, reporting to `obs`. Samples at the observer's
+    /// interval, counted from the start of this call.
+    pub fn run<O: Observer>(&mut self, stop: Stop, obs: &mut O) -> Result<(), EngineError> {
+        let interval = obs.sample_interval();
+        self.next_sample = interval.map_or(f64::INFINITY, |dt| self.time + dt);
+        let (max_collisions, end) = match stop {
+            Stop::Collisions(n) => (self.counts.collisions + n, f64::INFINITY),
+            Stop::Time(t) => (u64::MAX, self.time + t),
+        };
+        let mut end = end;
+        while self.counts.collisions < max_collisions {
+            let Some(t_next) = self.queue.peek_time() else {
+                return Err(EngineError::NoEvents);
+            };
+            if self.next_sample <= t_next.min(end) {
+                self.time = self.next_sample;
+                self.synchronise();
+                obs.sample(self);
+                self.next_sample += interval.unwrap_or(f64::INFINITY);
+                continue;
+            }
+            if t_next > end {
+                self.time = end;
+                break;
+            }
+            if self.time > REBASE_INTERVAL * self.time_scale
+                || self.queue.len() > MAX_QUEUE_PER_DISC * self.discs.len() + 1024
+            {
+                let shift = self.time;
+                self.rebase();
+                end -= shift;
+                continue;
+            }
+            let e = self.queue.pop().expect("peeked");
+            if !self.valid(&e) {
+                self.counts.stale_events += 1;
+                continue;
+            }
+            self.time = e.t;
+            match e.kind {
+                Kind::Pair { j, .. } => self.pair_event(e.i as usize, j as usize, obs)?,
+                Kind::Wall(w) => self.wall_event(e.i as usize, w, obs),
+                Kind::Cell(face) => self.cell_event(e.i as usize, face),
+            }
+        }
+        Ok(())
+    }
+
+    fn pair_event<O: Observer>(
+        &mut self,
+        i: usize,
+        j: usize,
+        obs: &mut O,
+    ) -> Result<(), EngineError> {
+        let t = self.time;
+        self.discs[i].advance(t);
+        self.discs[j].advance(t);
+        let (a, b) = (self.discs[i], self.discs[j]);
+        let mut r = [a.r[0] - b.r[0], a.r[1] - b.r[1]];
+        r[0] = minimum_image(r[0], self.cfg.lx);
+        if self.cells.periodic_z {
+            r[1] = minimum_image(r[1], self.cfg.lz);
+        }
+        let g = [a.v[0] - b.v[0], a.v[1] - b.v[1]];
+        // Approach is decided by the sign of r.g exactly as `pair_time`
+        // decides it: testing the normalised n.g instead can disagree in
+        // the last bit for grazing pairs and re-predict the pair forever.
+        let rg = r[0] * g[0] + r[1] * g[1];
+        if rg >= 0.0 {
+            // Receding after round-off: not a collision; the pair is not
+            // re-predicted (pair_time would also call it receding).
+            self.counts.receding_pairs += 1;
+            return Ok(());
+        }
+        let dist = r[0].hypot(r[1]);
+        let n = [r[0] / dist, r[1] / dist];
+        let gn = rg / dist;
+        let (si, sj) = (a.species as usize, b.species as usize);
+        let elastic = self
+            .cfg
+            .tc
+            .is_some_and(|tc| t - a.t_last_collision < tc || t - b.t_last_collision < tc);
+        let eta = if elastic { 1.0 } else { self.cfg.eta[si][sj] };
+        let (mi, mj) = (self.cfg.mass[si], self.cfg.mass[sj]);
+        let k = (1.0 + eta) * gn / (mi + mj);
+        let ke0 = 0.5 * (mi * a.speed2() + mj * b.speed2());
+        for (idx, sign, m_other) in [(i, -1.0, mj), (j, 1.0, mi)] {
+            let d = &mut self.discs[idx];
+            d.v[0] += sign * k * m_other * n[0];
+            d.v[1] += sign * k * m_other * n[1];
+            d.epoch += 1;
+            d.q += 1;
+            if t - d.t_last_collision < COLLAPSE_DT * self.time_scale {
+                d.rapid_collisions += 1;
+            } else {
+                d.rapid_collisions = 0;
+            }
+            d.t_last_collision = t;
+            if d.rapid_collisions > COLLAPSE_COUNT {
+                return Err(EngineError::Collapse {
+                    disc: idx,
+                    time: self.origin + t,
+                    collisions: d.rapid_collisions,
+                });
+            }
+        }
+        let ke1 = 0.5 * (mi * self.discs[i].speed2() + mj * self.discs[j].speed2());
+        self.counts.collisions += 1;
+        obs.pair_collision(&PairCollision {
+            i,
+            j,
+            species: [a.species, b.species],
+            loss: ke0 - ke1,
+        });
+        self.repredict(i, Some(j));
+        self.repredict(j, Some(i));
+        Ok(())
+    }
+
+    fn repredict(&mut self, i: usize, skip: Option<usize>) {
+        self.predict_boundaries(i);
+        self.predict_pairs(i, skip, None);
+    }
+
+    fn wall_event<O: Observer>(&mut self, i: usize, wall: u8, obs: &mut O) {
+        let Boundary::Walls { kind, energy } = self.cfg.boundary else {
+            unreachable!("wall events exist only with walls")
+        };
+        let t = self.time;
+        let d = &mut self.discs[i];
+        d.advance(t);
+        let s = d.species as usize;
+        let m = self.cfg.mass[s];
+        let before = 0.5 * m * d.speed2();
+        d.v = thermal_wall::draw(kind, wall, 2.0 * energy[s] / m, &mut self.rng);
+        // Pin the disc to the contact line so round-off never leaves it
+        // outside the wall.
+        let half = 0.5 * self.cfg.diameter;
+        d.r[1] = if wall == 0 { half } else { self.cfg.lz - half };
+        let q_before = d.q;
+        d.q = 0;
+        d.last_wall = wall as i8;
+        d.epoch += 1;
+        let gain = 0.5 * m * d.speed2() - before;
+        self.counts.wall_events += 1;
+        obs.wall_hit(
+            self,
+            &WallHit {
+                i,
+                wall,
+                gain,
+                q_before,
+            },
+        );
+        self.repredict(i, None);
+    }
+
+    fn cell_event(&mut self, i: usize, face: u8) {
+        let t = self.time;
+        self.discs[i].advance(t);
+        let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
+        let (dx, dz) = match face {
+            0 => (-1, 0),
+            1 => (1, 0),
+            2 => (0, -1),
+            _ => (0, 1),
+        };
+        let c = self
+            .cells
+            .neighbour(cx, cz, dx, dz)
+            .expect("no cell crossing into a wall");
+        // Keep coordinates within one period: wrap exactly when the crossing
+        // wraps the cell index.
+        let (ncx, ncz) = self.cells.coords(c);
+        let d = &mut self.discs[i];
+        if dx == 1 && ncx == 0 {
+            d.r[0] -= self.cfg.lx;
+        } else if dx == -1 && ncx + 1 == self.cells.nx {
+            d.r[0] += self.cfg.lx;
+        }
+        if dz == 1 && ncz == 0 {
+            d.r[1] -= self.cfg.lz;
+        } else if dz == -1 && ncz + 1 == self.cells.nz {
+            d.r[1] += self.cfg.lz;
+        }
+        self.cells.relocate(i, c);
+        self.counts.cell_events += 1;
+        self.predict_boundaries(i);
+        self.predict_pairs(i, None, Some((dx, dz)));
+    }
+}

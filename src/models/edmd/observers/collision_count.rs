@@ -1,0 +1,29 @@
+//! Disc-disc collisions counted by species pair.
+
+use super::{Observer, PairCollision};
+
+/// Collisions by species pair: `counts[s][t]` with `s <= t`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CollisionCount {
+    /// `counts[s][t]`, s <= t.
+    pub counts: [[u64; 2]; 2],
+}
+
+impl CollisionCount {
+    /// Collisions suffered by discs of species `s` (a same-species collision
+    /// counts twice: both discs suffer it).
+    pub fn suffered_by(&self, s: usize) -> u64 {
+        2 * self.counts[s][s] + self.counts[0][1]
+    }
+}
+
+impl Observer for CollisionCount {
+    #[inline(always)]
+    fn pair_collision(&mut self, c: &PairCollision) {
+        let (a, b) = (
+            c.species[0].min(c.species[1]),
+            c.species[0].max(c.species[1]),
+        );
+        self.counts[a as usize][b as usize] += 1;
+    }
+}

@@ -1,0 +1,63 @@
+//! Disc state with lazy updates: a disc's position is stored at its own
+//! local time and advanced only when an event involves it.
+
+/// One disc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Disc {
+    /// Position `(x, z)` at local time `t`.
+    pub r: [f64; 2],
+    /// Velocity `(v_x, v_z)`.
+    pub v: [f64; 2],
+    /// Local time of `r` (since the last time rebase).
+    pub t: f64,
+    /// Species: 0 = a, 1 = b.
+    pub species: u8,
+    /// Velocity-change counter: events predicted with an older value are stale.
+    pub epoch: u32,
+    /// Collisions since the last wall hit (PHYSICS.md, "collision count q").
+    pub q: u32,
+    /// The wall last touched: 0 (z = 0), 1 (z = Lz), or -1 for none yet.
+    pub last_wall: i8,
+    /// Time of the disc's last disc-disc collision (for the TC guard and
+    /// collapse detection).
+    pub t_last_collision: f64,
+    /// Consecutive collisions closer in time than the collapse threshold.
+    pub rapid_collisions: u32,
+}
+
+impl Disc {
+    /// A disc at rest in time at `t = 0`.
+    pub fn new(r: [f64; 2], v: [f64; 2], species: u8) -> Self {
+        Self {
+            r,
+            v,
+            t: 0.0,
+            species,
+            epoch: 0,
+            q: 0,
+            last_wall: -1,
+            t_last_collision: f64::NEG_INFINITY,
+            rapid_collisions: 0,
+        }
+    }
+
+    /// Position at time `t` (free flight from the local time).
+    #[inline]
+    pub fn position_at(&self, t: f64) -> [f64; 2] {
+        let dt = t - self.t;
+        [self.r[0] + self.v[0] * dt, self.r[1] + self.v[1] * dt]
+    }
+
+    /// Moves the disc to time `t`.
+    #[inline]
+    pub fn advance(&mut self, t: f64) {
+        self.r = self.position_at(t);
+        self.t = t;
+    }
+
+    /// `|v|^2`.
+    #[inline]
+    pub fn speed2(&self) -> f64 {
+        self.v[0] * self.v[0] + self.v[1] * self.v[1]
+    }
+}

@@ -1,0 +1,56 @@
+//! Thermal walls at z = 0 and z = Lz (PHYSICS.md, model 1).
+
+use crate::seeds::ReplicaRng;
+use rand::RngExt;
+use rand_distr::StandardNormal;
+
+/// The form of the thermal wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallKind {
+    /// The paper's: v_x ~ N(0, s^2) and v_z = |N(0, s^2)| into the box.
+    Gaussian,
+    /// Flux-weighted: v_x ~ N(0, s^2), v_z Rayleigh with scale s. The only
+    /// form with detailed balance (exact equilibrium when eta = 1, E_a = E_b).
+    Maxwell,
+}
+
+/// Draws a disc's velocity leaving `wall` (0: z = 0, moving up; 1: z = Lz,
+/// moving down), with per-component variance `s2 = 2 E_s / m_s` (the paper's
+/// `<v_x^2> = 2E/m`).
+pub fn draw(kind: WallKind, wall: u8, s2: f64, rng: &mut ReplicaRng) -> [f64; 2] {
+    let s = s2.sqrt();
+    let vx = s * rng.sample::<f64, _>(StandardNormal);
+    let vz = match kind {
+        WallKind::Gaussian => (s * rng.sample::<f64, _>(StandardNormal)).abs(),
+        // Inverse CDF of the Rayleigh law; 1 - u in (0, 1] keeps ln finite.
+        WallKind::Maxwell => s * (-2.0 * (1.0 - rng.random::<f64>()).ln()).sqrt(),
+    };
+    [vx, if wall == 0 { vz } else { -vz }]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seeds;
+
+    #[test]
+    fn moments_of_both_forms() {
+        // Gaussian: <vz^2> = s^2; Rayleigh: <vz^2> = 2 s^2, <vz> = s sqrt(pi/2).
+        let mut rng = seeds::rng(5, &[]);
+        let n = 200_000;
+        for (kind, vz2) in [(WallKind::Gaussian, 4.0), (WallKind::Maxwell, 8.0)] {
+            let (mut sx2, mut sz2) = (0.0, 0.0);
+            for k in 0..n {
+                let w = (k % 2) as u8;
+                let v = draw(kind, w, 4.0, &mut rng);
+                assert!(if w == 0 { v[1] >= 0.0 } else { v[1] <= 0.0 });
+                sx2 += v[0] * v[0];
+                sz2 += v[1] * v[1];
+            }
+            // Relative standard error of a mean square ~ sqrt(2/n) = 0.003.
+            assert!((sx2 / n as f64 / 4.0 - 1.0).abs() < 0.015, "{kind:?} vx");
+            assert!((sz2 / n as f64 / vz2 - 1.0).abs() < 0.015, "{kind:?} vz");
+        }
+    }
+}
