@@ -30,6 +30,9 @@ test:
 bench: $(REPRO)
 	$(REPRO) bench model2
 	$(REPRO) bench model2 --selection relative-speed --collisions 50000000
+	$(REPRO) bench edmd --collisions 5000000
+	$(REPRO) bench edmd --n 2000 --collisions 5000000
+	$(REPRO) bench edmd --n 20000 --collisions 2000000
 
 ## Rewrite the generated numbers of paper/REPRODUCTION.md from figures/.
 report: $(REPRO)

@@ -76,6 +76,8 @@ pub struct EdmdBench {
     pub seconds: f64,
     /// Disc-disc collisions per second.
     pub collisions_per_second: f64,
+    /// Invariant checks passed during the run (0 without `--check`).
+    pub invariant_checks: u64,
 }
 
 /// The paper's event-driven system scaled to `n` discs at its area fraction
@@ -101,9 +103,11 @@ pub fn paper_edmd_config(n: usize, cell_size: f64) -> crate::models::edmd::Confi
 }
 
 /// Times `collisions` disc-disc collisions of [`paper_edmd_config`] after a
-/// warm-up of 20 collisions per disc, with no observers.
-pub fn edmd(n: usize, collisions: u64, cell_size: f64) -> anyhow::Result<EdmdBench> {
-    use crate::models::edmd::{Edmd, engine::Stop, init};
+/// warm-up of 20 collisions per disc, with no observers. With `check`, the
+/// invariants (no overlap, inside the box, finite) are checked after every
+/// hundredth of the run, and a violation is an error.
+pub fn edmd(n: usize, collisions: u64, cell_size: f64, check: bool) -> anyhow::Result<EdmdBench> {
+    use crate::models::edmd::{Edmd, engine::Stop, init, invariants};
     let cfg = paper_edmd_config(n, cell_size);
     let mut rng = seeds::rng(2, &[n as u64]);
     let placement = init::place(&cfg, [1.0, 5.0], &mut rng)?;
@@ -111,7 +115,21 @@ pub fn edmd(n: usize, collisions: u64, cell_size: f64) -> anyhow::Result<EdmdBen
     sim.run(Stop::Collisions(20 * n as u64), &mut ())?;
     let before = sim.counts();
     let t = Instant::now();
-    sim.run(Stop::Collisions(collisions), &mut ())?;
+    let mut invariant_checks = 0;
+    if check {
+        let chunk = collisions.div_ceil(100).max(1);
+        let mut done = 0;
+        while done < collisions {
+            let k = chunk.min(collisions - done);
+            sim.run(Stop::Collisions(k), &mut ())?;
+            sim.synchronise();
+            invariants::check(&sim)?;
+            invariant_checks += 1;
+            done += k;
+        }
+    } else {
+        sim.run(Stop::Collisions(collisions), &mut ())?;
+    }
     let seconds = t.elapsed().as_secs_f64();
     let after = sim.counts();
     Ok(EdmdBench {
@@ -122,5 +140,6 @@ pub fn edmd(n: usize, collisions: u64, cell_size: f64) -> anyhow::Result<EdmdBen
         stale_events: after.stale_events - before.stale_events,
         seconds,
         collisions_per_second: (after.collisions - before.collisions) as f64 / seconds,
+        invariant_checks,
     })
 }

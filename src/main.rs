@@ -110,6 +110,9 @@ struct BenchArgs {
     /// Pair selection rule.
     #[arg(long, value_enum, default_value_t = SelectionArg::Uniform)]
     selection: SelectionArg,
+    /// Check the engine's invariants (overlaps, box, finiteness) during the run.
+    #[arg(long)]
+    check: bool,
 }
 
 fn main() -> ExitCode {
@@ -295,19 +298,29 @@ fn bench(a: &BenchArgs) -> Result<ExitCode> {
             if a.cell_size.is_nan() || a.cell_size < 1.0 {
                 bail!("--cell-size must be at least 1 (diameters)");
             }
-            let b = repro::bench::edmd(a.n, a.collisions.unwrap_or(10_000_000), a.cell_size)?;
+            let b = repro::bench::edmd(
+                a.n,
+                a.collisions.unwrap_or(10_000_000),
+                a.cell_size,
+                a.check,
+            )?;
             if a.json {
                 println!("{}", serde_json::to_string(&b)?);
             } else {
                 println!(
-                    "edmd N={}: {} collisions, {} wall events, {} cell events ({} stale) in {:.3} s = {:.2} M collisions/s (one core)",
+                    "edmd N={}: {} collisions, {} wall events, {} cell events ({} stale) in {:.3} s = {:.2} M collisions/s (one core){}",
                     b.n,
                     b.collisions,
                     b.wall_events,
                     b.cell_events,
                     b.stale_events,
                     b.seconds,
-                    b.collisions_per_second / 1e6
+                    b.collisions_per_second / 1e6,
+                    if a.check {
+                        format!("; {} invariant checks passed", b.invariant_checks)
+                    } else {
+                        String::new()
+                    }
                 );
             }
         }

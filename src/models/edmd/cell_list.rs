@@ -112,13 +112,24 @@ impl CellList {
     }
 
     /// The neighbour of `(cx, cz)` at offset `(dx, dz)` in {-1, 0, 1}, wrapping
-    /// periodic directions; `None` past a wall.
+    /// periodic directions; `None` past a wall. (Wrapping by comparison, not
+    /// `rem_euclid`: an integer division here would dominate the hot loop.)
     #[inline]
     pub fn neighbour(&self, cx: usize, cz: usize, dx: isize, dz: isize) -> Option<usize> {
-        let x = (cx as isize + dx).rem_euclid(self.nx as isize) as usize;
+        let wrap = |c: usize, d: isize, n: usize| -> usize {
+            let c = c as isize + d;
+            if c < 0 {
+                (c + n as isize) as usize
+            } else if c >= n as isize {
+                (c - n as isize) as usize
+            } else {
+                c as usize
+            }
+        };
+        let x = wrap(cx, dx, self.nx);
         let z = cz as isize + dz;
         let z = if self.periodic_z {
-            z.rem_euclid(self.nz as isize) as usize
+            wrap(cz, dz, self.nz)
         } else if z < 0 || z >= self.nz as isize {
             return None;
         } else {

@@ -121,11 +121,20 @@ pub const COLLAPSE_COUNT: u32 = 10_000;
 /// Simulated time between time rebases (units of d / v).
 const REBASE_INTERVAL: f64 = 1000.0;
 /// Stale events per disc in the queue before it is rebuilt.
-const MAX_QUEUE_PER_DISC: usize = 64;
+const MAX_QUEUE_PER_DISC: usize = 8;
 
 /// Default minimum cell width, in diameters (chosen by `repro bench edmd
 /// --cell-size`: wider cells mean fewer crossings but more pair tests).
 pub const DEFAULT_CELL_SIZE: f64 = 1.0;
+
+/// What a popped event is worth.
+enum Validity {
+    Valid,
+    /// Its disc changed since: a newer prediction of it is queued.
+    Superseded,
+    /// Its partner changed: the disc must predict again.
+    PartnerChanged,
+}
 
 /// When a run stops.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -257,15 +266,14 @@ impl Edmd {
             self.cells.insert(i, c);
         }
         for i in 0..self.discs.len() {
-            self.predict_boundaries(i);
-            self.predict_pairs(i, None, None);
+            self.predict(i, None);
         }
     }
 
-    /// Predicts the wall and cell-crossing events of disc `i`.
-    fn predict_boundaries(&mut self, i: usize) {
+    /// The earliest wall or cell-crossing event of disc `i`.
+    fn boundary_event(&self, i: usize) -> Option<(f64, Kind)> {
         let d = &self.discs[i];
-        let r = d.position_at(d.t);
+        let r = d.r;
         let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
         let (wx, wz) = (self.cells.wx, self.cells.wz);
         let mut best: Option<(f64, Kind)> = None;
@@ -304,91 +312,76 @@ impl Edmd {
                 consider(d.t + t, Kind::Wall(side as u8));
             }
         }
-        if let Some((t, kind)) = best {
-            self.queue.push(Event {
-                t: t.max(self.time),
-                i: i as u32,
-                epoch_i: self.discs[i].epoch,
-                kind,
-            });
-        }
+        best
     }
 
-    /// Predicts collisions of disc `i` with the discs in its 3 x 3 block of
-    /// cells except `skip`, or, after a crossing in direction `entered`, only
-    /// with the three cells that have just become adjacent (pairs with the
-    /// rest were predicted when they last became adjacent or changed).
-    fn predict_pairs(&mut self, i: usize, skip: Option<usize>, entered: Option<(isize, isize)>) {
-        const ALL: [(isize, isize); 9] = [
-            (-1, -1),
-            (0, -1),
-            (1, -1),
-            (-1, 0),
-            (0, 0),
-            (1, 0),
-            (-1, 1),
-            (0, 1),
-            (1, 1),
-        ];
-        let new_row = |(dx, dz): (isize, isize)| -> [(isize, isize); 3] {
-            if dx != 0 {
-                [(dx, -1), (dx, 0), (dx, 1)]
-            } else {
-                [(-1, dz), (0, dz), (1, dz)]
-            }
-        };
-        let row;
-        let offsets: &[(isize, isize)] = match entered {
-            None => &ALL,
-            Some(dir) => {
-                row = new_row(dir);
-                &row
-            }
-        };
+    /// Predicts disc `i`'s next event, the earliest of its wall, cell and
+    /// pair events (partners in the 3 x 3 block of cells, except `skip`),
+    /// and queues that one only. The queue then holds about one event per
+    /// disc; an event found stale because its partner changed makes its
+    /// disc predict again ([`Edmd::run`]), so nothing is missed: any other
+    /// candidate was later, and a partner that changed predicted afresh.
+    fn predict(&mut self, i: usize, skip: Option<usize>) {
+        let mut best = self.boundary_event(i);
         let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
         let di = self.discs[i];
         let dd = self.cfg.diameter;
         let (lx, lz) = (self.cfg.lx, self.cfg.lz);
         let periodic_z = self.cells.periodic_z;
-        for &(dx, dz) in offsets {
-            let Some(c) = self.cells.neighbour(cx, cz, dx, dz) else {
-                continue;
-            };
-            let (cells, discs, queue) = (&self.cells, &self.discs, &mut self.queue);
-            cells.for_each_in(c, |j| {
-                if j == i || Some(j) == skip {
-                    return;
-                }
-                let dj = &discs[j];
-                // Project j to i's local time.
-                let rj = dj.position_at(di.t);
-                let mut r = [minimum_image(di.r[0] - rj[0], lx), di.r[1] - rj[1]];
-                if periodic_z {
-                    r[1] = minimum_image(r[1], lz);
-                }
-                let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
-                if let Some(t) = pair_time(r, v, dd) {
-                    queue.push(Event {
-                        t: (di.t + t).max(self.time),
-                        i: i as u32,
-                        epoch_i: di.epoch,
-                        kind: Kind::Pair {
-                            j: j as u32,
-                            epoch_j: dj.epoch,
-                        },
-                    });
-                }
+        for dz in -1..=1isize {
+            for dx in -1..=1isize {
+                let Some(c) = self.cells.neighbour(cx, cz, dx, dz) else {
+                    continue;
+                };
+                let (cells, discs) = (&self.cells, &self.discs);
+                cells.for_each_in(c, |j| {
+                    if j == i || Some(j) == skip {
+                        return;
+                    }
+                    let dj = &discs[j];
+                    // Project j to i's local time.
+                    let rj = dj.position_at(di.t);
+                    let mut r = [minimum_image(di.r[0] - rj[0], lx), di.r[1] - rj[1]];
+                    if periodic_z {
+                        r[1] = minimum_image(r[1], lz);
+                    }
+                    let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
+                    if let Some(t) = pair_time(r, v, dd)
+                        && best.is_none_or(|(bt, _)| di.t + t < bt)
+                    {
+                        best = Some((
+                            di.t + t,
+                            Kind::Pair {
+                                j: j as u32,
+                                epoch_j: dj.epoch,
+                            },
+                        ));
+                    }
+                });
+            }
+        }
+        if let Some((t, kind)) = best {
+            self.queue.push(Event {
+                t: t.max(self.time),
+                i: i as u32,
+                epoch_i: di.epoch,
+                kind,
             });
         }
     }
 
-    fn valid(&self, e: &Event) -> bool {
+    /// Whether an event still holds: its disc has not changed since the
+    /// prediction (else a newer prediction of it is queued) and neither has
+    /// its partner. A disc whose partner changed must predict again.
+    fn validity(&self, e: &Event) -> Validity {
         if self.discs[e.i as usize].epoch != e.epoch_i {
-            return false;
+            return Validity::Superseded;
         }
         match e.kind {
-            Kind::Pair { j, epoch_j } => self.discs[j as usize].epoch == epoch_j,
-            _ => true,
+            Kind::Pair { j, epoch_j } if self.discs[j as usize].epoch != epoch_j => {
+                Validity::PartnerChanged
+            }
+            _ => Validity::Valid,
         }
     }
 
@@ -426,9 +419,20 @@ impl Edmd {
                 continue;
             }
             let e = self.queue.pop().expect("peeked");
-            if !self.valid(&e) {
-                self.counts.stale_events += 1;
-                continue;
+            match self.validity(&e) {
+                Validity::Valid => {}
+                Validity::Superseded => {
+                    self.counts.stale_events += 1;
+                    continue;
+                }
+                Validity::PartnerChanged => {
+                    self.counts.stale_events += 1;
+                    self.time = e.t;
+                    let i = e.i as usize;
+                    self.discs[i].advance(e.t);
+                    self.predict(i, None);
+                    continue;
+                }
             }
             self.time = e.t;
             match e.kind {
@@ -506,14 +510,9 @@ impl Edmd {
             species: [a.species, b.species],
             loss: ke0 - ke1,
         });
-        self.repredict(i, Some(j));
-        self.repredict(j, Some(i));
+        self.predict(i, Some(j));
+        self.predict(j, Some(i));
         Ok(())
-    }
-
-    fn repredict(&mut self, i: usize, skip: Option<usize>) {
-        self.predict_boundaries(i);
-        self.predict_pairs(i, skip, None);
     }
 
     fn wall_event<O: Observer>(&mut self, i: usize, wall: u8, obs: &mut O) {
@@ -546,7 +545,7 @@ impl Edmd {
                 q_before,
             },
         );
-        self.repredict(i, None);
+        self.predict(i, None);
     }
 
     fn cell_event(&mut self, i: usize, face: u8) {
@@ -579,7 +578,6 @@ impl Edmd {
         }
         self.cells.relocate(i, c);
         self.counts.cell_events += 1;
-        self.predict_boundaries(i);
-        self.predict_pairs(i, None, Some((dx, dz)));
+        self.predict(i, None);
     }
 }
