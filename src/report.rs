@@ -65,7 +65,7 @@ fn generate(part: &str, t: &TargetParts) -> Result<String> {
             s.statistics.len(),
             table(&s.statistics.iter().collect::<Vec<_>>())
         ),
-        "scene" => format!("```yaml\n{}```\n", t.scene_text),
+        "scene" => format!("```yaml\n{}\n```\n", t.scene_text.trim_end()),
         "provenance" => format!(
             "Quality `{}`, base seed {} ({}), code version `{}`.\n",
             s.quality, s.seed, s.seeds, s.code_version

@@ -17,10 +17,10 @@ pub const EXACT_RELATIVE_TOLERANCE: f64 = 1e-9;
 /// Compares `x` with `reference` given the combined standard error `sigma`
 /// of their difference and the number of standard errors `k` allowed.
 /// With `sigma == 0` the values are exact and must agree to
-/// [`EXACT_RELATIVE_TOLERANCE`].
+/// [`EXACT_RELATIVE_TOLERANCE`]; a NaN sigma (an error from one replica) fails.
 pub fn compare(x: f64, reference: f64, sigma: f64, k: f64) -> Comparison {
     let d = x - reference;
-    if !x.is_finite() || !reference.is_finite() {
+    if !x.is_finite() || !reference.is_finite() || sigma.is_nan() {
         return Comparison {
             z: f64::NAN,
             pass: false,
@@ -64,5 +64,6 @@ mod tests {
         assert!(compare(0.5, 0.5 + 1e-12, 0.0, 4.0).pass);
         assert!(!compare(0.5, 0.5 + 1e-6, 0.0, 4.0).pass);
         assert!(!compare(f64::NAN, 0.5, 1.0, 4.0).pass);
+        assert!(!compare(0.5, 0.5, f64::NAN, 4.0).pass);
     }
 }

@@ -25,12 +25,38 @@ pub struct CellList {
 const NONE: u32 = u32::MAX;
 
 impl CellList {
-    /// A grid of cells at least `min_width` wide (and at least 3 a side, so
-    /// that the 3 x 3 block never holds a cell twice). Discs are added with
-    /// [`CellList::insert`].
-    pub fn new(lx: f64, lz: f64, min_width: f64, periodic_z: bool, n_discs: usize) -> Self {
-        let nx = ((lx / min_width).floor() as usize).max(1);
-        let nz = ((lz / min_width).floor() as usize).max(1);
+    /// A grid of cells at least `diameter` wide, `min_width` wide where the
+    /// box allows, and at least 4 a side in periodic directions: with 3 or
+    /// fewer the 3 x 3 block spans the whole period, a pair is seen through
+    /// one periodic image only, and a collision through the other is missed.
+    /// Discs are added with [`CellList::insert`].
+    ///
+    /// # Panics
+    /// If a periodic direction is shorter than 4 diameters (scenes are
+    /// validated against this before an engine is built).
+    pub fn new(
+        lx: f64,
+        lz: f64,
+        diameter: f64,
+        min_width: f64,
+        periodic_z: bool,
+        n_discs: usize,
+    ) -> Self {
+        let cells = |l: f64, periodic: bool| -> usize {
+            let most = (l / diameter).floor() as usize;
+            let wanted = (l / min_width.max(diameter)).floor() as usize;
+            if periodic {
+                assert!(
+                    most >= 4,
+                    "a periodic box side must be at least 4 diameters, got {l}"
+                );
+                wanted.max(4)
+            } else {
+                wanted.max(1)
+            }
+        };
+        let nx = cells(lx, true);
+        let nz = cells(lz, periodic_z);
         Self {
             nx,
             nz,
@@ -145,7 +171,7 @@ mod tests {
 
     #[test]
     fn insert_remove_relocate() {
-        let mut c = CellList::new(10.0, 10.0, 1.0, false, 4);
+        let mut c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 4);
         for i in 0..4 {
             c.insert(i, 0);
         }
@@ -162,10 +188,16 @@ mod tests {
 
     #[test]
     fn neighbours_wrap_in_x_and_stop_at_walls() {
-        let c = CellList::new(10.0, 10.0, 1.0, false, 0);
+        let c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 0);
         assert_eq!(c.neighbour(0, 0, -1, 0), Some(c.index(9, 0)));
         assert_eq!(c.neighbour(0, 0, 0, -1), None);
-        let p = CellList::new(10.0, 10.0, 1.0, true, 0);
+        let p = CellList::new(10.0, 10.0, 1.0, 1.0, true, 0);
         assert_eq!(p.neighbour(0, 0, 0, -1), Some(p.index(0, 9)));
+    }
+
+    #[test]
+    fn periodic_sides_keep_four_cells_whatever_the_cell_size() {
+        let c = CellList::new(8.0, 30.0, 1.0, 5.0, false, 0);
+        assert_eq!((c.nx, c.nz), (4, 6));
     }
 }

@@ -28,9 +28,9 @@ pub enum Boundary {
 /// Parameters of one event-driven system.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Config {
-    /// Box width (periodic).
+    /// Box width (periodic), at least 4 diameters.
     pub lx: f64,
-    /// Box height.
+    /// Box height (at least 4 diameters when periodic).
     pub lz: f64,
     /// Disc diameter (both species).
     pub diameter: f64,
@@ -169,7 +169,8 @@ impl Edmd {
         let cells = CellList::new(
             cfg.lx,
             cfg.lz,
-            cfg.cell_size.max(cfg.diameter),
+            cfg.diameter,
+            cfg.cell_size,
             periodic_z,
             discs.len(),
         );
@@ -231,6 +232,21 @@ impl Edmd {
             p[1] += m * d.v[1];
         }
         p
+    }
+
+    /// The first disc whose current position lies outside the cell it is
+    /// filed in (by more than `tol` diameters), if any: a broken cell list
+    /// would hide partners from the prediction.
+    pub fn misfiled_disc(&self, tol: f64) -> Option<usize> {
+        let margin = tol * self.cfg.diameter;
+        (0..self.discs.len()).find(|&i| {
+            let r = self.discs[i].position_at(self.time);
+            let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
+            let (x0, z0) = (cx as f64 * self.cells.wx, cz as f64 * self.cells.wz);
+            let outside_x = r[0] < x0 - margin || r[0] > x0 + self.cells.wx + margin;
+            let outside_z = r[1] < z0 - margin || r[1] > z0 + self.cells.wz + margin;
+            outside_x || outside_z
+        })
     }
 
     /// Advances every disc to the current time (a synchronisation point).
@@ -482,12 +498,10 @@ impl Edmd {
         let (mi, mj) = (self.cfg.mass[si], self.cfg.mass[sj]);
         let k = (1.0 + eta) * gn / (mi + mj);
         let ke0 = 0.5 * (mi * a.speed2() + mj * b.speed2());
-        for (idx, sign, m_other) in [(i, -1.0, mj), (j, 1.0, mi)] {
+        // Collapse bookkeeping first, so that an error leaves both discs as
+        // they were (momentum intact).
+        for idx in [i, j] {
             let d = &mut self.discs[idx];
-            d.v[0] += sign * k * m_other * n[0];
-            d.v[1] += sign * k * m_other * n[1];
-            d.epoch += 1;
-            d.q += 1;
             if t - d.t_last_collision < COLLAPSE_DT * self.time_scale {
                 d.rapid_collisions += 1;
             } else {
@@ -501,6 +515,13 @@ impl Edmd {
                     collisions: d.rapid_collisions,
                 });
             }
+        }
+        for (idx, sign, m_other) in [(i, -1.0, mj), (j, 1.0, mi)] {
+            let d = &mut self.discs[idx];
+            d.v[0] += sign * k * m_other * n[0];
+            d.v[1] += sign * k * m_other * n[1];
+            d.epoch += 1;
+            d.q += 1;
         }
         let ke1 = 0.5 * (mi * self.discs[i].speed2() + mj * self.discs[j].speed2());
         self.counts.collisions += 1;

@@ -1,5 +1,9 @@
 //! Invariant checks: no overlap beyond a tolerance, every disc inside the
-//! box, finite state. Run by the tests and, with `--check`, during runs.
+//! box and filed in the right cell, finite state. Run by the tests and,
+//! with `--check`, during runs. Checks are at instants: two discs that
+//! passed through each other between checks leave no trace, which is why
+//! the tests also check physics (equilibrium, collision rates) that missed
+//! collisions would break.
 
 use super::engine::{Boundary, Edmd};
 
@@ -30,6 +34,11 @@ pub enum Violation {
         /// The disc.
         i: usize,
     },
+    /// A disc filed in a cell that does not contain it.
+    Misfiled {
+        /// The disc.
+        i: usize,
+    },
 }
 
 impl std::fmt::Display for Violation {
@@ -42,6 +51,9 @@ impl std::fmt::Display for Violation {
                 write!(f, "disc {i} is outside the box at {position:?}")
             }
             Self::NotFinite { i } => write!(f, "disc {i} has a non-finite position or velocity"),
+            Self::Misfiled { i } => {
+                write!(f, "disc {i} is filed in a cell that does not contain it")
+            }
         }
     }
 }
@@ -68,6 +80,9 @@ pub fn check(sim: &Edmd) -> Result<(), Violation> {
         if !inside {
             return Err(Violation::Outside { i, position: *r });
         }
+    }
+    if let Some(i) = sim.misfiled_disc(1e-6) {
+        return Err(Violation::Misfiled { i });
     }
     // Grid of cells one diameter wide over the wrapped positions.
     let periodic_z = matches!(cfg.boundary, Boundary::Periodic);

@@ -58,6 +58,7 @@ pub trait Observer {
 
 impl Observer for () {}
 
+/// Two observers as one. Both sample at the smaller of their intervals.
 impl<A: Observer, B: Observer> Observer for (A, B) {
     fn sample_interval(&self) -> Option<f64> {
         match (self.0.sample_interval(), self.1.sample_interval()) {
