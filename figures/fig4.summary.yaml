@@ -2,7 +2,7 @@ target: fig4
 quality: paper
 seed: 20071023
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+8ed8162d393a
+code_version: 0.1.0+5508084c96e1
 statistics:
 - name: model3.gamma_inf.ratio_1
   value: 0.9258192993456205

@@ -171,6 +171,21 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Text notes.
     pub notes: Vec<Note>,
+    /// Where the legend goes (an empty corner of the data).
+    pub legend: Legend,
+}
+
+/// Legend placement inside a panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Legend {
+    /// Top, right.
+    UpperRight,
+    /// Top, centre.
+    UpperMiddle,
+    /// Bottom, right.
+    LowerRight,
+    /// Bottom, centre.
+    LowerMiddle,
 }
 
 /// Everything a figure draws.

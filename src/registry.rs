@@ -47,7 +47,11 @@ pub struct Target {
 }
 
 /// Every registered target, in the order `--all` runs them.
-pub static TARGETS: &[Target] = &[crate::targets::fig4::TARGET];
+pub static TARGETS: &[Target] = &[
+    crate::targets::profiles::FIG1,
+    crate::targets::profiles::FIG2,
+    crate::targets::fig4::TARGET,
+];
 
 /// An id that is not registered.
 #[derive(Debug)]

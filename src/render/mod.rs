@@ -2,7 +2,7 @@
 //! DejaVu Sans font (`src/render/fonts/`, Bitstream Vera licence) so that no
 //! system font is needed.
 
-use crate::output::{FigureData, Mark, Panel, write_atomic};
+use crate::output::{FigureData, Legend, Mark, Panel, write_atomic};
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
@@ -140,6 +140,21 @@ where
         let color = PALETTE[s.color % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
         let line = color.stroke_width(3);
+        if !s.mark.is_symbol() && s.points.iter().any(|p| p.y_err > 0.0) {
+            // Statistical lines carry thin error bars (one standard error).
+            chart
+                .draw_series(s.points.iter().map(|p| {
+                    ErrorBar::new_vertical(
+                        p.x,
+                        p.y - p.y_err,
+                        p.y,
+                        p.y + p.y_err,
+                        color.mix(0.6).stroke_width(1),
+                        4,
+                    )
+                }))
+                .map_err(err)?;
+        }
         let anno = match s.mark {
             Mark::Solid => chart.draw_series(LineSeries::new(pts, line)).map_err(err)?,
             Mark::Dashed => chart
@@ -191,7 +206,12 @@ where
     if any_label {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
+            .position(match panel.legend {
+                Legend::UpperRight => SeriesLabelPosition::UpperRight,
+                Legend::UpperMiddle => SeriesLabelPosition::UpperMiddle,
+                Legend::LowerRight => SeriesLabelPosition::LowerRight,
+                Legend::LowerMiddle => SeriesLabelPosition::LowerMiddle,
+            })
             .label_font((FONT, 20))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))

@@ -5,7 +5,7 @@
 use crate::models::mixture;
 use crate::models::random_collision::{EnergyAverages, PairSelection, RandomCollisionModel};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
-use crate::output::{FigureData, Mark, Note, Panel, Point, Series, Statistic, Summary};
+use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic, Summary};
 use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
@@ -532,6 +532,7 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
             y_range: ((y_lo - 0.05).max(0.0), 1.2),
             series,
             notes,
+            legend: Legend::LowerRight,
         });
     }
     FigureData {

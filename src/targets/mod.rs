@@ -2,3 +2,4 @@
 //! models for the observables it draws, and returns a summary and figure data.
 
 pub mod fig4;
+pub mod profiles;

@@ -1,0 +1,30 @@
+# Fig. 1 of Wang & Menon: gamma(z) = T_a/T_b and n_a(z)/n_b(z) across a
+# 48 x 32 box of 200 discs between thermal walls, event-driven (PHYSICS.md,
+# model 1). Snapshots at fixed time intervals, as the paper samples.
+target: fig1
+seed: 2007103201
+physics:
+  eta: 0.93
+  mass_a: 1.0
+  mass_b: 5.0
+  energy_a: 1.0
+  energy_ratios: [1, 5, 25]
+system:
+  lx: 48.0
+  lz: 32.0
+  n_per_species: 100
+  cell_size: 1.0
+# The paper's gaussian wall first; the flux-weighted maxwell wall as a variant.
+walls: [gaussian, maxwell]
+profile:
+  bins: 32
+  sample_interval: 1.0
+quality:
+  quick:
+    replicas: 4
+    warmup_collisions_per_disc: 50
+    sample_collisions_per_disc: 300
+  paper:
+    replicas: 16
+    warmup_collisions_per_disc: 100
+    sample_collisions_per_disc: 3000

@@ -1,0 +1,450 @@
+//! Figs. 1 and 2: temperature-ratio and density-ratio profiles across the
+//! box from the event-driven engine (PHYSICS.md, model 1, "profiles" and
+//! "bulk gamma"). One module serves both: the scene sets the box.
+
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::observers::Profile;
+use crate::models::edmd::{Boundary, Config, Edmd, WallKind, init};
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic, Summary};
+use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
+use crate::scene::{
+    self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
+    check_positive,
+};
+use crate::seeds;
+use crate::stats::{Estimate, RatioOfReplicaMeans};
+use anyhow::Result;
+use rayon::prelude::*;
+use serde::Deserialize;
+use std::path::Path;
+
+/// Fig. 1: the 48 x 32 box.
+pub const FIG1: Target = Target {
+    id: "fig1",
+    description: "gamma(z) and n_a/n_b(z), 48 x 32 box, 200 discs (event-driven)",
+    run: |ctx| run(ctx, "fig1"),
+    cost: |text, path, q| cost(text, path, q, "fig1"),
+};
+
+/// Fig. 2: the 48 x 64 box.
+pub const FIG2: Target = Target {
+    id: "fig2",
+    description: "gamma(z) and n_a/n_b(z), 48 x 64 box, 400 discs (event-driven)",
+    run: |ctx| run(ctx, "fig2"),
+    cost: |text, path, q| cost(text, path, q, "fig2"),
+};
+
+/// Engine speed assumed by `repro list` (collisions per core-second at the
+/// paper's density; `repro bench edmd` measures it).
+const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Scene {
+    target: String,
+    seed: u64,
+    physics: Physics,
+    system: System,
+    /// Wall forms: the first is the paper's, the others labelled variants.
+    walls: Vec<WallKind>,
+    profile: ProfileSettings,
+    quality: Profiles<Settings>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct System {
+    lx: f64,
+    lz: f64,
+    n_per_species: u64,
+    cell_size: f64,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ProfileSettings {
+    bins: u64,
+    /// Time between snapshots.
+    sample_interval: f64,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Settings {
+    replicas: u64,
+    warmup_collisions_per_disc: f64,
+    sample_collisions_per_disc: f64,
+}
+
+impl Scene {
+    fn validate_for(&self, id: &str) -> Result<(), FieldError> {
+        check(
+            "target",
+            &self.target,
+            self.target == id,
+            &format!("`{id}`"),
+        )?;
+        self.physics.validate("physics")?;
+        let s = &self.system;
+        check(
+            "system.lx",
+            s.lx,
+            s.lx.is_finite() && s.lx >= 4.0,
+            "[4, inf) diameters",
+        )?;
+        check(
+            "system.lz",
+            s.lz,
+            s.lz.is_finite() && s.lz >= 2.0,
+            "[2, inf) diameters",
+        )?;
+        check_at_least("system.n_per_species", s.n_per_species, 2)?;
+        check(
+            "system.cell_size",
+            s.cell_size,
+            s.cell_size >= 1.0,
+            "[1, inf) diameters",
+        )?;
+        let phi = self.config(WallKind::Gaussian, 1.0).area_fraction();
+        check(
+            "system.n_per_species",
+            s.n_per_species,
+            phi < 0.7,
+            "values giving an area fraction below 0.7",
+        )?;
+        check(
+            "walls",
+            "[]",
+            !self.walls.is_empty(),
+            "a non-empty list of gaussian/maxwell",
+        )?;
+        check_at_least("profile.bins", self.profile.bins, 4)?;
+        check_positive("profile.sample_interval", self.profile.sample_interval)?;
+        for (name, q) in [
+            ("quick", &self.quality.quick),
+            ("paper", &self.quality.paper),
+        ] {
+            let at = format!("quality.{name}");
+            check_at_least(&format!("{at}.replicas"), q.replicas, 2)?;
+            check(
+                &format!("{at}.warmup_collisions_per_disc"),
+                q.warmup_collisions_per_disc,
+                q.warmup_collisions_per_disc >= 0.0,
+                "[0, inf)",
+            )?;
+            check_positive(
+                &format!("{at}.sample_collisions_per_disc"),
+                q.sample_collisions_per_disc,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn config(&self, wall: WallKind, ratio: f64) -> Config {
+        let m = self.physics.mixture(ratio);
+        let n = self.system.n_per_species as usize;
+        Config {
+            lx: self.system.lx,
+            lz: self.system.lz,
+            diameter: 1.0,
+            n: [n, n],
+            mass: m.mass,
+            eta: [[m.eta; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: wall,
+                energy: m.energy,
+            },
+            tc: None,
+            cell_size: self.system.cell_size,
+        }
+    }
+
+    fn n_total(&self) -> f64 {
+        2.0 * self.system.n_per_species as f64
+    }
+}
+
+struct Checked<'a>(&'a Scene, &'a str);
+
+impl Validate for Checked<'_> {
+    fn validate(&self) -> Result<(), FieldError> {
+        self.0.validate_for(self.1)
+    }
+}
+
+fn parse(text: &str, path: &Path, id: &str) -> Result<Scene, SceneError> {
+    let scene: Scene =
+        serde_yaml_ng::from_str(text).map_err(|e| SceneError::Parse(path.into(), e.to_string()))?;
+    Checked(&scene, id)
+        .validate()
+        .map_err(|e| SceneError::Field(path.into(), e))?;
+    Ok(scene)
+}
+
+fn cost(text: &str, path: &Path, quality: scene::Quality, id: &str) -> Result<Cost, SceneError> {
+    let scene = parse(text, path, id)?;
+    let q = scene.quality.get(quality);
+    let per_run =
+        (q.warmup_collisions_per_disc + q.sample_collisions_per_disc) * scene.n_total() / 2.0;
+    let runs = (q.replicas as usize * scene.walls.len() * scene.physics.energy_ratios.len()) as f64;
+    Ok(Cost {
+        core_seconds: runs * per_run / NOMINAL_COLLISIONS_PER_SECOND,
+    })
+}
+
+fn wall_name(w: WallKind) -> &'static str {
+    match w {
+        WallKind::Gaussian => "gaussian",
+        WallKind::Maxwell => "maxwell",
+    }
+}
+
+/// Per-bin and pooled estimates of one (wall, ratio) case.
+struct Case {
+    gamma: Vec<Estimate>,
+    density_ratio: Vec<Estimate>,
+    bulk_gamma: Estimate,
+    wall_gamma: Estimate,
+    wall_density_ratio: Estimate,
+    centre_density_ratio: Estimate,
+}
+
+/// Ratio of pooled means over replicas of `(x, y) = f(replica's profile)`.
+fn ratio_over(profiles: &[Profile], f: impl Fn(&Profile) -> (f64, f64)) -> Estimate {
+    let mut e = RatioOfReplicaMeans::new();
+    for p in profiles {
+        let (x, y) = f(p);
+        e.push(x, y);
+    }
+    e.estimate()
+}
+
+/// Mean kinetic energy of species `s` over the bins `ks` of one profile.
+fn mean_energy(p: &Profile, s: usize, ks: &[usize]) -> f64 {
+    let (e, n) = ks.iter().fold((0.0, 0.0), |(e, n), &k| {
+        (e + p.energy[s][k], n + p.count[s][k])
+    });
+    e / n
+}
+
+/// Discs of species `s` found in the bins `ks` of one profile.
+fn count(p: &Profile, s: usize, ks: &[usize]) -> f64 {
+    ks.iter().map(|&k| p.count[s][k]).sum()
+}
+
+fn case_of(profiles: &[Profile]) -> Case {
+    let bins = profiles[0].bins();
+    let gamma_in =
+        |ks: &[usize]| ratio_over(profiles, |p| (mean_energy(p, 0, ks), mean_energy(p, 1, ks)));
+    let density_in = |ks: &[usize]| ratio_over(profiles, |p| (count(p, 0, ks), count(p, 1, ks)));
+    let walls = [0, bins - 1];
+    let centre = [bins / 2 - 1, bins / 2];
+    Case {
+        gamma: (0..bins).map(|k| gamma_in(&[k])).collect(),
+        density_ratio: (0..bins).map(|k| density_in(&[k])).collect(),
+        bulk_gamma: ratio_over(profiles, |p| {
+            (p.bulk[0][1] / p.bulk[0][0], p.bulk[1][1] / p.bulk[1][0])
+        }),
+        wall_gamma: gamma_in(&walls),
+        wall_density_ratio: density_in(&walls),
+        centre_density_ratio: density_in(&centre),
+    }
+}
+
+fn difference(a: Estimate, b: Estimate) -> Estimate {
+    Estimate {
+        value: a.value - b.value,
+        stderr: a.stderr.hypot(b.stderr),
+    }
+}
+
+fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
+    let scene = parse(&ctx.scene_text, &ctx.scene_file, id)?;
+    let q = scene.quality.get(ctx.quality);
+    let ratios = &scene.physics.energy_ratios;
+    let jobs: Vec<(usize, usize, u64)> = (0..scene.walls.len())
+        .flat_map(|w| (0..ratios.len()).flat_map(move |c| (0..q.replicas).map(move |r| (w, c, r))))
+        .collect();
+    let n = scene.n_total();
+    let warm = (q.warmup_collisions_per_disc * n / 2.0).ceil() as u64;
+    let sample = (q.sample_collisions_per_disc * n / 2.0).ceil() as u64;
+    ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
+    let profiles: Vec<Profile> = jobs
+        .par_iter()
+        .map(|&(w, c, r)| -> Result<Profile> {
+            let cfg = scene.config(scene.walls[w], ratios[c]);
+            let energy = cfg_energy(&cfg);
+            let mut rng = seeds::rng(scene.seed, &[w as u64, c as u64, r]);
+            let start = init::place(&cfg, energy, &mut rng)?;
+            let mut sim = Edmd::new(cfg.clone(), start.discs, rng);
+            sim.run(Stop::Collisions(warm), &mut ())?;
+            ctx.progress.inc(warm);
+            let mut profile = Profile::new(
+                cfg.lz,
+                scene.profile.bins as usize,
+                scene.profile.sample_interval,
+            );
+            sim.run(Stop::Collisions(sample), &mut profile)?;
+            ctx.progress.inc(sample);
+            Ok(profile)
+        })
+        .collect::<Result<_>>()?;
+
+    let reps = q.replicas as usize;
+    let mut cases = Vec::new();
+    for w in 0..scene.walls.len() {
+        for c in 0..ratios.len() {
+            let start = (w * ratios.len() + c) * reps;
+            cases.push(case_of(&profiles[start..start + reps]));
+        }
+    }
+    let case = |w: usize, c: usize| &cases[w * ratios.len() + c];
+    let mut stats = Vec::new();
+    for (w, &wall) in scene.walls.iter().enumerate() {
+        let wn = wall_name(wall);
+        for (c, &r) in ratios.iter().enumerate() {
+            let k = case(w, c);
+            let tag = format!("{wn}.ratio_{r}");
+            stats.push(Statistic::new(format!("bulk_gamma.{tag}"), k.bulk_gamma).headline());
+            stats.push(Statistic::new(format!("wall_gamma.{tag}"), k.wall_gamma).headline());
+            stats.push(Statistic::new(
+                format!("wall_density_ratio.{tag}"),
+                k.wall_density_ratio,
+            ));
+            stats.push(
+                Statistic::new(
+                    format!("centre_density_ratio.{tag}"),
+                    k.centre_density_ratio,
+                )
+                .headline(),
+            );
+            if w > 0 {
+                stats.push(
+                    Statistic::new(
+                        format!(
+                            "bulk_gamma_shift.{wn}_minus_{}.ratio_{r}",
+                            wall_name(scene.walls[0])
+                        ),
+                        difference(k.bulk_gamma, case(0, c).bulk_gamma),
+                    )
+                    .headline(),
+                );
+            }
+        }
+        for c in 1..ratios.len() {
+            stats.push(Statistic::new(
+                format!(
+                    "bulk_gamma_spread.{wn}.ratio_{}_minus_ratio_{}",
+                    ratios[c],
+                    ratios[c - 1]
+                ),
+                difference(case(w, c).bulk_gamma, case(w, c - 1).bulk_gamma),
+            ));
+        }
+        for (c, &r) in ratios.iter().enumerate() {
+            for (b, (g, d)) in case(w, c)
+                .gamma
+                .iter()
+                .zip(&case(w, c).density_ratio)
+                .enumerate()
+            {
+                stats.push(Statistic::new(
+                    format!("gamma_z.{wn}.ratio_{r}.bin_{b}"),
+                    *g,
+                ));
+                stats.push(Statistic::new(
+                    format!("density_ratio_z.{wn}.ratio_{r}.bin_{b}"),
+                    *d,
+                ));
+            }
+        }
+    }
+
+    let centres = Profile::new(scene.system.lz, scene.profile.bins as usize, 1.0).centres();
+    let mut panels = Vec::new();
+    for (pid, title, ylabel, pick, legend) in [
+        (
+            "a",
+            "(a) temperature ratio",
+            "γ(z) = T_a / T_b",
+            0usize,
+            Legend::LowerMiddle,
+        ),
+        (
+            "b",
+            "(b) number density ratio",
+            "n_a(z) / n_b(z)",
+            1,
+            Legend::UpperMiddle,
+        ),
+    ] {
+        let mut series = Vec::new();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (w, &wall) in scene.walls.iter().enumerate() {
+            for (c, &r) in ratios.iter().enumerate() {
+                let k = case(w, c);
+                let est = if pick == 0 {
+                    &k.gamma
+                } else {
+                    &k.density_ratio
+                };
+                let points: Vec<Point> = centres
+                    .iter()
+                    .zip(est)
+                    .map(|(&x, e)| Point {
+                        x,
+                        y: e.value,
+                        y_err: e.stderr,
+                    })
+                    .collect();
+                for p in &points {
+                    lo = lo.min(p.y - p.y_err);
+                    hi = hi.max(p.y + p.y_err);
+                }
+                series.push(Series {
+                    name: format!("{}_walls", wall_name(wall)),
+                    label: Some(format!("E_b/E_a = {r}, {} walls", wall_name(wall))),
+                    e_ratio: r,
+                    color: c,
+                    mark: if w == 0 { Mark::Solid } else { Mark::Dashed },
+                    points,
+                });
+            }
+        }
+        let pad = 0.05 * (hi - lo);
+        panels.push(Panel {
+            id: pid.into(),
+            title: format!("{title}, {} x {} box", scene.system.lx, scene.system.lz),
+            x_label: "z / d".into(),
+            y_label: ylabel.into(),
+            x_log: false,
+            x_range: (0.0, scene.system.lz),
+            y_range: (lo - pad, hi + 3.0 * pad),
+            series,
+            notes: Vec::new(),
+            legend,
+        });
+    }
+    Ok(TargetOutput {
+        summary: Summary {
+            target: id.into(),
+            quality: ctx.quality,
+            seed: scene.seed,
+            seeds: seeds::DERIVATION.into(),
+            code_version: code_version(),
+            statistics: stats,
+        },
+        figure: FigureData {
+            target: id.into(),
+            panels,
+        },
+    })
+}
+
+/// Initial energies: the heating energies of the walls.
+fn cfg_energy(cfg: &Config) -> [f64; 2] {
+    match cfg.boundary {
+        Boundary::Walls { energy, .. } => energy,
+        Boundary::Periodic => [1.0, 1.0],
+    }
+}
