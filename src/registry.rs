@@ -50,6 +50,7 @@ pub struct Target {
 pub static TARGETS: &[Target] = &[
     crate::targets::profiles::FIG1,
     crate::targets::profiles::FIG2,
+    crate::targets::fig3::TARGET,
     crate::targets::fig4::TARGET,
 ];
 

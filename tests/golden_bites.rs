@@ -64,3 +64,8 @@ fn fig1_golden_catches_gaussian_and_maxwell_walls_swapped() {
         .count();
     assert!(failing > 0, "swapped wall forms went unnoticed");
 }
+
+#[test]
+fn fig3_golden_catches_eta_plus_0_01() {
+    assert!(failing_statistics("fig3", "eta: 0.93", "eta: 0.94") > 0);
+}

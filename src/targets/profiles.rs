@@ -51,13 +51,68 @@ struct Scene {
     quality: Profiles<Settings>,
 }
 
+/// The box of an event-driven scene (shared with Fig. 3).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct System {
-    lx: f64,
-    lz: f64,
-    n_per_species: u64,
-    cell_size: f64,
+pub(crate) struct System {
+    pub(crate) lx: f64,
+    pub(crate) lz: f64,
+    pub(crate) n_per_species: u64,
+    pub(crate) cell_size: f64,
+}
+
+impl System {
+    /// Checks the box fields.
+    pub(crate) fn validate(&self, physics: &Physics) -> Result<(), FieldError> {
+        check(
+            "system.lx",
+            self.lx,
+            self.lx.is_finite() && self.lx >= 4.0,
+            "[4, inf) diameters",
+        )?;
+        check(
+            "system.lz",
+            self.lz,
+            self.lz.is_finite() && self.lz >= 2.0,
+            "[2, inf) diameters",
+        )?;
+        check_at_least("system.n_per_species", self.n_per_species, 2)?;
+        check(
+            "system.cell_size",
+            self.cell_size,
+            self.cell_size >= 1.0,
+            "[1, inf) diameters",
+        )?;
+        let phi = self
+            .config(physics, WallKind::Gaussian, 1.0)
+            .area_fraction();
+        check(
+            "system.n_per_species",
+            self.n_per_species,
+            phi < 0.7,
+            "values giving an area fraction below 0.7",
+        )
+    }
+
+    /// The engine configuration for one wall form and heating case.
+    pub(crate) fn config(&self, physics: &Physics, wall: WallKind, ratio: f64) -> Config {
+        let m = physics.mixture(ratio);
+        let n = self.n_per_species as usize;
+        Config {
+            lx: self.lx,
+            lz: self.lz,
+            diameter: 1.0,
+            n: [n, n],
+            mass: m.mass,
+            eta: [[m.eta; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: wall,
+                energy: m.energy,
+            },
+            tc: None,
+            cell_size: self.cell_size,
+        }
+    }
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -68,62 +123,19 @@ struct ProfileSettings {
     sample_interval: f64,
 }
 
+/// Run lengths of an event-driven quality profile (shared with Fig. 3).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Settings {
-    replicas: u64,
-    warmup_collisions_per_disc: f64,
-    sample_collisions_per_disc: f64,
+pub(crate) struct Settings {
+    pub(crate) replicas: u64,
+    pub(crate) warmup_collisions_per_disc: f64,
+    pub(crate) sample_collisions_per_disc: f64,
 }
 
-impl Scene {
-    fn validate_for(&self, id: &str) -> Result<(), FieldError> {
-        check(
-            "target",
-            &self.target,
-            self.target == id,
-            &format!("`{id}`"),
-        )?;
-        self.physics.validate("physics")?;
-        let s = &self.system;
-        check(
-            "system.lx",
-            s.lx,
-            s.lx.is_finite() && s.lx >= 4.0,
-            "[4, inf) diameters",
-        )?;
-        check(
-            "system.lz",
-            s.lz,
-            s.lz.is_finite() && s.lz >= 2.0,
-            "[2, inf) diameters",
-        )?;
-        check_at_least("system.n_per_species", s.n_per_species, 2)?;
-        check(
-            "system.cell_size",
-            s.cell_size,
-            s.cell_size >= 1.0,
-            "[1, inf) diameters",
-        )?;
-        let phi = self.config(WallKind::Gaussian, 1.0).area_fraction();
-        check(
-            "system.n_per_species",
-            s.n_per_species,
-            phi < 0.7,
-            "values giving an area fraction below 0.7",
-        )?;
-        check(
-            "walls",
-            "[]",
-            !self.walls.is_empty(),
-            "a non-empty list of gaussian/maxwell",
-        )?;
-        check_at_least("profile.bins", self.profile.bins, 4)?;
-        check_positive("profile.sample_interval", self.profile.sample_interval)?;
-        for (name, q) in [
-            ("quick", &self.quality.quick),
-            ("paper", &self.quality.paper),
-        ] {
+impl Settings {
+    /// Checks both profiles.
+    pub(crate) fn validate(profiles: &Profiles<Settings>) -> Result<(), FieldError> {
+        for (name, q) in [("quick", &profiles.quick), ("paper", &profiles.paper)] {
             let at = format!("quality.{name}");
             check_at_least(&format!("{at}.replicas"), q.replicas, 2)?;
             check(
@@ -140,23 +152,34 @@ impl Scene {
         Ok(())
     }
 
-    fn config(&self, wall: WallKind, ratio: f64) -> Config {
-        let m = self.physics.mixture(ratio);
-        let n = self.system.n_per_species as usize;
-        Config {
-            lx: self.system.lx,
-            lz: self.system.lz,
-            diameter: 1.0,
-            n: [n, n],
-            mass: m.mass,
-            eta: [[m.eta; 2]; 2],
-            boundary: Boundary::Walls {
-                kind: wall,
-                energy: m.energy,
-            },
-            tc: None,
-            cell_size: self.system.cell_size,
-        }
+    /// Warm-up and sampled collisions of a run of `n_total` discs.
+    pub(crate) fn collisions(&self, n_total: f64) -> (u64, u64) {
+        (
+            (self.warmup_collisions_per_disc * n_total / 2.0).ceil() as u64,
+            (self.sample_collisions_per_disc * n_total / 2.0).ceil() as u64,
+        )
+    }
+}
+
+impl Scene {
+    fn validate_for(&self, id: &str) -> Result<(), FieldError> {
+        check(
+            "target",
+            &self.target,
+            self.target == id,
+            &format!("`{id}`"),
+        )?;
+        self.physics.validate("physics")?;
+        self.system.validate(&self.physics)?;
+        check(
+            "walls",
+            "[]",
+            !self.walls.is_empty(),
+            "a non-empty list of gaussian/maxwell",
+        )?;
+        check_at_least("profile.bins", self.profile.bins, 4)?;
+        check_positive("profile.sample_interval", self.profile.sample_interval)?;
+        Settings::validate(&self.quality)
     }
 
     fn n_total(&self) -> f64 {
@@ -184,8 +207,8 @@ fn parse(text: &str, path: &Path, id: &str) -> Result<Scene, SceneError> {
 fn cost(text: &str, path: &Path, quality: scene::Quality, id: &str) -> Result<Cost, SceneError> {
     let scene = parse(text, path, id)?;
     let q = scene.quality.get(quality);
-    let per_run =
-        (q.warmup_collisions_per_disc + q.sample_collisions_per_disc) * scene.n_total() / 2.0;
+    let (warm, sample) = q.collisions(scene.n_total());
+    let per_run = (warm + sample) as f64;
     let runs = (q.replicas as usize * scene.walls.len() * scene.physics.energy_ratios.len()) as f64;
     Ok(Cost {
         core_seconds: runs * per_run / NOMINAL_COLLISIONS_PER_SECOND,
@@ -265,19 +288,15 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
     let jobs: Vec<(usize, usize, u64)> = (0..scene.walls.len())
         .flat_map(|w| (0..ratios.len()).flat_map(move |c| (0..q.replicas).map(move |r| (w, c, r))))
         .collect();
-    let n = scene.n_total();
-    let warm = (q.warmup_collisions_per_disc * n / 2.0).ceil() as u64;
-    let sample = (q.sample_collisions_per_disc * n / 2.0).ceil() as u64;
+    let (warm, sample) = q.collisions(scene.n_total());
     ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
     let profiles: Vec<Profile> = jobs
         .par_iter()
         .map(|&(w, c, r)| -> Result<Profile> {
-            let cfg = scene.config(scene.walls[w], ratios[c]);
-            let energy = cfg_energy(&cfg);
-            let mut rng = seeds::rng(scene.seed, &[w as u64, c as u64, r]);
-            let start = init::place(&cfg, energy, &mut rng)?;
-            let mut sim = Edmd::new(cfg.clone(), start.discs, rng);
-            sim.run(Stop::Collisions(warm), &mut ())?;
+            let cfg = scene
+                .system
+                .config(&scene.physics, scene.walls[w], ratios[c]);
+            let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[w as u64, c as u64, r]), warm)?;
             ctx.progress.inc(warm);
             let mut profile = Profile::new(
                 cfg.lz,
@@ -441,10 +460,14 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
     })
 }
 
-/// Initial energies: the heating energies of the walls.
-fn cfg_energy(cfg: &Config) -> [f64; 2] {
-    match cfg.boundary {
-        Boundary::Walls { energy, .. } => energy,
-        Boundary::Periodic => [1.0, 1.0],
-    }
+/// A system between thermal walls, started from the heating Gaussians and
+/// run for `warmup` collisions (shared with Fig. 3).
+pub(crate) fn warmed_up(cfg: &Config, mut rng: seeds::ReplicaRng, warmup: u64) -> Result<Edmd> {
+    let Boundary::Walls { energy, .. } = cfg.boundary else {
+        anyhow::bail!("figure scenes have thermal walls")
+    };
+    let start = init::place(cfg, energy, &mut rng)?;
+    let mut sim = Edmd::new(cfg.clone(), start.discs, rng);
+    sim.run(Stop::Collisions(warmup), &mut ())?;
+    Ok(sim)
 }

@@ -552,6 +552,7 @@ impl Edmd {
         let half = 0.5 * self.cfg.diameter;
         d.r[1] = if wall == 0 { half } else { self.cfg.lz - half };
         let q_before = d.q;
+        let previous_wall = d.last_wall;
         d.q = 0;
         d.last_wall = wall as i8;
         d.epoch += 1;
@@ -564,6 +565,7 @@ impl Edmd {
                 wall,
                 gain,
                 q_before,
+                previous_wall,
             },
         );
         self.predict(i, None);

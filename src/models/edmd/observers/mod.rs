@@ -6,11 +6,13 @@ use super::engine::Edmd;
 
 pub mod collision_count;
 pub mod profile;
+pub mod q_stats;
 pub mod species_energy;
 pub mod velocity_histogram;
 
 pub use collision_count::CollisionCount;
 pub use profile::Profile;
+pub use q_stats::QStats;
 pub use species_energy::SpeciesEnergy;
 pub use velocity_histogram::VelocityHistogram;
 
@@ -38,6 +40,8 @@ pub struct WallHit {
     pub gain: f64,
     /// The disc's collision count q just before the hit.
     pub q_before: u32,
+    /// The wall the disc had last touched before this hit (-1: none yet).
+    pub previous_wall: i8,
 }
 
 /// Receives the engine's events and samples.

@@ -1,0 +1,320 @@
+//! Fig. 3: gamma against the number of collisions q since the last wall hit,
+//! for all discs and for flights from one wall to the other, and the
+//! distribution of the distance l from the last wall for ranges of q
+//! (PHYSICS.md, model 1).
+
+use super::profiles::{Settings, System, warmed_up};
+use crate::models::edmd::WallKind;
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::observers::QStats;
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic, Summary};
+use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
+use crate::scene::{
+    self, FieldError, Physics, Profiles, SceneError, Validate, check, check_positive,
+};
+use crate::seeds;
+use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
+use anyhow::Result;
+use rayon::prelude::*;
+use serde::Deserialize;
+use std::path::Path;
+
+/// The registry entry.
+pub const TARGET: Target = Target {
+    id: "fig3",
+    description: "gamma(q) for all discs and wall-to-wall flights, P(l | q) (event-driven)",
+    run,
+    cost,
+};
+
+const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Scene {
+    target: String,
+    seed: u64,
+    physics: Physics,
+    system: System,
+    wall: WallKind,
+    q: QSettings,
+    sample_interval: f64,
+    quality: Profiles<Settings>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct QSettings {
+    /// Largest q drawn.
+    q_max: usize,
+    /// The plateau window `[lo, hi]` of q.
+    plateau: [usize; 2],
+    /// Bounds of the q ranges of the P(l) panel.
+    l_ranges: Vec<u32>,
+    /// Width of the l bins.
+    l_bin: f64,
+    /// The heating case drawn in the P(l) panel.
+    l_ratio: f64,
+}
+
+impl Validate for Scene {
+    fn validate(&self) -> Result<(), FieldError> {
+        check("target", &self.target, self.target == "fig3", "`fig3`")?;
+        self.physics.validate("physics")?;
+        self.system.validate(&self.physics)?;
+        let q = &self.q;
+        check("q.q_max", q.q_max, q.q_max >= 2, "whole numbers >= 2")?;
+        check(
+            "q.plateau",
+            format!("{:?}", q.plateau),
+            q.plateau[0] <= q.plateau[1] && q.plateau[1] <= q.q_max,
+            "[lo, hi] with lo <= hi <= q_max",
+        )?;
+        check(
+            "q.l_ranges",
+            format!("{:?}", q.l_ranges),
+            q.l_ranges.len() >= 2 && q.l_ranges.windows(2).all(|w| w[0] < w[1]),
+            "an increasing list of at least two bounds",
+        )?;
+        check_positive("q.l_bin", q.l_bin)?;
+        check(
+            "q.l_ratio",
+            q.l_ratio,
+            self.physics.energy_ratios.contains(&q.l_ratio),
+            "one of physics.energy_ratios",
+        )?;
+        check_positive("sample_interval", self.sample_interval)?;
+        Settings::validate(&self.quality)
+    }
+}
+
+fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
+    let scene: Scene = scene::parse(text, path)?;
+    let q = scene.quality.get(quality);
+    let (w, s) = q.collisions(2.0 * scene.system.n_per_species as f64);
+    let runs = (q.replicas as usize * scene.physics.energy_ratios.len()) as f64;
+    Ok(Cost {
+        core_seconds: runs * (w + s) as f64 / NOMINAL_COLLISIONS_PER_SECOND,
+    })
+}
+
+fn gamma_of(stats: &[QStats], pick: impl Fn(&QStats) -> [[f64; 2]; 2]) -> Estimate {
+    let mut e = RatioOfReplicaMeans::new();
+    for s in stats {
+        let [a, b] = pick(s);
+        e.push(a[1] / a[0], b[1] / b[0]);
+    }
+    e.estimate()
+}
+
+fn run(ctx: &RunContext) -> Result<TargetOutput> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let set = scene.quality.get(ctx.quality);
+    let ratios = &scene.physics.energy_ratios;
+    let n = 2 * scene.system.n_per_species as usize;
+    let (warm, sample) = set.collisions(n as f64);
+    let jobs: Vec<(usize, u64)> = (0..ratios.len())
+        .flat_map(|c| (0..set.replicas).map(move |r| (c, r)))
+        .collect();
+    ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
+    let q = &scene.q;
+    let results: Vec<QStats> = jobs
+        .par_iter()
+        .map(|&(c, r)| -> Result<QStats> {
+            let cfg = scene.system.config(&scene.physics, scene.wall, ratios[c]);
+            let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[c as u64, r]), warm)?;
+            ctx.progress.inc(warm);
+            let mut obs = QStats::new(
+                n,
+                q.q_max,
+                q.l_ranges.clone(),
+                q.l_bin,
+                cfg.lz,
+                scene.sample_interval,
+            );
+            sim.run(Stop::Collisions(sample), &mut obs)?;
+            ctx.progress.inc(sample);
+            Ok(obs)
+        })
+        .collect::<Result<_>>()?;
+    let reps = set.replicas as usize;
+    let case = |c: usize| &results[c * reps..(c + 1) * reps];
+    let [lo, hi] = q.plateau;
+
+    let mut stats = Vec::new();
+    let mut gamma_series = Vec::new();
+    for (c, &r) in ratios.iter().enumerate() {
+        let runs = case(c);
+        let plateau = gamma_of(runs, |s| {
+            [
+                QStats::pooled(&s.all, 0, lo, hi),
+                QStats::pooled(&s.all, 1, lo, hi),
+            ]
+        });
+        let plateau_w2w = gamma_of(runs, |s| {
+            [
+                QStats::pooled(&s.wall_to_wall, 0, lo, hi),
+                QStats::pooled(&s.wall_to_wall, 1, lo, hi),
+            ]
+        });
+        // Paired difference: both come from the same replicas.
+        let mut diff = MeanOfReplicas::new();
+        for s in runs {
+            let g = |sums: &[Vec<[f64; 2]>; 2]| {
+                let (a, b) = (
+                    QStats::pooled(sums, 0, lo, hi),
+                    QStats::pooled(sums, 1, lo, hi),
+                );
+                (a[1] / a[0]) / (b[1] / b[0])
+            };
+            diff.push(g(&s.wall_to_wall) - g(&s.all));
+        }
+        let tag = format!("ratio_{r}");
+        stats.push(Statistic::new(format!("plateau_gamma.{tag}"), plateau).headline());
+        stats.push(
+            Statistic::new(format!("plateau_gamma_wall_to_wall.{tag}"), plateau_w2w).headline(),
+        );
+        stats.push(
+            Statistic::new(format!("wall_to_wall_minus_all.{tag}"), diff.estimate()).headline(),
+        );
+        for (name, subset, mark) in [
+            ("all", false, Mark::Solid),
+            ("wall_to_wall", true, Mark::Dotted),
+        ] {
+            let mut points = Vec::new();
+            for k in 0..=q.q_max {
+                let g = gamma_of(runs, |s| {
+                    let sums = if subset { &s.wall_to_wall } else { &s.all };
+                    [sums[0][k], sums[1][k]]
+                });
+                if g.value.is_finite() && g.stderr.is_finite() {
+                    stats.push(Statistic::new(format!("gamma_q.{name}.{tag}.q_{k}"), g));
+                    points.push(Point {
+                        x: k as f64,
+                        y: g.value,
+                        y_err: g.stderr,
+                    });
+                }
+            }
+            gamma_series.push(Series {
+                name: format!("gamma_q_{name}"),
+                label: Some(format!(
+                    "E_b/E_a = {r}{}",
+                    if subset { ", wall to wall" } else { "" }
+                )),
+                e_ratio: r,
+                color: c,
+                mark,
+                points,
+            });
+        }
+    }
+
+    // P(l | q range) for one heating case, normalised to a density.
+    let lc = ratios
+        .iter()
+        .position(|&r| r == q.l_ratio)
+        .expect("validated");
+    let mut l_series = Vec::new();
+    let mut l_top: f64 = 0.0;
+    for k in 0..q.l_ranges.len() - 1 {
+        let nb = results[0].l_hist[k].len();
+        let total: f64 = case(lc)
+            .iter()
+            .map(|s| s.l_hist[k].iter().sum::<f64>())
+            .sum();
+        let mut mean_l = MeanOfReplicas::new();
+        for s in case(lc) {
+            let t: f64 = s.l_hist[k].iter().sum();
+            let m: f64 = s.l_hist[k]
+                .iter()
+                .enumerate()
+                .map(|(b, c)| (b as f64 + 0.5) * q.l_bin * c)
+                .sum();
+            mean_l.push(m / t);
+        }
+        let (q0, q1) = (q.l_ranges[k], q.l_ranges[k + 1]);
+        let label = if k + 2 == q.l_ranges.len() && q1 as usize > 100 * q.q_max {
+            format!("q ≥ {q0}")
+        } else {
+            format!("{q0} ≤ q < {q1}")
+        };
+        stats.push(Statistic::new(
+            format!(
+                "mean_l.ratio_{}.q_{}_{}",
+                q.l_ratio,
+                q.l_ranges[k],
+                q.l_ranges[k + 1]
+            ),
+            mean_l.estimate(),
+        ));
+        let points: Vec<Point> = (0..nb)
+            .map(|b| {
+                let c: f64 = case(lc).iter().map(|s| s.l_hist[k][b]).sum();
+                let y = c / (total * q.l_bin);
+                l_top = l_top.max(y);
+                Point {
+                    x: (b as f64 + 0.5) * q.l_bin,
+                    y,
+                    y_err: 0.0,
+                }
+            })
+            .collect();
+        l_series.push(Series {
+            name: "p_l".into(),
+            label: Some(label),
+            e_ratio: q.l_ratio,
+            color: k,
+            mark: Mark::Solid,
+            points,
+        });
+    }
+
+    let panels = vec![
+        Panel {
+            id: "a".into(),
+            title: format!("(a) γ against q, {} walls", wall_name(scene.wall)),
+            x_label: "q (collisions since the last wall)".into(),
+            y_label: "γ(q) = T_a / T_b".into(),
+            x_log: false,
+            x_range: (0.0, q.q_max as f64),
+            y_range: (0.0, 1.15),
+            series: gamma_series,
+            notes: Vec::new(),
+            legend: Legend::LowerRight,
+        },
+        Panel {
+            id: "b".into(),
+            title: format!("(b) P(l) for ranges of q, E_b/E_a = {}", q.l_ratio),
+            x_label: "l / d (distance from the last wall)".into(),
+            y_label: "P(l)".into(),
+            x_log: false,
+            x_range: (0.0, scene.system.lz),
+            y_range: (0.0, 1.15 * l_top),
+            series: l_series,
+            notes: Vec::new(),
+            legend: Legend::UpperRight,
+        },
+    ];
+    Ok(TargetOutput {
+        summary: Summary {
+            target: TARGET.id.into(),
+            quality: ctx.quality,
+            seed: scene.seed,
+            seeds: seeds::DERIVATION.into(),
+            code_version: code_version(),
+            statistics: stats,
+        },
+        figure: FigureData {
+            target: TARGET.id.into(),
+            panels,
+        },
+    })
+}
+
+fn wall_name(w: WallKind) -> &'static str {
+    match w {
+        WallKind::Gaussian => "gaussian",
+        WallKind::Maxwell => "maxwell",
+    }
+}
