@@ -27,6 +27,30 @@ pub struct TargetOutput {
     pub figure: FigureData,
 }
 
+impl TargetOutput {
+    /// The output of target `id`: its statistics with the run's provenance
+    /// (quality, seed, seed derivation, code version), and its figure.
+    pub fn new(
+        id: &str,
+        quality: Quality,
+        seed: u64,
+        statistics: Vec<crate::output::Statistic>,
+        figure: FigureData,
+    ) -> Self {
+        Self {
+            summary: Summary {
+                target: id.into(),
+                quality,
+                seed,
+                seeds: crate::seeds::DERIVATION.into(),
+                code_version: code_version(),
+                statistics,
+            },
+            figure,
+        }
+    }
+}
+
 /// A rough cost estimate of a run.
 #[derive(Clone, Copy, Debug)]
 pub struct Cost {

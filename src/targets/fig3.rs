@@ -7,8 +7,8 @@ use super::profiles::{Settings, System, warmed_up};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::QStats;
-use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic, Summary};
-use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::registry::{Cost, RunContext, Target, TargetOutput};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_positive,
 };
@@ -273,7 +273,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
     let panels = vec![
         Panel {
             id: "a".into(),
-            title: format!("(a) γ against q, {} walls", wall_name(scene.wall)),
+            title: format!("(a) γ against q, {} walls", scene.wall.name()),
             x_label: "q (collisions since the last wall)".into(),
             y_label: "γ(q) = T_a / T_b".into(),
             x_log: false,
@@ -296,25 +296,14 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             legend: Legend::UpperRight,
         },
     ];
-    Ok(TargetOutput {
-        summary: Summary {
-            target: TARGET.id.into(),
-            quality: ctx.quality,
-            seed: scene.seed,
-            seeds: seeds::DERIVATION.into(),
-            code_version: code_version(),
-            statistics: stats,
-        },
-        figure: FigureData {
+    Ok(TargetOutput::new(
+        TARGET.id,
+        ctx.quality,
+        scene.seed,
+        stats,
+        FigureData {
             target: TARGET.id.into(),
             panels,
         },
-    })
-}
-
-fn wall_name(w: WallKind) -> &'static str {
-    match w {
-        WallKind::Gaussian => "gaussian",
-        WallKind::Maxwell => "maxwell",
-    }
+    ))
 }

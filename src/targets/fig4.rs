@@ -5,8 +5,8 @@
 use crate::models::mixture;
 use crate::models::random_collision::{EnergyAverages, PairSelection, RandomCollisionModel};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
-use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic, Summary};
-use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
+use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
+use crate::registry::{Cost, RunContext, Target, TargetOutput};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
     check_positive,
@@ -440,17 +440,13 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
     }
 
     let figure = figure(&scene, &gamma2);
-    Ok(TargetOutput {
-        summary: Summary {
-            target: TARGET.id.into(),
-            quality: ctx.quality,
-            seed: scene.seed,
-            seeds: seeds::DERIVATION.into(),
-            code_version: code_version(),
-            statistics: stats,
-        },
+    Ok(TargetOutput::new(
+        TARGET.id,
+        ctx.quality,
+        scene.seed,
+        stats,
         figure,
-    })
+    ))
 }
 
 fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> FigureData {

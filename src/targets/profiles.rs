@@ -5,8 +5,8 @@
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::Profile;
 use crate::models::edmd::{Boundary, Config, Edmd, WallKind, init};
-use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic, Summary};
-use crate::registry::{Cost, RunContext, Target, TargetOutput, code_version};
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::registry::{Cost, RunContext, Target, TargetOutput};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
     check_positive,
@@ -215,13 +215,6 @@ fn cost(text: &str, path: &Path, quality: scene::Quality, id: &str) -> Result<Co
     })
 }
 
-fn wall_name(w: WallKind) -> &'static str {
-    match w {
-        WallKind::Gaussian => "gaussian",
-        WallKind::Maxwell => "maxwell",
-    }
-}
-
 /// Per-bin and pooled estimates of one (wall, ratio) case.
 struct Case {
     gamma: Vec<Estimate>,
@@ -320,7 +313,7 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
     let case = |w: usize, c: usize| &cases[w * ratios.len() + c];
     let mut stats = Vec::new();
     for (w, &wall) in scene.walls.iter().enumerate() {
-        let wn = wall_name(wall);
+        let wn = wall.name();
         for (c, &r) in ratios.iter().enumerate() {
             let k = case(w, c);
             let tag = format!("{wn}.ratio_{r}");
@@ -342,7 +335,7 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
                     Statistic::new(
                         format!(
                             "bulk_gamma_shift.{wn}_minus_{}.ratio_{r}",
-                            wall_name(scene.walls[0])
+                            scene.walls[0].name()
                         ),
                         difference(k.bulk_gamma, case(0, c).bulk_gamma),
                     )
@@ -421,8 +414,8 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
                     hi = hi.max(p.y + p.y_err);
                 }
                 series.push(Series {
-                    name: format!("{}_walls", wall_name(wall)),
-                    label: Some(format!("E_b/E_a = {r}, {} walls", wall_name(wall))),
+                    name: format!("{}_walls", wall.name()),
+                    label: Some(format!("E_b/E_a = {r}, {} walls", wall.name())),
                     e_ratio: r,
                     color: c,
                     mark: if w == 0 { Mark::Solid } else { Mark::Dashed },
@@ -444,20 +437,16 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
             legend,
         });
     }
-    Ok(TargetOutput {
-        summary: Summary {
-            target: id.into(),
-            quality: ctx.quality,
-            seed: scene.seed,
-            seeds: seeds::DERIVATION.into(),
-            code_version: code_version(),
-            statistics: stats,
-        },
-        figure: FigureData {
+    Ok(TargetOutput::new(
+        id,
+        ctx.quality,
+        scene.seed,
+        stats,
+        FigureData {
             target: id.into(),
             panels,
         },
-    })
+    ))
 }
 
 /// A system between thermal walls, started from the heating Gaussians and

@@ -15,6 +15,16 @@ pub enum WallKind {
     Maxwell,
 }
 
+impl WallKind {
+    /// The scene-file name of the form.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Gaussian => "gaussian",
+            Self::Maxwell => "maxwell",
+        }
+    }
+}
+
 /// Draws a disc's velocity leaving `wall` (0: z = 0, moving up; 1: z = Lz,
 /// moving down), with per-component variance `s2 = 2 E_s / m_s` (the paper's
 /// `<v_x^2> = 2E/m`).
