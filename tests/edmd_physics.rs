@@ -120,6 +120,17 @@ fn a_elastic_maxwell_walls_give_equilibrium() {
     }
 }
 
+/// Prints and checks `|e / reference - 1| < tol`.
+fn assert_relative(what: &str, e: Estimate, reference: f64, tol: f64) {
+    let rel = e.value / reference - 1.0;
+    let msg = format!(
+        "{what}: {} ± {} vs {reference} ({rel:+.4})",
+        e.value, e.stderr
+    );
+    eprintln!("{msg}");
+    assert!(rel.abs() < tol, "{msg}");
+}
+
 fn z_of(e: Estimate, reference: f64) -> f64 {
     (e.value - reference) / e.stderr
 }
@@ -194,16 +205,11 @@ fn c_collision_frequency_matches_enskog() {
             })
             .sum();
         let e = o.estimate();
-        let rel = e.value / enskog - 1.0;
-        eprintln!(
-            "species {s}: omega {} ± {} vs Enskog {enskog} ({rel:+.4})",
-            e.value, e.stderr
-        );
-        assert!(
-            rel.abs() < 0.02,
-            "species {s}: omega {} ± {} vs Enskog {enskog} ({rel:+.4})",
-            e.value,
-            e.stderr
+        assert_relative(
+            &format!("species {s}: collision frequency vs Enskog"),
+            e,
+            enskog,
+            0.02,
         );
         assert!(
             e.stderr / e.value < 0.01,
@@ -249,19 +255,8 @@ fn d_homogeneous_cooling() {
         });
         slope.push(sxy / sxx);
     }
-    let e = slope.estimate();
     let haff = zeta0 / (2.0 * t0.sqrt());
-    let rel = e.value / haff - 1.0;
-    eprintln!(
-        "Haff slope {} ± {} vs {haff} ({rel:+.4})",
-        e.value, e.stderr
-    );
-    assert!(
-        rel.abs() < 0.02,
-        "Haff slope {} ± {} vs {haff} ({rel:+.4})",
-        e.value,
-        e.stderr
-    );
+    assert_relative("Haff slope of T^(-1/2)", slope.estimate(), haff, 0.02);
 
     let cfg = periodic(2000, phi, 0.93, 5.0);
     let mut gamma = RatioOfReplicaMeans::new();
