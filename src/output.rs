@@ -100,6 +100,9 @@ pub enum Mark {
     Dashed,
     /// A dotted line.
     Dotted,
+    /// Filled discs of diameter 1 in data units, centred at the points
+    /// (pictures of configurations).
+    Disc,
 }
 
 impl Mark {
@@ -173,6 +176,8 @@ pub struct Panel {
     pub notes: Vec<Note>,
     /// Where the legend goes (an empty corner of the data).
     pub legend: Legend,
+    /// Draw x and y to the same scale (the ranges are widened to fit).
+    pub equal_aspect: bool,
 }
 
 /// Legend placement inside a panel.

@@ -76,6 +76,7 @@ pub static TARGETS: &[Target] = &[
     crate::targets::profiles::FIG2,
     crate::targets::fig3::TARGET,
     crate::targets::fig4::TARGET,
+    crate::targets::snapshot::TARGET,
 ];
 
 /// An id that is not registered.

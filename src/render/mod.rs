@@ -103,8 +103,20 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
         .margin(18)
         .x_label_area_size(70)
         .y_label_area_size(90);
-    let (x0, x1) = panel.x_range;
-    let (y0, y1) = panel.y_range;
+    let (mut x0, mut x1) = panel.x_range;
+    let (mut y0, mut y1) = panel.y_range;
+    if panel.equal_aspect {
+        // The plotting area left after the margins, label areas and caption.
+        let (w, h) = area.dim_in_pixel();
+        let (pw, ph) = (
+            (w as f64 - 90.0 - 36.0).max(1.0),
+            (h as f64 - 70.0 - 36.0 - 40.0).max(1.0),
+        );
+        let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
+        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        (x0, x1) = (cx - 0.5 * scale * pw, cx + 0.5 * scale * pw);
+        (y0, y1) = (cy - 0.5 * scale * ph, cy + 0.5 * scale * ph);
+    }
     if panel.x_log {
         let chart = builder
             .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
@@ -163,6 +175,18 @@ where
             Mark::Dotted => chart
                 .draw_series(DashedLineSeries::new(pts, 3, 6, line))
                 .map_err(err)?,
+            Mark::Disc => {
+                let (xa, _) = chart.backend_coord(&(panel.x_range.0, 0.0));
+                let (xb, _) = chart.backend_coord(&(panel.x_range.0 + 0.5, 0.0));
+                let r = (xb - xa).unsigned_abs().max(1);
+                chart
+                    .draw_series(
+                        s.points
+                            .iter()
+                            .map(|p| Circle::new((p.x, p.y), r, color.filled())),
+                    )
+                    .map_err(err)?
+            }
             Mark::Circle | Mark::Cross | Mark::Square => {
                 chart
                     .draw_series(s.points.iter().map(|p| {
@@ -263,6 +287,9 @@ impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
                 let s = self.color.stroke_width(3);
                 backend.draw_line((x - r, y - r), (x + r, y + r), &s)?;
                 backend.draw_line((x - r, y + r), (x + r, y - r), &s)?;
+            }
+            Mark::Disc => {
+                backend.draw_circle((x, y), r as u32, &self.color.filled(), true)?;
             }
             Mark::Square => {
                 backend.draw_rect(

@@ -282,6 +282,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             series: gamma_series,
             notes: Vec::new(),
             legend: Legend::LowerRight,
+            equal_aspect: false,
         },
         Panel {
             id: "b".into(),
@@ -294,6 +295,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             series: l_series,
             notes: Vec::new(),
             legend: Legend::UpperRight,
+            equal_aspect: false,
         },
     ];
     Ok(TargetOutput::new(

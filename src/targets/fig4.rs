@@ -529,6 +529,7 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
             series,
             notes,
             legend: Legend::LowerRight,
+            equal_aspect: false,
         });
     }
     FigureData {

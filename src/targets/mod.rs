@@ -4,3 +4,4 @@
 pub mod fig3;
 pub mod fig4;
 pub mod profiles;
+pub mod snapshot;

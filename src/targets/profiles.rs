@@ -435,6 +435,7 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
             series,
             notes: Vec::new(),
             legend,
+            equal_aspect: false,
         });
     }
     Ok(TargetOutput::new(
