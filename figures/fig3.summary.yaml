@@ -2,8 +2,14 @@ target: fig3
 quality: paper
 seed: 2007103203
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+caf8079097b7
+code_version: 0.1.0+4eda3050324a
 statistics:
+- name: plateau_energy_a.ratio_1
+  value: 0.5359038485058772
+  stderr: 0.001954871232299637
+- name: plateau_energy_b.ratio_1
+  value: 0.6007672586227574
+  stderr: 0.0023599345084869645
 - name: plateau_gamma.ratio_1
   value: 0.8920323816155066
   stderr: 0.00329624269660524
@@ -382,6 +388,12 @@ statistics:
 - name: gamma_q.wall_to_wall.ratio_1.q_60
   value: 0.8873768817970956
   stderr: 0.0035985600076242153
+- name: plateau_energy_a.ratio_5
+  value: 1.1871623342160345
+  stderr: 0.0028410908954679937
+- name: plateau_energy_b.ratio_5
+  value: 1.4218039047846018
+  stderr: 0.005266187810839242
 - name: plateau_gamma.ratio_5
   value: 0.8349691052479458
   stderr: 0.002415679701015535
@@ -760,6 +772,12 @@ statistics:
 - name: gamma_q.wall_to_wall.ratio_5.q_60
   value: 0.8363636400315687
   stderr: 0.0021472363119924773
+- name: plateau_energy_a.ratio_25
+  value: 4.813102328003232
+  stderr: 0.021294314643965796
+- name: plateau_energy_b.ratio_25
+  value: 6.119893822439684
+  stderr: 0.025019799503236375
 - name: plateau_gamma.ratio_25
   value: 0.7864682734127074
   stderr: 0.0019485194789870329

@@ -65,9 +65,11 @@ fn fig1_golden_catches_gaussian_and_maxwell_walls_swapped() {
     assert!(failing > 0, "swapped wall forms went unnoticed");
 }
 
-// At quick quality Fig. 3's errors (about 0.01 a statistic) hide a change
-// of eta by 0.01; the same engine and box are guarded against it by Fig. 1's
-// snapshot. Fig. 3's own snapshot catches the mass ratio and the wall form.
+#[test]
+fn fig3_golden_catches_eta_plus_0_01() {
+    assert!(failing_statistics("fig3", "eta: 0.93", "eta: 0.94") > 0);
+}
+
 #[test]
 fn fig3_golden_catches_mass_ratio_change() {
     assert!(failing_statistics("fig3", "mass_b: 5.0", "mass_b: 4.0") > 0);

@@ -170,6 +170,16 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             diff.push(g(&s.wall_to_wall) - g(&s.all));
         }
         let tag = format!("ratio_{r}");
+        // The species' mean energies on the plateau: set by the balance of
+        // heating and dissipation, so they move with eta much more than gamma.
+        for (sp, name) in [(0, "a"), (1, "b")] {
+            let mut e = MeanOfReplicas::new();
+            for s in runs {
+                let [count, energy] = QStats::pooled(&s.all, sp, lo, hi);
+                e.push(energy / count);
+            }
+            stats.push(Statistic::new(format!("plateau_energy_{name}.{tag}"), e.estimate()));
+        }
         stats.push(Statistic::new(format!("plateau_gamma.{tag}"), plateau).headline());
         stats.push(
             Statistic::new(format!("plateau_gamma_wall_to_wall.{tag}"), plateau_w2w).headline(),
