@@ -178,7 +178,10 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
                 let [count, energy] = QStats::pooled(&s.all, sp, lo, hi);
                 e.push(energy / count);
             }
-            stats.push(Statistic::new(format!("plateau_energy_{name}.{tag}"), e.estimate()));
+            stats.push(Statistic::new(
+                format!("plateau_energy_{name}.{tag}"),
+                e.estimate(),
+            ));
         }
         stats.push(Statistic::new(format!("plateau_gamma.{tag}"), plateau).headline());
         stats.push(
