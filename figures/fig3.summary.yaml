@@ -2,7 +2,7 @@ target: fig3
 quality: paper
 seed: 2007103203
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+4eda3050324a
+code_version: 0.1.0+4e9badd69e6a
 statistics:
 - name: plateau_energy_a.ratio_1
   value: 0.5359038485058772
@@ -1156,15 +1156,12 @@ statistics:
 - name: gamma_q.wall_to_wall.ratio_25.q_60
   value: 0.7894794453116152
   stderr: 0.0038346011256933654
-- name: mean_l.ratio_5.q_0_2
-  value: 2.5551426296670114
-  stderr: 0.006283298285353679
-- name: mean_l.ratio_5.q_2_5
-  value: 5.390915133913495
-  stderr: 0.009275931165025042
-- name: mean_l.ratio_5.q_5_10
-  value: 8.198201301849371
-  stderr: 0.0120473011578692
+- name: mean_l.ratio_5.q_0_3
+  value: 3.0533004689604333
+  stderr: 0.007116900968989024
+- name: mean_l.ratio_5.q_3_10
+  value: 7.436078455318718
+  stderr: 0.010792827581149007
 - name: mean_l.ratio_5.q_10_20
   value: 11.163347324389692
   stderr: 0.012894624120825366
