@@ -3,7 +3,7 @@
 //! distribution of the distance l from the last wall for ranges of q
 //! (PHYSICS.md, model 1).
 
-use super::profiles::{Settings, System, warmed_up};
+use super::profiles::{NOMINAL_COLLISIONS_PER_SECOND, Settings, System, warmed_up};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::QStats;
@@ -26,8 +26,6 @@ pub const TARGET: Target = Target {
     run,
     cost,
 };
-
-const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -34,9 +34,10 @@ pub const FIG2: Target = Target {
     cost: |text, path, q| cost(text, path, q, "fig2"),
 };
 
-/// Engine speed assumed by `repro list` (collisions per core-second at the
-/// paper's density; `repro bench edmd` measures it).
-const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
+/// Event-driven engine speed assumed by `repro list` for every event-driven
+/// target (collisions per core-second at the paper's density; `repro bench
+/// edmd` measures it).
+pub(crate) const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

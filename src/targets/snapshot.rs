@@ -4,7 +4,7 @@
 //! paper). Its statistic is the segregation it shows: the share of heavy
 //! discs in the central half of the box, over independent replicas.
 
-use super::profiles::{Settings, System, warmed_up};
+use super::profiles::{NOMINAL_COLLISIONS_PER_SECOND, Settings, System, warmed_up};
 use crate::models::edmd::WallKind;
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::registry::{Cost, RunContext, Target, TargetOutput};
@@ -23,8 +23,6 @@ pub const TARGET: Target = Target {
     run,
     cost,
 };
-
-const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
