@@ -2,22 +2,18 @@
 //! physics checks"). Every estimate has a standard error from independent
 //! replicas; tolerances are stated beside each check.
 
+mod common;
+
+use common::{periodic, start};
 use repro::models::edmd::engine::{DEFAULT_CELL_SIZE, Stop};
 use repro::models::edmd::observers::{
     CollisionCount, EnergyLedger, Profile, SpeciesEnergy, VelocityHistogram,
 };
-use repro::models::edmd::{Boundary, Config, Edmd, WallKind, init};
-use repro::seeds;
+use repro::models::edmd::{Boundary, Config, WallKind};
 use repro::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
 use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
 
 const REPLICAS: u64 = 8;
-
-fn start(cfg: &Config, energy: [f64; 2], seed: u64, replica: u64) -> Edmd {
-    let mut rng = seeds::rng(seed, &[replica]);
-    let p = init::place(cfg, energy, &mut rng).unwrap();
-    Edmd::new(cfg.clone(), p.discs, rng)
-}
 
 fn walls(kind: WallKind, eta: f64, energy: [f64; 2]) -> Config {
     Config {
@@ -28,21 +24,6 @@ fn walls(kind: WallKind, eta: f64, energy: [f64; 2]) -> Config {
         mass: [1.0, 5.0],
         eta: [[eta; 2]; 2],
         boundary: Boundary::Walls { kind, energy },
-        tc: None,
-        cell_size: DEFAULT_CELL_SIZE,
-    }
-}
-
-fn periodic(n: usize, phi: f64, eta: f64, mass_b: f64) -> Config {
-    let l = (n as f64 * std::f64::consts::PI / 4.0 / phi).sqrt();
-    Config {
-        lx: l,
-        lz: l,
-        diameter: 1.0,
-        n: [n / 2, n - n / 2],
-        mass: [1.0, mass_b],
-        eta: [[eta; 2]; 2],
-        boundary: Boundary::Periodic,
         tc: None,
         cell_size: DEFAULT_CELL_SIZE,
     }
@@ -78,7 +59,7 @@ fn a_elastic_maxwell_walls_give_equilibrium() {
     let mut density_bins = vec![RatioOfReplicaMeans::new(); bins];
     let mut hist_runs = Vec::new();
     for r in 0..REPLICAS {
-        let mut sim = start(&cfg, [temperature, temperature], 11, r);
+        let mut sim = start(&cfg, [temperature, temperature], 11, &[r]);
         sim.run(Stop::Collisions(20_000), &mut ()).unwrap();
         let mut obs = (
             Profile::new(cfg.lz, bins, 2.0),
@@ -145,7 +126,7 @@ fn b_energy_balance_in_the_steady_state() {
         let mut imbalance = MeanOfReplicas::new();
         let mut relative_loss = MeanOfReplicas::new();
         for r in 0..REPLICAS {
-            let mut sim = start(&cfg, [1.0, 5.0], 12, r);
+            let mut sim = start(&cfg, [1.0, 5.0], 12, &[r]);
             sim.run(Stop::Collisions(20_000), &mut ()).unwrap();
             let mut ledger = EnergyLedger::default();
             sim.run(Stop::Collisions(200_000), &mut ledger).unwrap();
@@ -182,7 +163,7 @@ fn c_collision_frequency_matches_enskog() {
     let mut omega = [MeanOfReplicas::new(), MeanOfReplicas::new()];
     let mut temperature = MeanOfReplicas::new();
     for r in 0..4 {
-        let mut sim = start(&cfg, [1.0, 1.0], 13, r);
+        let mut sim = start(&cfg, [1.0, 1.0], 13, &[r]);
         sim.run(Stop::Collisions(20_000), &mut ()).unwrap();
         let t0 = sim.time();
         let mut count = CollisionCount::default();
@@ -237,7 +218,7 @@ fn d_homogeneous_cooling() {
     let (ta, tb) = (0.5 / zeta0, 3.0 / zeta0);
     let mut slope = MeanOfReplicas::new();
     for r in 0..8 {
-        let mut sim = start(&cfg, [t0, t0], 14, r);
+        let mut sim = start(&cfg, [t0, t0], 14, &[r]);
         let mut series = SpeciesEnergy::new((tb - ta) / 40.0);
         sim.run(Stop::Time(ta), &mut ()).unwrap();
         sim.run(Stop::Time(tb - ta), &mut series).unwrap();
@@ -261,7 +242,7 @@ fn d_homogeneous_cooling() {
     let cfg = periodic(2000, phi, 0.93, 5.0);
     let mut gamma = RatioOfReplicaMeans::new();
     for r in 0..4 {
-        let mut sim = start(&cfg, [1.0, 1.0], 15, r);
+        let mut sim = start(&cfg, [1.0, 1.0], 15, &[r]);
         // About 15 collisions per disc to reach the cooling state, then sample.
         sim.run(Stop::Collisions(15_000), &mut ()).unwrap();
         let mut series = SpeciesEnergy::new(0.2);

@@ -2,35 +2,21 @@
 //! time rebasing, the TC guard and collapse detection, dense starts.
 
 use repro::bench::paper_edmd_config;
+mod common;
+
+use common::{periodic, start};
 use repro::models::edmd::engine::{DEFAULT_CELL_SIZE, Stop};
-use repro::models::edmd::{Boundary, Config, Edmd, EngineError, init, invariants};
+use repro::models::edmd::{Config, Edmd, EngineError, init, invariants};
 use repro::seeds;
-
-fn start(cfg: Config, energy: [f64; 2], seed: u64) -> Edmd {
-    let mut rng = seeds::rng(seed, &[]);
-    let p = init::place(&cfg, energy, &mut rng).unwrap();
-    Edmd::new(cfg, p.discs, rng)
-}
-
-fn periodic(n: usize, phi: f64, eta: f64) -> Config {
-    // Square box at area fraction phi.
-    let l = (n as f64 * std::f64::consts::PI / 4.0 / phi).sqrt();
-    Config {
-        lx: l,
-        lz: l,
-        diameter: 1.0,
-        n: [n / 2, n - n / 2],
-        mass: [1.0, 5.0],
-        eta: [[eta; 2]; 2],
-        boundary: Boundary::Periodic,
-        tc: None,
-        cell_size: DEFAULT_CELL_SIZE,
-    }
-}
 
 #[test]
 fn paper_scene_keeps_its_invariants() {
-    let mut sim = start(paper_edmd_config(200, DEFAULT_CELL_SIZE), [1.0, 5.0], 1);
+    let mut sim = start(
+        &paper_edmd_config(200, DEFAULT_CELL_SIZE),
+        [1.0, 5.0],
+        1,
+        &[],
+    );
     for _ in 0..100 {
         sim.run(Stop::Collisions(10_000), &mut ()).unwrap();
         sim.synchronise();
@@ -45,7 +31,7 @@ fn paper_scene_keeps_its_invariants() {
 fn momentum_is_conserved_in_the_periodic_box() {
     // 4000 discs at eta = 0.999: 2500 collisions per disc cool the gas by
     // exp(-(1 - eta^2) 2500 / 2) ~ 0.08 and leave it far from clustering.
-    let mut sim = start(periodic(4000, 0.1, 0.999), [1.0, 1.0], 2);
+    let mut sim = start(&periodic(4000, 0.1, 0.999, 5.0), [1.0, 1.0], 2, &[]);
     let p0 = sim.momentum();
     let scale: f64 = sim
         .discs()
@@ -72,7 +58,12 @@ fn momentum_is_conserved_in_the_periodic_box() {
 fn time_rebases_keep_long_runs_exact() {
     // Many rebases (every 1000 time units): the run stays overlap-free and
     // the absolute time keeps advancing.
-    let mut sim = start(paper_edmd_config(200, DEFAULT_CELL_SIZE), [1.0, 5.0], 3);
+    let mut sim = start(
+        &paper_edmd_config(200, DEFAULT_CELL_SIZE),
+        [1.0, 5.0],
+        3,
+        &[],
+    );
     let mut last = sim.time();
     for _ in 0..20 {
         sim.run(Stop::Time(2500.0), &mut ()).unwrap();
@@ -86,17 +77,16 @@ fn time_rebases_keep_long_runs_exact() {
 #[test]
 fn collapse_is_reported_not_hung_and_the_tc_guard_prevents_it() {
     // Dense, very inelastic, periodic: cooling drives inelastic collapse.
-    let cfg = periodic(400, 0.5, 0.3);
-    let mut sim = start(cfg.clone(), [1.0, 1.0], 4);
+    let cfg = periodic(400, 0.5, 0.3, 5.0);
+    let mut sim = start(&cfg, [1.0, 1.0], 4, &[]);
     let err = sim.run(Stop::Collisions(50_000_000), &mut ()).unwrap_err();
     assert!(matches!(err, EngineError::Collapse { .. }), "{err}");
     assert!(err.to_string().contains("TC guard"));
-    let mut guarded = Config {
+    let guarded = Config {
         tc: Some(1e-6),
         ..cfg
     };
-    guarded.tc = Some(1e-6);
-    let mut sim = start(guarded, [1.0, 1.0], 4);
+    let mut sim = start(&guarded, [1.0, 1.0], 4, &[]);
     sim.run(Stop::Collisions(2_000_000), &mut ()).unwrap();
     sim.synchronise();
     invariants::check(&sim).unwrap();
@@ -104,7 +94,7 @@ fn collapse_is_reported_not_hung_and_the_tc_guard_prevents_it() {
 
 #[test]
 fn too_dense_for_random_insertion_falls_back_to_a_lattice() {
-    let cfg = periodic(400, 0.75, 1.0);
+    let cfg = periodic(400, 0.75, 1.0, 5.0);
     let mut rng = seeds::rng(5, &[]);
     let p = init::place(&cfg, [1.0, 1.0], &mut rng).unwrap();
     assert!(p.lattice);
@@ -113,6 +103,6 @@ fn too_dense_for_random_insertion_falls_back_to_a_lattice() {
     sim.run(Stop::Collisions(100_000), &mut ()).unwrap();
     sim.synchronise();
     invariants::check(&sim).unwrap();
-    let impossible = periodic(400, 0.9, 1.0);
+    let impossible = periodic(400, 0.9, 1.0, 5.0);
     assert!(init::place(&impossible, [1.0, 1.0], &mut seeds::rng(5, &[])).is_err());
 }

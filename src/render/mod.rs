@@ -152,18 +152,16 @@ where
         let color = PALETTE[s.color % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
         let line = color.stroke_width(3);
-        if !s.mark.is_symbol() && s.points.iter().any(|p| p.y_err > 0.0) {
-            // Statistical lines carry thin error bars (one standard error).
+        if s.points.iter().any(|p| p.y_err > 0.0) {
+            // One standard error: bold bars on symbols, thin ones on lines.
+            let (style, cap) = if s.mark.is_symbol() {
+                (color.stroke_width(2), 10)
+            } else {
+                (color.mix(0.6).stroke_width(1), 4)
+            };
             chart
                 .draw_series(s.points.iter().map(|p| {
-                    ErrorBar::new_vertical(
-                        p.x,
-                        p.y - p.y_err,
-                        p.y,
-                        p.y + p.y_err,
-                        color.mix(0.6).stroke_width(1),
-                        4,
-                    )
+                    ErrorBar::new_vertical(p.x, p.y - p.y_err, p.y, p.y + p.y_err, style, cap)
                 }))
                 .map_err(err)?;
         }
@@ -188,18 +186,6 @@ where
                     .map_err(err)?
             }
             Mark::Circle | Mark::Cross | Mark::Square => {
-                chart
-                    .draw_series(s.points.iter().map(|p| {
-                        ErrorBar::new_vertical(
-                            p.x,
-                            p.y - p.y_err,
-                            p.y,
-                            p.y + p.y_err,
-                            color.stroke_width(2),
-                            10,
-                        )
-                    }))
-                    .map_err(err)?;
                 let mark = s.mark;
                 chart
                     .draw_series(
