@@ -11,7 +11,7 @@ use repro::models::edmd::observers::{
 };
 use repro::models::edmd::{Boundary, Config, WallKind};
 use repro::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
-use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
+use statrs::distribution::{ChiSquared, ContinuousCDF, Normal, StudentsT};
 
 const REPLICAS: u64 = 8;
 
@@ -86,14 +86,20 @@ fn a_elastic_maxwell_walls_give_equilibrium() {
 
     let normal = Normal::new(0.0, 1.0).unwrap();
     let edges = hist_runs[0].edges();
+    let nb = edges.len() - 1;
     for s in 0..2 {
+        // Bins folded about v = 0: a replica's histogram is shifted as a
+        // whole by its slowly relaxing x momentum, which makes the bins'
+        // errors strongly correlated (and the chi-squared sum too large for
+        // a correct engine); the shift is odd in v and cancels on folding.
         let mut z = Vec::new();
-        for k in 0..edges.len() - 1 {
-            let expected = normal.cdf(edges[k + 1]) - normal.cdf(edges[k]);
+        for k in 0..nb / 2 {
+            let mirror = nb - 1 - k;
+            let expected = 2.0 * (normal.cdf(edges[k + 1]) - normal.cdf(edges[k]));
             let mut f = MeanOfReplicas::new();
             for h in &hist_runs {
                 let total: u64 = h.counts[s].iter().sum::<u64>() + h.outside[s];
-                f.push(h.counts[s][k] as f64 / total as f64);
+                f.push((h.counts[s][k] + h.counts[s][mirror]) as f64 / total as f64);
             }
             z.push(z_of(f.estimate(), expected));
         }
@@ -112,8 +118,19 @@ fn assert_relative(what: &str, e: Estimate, reference: f64, tol: f64) {
     assert!(rel.abs() < tol, "{msg}");
 }
 
+/// The normal score of the t statistic `(value - reference) / stderr`: with
+/// the stderr from only `REPLICAS` replicas the statistic follows Student's
+/// t with `REPLICAS - 1` degrees of freedom, whose tails are much heavier
+/// than the normal's; mapping it through the CDFs makes the squares
+/// chi-squared, as `assert_chi2` assumes. (Summing raw t^2 fails a correct
+/// engine for about one seed in three.)
 fn z_of(e: Estimate, reference: f64) -> f64 {
-    (e.value - reference) / e.stderr
+    let t = (e.value - reference) / e.stderr;
+    let student = StudentsT::new(0.0, 1.0, (REPLICAS - 1) as f64).unwrap();
+    let normal = Normal::new(0.0, 1.0).unwrap();
+    // Through the smaller tail, so that large |t| keep their precision.
+    let tail = student.cdf(-t.abs());
+    -t.signum() * normal.inverse_cdf(tail)
 }
 
 /// (b) In the steady state the walls put in what the collisions dissipate:

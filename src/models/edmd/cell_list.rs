@@ -20,9 +20,24 @@ pub struct CellList {
     prev: Vec<u32>,
     /// The cell of each disc.
     pub cell_of: Vec<u32>,
+    /// Coordinates `(cx, cz)` of each cell (no integer division in the hot loop).
+    cell_coords: Vec<(u32, u32)>,
+    /// The 3 x 3 block around each cell, 9 entries a cell in the order
+    /// `(dz + 1) * 3 + (dx + 1)`, [`NONE`] past a wall.
+    blocks: Vec<[u32; 9]>,
 }
 
-const NONE: u32 = u32::MAX;
+/// An empty link, or a block entry past a wall.
+pub const NONE: u32 = u32::MAX;
+
+/// For each face a disc crosses (0 = -x, 1 = +x, 2 = -z, 3 = +z), the
+/// entries of the new cell's block that were not in the old cell's block:
+/// the far row or column. With at least 4 cells a periodic side (see
+/// [`CellList::new`]) they are always new cells.
+pub const FACE_ROW: [[usize; 3]; 4] = [[0, 3, 6], [2, 5, 8], [0, 1, 2], [6, 7, 8]];
+
+/// For each face, the block entry of the cell across it.
+pub const FACE_STEP: [usize; 4] = [3, 5, 1, 7];
 
 impl CellList {
     /// A grid of cells at least `diameter` wide, `min_width` wide where the
@@ -57,7 +72,7 @@ impl CellList {
         };
         let nx = cells(lx, true);
         let nz = cells(lz, periodic_z);
-        Self {
+        let mut grid = Self {
             nx,
             nz,
             wx: lx / nx as f64,
@@ -67,7 +82,28 @@ impl CellList {
             next: vec![NONE; n_discs],
             prev: vec![NONE; n_discs],
             cell_of: vec![NONE; n_discs],
+            cell_coords: Vec::with_capacity(nx * nz),
+            blocks: Vec::with_capacity(nx * nz),
+        };
+        for c in 0..nx * nz {
+            let (cx, cz) = (c % nx, c / nx);
+            grid.cell_coords.push((cx as u32, cz as u32));
+            let mut block = [NONE; 9];
+            for (k, entry) in block.iter_mut().enumerate() {
+                let (dx, dz) = (k as isize % 3 - 1, k as isize / 3 - 1);
+                if let Some(n) = grid.neighbour(cx, cz, dx, dz) {
+                    *entry = n as u32;
+                }
+            }
+            grid.blocks.push(block);
         }
+        grid
+    }
+
+    /// The 3 x 3 block of cells around cell `c` (see [`FACE_ROW`]).
+    #[inline]
+    pub fn block(&self, c: usize) -> &[u32; 9] {
+        &self.blocks[c]
     }
 
     /// The cell coordinates containing point `r` (clamped into the grid).
@@ -86,7 +122,8 @@ impl CellList {
     /// Coordinates of a cell index.
     #[inline]
     pub fn coords(&self, c: usize) -> (usize, usize) {
-        (c % self.nx, c / self.nx)
+        let (cx, cz) = self.cell_coords[c];
+        (cx as usize, cz as usize)
     }
 
     /// Adds disc `i` to cell `c`.
@@ -193,6 +230,21 @@ mod tests {
         assert_eq!(c.neighbour(0, 0, 0, -1), None);
         let p = CellList::new(10.0, 10.0, 1.0, 1.0, true, 0);
         assert_eq!(p.neighbour(0, 0, 0, -1), Some(p.index(0, 9)));
+    }
+
+    #[test]
+    fn blocks_and_face_rows() {
+        let c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 0);
+        let b = c.block(c.index(0, 0));
+        assert_eq!(b[4] as usize, c.index(0, 0));
+        assert_eq!(b[3] as usize, c.index(9, 0));
+        assert_eq!(b[0..3], [NONE; 3]);
+        // Crossing +x from (0, 5) into (1, 5): the new column is x = 2.
+        let new = c.block(c.index(1, 5));
+        let row: Vec<_> = FACE_ROW[1].iter().map(|&k| new[k] as usize).collect();
+        assert_eq!(row, vec![c.index(2, 4), c.index(2, 5), c.index(2, 6)]);
+        let old = c.block(c.index(0, 5));
+        assert!(row.iter().all(|r| !old.contains(&(*r as u32))));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! crossing), re-predicts, and reports to the observers. Snapshots for the
 //! observers are synchronisation points where every disc is advanced.
 
-use super::cell_list::CellList;
+use super::cell_list::{self, CellList, FACE_ROW, FACE_STEP};
 use super::event_queue::{Event, EventQueue, Kind};
 use super::observers::{Observer, PairCollision, WallHit};
 use super::predict::{exit_time, minimum_image, pair_time};
@@ -72,7 +72,8 @@ pub struct EventCounts {
     pub wall_events: u64,
     /// Cell crossings.
     pub cell_events: u64,
-    /// Stale events popped and discarded.
+    /// Collisions found stale (the partner changed) when due: the disc
+    /// predicted again.
     pub stale_events: u64,
     /// Pair events found receding at their time (round-off), not collided.
     pub receding_pairs: u64,
@@ -120,21 +121,10 @@ pub const COLLAPSE_DT: f64 = 1e-10;
 pub const COLLAPSE_COUNT: u32 = 10_000;
 /// Simulated time between time rebases (units of d / v).
 const REBASE_INTERVAL: f64 = 1000.0;
-/// Stale events per disc in the queue before it is rebuilt.
-const MAX_QUEUE_PER_DISC: usize = 8;
 
 /// Default minimum cell width, in diameters (chosen by `repro bench edmd
 /// --cell-size`: wider cells mean fewer crossings but more pair tests).
 pub const DEFAULT_CELL_SIZE: f64 = 1.0;
-
-/// What a popped event is worth.
-enum Validity {
-    Valid,
-    /// Its disc changed since: a newer prediction of it is queued.
-    Superseded,
-    /// Its partner changed: the disc must predict again.
-    PartnerChanged,
-}
 
 /// When a run stops.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -151,6 +141,9 @@ pub struct Edmd {
     discs: Vec<Disc>,
     cells: CellList,
     queue: EventQueue,
+    /// Each disc's earliest collision found by its last scan (kept across
+    /// cell crossings, see [`Edmd::predict_after_crossing`]).
+    best_pair: Vec<Event>,
     /// Time since the last rebase.
     time: f64,
     /// Absolute time of the last rebase.
@@ -175,12 +168,14 @@ impl Edmd {
             discs.len(),
         );
         let v2 = discs.iter().map(Disc::speed2).fold(0.0, f64::max);
+        let n = discs.len();
         let time_scale = cfg.diameter / v2.sqrt().max(1e-300);
         let mut sim = Self {
             cfg,
             discs,
             cells,
-            queue: EventQueue::new(),
+            queue: EventQueue::new(n),
+            best_pair: vec![Event::NONE; n],
             time: 0.0,
             origin: 0.0,
             rng,
@@ -287,15 +282,15 @@ impl Edmd {
     }
 
     /// The earliest wall or cell-crossing event of disc `i`.
-    fn boundary_event(&self, i: usize) -> Option<(f64, Kind)> {
+    fn boundary_event(&self, i: usize) -> Event {
         let d = &self.discs[i];
         let r = d.r;
         let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
         let (wx, wz) = (self.cells.wx, self.cells.wz);
-        let mut best: Option<(f64, Kind)> = None;
-        let mut consider = |t: f64, k: Kind| {
-            if best.is_none_or(|(bt, _)| t < bt) {
-                best = Some((t, k));
+        let mut best = Event::NONE;
+        let mut consider = |t: f64, kind: Kind| {
+            if t < best.t {
+                best = Event { t, kind };
             }
         };
         // The faces of the disc's cell. Round-off may leave the disc a hair
@@ -331,74 +326,100 @@ impl Edmd {
         best
     }
 
-    /// Predicts disc `i`'s next event, the earliest of its wall, cell and
-    /// pair events (partners in the 3 x 3 block of cells, except `skip`),
-    /// and queues that one only. The queue then holds about one event per
-    /// disc; an event found stale because its partner changed makes its
-    /// disc predict again ([`Edmd::run`]), so nothing is missed: any other
-    /// candidate was later, and a partner that changed predicted afresh.
-    fn predict(&mut self, i: usize, skip: Option<usize>) {
-        let mut best = self.boundary_event(i);
-        let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
-        let di = self.discs[i];
+    /// Lowers `best` to the earliest collision of disc `i` with a disc of
+    /// the listed cells (block entries; [`cell_list::NONE`] is skipped),
+    /// except `skip`.
+    fn scan_cells(
+        &self,
+        i: usize,
+        cells: impl Iterator<Item = u32>,
+        skip: Option<usize>,
+        best: &mut Event,
+    ) {
+        let di = &self.discs[i];
         let dd = self.cfg.diameter;
         let (lx, lz) = (self.cfg.lx, self.cfg.lz);
         let periodic_z = self.cells.periodic_z;
-        for dz in -1..=1isize {
-            for dx in -1..=1isize {
-                let Some(c) = self.cells.neighbour(cx, cz, dx, dz) else {
-                    continue;
-                };
-                let (cells, discs) = (&self.cells, &self.discs);
-                cells.for_each_in(c, |j| {
-                    if j == i || Some(j) == skip {
-                        return;
-                    }
-                    let dj = &discs[j];
-                    // Project j to i's local time.
-                    let rj = dj.position_at(di.t);
-                    let mut r = [minimum_image(di.r[0] - rj[0], lx), di.r[1] - rj[1]];
-                    if periodic_z {
-                        r[1] = minimum_image(r[1], lz);
-                    }
-                    let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
-                    if let Some(t) = pair_time(r, v, dd)
-                        && best.is_none_or(|(bt, _)| di.t + t < bt)
-                    {
-                        best = Some((
-                            di.t + t,
-                            Kind::Pair {
-                                j: j as u32,
-                                epoch_j: dj.epoch,
-                            },
-                        ));
-                    }
-                });
+        for c in cells {
+            if c == cell_list::NONE {
+                continue;
             }
-        }
-        if let Some((t, kind)) = best {
-            self.queue.push(Event {
-                t: t.max(self.time),
-                i: i as u32,
-                epoch_i: di.epoch,
-                kind,
+            self.cells.for_each_in(c as usize, |j| {
+                if j == i || Some(j) == skip {
+                    return;
+                }
+                let dj = &self.discs[j];
+                // Project j to i's local time.
+                let rj = dj.position_at(di.t);
+                let mut r = [minimum_image(di.r[0] - rj[0], lx), di.r[1] - rj[1]];
+                if periodic_z {
+                    r[1] = minimum_image(r[1], lz);
+                }
+                let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
+                if let Some(t) = pair_time(r, v, dd)
+                    && di.t + t < best.t
+                {
+                    *best = Event {
+                        t: di.t + t,
+                        kind: Kind::Pair {
+                            j: j as u32,
+                            epoch_j: dj.epoch,
+                        },
+                    };
+                }
             });
         }
     }
 
-    /// Whether an event still holds: its disc has not changed since the
-    /// prediction (else a newer prediction of it is queued) and neither has
-    /// its partner. A disc whose partner changed must predict again.
-    fn validity(&self, e: &Event) -> Validity {
-        if self.discs[e.i as usize].epoch != e.epoch_i {
-            return Validity::Superseded;
+    /// Queues the earlier of disc `i`'s stored best collision and its
+    /// boundary event.
+    fn schedule(&mut self, i: usize) {
+        let pair = self.best_pair[i];
+        let boundary = self.boundary_event(i);
+        let mut e = if pair.t <= boundary.t { pair } else { boundary };
+        e.t = e.t.max(self.time);
+        self.queue.set(i, e);
+    }
+
+    /// Predicts disc `i`'s next event from scratch: the earliest of its
+    /// wall, cell and pair events (partners in the 3 x 3 block of cells,
+    /// except `skip`). Only that one is queued, in `i`'s slot, and the best
+    /// collision is kept for [`Edmd::predict_after_crossing`]. A popped
+    /// collision whose partner changed since makes its disc predict again
+    /// ([`Edmd::run`]), so nothing is missed: any other candidate was later,
+    /// and a partner that changed predicted afresh, `i` included.
+    fn predict(&mut self, i: usize, skip: Option<usize>) {
+        let mut best = Event::NONE;
+        let c = self.cells.cell_of[i] as usize;
+        let block = *self.cells.block(c);
+        self.scan_cells(i, block.into_iter(), skip, &mut best);
+        self.best_pair[i] = best;
+        self.schedule(i);
+    }
+
+    /// Predicts after disc `i` crossed `face` into a new cell: its velocity
+    /// is unchanged, so its stored best collision still holds if the
+    /// partner has not changed, and only the row of cells new to its block
+    /// need a scan (DynamO's cell-transition rule). Else from scratch.
+    fn predict_after_crossing(&mut self, i: usize, face: u8) {
+        let mut best = self.best_pair[i];
+        if let Kind::Pair { j, epoch_j } = best.kind
+            && self.discs[j as usize].epoch != epoch_j
+        {
+            self.predict(i, None);
+            return;
         }
-        match e.kind {
-            Kind::Pair { j, epoch_j } if self.discs[j as usize].epoch != epoch_j => {
-                Validity::PartnerChanged
-            }
-            _ => Validity::Valid,
-        }
+        let block = *self.cells.block(self.cells.cell_of[i] as usize);
+        let row = FACE_ROW[face as usize].map(|k| block[k]);
+        self.scan_cells(i, row.into_iter(), None, &mut best);
+        self.best_pair[i] = best;
+        self.schedule(i);
+    }
+
+    /// Whether a collision still holds: its partner has not changed since
+    /// the prediction. (The slot's own disc has: any change re-predicts it.)
+    fn partner_changed(&self, e: &Event) -> bool {
+        matches!(e.kind, Kind::Pair { j, epoch_j } if self.discs[j as usize].epoch != epoch_j)
     }
 
     /// Runs until `stop`, reporting to `obs`. Samples at the observer's
@@ -412,49 +433,38 @@ impl Edmd {
         };
         let mut end = end;
         while self.counts.collisions < max_collisions {
-            let Some(t_next) = self.queue.peek_time() else {
+            let Some((i, e)) = self.queue.peek() else {
                 return Err(EngineError::NoEvents);
             };
-            if self.next_sample <= t_next.min(end) {
+            if self.next_sample <= e.t.min(end) {
                 self.time = self.next_sample;
                 self.synchronise();
                 obs.sample(self);
                 self.next_sample += interval.unwrap_or(f64::INFINITY);
                 continue;
             }
-            if t_next > end {
+            if e.t > end {
                 self.time = end;
                 break;
             }
-            if self.time > REBASE_INTERVAL * self.time_scale
-                || self.queue.len() > MAX_QUEUE_PER_DISC * self.discs.len() + 1024
-            {
+            if self.time > REBASE_INTERVAL * self.time_scale {
                 let shift = self.time;
                 self.rebase();
                 end -= shift;
                 continue;
             }
-            let e = self.queue.pop().expect("peeked");
-            match self.validity(&e) {
-                Validity::Valid => {}
-                Validity::Superseded => {
-                    self.counts.stale_events += 1;
-                    continue;
-                }
-                Validity::PartnerChanged => {
-                    self.counts.stale_events += 1;
-                    self.time = e.t;
-                    let i = e.i as usize;
-                    self.discs[i].advance(e.t);
-                    self.predict(i, None);
-                    continue;
-                }
-            }
             self.time = e.t;
+            if self.partner_changed(&e) {
+                self.counts.stale_events += 1;
+                self.discs[i].advance(e.t);
+                self.predict(i, None);
+                continue;
+            }
             match e.kind {
-                Kind::Pair { j, .. } => self.pair_event(e.i as usize, j as usize, obs)?,
-                Kind::Wall(w) => self.wall_event(e.i as usize, w, obs),
-                Kind::Cell(face) => self.cell_event(e.i as usize, face),
+                Kind::Pair { j, .. } => self.pair_event(i, j as usize, obs)?,
+                Kind::Wall(w) => self.wall_event(i, w, obs),
+                Kind::Cell(face) => self.cell_event(i, face),
+                Kind::None => unreachable!("peek never returns an empty slot"),
             }
         }
         Ok(())
@@ -481,9 +491,10 @@ impl Edmd {
         // the last bit for grazing pairs and re-predict the pair forever.
         let rg = r[0] * g[0] + r[1] * g[1];
         if rg >= 0.0 {
-            // Receding after round-off: not a collision; the pair is not
-            // re-predicted (pair_time would also call it receding).
+            // Receding after round-off: not a collision. Disc i predicts
+            // again without j (pair_time would also call the pair receding).
             self.counts.receding_pairs += 1;
+            self.predict(i, Some(j));
             return Ok(());
         }
         let dist = r[0].hypot(r[1]);
@@ -574,17 +585,15 @@ impl Edmd {
     fn cell_event(&mut self, i: usize, face: u8) {
         let t = self.time;
         self.discs[i].advance(t);
-        let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
         let (dx, dz) = match face {
             0 => (-1, 0),
             1 => (1, 0),
             2 => (0, -1),
             _ => (0, 1),
         };
-        let c = self
-            .cells
-            .neighbour(cx, cz, dx, dz)
-            .expect("no cell crossing into a wall");
+        let c = self.cells.block(self.cells.cell_of[i] as usize)[FACE_STEP[face as usize]];
+        assert!(c != cell_list::NONE, "no cell crossing into a wall");
+        let c = c as usize;
         // Keep coordinates within one period: wrap exactly when the crossing
         // wraps the cell index.
         let (ncx, ncz) = self.cells.coords(c);
@@ -601,6 +610,6 @@ impl Edmd {
         }
         self.cells.relocate(i, c);
         self.counts.cell_events += 1;
-        self.predict(i, None);
+        self.predict_after_crossing(i, face);
     }
 }
