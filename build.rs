@@ -1,15 +1,88 @@
-//! Records the git commit for the summaries' `code_version`.
+//! Records the code version for summaries, partial results and the cache:
+//! the git commit (`REPRO_GIT_COMMIT`, with `-dirty` when a build input
+//! differs from it) and a hash of the build inputs themselves
+//! (`REPRO_SOURCE_HASH`), which tells apart two builds of one commit whose
+//! working trees differ, and does not change when a commit touches no build
+//! input.
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn main() {
-    let commit = Command::new("git")
-        .args(["rev-parse", "--short=12", "HEAD"])
+#[allow(dead_code)]
+#[path = "src/fingerprint.rs"]
+mod fingerprint;
+
+/// Everything that goes into the binary: the crate's sources (fonts
+/// included), its manifest and lock file, the build script and the compiler
+/// flags of `.cargo/config.toml`.
+const INPUTS: &[&str] = &[
+    "src",
+    "build.rs",
+    "Cargo.toml",
+    "Cargo.lock",
+    ".cargo/config.toml",
+];
+
+fn files_below(path: &Path, out: &mut Vec<PathBuf>) {
+    if path.is_dir() {
+        let mut entries: Vec<PathBuf> = std::fs::read_dir(path)
+            .unwrap_or_else(|e| panic!("reading {}: {e}", path.display()))
+            .map(|e| e.expect("directory entry").path())
+            .collect();
+        entries.sort();
+        for e in entries {
+            files_below(&e, out);
+        }
+    } else if path.is_file() {
+        out.push(path.to_path_buf());
+    }
+}
+
+fn git(args: &[&str]) -> Option<String> {
+    Command::new("git")
+        .args(args)
         .output()
         .ok()
         .filter(|o| o.status.success())
         .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-        .unwrap_or_else(|| "unknown".into());
-    println!("cargo:rustc-env=REPRO_GIT_COMMIT={commit}");
-    println!("cargo:rerun-if-changed=.git/HEAD");
-    println!("cargo:rerun-if-changed=.git/refs/heads");
+}
+
+fn main() {
+    let mut files = Vec::new();
+    for input in INPUTS {
+        files_below(Path::new(input), &mut files);
+        println!("cargo:rerun-if-changed={input}");
+    }
+    let hash = files
+        .iter()
+        .fold(fingerprint::Fingerprint::new(), |h, f| {
+            let bytes = std::fs::read(f).unwrap_or_else(|e| panic!("reading {}: {e}", f.display()));
+            h.field(f.to_string_lossy().as_bytes()).field(&bytes)
+        })
+        .hex();
+    println!("cargo:rustc-env=REPRO_SOURCE_HASH={hash}");
+
+    let commit = git(&["rev-parse", "--short=12", "HEAD"]).map(|c| {
+        let mut status = vec!["status", "--porcelain", "--untracked-files=all", "--"];
+        status.extend(INPUTS);
+        match git(&status) {
+            Some(s) if s.is_empty() => c,
+            _ => format!("{c}-dirty"),
+        }
+    });
+    println!(
+        "cargo:rustc-env=REPRO_GIT_COMMIT={}",
+        commit.unwrap_or_else(|| "unknown".into())
+    );
+    // The commit moves without a build input changing: watch HEAD and the
+    // branch refs where git keeps them (in a worktree, `.git` is a file).
+    let head = git(&["rev-parse", "--git-path", "HEAD"]);
+    let common = git(&["rev-parse", "--git-common-dir"]);
+    let refs = common
+        .iter()
+        .flat_map(|c| [format!("{c}/refs/heads"), format!("{c}/packed-refs")]);
+    for p in head.into_iter().chain(refs) {
+        if Path::new(&p).exists() {
+            println!("cargo:rerun-if-changed={p}");
+        }
+    }
 }

@@ -5,12 +5,17 @@
 //! (estimates with standard errors), [`scene`] (validated scene files),
 //! [`targets`] (one file a figure, registered in [`registry`]), [`output`]
 //! (summaries and figure data), [`render`] (plots), [`golden`] and
-//! [`report`] (snapshot comparison and the literate report).
+//! [`report`] (snapshot comparison and the literate report); [`partial`]
+//! (sharded replicas and their merging) and [`cache`] (skipping up-to-date
+//! targets), both keyed with [`fingerprint`].
 
 pub mod bench;
+pub mod cache;
+pub mod fingerprint;
 pub mod golden;
 pub mod models;
 pub mod output;
+pub mod partial;
 pub mod registry;
 pub mod render;
 pub mod report;

@@ -4,9 +4,10 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use repro::golden;
-use repro::output::write_atomic;
 use repro::registry::{self, RunContext, TARGETS, Target};
 use repro::scene::{self, Quality};
+use repro::{cache, partial};
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -29,8 +30,11 @@ struct Cli {
 enum Command {
     /// List the registered targets with their rough cost at each quality.
     List,
-    /// Run targets and write <id>.{png,svg,csv,summary.yaml}.
+    /// Run targets and write <id>.{png,svg,csv,summary.yaml}, or with
+    /// --replicas/--shard the partial results of some replicas.
     Run(RunArgs),
+    /// Merge partial results into the outputs a single run writes.
+    Merge(MergeArgs),
     /// Recompute targets at quick quality and compare with golden/<id>.snap (Markdown table).
     Diff(DiffArgs),
     /// Rewrite the generated parts of paper/REPRODUCTION.md from figures/*.summary.yaml.
@@ -55,6 +59,27 @@ struct RunArgs {
     /// Worker threads [default: all cores]; results do not depend on it.
     #[arg(long)]
     jobs: Option<usize>,
+    /// Rebuild even when the outputs are up to date (same scene, quality and code).
+    #[arg(long)]
+    force: bool,
+    /// Compute only these replicas (A..B, end exclusive) and write partial
+    /// results <id>.partial-<A>-<B>.json to --out, for `repro merge`.
+    #[arg(long, value_parser = partial::parse_range, requires = "out")]
+    replicas: Option<Range<u64>>,
+    /// Compute shard K (from 0) of M of the replicas (of --replicas, if
+    /// given) and write partial results to --out.
+    #[arg(long, value_parser = partial::parse_shard, requires = "out")]
+    shard: Option<(u64, u64)>,
+}
+
+#[derive(Args)]
+struct MergeArgs {
+    /// Partial-results files, or directories holding them.
+    #[arg(required = true)]
+    partials: Vec<PathBuf>,
+    /// Output directory [default: <root>/figures].
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -130,6 +155,7 @@ fn dispatch(cli: &Cli) -> Result<ExitCode> {
     match &cli.command {
         Command::List => list(&cli.root),
         Command::Run(a) => run(&cli.root, a),
+        Command::Merge(a) => merge(&cli.root, a),
         Command::Diff(a) => diff(&cli.root, a),
         Command::Report(a) => {
             let figures = a
@@ -197,17 +223,21 @@ fn progress_bar(id: &str) -> ProgressBar {
     pb
 }
 
-fn run_target(root: &Path, t: &Target, quality: Quality) -> Result<registry::TargetOutput> {
+fn context(root: &Path, t: &Target, quality: Quality, progress: ProgressBar) -> Result<RunContext> {
     let scene_file = registry::scene_path(root, t.id);
     let scene_text = scene::read(&scene_file)?;
-    let progress = progress_bar(t.id);
-    let out = (t.run)(&RunContext {
+    Ok(RunContext {
         scene_file,
         scene_text,
         quality,
-        progress: progress.clone(),
-    });
-    progress.finish_and_clear();
+        progress,
+    })
+}
+
+fn run_target(root: &Path, t: &Target, quality: Quality) -> Result<registry::TargetOutput> {
+    let ctx = context(root, t, quality, progress_bar(t.id))?;
+    let out = t.run(&ctx);
+    ctx.progress.finish_and_clear();
     out
 }
 
@@ -216,24 +246,67 @@ fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     let targets = selected(&a.ids, a.all)?;
     let out = a.out.clone().unwrap_or_else(|| root.join("figures"));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let threads = rayon::current_num_threads();
     for t in targets {
         let start = Instant::now();
-        let result = run_target(root, t, a.quality)?;
-        let base = |ext: &str| out.join(format!("{}.{ext}", t.id));
-        repro::render::png(&result.figure, &base("png"))?;
-        write_atomic(&base("svg"), repro::render::svg(&result.figure)?.as_bytes())?;
-        write_atomic(&base("csv"), &result.figure.to_csv()?)?;
-        write_atomic(
-            &base("summary.yaml"),
-            serde_yaml_ng::to_string(&result.summary)?.as_bytes(),
-        )?;
+        let ctx = context(root, t, a.quality, progress_bar(t.id))?;
+        let set = (t.replicas)(&ctx)?;
+        if a.replicas.is_some() || a.shard.is_some() {
+            let range = partial::select(t.id, a.quality, set.count, a.replicas.clone(), a.shard)?;
+            let path = partial::compute(t, &ctx, range.clone(), &out)?;
+            ctx.progress.finish_and_clear();
+            eprintln!(
+                "{}: replicas {}..{} of {} at {} quality in {:.1} s on {threads} threads -> {}",
+                t.id,
+                range.start,
+                range.end,
+                set.count,
+                a.quality,
+                start.elapsed().as_secs_f64(),
+                path.display()
+            );
+            continue;
+        }
+        let stamp = cache::Stamp::new(t.id, a.quality, set.seed, &ctx.scene_text);
+        if !a.force && cache::up_to_date(&out, &stamp) {
+            eprintln!(
+                "{}: up to date (hash {}), skipped; --force rebuilds",
+                t.id, stamp.key
+            );
+            continue;
+        }
+        let result = t.run(&ctx);
+        ctx.progress.finish_and_clear();
+        cache::write(&out, &result?, &stamp)?;
         eprintln!(
-            "{}: {} quality in {:.1} s on {} threads -> {}",
+            "{}: {} quality in {:.1} s on {threads} threads -> {}",
             t.id,
             a.quality,
             start.elapsed().as_secs_f64(),
-            rayon::current_num_threads(),
-            base("{png,svg,csv,summary.yaml}").display()
+            out.join(format!("{}.{{png,svg,csv,summary.yaml}}", t.id))
+                .display()
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn merge(root: &Path, a: &MergeArgs) -> Result<ExitCode> {
+    let out = a.out.clone().unwrap_or_else(|| root.join("figures"));
+    let merged = partial::merge(partial::read_all(&a.partials)?)?;
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    for m in merged {
+        let t = m.target;
+        let set = (t.replicas)(&m.context)?;
+        let result = t.aggregate(&m.context, &m.records)?;
+        let stamp = cache::Stamp::new(t.id, m.context.quality, set.seed, &m.context.scene_text);
+        cache::write(&out, &result, &stamp)?;
+        eprintln!(
+            "{}: merged {} replicas at {} quality -> {}",
+            t.id,
+            set.count,
+            m.context.quality,
+            out.join(format!("{}.{{png,svg,csv,summary.yaml}}", t.id))
+                .display()
         );
     }
     Ok(ExitCode::SUCCESS)

@@ -8,7 +8,7 @@ use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::QStats;
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
-use crate::registry::{Cost, RunContext, Target, TargetOutput};
+use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_positive,
 };
@@ -16,16 +16,45 @@ use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
 use anyhow::Result;
 use rayon::prelude::*;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::path::Path;
 
-/// The registry entry.
+/// The registry entry. A replica index stands for one run of every heating
+/// case.
 pub const TARGET: Target = Target {
     id: "fig3",
     description: "gamma(q) for all discs and wall-to-wall flights, P(l | q) (event-driven)",
-    run,
+    replicas: |ctx| {
+        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
+        registry::replica_set(ctx)
+    },
+    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
+    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,
 };
+
+/// The sums of one run's [`QStats`] that the estimates need.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Sums {
+    all: [Vec<[f64; 2]>; 2],
+    wall_to_wall: [Vec<[f64; 2]>; 2],
+    l_hist: Vec<Vec<f64>>,
+}
+
+impl From<QStats> for Sums {
+    fn from(q: QStats) -> Self {
+        Self {
+            all: q.all,
+            wall_to_wall: q.wall_to_wall,
+            l_hist: q.l_hist,
+        }
+    }
+}
+
+/// One replica index's record: the sums of each heating case.
+type Record = Vec<Sums>;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -96,7 +125,7 @@ fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneE
     })
 }
 
-fn gamma_of(stats: &[QStats], pick: impl Fn(&QStats) -> [[f64; 2]; 2]) -> Estimate {
+fn gamma_of(stats: &[&Sums], pick: impl Fn(&Sums) -> [[f64; 2]; 2]) -> Estimate {
     let mut e = RatioOfReplicaMeans::new();
     for s in stats {
         let [a, b] = pick(s);
@@ -105,20 +134,21 @@ fn gamma_of(stats: &[QStats], pick: impl Fn(&QStats) -> [[f64; 2]; 2]) -> Estima
     e.estimate()
 }
 
-fn run(ctx: &RunContext) -> Result<TargetOutput> {
+fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
     let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
     let set = scene.quality.get(ctx.quality);
     let ratios = &scene.physics.energy_ratios;
     let n = 2 * scene.system.n_per_species as usize;
     let (warm, sample) = set.collisions(n as f64);
-    let jobs: Vec<(usize, u64)> = (0..ratios.len())
-        .flat_map(|c| (0..set.replicas).map(move |r| (c, r)))
+    let jobs: Vec<(usize, u64)> = replicas
+        .clone()
+        .flat_map(|r| (0..ratios.len()).map(move |c| (c, r)))
         .collect();
     ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
     let q = &scene.q;
-    let results: Vec<QStats> = jobs
+    let results: Vec<Sums> = jobs
         .par_iter()
-        .map(|&(c, r)| -> Result<QStats> {
+        .map(|&(c, r)| -> Result<Sums> {
             let cfg = scene.system.config(&scene.physics, scene.wall, ratios[c]);
             let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[c as u64, r]), warm)?;
             ctx.progress.inc(warm);
@@ -132,11 +162,23 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             );
             sim.run(Stop::Collisions(sample), &mut obs)?;
             ctx.progress.inc(sample);
-            Ok(obs)
+            Ok(obs.into())
         })
         .collect::<Result<_>>()?;
-    let reps = set.replicas as usize;
-    let case = |c: usize| &results[c * reps..(c + 1) * reps];
+    Ok(registry::by_replica(
+        &results,
+        (replicas.end - replicas.start) as usize,
+    ))
+}
+
+fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let ratios = &scene.physics.energy_ratios;
+    let q = &scene.q;
+    let cases: Vec<Vec<&Sums>> = (0..ratios.len())
+        .map(|c| records.iter().map(|r| &r[c]).collect())
+        .collect();
+    let case = |c: usize| cases[c].as_slice();
     let [lo, hi] = q.plateau;
 
     let mut stats = Vec::new();
@@ -157,7 +199,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
         });
         // Paired difference: both come from the same replicas.
         let mut diff = MeanOfReplicas::new();
-        for s in runs {
+        for &s in runs {
             let g = |sums: &[Vec<[f64; 2]>; 2]| {
                 let (a, b) = (
                     QStats::pooled(sums, 0, lo, hi),
@@ -229,7 +271,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
     let mut l_series = Vec::new();
     let mut l_top: f64 = 0.0;
     for k in 0..q.l_ranges.len() - 1 {
-        let nb = results[0].l_hist[k].len();
+        let nb = case(lc)[0].l_hist[k].len();
         let total: f64 = case(lc)
             .iter()
             .map(|s| s.l_hist[k].iter().sum::<f64>())

@@ -3,10 +3,10 @@
 //! larger 2N that separates the finite-size drift (PHYSICS.md, models 2-3).
 
 use crate::models::mixture;
-use crate::models::random_collision::{EnergyAverages, PairSelection, RandomCollisionModel};
+use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
 use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
-use crate::registry::{Cost, RunContext, Target, TargetOutput};
+use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
     check_positive,
@@ -15,16 +15,34 @@ use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use anyhow::Result;
 use rayon::prelude::*;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::path::Path;
 
-/// The registry entry.
+/// The registry entry. A replica index `r` stands for every model-2 run
+/// (size, case, point, `r`) and every model-3 Monte Carlo run (case, point,
+/// `r`): shards split the replica index, so each costs the same.
 pub const TARGET: Target = Target {
     id: "fig4",
     description: "gamma vs q_avg: random-collision model (symbols) and stochastic model (curves)",
-    run,
+    replicas: |ctx| {
+        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
+        registry::replica_set(ctx)
+    },
+    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
+    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,
 };
+
+/// The sufficient statistics of one replica index: mean energies `[a, b]`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Record {
+    /// Model 2, one entry per (size, case, point), in that nesting order.
+    model2: Vec<[f64; 2]>,
+    /// Model-3 Monte Carlo, one entry per (case, Monte Carlo point).
+    monte_carlo: Vec<[f64; 2]>,
+}
 
 /// Mean of cos^2 of the impact angle for b ~ U(-1, 1): the factor between
 /// q_avg and the effective collision number in the large-N closure.
@@ -234,12 +252,13 @@ impl Job {
     }
 }
 
-fn jobs(scene: &Scene, s: &Settings) -> Vec<Job> {
+/// The model-2 runs of the replicas in `replicas`, replica by replica.
+fn jobs(scene: &Scene, replicas: Range<u64>) -> Vec<Job> {
     let mut jobs = Vec::new();
-    for size in 0..2 {
-        for case in 0..scene.physics.energy_ratios.len() {
-            for point in 0..scene.model2.q_avg.len() {
-                for replica in 0..s.replicas {
+    for replica in replicas {
+        for size in 0..2 {
+            for case in 0..scene.physics.energy_ratios.len() {
+                for point in 0..scene.model2.q_avg.len() {
                     jobs.push(Job {
                         size,
                         case,
@@ -262,7 +281,7 @@ fn mc_warmup_sweeps(q: f64) -> u64 {
 fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
     let scene: Scene = scene::parse(text, path)?;
     let s = scene.quality.get(quality);
-    let collisions: u64 = jobs(&scene, s)
+    let collisions: u64 = jobs(&scene, 0..s.replicas)
         .iter()
         .map(|j| j.collisions(&scene, s))
         .sum();
@@ -279,11 +298,11 @@ fn q_tag(q: f64) -> String {
     format!("q_{q}")
 }
 
-/// gamma of model 2 from the replica averages of one (size, case, point).
-fn gamma_of(replicas: &[EnergyAverages]) -> Estimate {
+/// gamma from the replicas' mean energies, pushed in replica order.
+fn gamma_of<'a>(replicas: impl Iterator<Item = &'a [f64; 2]>) -> Estimate {
     let mut est = RatioOfReplicaMeans::new();
-    for r in replicas {
-        est.push(r.mean_energy[mixture::A], r.mean_energy[mixture::B]);
+    for e in replicas {
+        est.push(e[mixture::A], e[mixture::B]);
     }
     est.estimate()
 }
@@ -307,19 +326,17 @@ fn exact_points(xs: &[f64], f: impl Fn(f64) -> f64) -> Vec<Point> {
 /// The paper's symbols for the three heating cases (Fig. 4 caption).
 const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
 
-fn run(ctx: &RunContext) -> Result<TargetOutput> {
+fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
     let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
     let set = scene.quality.get(ctx.quality);
     let ratios = &scene.physics.energy_ratios;
-    let qs = &scene.model2.q_avg;
     let n_mc = scene.model2.n_total;
+    let n_mc_points = scene.model3.monte_carlo_q_avg.len();
 
-    let jobs = jobs(&scene, set);
-    let mc_jobs: Vec<(usize, usize, u64)> = (0..ratios.len())
-        .flat_map(|c| {
-            (0..scene.model3.monte_carlo_q_avg.len())
-                .flat_map(move |k| (0..set.replicas).map(move |r| (c, k, r)))
-        })
+    let jobs = jobs(&scene, replicas.clone());
+    let mc_jobs: Vec<(usize, usize, u64)> = replicas
+        .clone()
+        .flat_map(|r| (0..ratios.len()).flat_map(move |c| (0..n_mc_points).map(move |k| (c, k, r))))
         .collect();
     let mc_events = |k: usize| {
         let q = scene.model3.monte_carlo_q_avg[k];
@@ -331,7 +348,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
 
     // Model 2: replicas in parallel; each has its own seed and results are
     // collected in job order, so the numbers do not depend on the threads.
-    let results: Vec<EnergyAverages> = jobs
+    let results: Vec<[f64; 2]> = jobs
         .par_iter()
         .map(|j| {
             let (warm, samples) = j.steps(&scene, set);
@@ -341,7 +358,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             );
             let out = j.model(&scene).run(warm, samples, &mut rng);
             ctx.progress.inc(out.collisions);
-            out
+            out.mean_energy
         })
         .collect();
     let mc_results: Vec<[f64; 2]> = mc_jobs
@@ -362,11 +379,25 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             e
         })
         .collect();
+    let n = (replicas.end - replicas.start) as usize;
+    Ok(registry::by_replica(&results, n)
+        .into_iter()
+        .zip(registry::by_replica(&mc_results, n))
+        .map(|(model2, monte_carlo)| Record {
+            model2,
+            monte_carlo,
+        })
+        .collect())
+}
 
-    let reps = set.replicas as usize;
+fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let ratios = &scene.physics.energy_ratios;
+    let qs = &scene.model2.q_avg;
+    let n_mc_points = scene.model3.monte_carlo_q_avg.len();
     let gamma2 = |size: usize, case: usize, point: usize| {
-        let start = ((size * ratios.len() + case) * qs.len() + point) * reps;
-        gamma_of(&results[start..start + reps])
+        let at = (size * ratios.len() + case) * qs.len() + point;
+        gamma_of(records.iter().map(|r| &r.model2[at]))
     };
 
     let mut stats = Vec::new();
@@ -426,15 +457,10 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
             ));
         }
         for (k, &q) in scene.model3.monte_carlo_q_avg.iter().enumerate() {
-            let mut est = RatioOfReplicaMeans::new();
-            for (idx, &(cc, kk, _)) in mc_jobs.iter().enumerate() {
-                if cc == c && kk == k {
-                    est.push(mc_results[idx][mixture::A], mc_results[idx][mixture::B]);
-                }
-            }
+            let at = c * n_mc_points + k;
             stats.push(Statistic::new(
                 format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                est.estimate(),
+                gamma_of(records.iter().map(|rec| &rec.monte_carlo[at])),
             ));
         }
     }

@@ -6,7 +6,7 @@ use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::Profile;
 use crate::models::edmd::{Boundary, Config, Edmd, WallKind, init};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
-use crate::registry::{Cost, RunContext, Target, TargetOutput};
+use crate::registry::{self, Cost, ReplicaSet, RunContext, Target, TargetOutput};
 use crate::scene::{
     self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
     check_positive,
@@ -15,22 +15,28 @@ use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use anyhow::Result;
 use rayon::prelude::*;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::path::Path;
 
-/// Fig. 1: the 48 x 32 box.
+/// Fig. 1: the 48 x 32 box. A replica index stands for one run of every
+/// (wall form, heating case).
 pub const FIG1: Target = Target {
     id: "fig1",
     description: "gamma(z) and n_a/n_b(z), 48 x 32 box, 200 discs (event-driven)",
-    run: |ctx| run(ctx, "fig1"),
+    replicas: |ctx| replicas(ctx, "fig1"),
+    simulate: |ctx, range| registry::encode(simulate(ctx, range, "fig1")?),
+    finish: |ctx, records| finish(ctx, &registry::decode(records)?, "fig1"),
     cost: |text, path, q| cost(text, path, q, "fig1"),
 };
 
-/// Fig. 2: the 48 x 64 box.
+/// Fig. 2: the 48 x 64 box, replicas as in Fig. 1.
 pub const FIG2: Target = Target {
     id: "fig2",
     description: "gamma(z) and n_a/n_b(z), 48 x 64 box, 400 discs (event-driven)",
-    run: |ctx| run(ctx, "fig2"),
+    replicas: |ctx| replicas(ctx, "fig2"),
+    simulate: |ctx, range| registry::encode(simulate(ctx, range, "fig2")?),
+    finish: |ctx, records| finish(ctx, &registry::decode(records)?, "fig2"),
     cost: |text, path, q| cost(text, path, q, "fig2"),
 };
 
@@ -216,6 +222,29 @@ fn cost(text: &str, path: &Path, quality: scene::Quality, id: &str) -> Result<Co
     })
 }
 
+/// The sums of one run's profile that the estimates need (see [`Profile`]).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Sums {
+    count: [Vec<f64>; 2],
+    energy: [Vec<f64>; 2],
+    bulk: [[f64; 2]; 2],
+}
+
+impl From<Profile> for Sums {
+    fn from(p: Profile) -> Self {
+        Self {
+            count: p.count,
+            energy: p.energy,
+            bulk: p.bulk,
+        }
+    }
+}
+
+/// One replica index's record: the sums of each (wall, case), in that
+/// nesting order.
+type Record = Vec<Sums>;
+
 /// Per-bin and pooled estimates of one (wall, ratio) case.
 struct Case {
     gamma: Vec<Estimate>,
@@ -227,7 +256,7 @@ struct Case {
 }
 
 /// Ratio of pooled means over replicas of `(x, y) = f(replica's profile)`.
-fn ratio_over(profiles: &[Profile], f: impl Fn(&Profile) -> (f64, f64)) -> Estimate {
+fn ratio_over(profiles: &[&Sums], f: impl Fn(&Sums) -> (f64, f64)) -> Estimate {
     let mut e = RatioOfReplicaMeans::new();
     for p in profiles {
         let (x, y) = f(p);
@@ -237,7 +266,7 @@ fn ratio_over(profiles: &[Profile], f: impl Fn(&Profile) -> (f64, f64)) -> Estim
 }
 
 /// Mean kinetic energy of species `s` over the bins `ks` of one profile.
-fn mean_energy(p: &Profile, s: usize, ks: &[usize]) -> f64 {
+fn mean_energy(p: &Sums, s: usize, ks: &[usize]) -> f64 {
     let (e, n) = ks.iter().fold((0.0, 0.0), |(e, n), &k| {
         (e + p.energy[s][k], n + p.count[s][k])
     });
@@ -245,12 +274,12 @@ fn mean_energy(p: &Profile, s: usize, ks: &[usize]) -> f64 {
 }
 
 /// Discs of species `s` found in the bins `ks` of one profile.
-fn count(p: &Profile, s: usize, ks: &[usize]) -> f64 {
+fn count(p: &Sums, s: usize, ks: &[usize]) -> f64 {
     ks.iter().map(|&k| p.count[s][k]).sum()
 }
 
-fn case_of(profiles: &[Profile]) -> Case {
-    let bins = profiles[0].bins();
+fn case_of(profiles: &[&Sums]) -> Case {
+    let bins = profiles[0].count[0].len();
     let gamma_in =
         |ks: &[usize]| ratio_over(profiles, |p| (mean_energy(p, 0, ks), mean_energy(p, 1, ks)));
     let density_in = |ks: &[usize]| ratio_over(profiles, |p| (count(p, 0, ks), count(p, 1, ks)));
@@ -275,18 +304,25 @@ fn difference(a: Estimate, b: Estimate) -> Estimate {
     }
 }
 
-fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
+fn replicas(ctx: &RunContext, id: &str) -> Result<ReplicaSet> {
+    parse(&ctx.scene_text, &ctx.scene_file, id)?;
+    registry::replica_set(ctx)
+}
+
+fn simulate(ctx: &RunContext, replicas: Range<u64>, id: &str) -> Result<Vec<Record>> {
     let scene = parse(&ctx.scene_text, &ctx.scene_file, id)?;
     let q = scene.quality.get(ctx.quality);
     let ratios = &scene.physics.energy_ratios;
-    let jobs: Vec<(usize, usize, u64)> = (0..scene.walls.len())
-        .flat_map(|w| (0..ratios.len()).flat_map(move |c| (0..q.replicas).map(move |r| (w, c, r))))
+    let walls = scene.walls.len();
+    let jobs: Vec<(usize, usize, u64)> = replicas
+        .clone()
+        .flat_map(|r| (0..walls).flat_map(move |w| (0..ratios.len()).map(move |c| (w, c, r))))
         .collect();
     let (warm, sample) = q.collisions(scene.n_total());
     ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
-    let profiles: Vec<Profile> = jobs
+    let profiles: Vec<Sums> = jobs
         .par_iter()
-        .map(|&(w, c, r)| -> Result<Profile> {
+        .map(|&(w, c, r)| -> Result<Sums> {
             let cfg = scene
                 .system
                 .config(&scene.physics, scene.walls[w], ratios[c]);
@@ -299,16 +335,23 @@ fn run(ctx: &RunContext, id: &str) -> Result<TargetOutput> {
             );
             sim.run(Stop::Collisions(sample), &mut profile)?;
             ctx.progress.inc(sample);
-            Ok(profile)
+            Ok(profile.into())
         })
         .collect::<Result<_>>()?;
+    Ok(registry::by_replica(
+        &profiles,
+        (replicas.end - replicas.start) as usize,
+    ))
+}
 
-    let reps = q.replicas as usize;
+fn finish(ctx: &RunContext, records: &[Record], id: &str) -> Result<TargetOutput> {
+    let scene = parse(&ctx.scene_text, &ctx.scene_file, id)?;
+    let ratios = &scene.physics.energy_ratios;
     let mut cases = Vec::new();
     for w in 0..scene.walls.len() {
         for c in 0..ratios.len() {
-            let start = (w * ratios.len() + c) * reps;
-            cases.push(case_of(&profiles[start..start + reps]));
+            let runs: Vec<&Sums> = records.iter().map(|r| &r[w * ratios.len() + c]).collect();
+            cases.push(case_of(&runs));
         }
     }
     let case = |w: usize, c: usize| &cases[w * ratios.len() + c];

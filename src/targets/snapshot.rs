@@ -7,22 +7,43 @@
 use super::profiles::{NOMINAL_COLLISIONS_PER_SECOND, Settings, System, warmed_up};
 use crate::models::edmd::WallKind;
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
-use crate::registry::{Cost, RunContext, Target, TargetOutput};
+use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
 use crate::scene::{self, FieldError, Physics, Profiles, SceneError, Validate, check};
 use crate::seeds;
 use crate::stats::MeanOfReplicas;
 use anyhow::Result;
 use rayon::prelude::*;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::path::Path;
 
-/// The registry entry.
+/// The registry entry. A replica index stands for one run of every box;
+/// replica 0's configurations are the pictures.
 pub const TARGET: Target = Target {
     id: "system",
     description: "one steady-state configuration of each box, to scale (E_b/E_a = 25)",
-    run,
+    replicas: |ctx| {
+        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
+        registry::replica_set(ctx)
+    },
+    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
+    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,
 };
+
+/// What one run of one box contributes.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BoxRun {
+    /// Heavy discs in the central half of the box.
+    heavy_in_central_half: u64,
+    /// Positions and species of every disc, kept for replica 0 only (the
+    /// picture drawn).
+    picture: Option<Vec<([f64; 2], u8)>>,
+}
+
+/// One replica index's record: a run of each box.
+type Record = Vec<BoxRun>;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -75,12 +96,13 @@ fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneE
     })
 }
 
-fn run(ctx: &RunContext) -> Result<TargetOutput> {
+fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
     let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
     let q = scene.quality.get(ctx.quality);
     let ratio = scene.physics.energy_ratios[0];
-    let jobs: Vec<(usize, u64)> = (0..scene.boxes.len())
-        .flat_map(|b| (0..q.replicas).map(move |r| (b, r)))
+    let jobs: Vec<(usize, u64)> = replicas
+        .clone()
+        .flat_map(|r| (0..scene.boxes.len()).map(move |b| (b, r)))
         .collect();
     // The picture is the configuration after the warm-up and the "sample"
     // collisions of the quality profile.
@@ -90,30 +112,47 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
     };
     ctx.progress
         .set_length(jobs.iter().map(|&(b, _)| warm(b)).sum());
-    // Each replica: positions and species at the end of its warm-up.
-    let configs: Vec<Vec<([f64; 2], u8)>> = jobs
+    let runs: Vec<BoxRun> = jobs
         .par_iter()
-        .map(|&(b, r)| -> Result<Vec<([f64; 2], u8)>> {
-            let cfg = scene.boxes[b].config(&scene.physics, scene.wall, ratio);
+        .map(|&(b, r)| -> Result<BoxRun> {
+            let bx = &scene.boxes[b];
+            let cfg = bx.config(&scene.physics, scene.wall, ratio);
             let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[b as u64, r]), warm(b))?;
             sim.synchronise();
             ctx.progress.inc(warm(b));
-            Ok((0..sim.discs().len())
+            let discs: Vec<([f64; 2], u8)> = (0..sim.discs().len())
                 .map(|i| (sim.position(i), sim.discs()[i].species))
-                .collect())
+                .collect();
+            let central = |z: f64| (0.25 * bx.lz..=0.75 * bx.lz).contains(&z);
+            Ok(BoxRun {
+                heavy_in_central_half: discs
+                    .iter()
+                    .filter(|(p, s)| *s == 1 && central(p[1]))
+                    .count() as u64,
+                picture: (r == 0).then_some(discs),
+            })
         })
         .collect::<Result<_>>()?;
-    let reps = q.replicas as usize;
+    Ok(registry::by_replica(
+        &runs,
+        (replicas.end - replicas.start) as usize,
+    ))
+}
+
+fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let ratio = scene.physics.energy_ratios[0];
     let mut stats = Vec::new();
     let mut panels = Vec::new();
     for (b, bx) in scene.boxes.iter().enumerate() {
-        let runs = &configs[b * reps..(b + 1) * reps];
         let mut share = MeanOfReplicas::new();
-        for c in runs {
-            let central = |z: f64| (0.25 * bx.lz..=0.75 * bx.lz).contains(&z);
-            let heavy = c.iter().filter(|(r, s)| *s == 1 && central(r[1])).count();
-            share.push(heavy as f64 / bx.n_per_species as f64);
+        for r in records {
+            share.push(r[b].heavy_in_central_half as f64 / bx.n_per_species as f64);
         }
+        let picture = records[0][b]
+            .picture
+            .as_deref()
+            .ok_or_else(|| anyhow::anyhow!("replica 0 of box {b} carries no picture"))?;
         let tag = format!("{}x{}", bx.lx, bx.lz);
         stats.push(
             Statistic::new(
@@ -130,7 +169,7 @@ fn run(ctx: &RunContext) -> Result<TargetOutput> {
                 e_ratio: ratio,
                 color: s as usize,
                 mark: Mark::Disc,
-                points: runs[0]
+                points: picture
                     .iter()
                     .filter(|(_, sp)| *sp == s)
                     .map(|(r, _)| Point {
