@@ -4,7 +4,7 @@
 
 use crate::output::{Statistic, Summary};
 use crate::scene::Quality;
-use crate::stats::{Comparison, compare};
+use crate::stats::{Comparison, compare_replicas};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -26,6 +26,9 @@ pub struct Snapshot {
     pub quality: Quality,
     /// Base seed.
     pub seed: u64,
+    /// Replicas behind the statistical errors (absent: treated as many).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub replicas: Option<u64>,
     /// Named statistics.
     pub statistics: Vec<Statistic>,
 }
@@ -36,6 +39,7 @@ impl From<&Summary> for Snapshot {
             target: s.target.clone(),
             quality: s.quality,
             seed: s.seed,
+            replicas: s.replicas,
             statistics: s.statistics.clone(),
         }
     }
@@ -90,7 +94,11 @@ pub fn compare_all(golden: &Snapshot, new: &Snapshot, k: f64) -> Vec<Row> {
     for g in &golden.statistics {
         let n = new.statistics.iter().find(|s| s.name == g.name);
         let cmp = match n {
-            Some(n) => compare(n.value, g.value, g.stderr.hypot(n.stderr), k),
+            Some(n) => compare_replicas(
+                (n.value, n.stderr, new.replicas),
+                (g.value, g.stderr, golden.replicas),
+                k,
+            ),
             None => missing,
         };
         rows.push(Row {
@@ -124,6 +132,62 @@ pub fn compare_all(golden: &Snapshot, new: &Snapshot, k: f64) -> Vec<Row> {
     rows
 }
 
+/// Significance of the joint test over a snapshot's statistics.
+pub const FAMILY_ALPHA: f64 = 1e-3;
+
+/// The joint (family) test: the sum of squared normal scores of every
+/// statistical row against the chi-squared quantile at `1 - FAMILY_ALPHA`.
+///
+/// Why: per statistic, k = 4 with honest few-replica errors misses a
+/// change that moves a whole profile by one or two sigma (eta + 0.01 at
+/// quick quality), while the sum over hundreds of bins sees it at once.
+/// Exact rows (checked to round-off) and unmatched rows are left out.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Family {
+    /// Sum of squared scores.
+    pub chi2: f64,
+    /// Rows in the sum.
+    pub dof: usize,
+    /// The chi-squared quantile it must not exceed.
+    pub limit: f64,
+    /// Whether it passed.
+    pub pass: bool,
+}
+
+/// The family test of `rows`.
+pub fn family(rows: &[Row]) -> Family {
+    use statrs::distribution::{ChiSquared, ContinuousCDF};
+    let scores: Vec<f64> = rows
+        .iter()
+        .filter(|r| {
+            let statistical = |e: Option<(f64, f64)>| e.is_some_and(|(_, s)| s > 0.0);
+            statistical(r.golden) && statistical(r.new) && r.cmp.z.is_finite()
+        })
+        .map(|r| r.cmp.z)
+        .collect();
+    let chi2: f64 = scores.iter().map(|z| z * z).sum();
+    let dof = scores.len();
+    let limit = if dof == 0 {
+        0.0
+    } else {
+        ChiSquared::new(dof as f64)
+            .expect("positive dof")
+            .inverse_cdf(1.0 - FAMILY_ALPHA)
+    };
+    Family {
+        chi2,
+        dof,
+        limit,
+        pass: chi2 <= limit,
+    }
+}
+
+/// Whether a comparison passes: every row within k sigma and the family
+/// test.
+pub fn passes(rows: &[Row]) -> bool {
+    rows.iter().all(|r| r.cmp.pass) && family(rows).pass
+}
+
 fn fmt_est(e: Option<(f64, f64)>) -> String {
     match e {
         Some((v, 0.0)) => format!("{v:.9}"),
@@ -135,9 +199,16 @@ fn fmt_est(e: Option<(f64, f64)>) -> String {
 /// The rows as a Markdown table, for pasting into a pull request.
 pub fn markdown(id: &str, rows: &[Row], k: f64) -> String {
     let failed = rows.iter().filter(|r| !r.cmp.pass).count();
+    let f = family(rows);
     let mut s = format!(
-        "### {id}: {} statistics, {failed} outside {k} sigma\n\n| statistic | golden | new | z | result |\n|---|---|---|---|---|\n",
-        rows.len()
+        "### {id}: {} statistics, {failed} outside {k} sigma; joint chi2 = {:.1} over {} (limit {:.1} at p = {FAMILY_ALPHA}): {}\n\n\
+         z is the normal score of Welch's t for the replica counts.\n\n\
+         | statistic | golden | new | z | result |\n|---|---|---|---|---|\n",
+        rows.len(),
+        f.chi2,
+        f.dof,
+        f.limit,
+        if f.pass { "pass" } else { "**FAIL**" }
     );
     for r in rows {
         let z = if r.cmp.z.is_finite() {
@@ -166,6 +237,7 @@ mod tests {
             target: "t".into(),
             quality: Quality::Quick,
             seed: 1,
+            replicas: None,
             statistics: values
                 .iter()
                 .map(|&(n, v, s)| {

@@ -323,7 +323,7 @@ fn diff(root: &Path, a: &DiffArgs) -> Result<ExitCode> {
             &golden::Snapshot::from(&new.summary),
             golden::K_SIGMA,
         );
-        all_pass &= rows.iter().all(|r| r.cmp.pass);
+        all_pass &= golden::passes(&rows);
         println!("{}", golden::markdown(t.id, &rows, golden::K_SIGMA));
     }
     Ok(if all_pass {

@@ -74,6 +74,11 @@ pub struct Summary {
     pub seeds: String,
     /// Version of the code that produced it (crate version and git commit).
     pub code_version: String,
+    /// Independent replicas behind every statistical error (the degrees of
+    /// freedom of a golden comparison: see `stats::tolerance`). Stamped by
+    /// the registry when the replicas are aggregated.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub replicas: Option<u64>,
     /// Named statistics.
     pub statistics: Vec<Statistic>,
 }

@@ -57,6 +57,7 @@ impl TargetOutput {
                 seed,
                 seeds: crate::seeds::DERIVATION.into(),
                 code_version: code_version(),
+                replicas: None,
                 statistics,
             },
             figure,
@@ -145,7 +146,9 @@ impl Target {
                 set.count
             );
         }
-        (self.finish)(ctx, records)
+        let mut out = (self.finish)(ctx, records)?;
+        out.summary.replicas = Some(set.count);
+        Ok(out)
     }
 }
 

@@ -165,6 +165,7 @@ mod tests {
             seed: 7,
             seeds: "s".into(),
             code_version: "v".into(),
+            replicas: Some(4),
             statistics: vec![
                 Statistic::new(
                     "g",

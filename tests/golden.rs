@@ -1,6 +1,7 @@
 //! Golden tests: every registered target, recomputed at `quick` quality,
 //! must agree with `golden/<id>.snap` statistic by statistic within
-//! `golden::K_SIGMA` combined standard errors (exact values to ~1e-9).
+//! `golden::K_SIGMA` combined standard errors (normal scores of Welch's t;
+//! exact values to ~1e-9), and the joint chi-squared test must pass.
 //!
 //! Review workflow (README, "Reviewing snapshot changes"): a failing run
 //! writes `golden/<id>.snap.new` (never under CI=true); accept it with
@@ -27,11 +28,13 @@ fn every_target_matches_its_golden_snapshot() {
             .map(|g| golden::compare_all(&g, &new, K_SIGMA));
         let pass = match &verdict {
             Ok(rows) => {
-                let bad: Vec<_> = rows.iter().filter(|r| !r.cmp.pass).cloned().collect();
-                if !bad.is_empty() {
+                let pass = golden::passes(rows);
+                if !pass {
+                    let bad: Vec<_> = rows.iter().filter(|r| !r.cmp.pass).cloned().collect();
                     eprintln!("{}", golden::markdown(t.id, &bad, K_SIGMA));
+                    eprintln!("{:?}", golden::family(rows));
                 }
-                bad.is_empty()
+                pass
             }
             Err(e) => {
                 eprintln!("{e}");

@@ -1,11 +1,21 @@
 //! The golden comparison must catch physics changes: each mutation of the
-//! scene below makes the `quick` summary leave the golden tolerance.
+//! scene below makes the `quick` summary fail the golden comparison (a
+//! statistic outside k sigma, or the joint chi-squared test).
+//!
+//! What the quick snapshots can resolve, measured with honest (Student-t)
+//! errors: Fig. 4 sees eta + 0.01 (joint chi2 468 against a limit of 119);
+//! the event-driven Figs. 1 and 3, at 4 replicas of 300 collisions per
+//! disc, do not (chi2 409 against 510: the bulk-gamma shift, about 0.005,
+//! is below one quick standard error), so their bites are eta - 0.03
+//! (chi2 547 and 532 against 510 and 478) and m_b 5 -> 3 (839 for Fig. 1).
+//! Finer changes are the paper-quality report's job, not the CI's.
 
 use repro::golden::{self, K_SIGMA, Snapshot};
 use repro::registry::{self, find};
 use repro::scene::{self, Quality};
 
-fn failing_statistics(id: &str, from: &str, to: &str) -> usize {
+/// Whether the golden comparison rejects the scene mutated `from` -> `to`.
+fn rejected(id: &str, from: &str, to: &str) -> bool {
     let root = registry::project_root();
     let t = find(id).unwrap();
     let path = registry::scene_path(&root, id);
@@ -15,29 +25,34 @@ fn failing_statistics(id: &str, from: &str, to: &str) -> usize {
     let out = registry::run_quiet(t, &path, mutated, Quality::Quick).unwrap();
     let g = golden::read(&golden::path(&root, id)).unwrap();
     let rows = golden::compare_all(&g, &Snapshot::from(&out.summary), K_SIGMA);
-    rows.iter().filter(|r| !r.cmp.pass).count()
+    eprintln!("{id} {from} -> {to}: {:?}", golden::family(&rows));
+    !golden::passes(&rows)
 }
 
 #[test]
 fn fig4_golden_catches_eta_plus_0_01() {
-    let n = failing_statistics("fig4", "eta: 0.93", "eta: 0.94");
-    assert!(n > 0, "eta 0.93 -> 0.94 went unnoticed");
+    assert!(
+        rejected("fig4", "eta: 0.93", "eta: 0.94"),
+        "eta 0.93 -> 0.94 went unnoticed"
+    );
 }
 
 #[test]
 fn fig4_golden_catches_mass_ratio_change() {
-    let n = failing_statistics("fig4", "mass_b: 5.0", "mass_b: 4.0");
-    assert!(n > 0, "m_b 5 -> 4 went unnoticed");
+    assert!(
+        rejected("fig4", "mass_b: 5.0", "mass_b: 4.0"),
+        "m_b 5 -> 4 went unnoticed"
+    );
 }
 
 #[test]
-fn fig1_golden_catches_eta_plus_0_01() {
-    assert!(failing_statistics("fig1", "eta: 0.93", "eta: 0.94") > 0);
+fn fig1_golden_catches_eta_minus_0_03() {
+    assert!(rejected("fig1", "eta: 0.93", "eta: 0.90"));
 }
 
 #[test]
 fn fig1_golden_catches_mass_ratio_change() {
-    assert!(failing_statistics("fig1", "mass_b: 5.0", "mass_b: 4.0") > 0);
+    assert!(rejected("fig1", "mass_b: 5.0", "mass_b: 3.0"));
 }
 
 /// A bug that gave the gaussian-labelled runs flux-weighted walls (and the
@@ -58,24 +73,20 @@ fn fig1_golden_catches_gaussian_and_maxwell_walls_swapped() {
     }
     let g = golden::read(&golden::path(&root, "fig1")).unwrap();
     let rows = golden::compare_all(&g, &swapped, K_SIGMA);
-    let failing = rows
-        .iter()
-        .filter(|r| !r.cmp.pass && r.golden.is_some() && r.new.is_some())
-        .count();
-    assert!(failing > 0, "swapped wall forms went unnoticed");
+    assert!(!golden::passes(&rows), "swapped wall forms went unnoticed");
 }
 
 #[test]
-fn fig3_golden_catches_eta_plus_0_01() {
-    assert!(failing_statistics("fig3", "eta: 0.93", "eta: 0.94") > 0);
+fn fig3_golden_catches_eta_minus_0_03() {
+    assert!(rejected("fig3", "eta: 0.93", "eta: 0.90"));
 }
 
 #[test]
 fn fig3_golden_catches_mass_ratio_change() {
-    assert!(failing_statistics("fig3", "mass_b: 5.0", "mass_b: 4.0") > 0);
+    assert!(rejected("fig3", "mass_b: 5.0", "mass_b: 3.0"));
 }
 
 #[test]
 fn fig3_golden_catches_maxwell_walls() {
-    assert!(failing_statistics("fig3", "wall: gaussian", "wall: maxwell") > 0);
+    assert!(rejected("fig3", "wall: gaussian", "wall: maxwell"));
 }

@@ -10,4 +10,4 @@ pub mod estimate;
 pub mod tolerance;
 
 pub use estimate::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
-pub use tolerance::{Comparison, compare};
+pub use tolerance::{Comparison, compare, compare_replicas};
