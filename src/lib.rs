@@ -1,6 +1,9 @@
 //! Reference reproduction of Wang & Menon, "Heating mechanism affects
 //! equipartition in a binary granular system" (arXiv:0710.3758).
 //!
+//! Benchmarks: [`bench`] (engine speed) and [`accuracy`] (run time against
+//! standard error).
+//!
 //! Layers, from the bottom: [`models`] (the physics, no I/O), [`stats`]
 //! (estimates with standard errors), [`scene`] (validated scene files),
 //! [`targets`] (one file a figure, registered in [`registry`]), [`output`]
@@ -9,6 +12,7 @@
 //! (sharded replicas and their merging) and [`cache`] (skipping up-to-date
 //! targets), both keyed with [`fingerprint`].
 
+pub mod accuracy;
 pub mod bench;
 pub mod cache;
 pub mod fingerprint;

@@ -104,6 +104,9 @@ enum Engine {
     Model2,
     /// Model 1, the event-driven hard-disc engine (paper scene, no observers).
     Edmd,
+    /// Run time against standard error for every target (one thread;
+    /// writes figures/bench_accuracy.*).
+    Accuracy,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -138,6 +141,18 @@ struct BenchArgs {
     /// Check the engine's invariants (overlaps, box, finiteness) during the run.
     #[arg(long)]
     check: bool,
+    /// accuracy: sampling lengths run, 2^0 to 2^doublings times quick.
+    #[arg(long, default_value_t = 3)]
+    doublings: u32,
+    /// accuracy: replicas a run.
+    #[arg(long, default_value_t = 8)]
+    replicas: u64,
+    /// accuracy: targets to measure [default: all].
+    #[arg(long = "target")]
+    targets: Vec<String>,
+    /// accuracy: output directory [default: <root>/figures].
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {
@@ -168,7 +183,7 @@ fn dispatch(cli: &Cli) -> Result<ExitCode> {
             eprintln!("updated {} from {}", report.display(), ids.join(", "));
             Ok(ExitCode::SUCCESS)
         }
-        Command::Bench(a) => bench(a),
+        Command::Bench(a) => bench(&cli.root, a),
     }
 }
 
@@ -333,8 +348,33 @@ fn diff(root: &Path, a: &DiffArgs) -> Result<ExitCode> {
     })
 }
 
-fn bench(a: &BenchArgs) -> Result<ExitCode> {
+fn bench(root: &Path, a: &BenchArgs) -> Result<ExitCode> {
     match a.engine {
+        Engine::Accuracy => {
+            if a.doublings > 6 {
+                bail!("--doublings must be in 0..=6 (64 times the quick length at most)");
+            }
+            if a.replicas < 2 {
+                bail!("--replicas must be at least 2 (a standard error needs two)");
+            }
+            // One thread, so that wall time is core time.
+            set_threads(Some(1))?;
+            let targets = selected(&a.targets, true)?;
+            let pb = progress_bar("accuracy");
+            let m = repro::accuracy::measure(root, &targets, a.doublings, a.replicas, &pb)?;
+            pb.finish_and_clear();
+            let fits = repro::accuracy::fit(&m);
+            let dir = a.out.clone().unwrap_or_else(|| root.join("figures"));
+            repro::accuracy::write(&dir, &m, &fits, a.doublings, a.replicas)?;
+            if a.json {
+                println!("{}", serde_json::to_string(&fits)?);
+            } else {
+                println!(
+                    "{}",
+                    repro::accuracy::markdown(&fits, a.doublings, a.replicas)
+                );
+            }
+        }
         Engine::Model2 => {
             if a.n < 4 || !a.n.is_multiple_of(2) {
                 bail!("--n must be an even number >= 4 (2N, N >= 2 per species)");

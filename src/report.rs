@@ -51,6 +51,18 @@ pub struct TargetParts<'a> {
     pub scene_text: &'a str,
 }
 
+/// What a marker's id names.
+pub enum Source<'a> {
+    /// A target's summary and scene.
+    Target(TargetParts<'a>),
+    /// A Markdown fragment written by a benchmark (`figures/<id>.md`), for
+    /// `<!-- BEGIN generated:<id>:markdown -->`.
+    Fragment(&'a str),
+}
+
+/// Benchmark outputs whose Markdown fragments the report includes.
+pub const FRAGMENTS: &[&str] = &["bench_accuracy", "bench_sampling", "stress"];
+
 fn generate(part: &str, t: &TargetParts) -> Result<String> {
     let s = t.summary;
     Ok(match part {
@@ -82,7 +94,7 @@ fn generate(part: &str, t: &TargetParts) -> Result<String> {
 
 /// Rewrites every generated block of `text` for which `lookup(id)` gives
 /// the target's parts; blocks of other targets are left as they are.
-pub fn rewrite<'a>(text: &str, lookup: &dyn Fn(&str) -> Option<TargetParts<'a>>) -> Result<String> {
+pub fn rewrite<'a>(text: &str, lookup: &dyn Fn(&str) -> Option<Source<'a>>) -> Result<String> {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(b) = rest.find(BEGIN) {
@@ -102,9 +114,16 @@ pub fn rewrite<'a>(text: &str, lookup: &dyn Fn(&str) -> Option<TargetParts<'a>>)
             .ok_or_else(|| anyhow!("marker `{key}` has no part"))?;
         out.push_str(&rest[..body_start]);
         match lookup(id) {
-            Some(parts) => {
+            Some(source) => {
                 let inline = part.starts_with("value:");
-                let body = generate(part, &parts).with_context(|| format!("marker `{key}`"))?;
+                let body = match source {
+                    Source::Target(parts) => generate(part, &parts),
+                    Source::Fragment(md) if part == "markdown" => Ok(md.to_string()),
+                    Source::Fragment(_) => Err(anyhow!(
+                        "`{id}` is a Markdown fragment: its only part is `markdown`"
+                    )),
+                }
+                .with_context(|| format!("marker `{key}`"))?;
                 if !inline {
                     out.push('\n');
                 }
@@ -137,13 +156,28 @@ pub fn update(report: &Path, figures: &Path, scenes: &Path) -> Result<Vec<String
             .with_context(|| format!("reading {}", scene_path.display()))?;
         loaded.push((t.id, summary, scene_text));
     }
+    let fragments: Vec<(&str, String)> = FRAGMENTS
+        .iter()
+        .filter_map(|id| {
+            let md = std::fs::read_to_string(figures.join(format!("{id}.md"))).ok()?;
+            Some((*id, md))
+        })
+        .collect();
     let lookup = |id: &str| {
         loaded
             .iter()
             .find(|(i, _, _)| *i == id)
-            .map(|(_, s, t)| TargetParts {
-                summary: s,
-                scene_text: t,
+            .map(|(_, s, t)| {
+                Source::Target(TargetParts {
+                    summary: s,
+                    scene_text: t,
+                })
+            })
+            .or_else(|| {
+                fragments
+                    .iter()
+                    .find(|(i, _)| *i == id)
+                    .map(|(_, md)| Source::Fragment(md))
             })
     };
     let new = rewrite(&text, &lookup)?;
@@ -178,16 +212,20 @@ mod tests {
             ],
         };
         let text = "a <!-- BEGIN generated:t:value:g -->old<!-- END generated:t:value:g --> b\n\
-                    <!-- BEGIN generated:u:headline -->keep<!-- END generated:u:headline -->";
-        let lookup = |id: &str| {
-            (id == "t").then_some(TargetParts {
+                    <!-- BEGIN generated:u:headline -->keep<!-- END generated:u:headline -->\n\
+                    <!-- BEGIN generated:f:markdown -->old<!-- END generated:f:markdown -->";
+        let lookup = |id: &str| match id {
+            "t" => Some(Source::Target(TargetParts {
                 summary: &summary,
                 scene_text: "",
-            })
+            })),
+            "f" => Some(Source::Fragment("| x |\n")),
+            _ => None,
         };
         let out = rewrite(text, &lookup).unwrap();
         assert!(out.contains("-->0.8123 ± 0.0012<!--"));
         assert!(out.contains("-->keep<!--"));
+        assert!(out.contains("-->\n| x |\n<!--"));
         // Idempotent.
         assert_eq!(rewrite(&out, &lookup).unwrap(), out);
     }
