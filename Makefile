@@ -4,7 +4,7 @@ REPRO  := target/release/repro
 JOBS   ?=
 JOBSFLAG := $(if $(JOBS),--jobs $(JOBS),)
 
-.PHONY: all figures quick test bench report clean
+.PHONY: all figures quick test test-slurm bench report clean
 
 all: figures
 
@@ -25,6 +25,11 @@ quick: $(REPRO)
 ## Regression and physics tests (what CI runs).
 test:
 	$(CARGO) test --locked
+
+## A real one-node SLURM cluster: 4-shard job array + merge vs a local run.
+## INSTALLS slurm-wlm and munge with apt-get if missing (needs root).
+test-slurm: $(REPRO)
+	scripts/test-slurm.sh $(REPRO)
 
 ## Engine benchmarks.
 bench: $(REPRO)

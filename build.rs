@@ -73,16 +73,20 @@ fn main() {
         "cargo:rustc-env=REPRO_GIT_COMMIT={}",
         commit.unwrap_or_else(|| "unknown".into())
     );
-    // The commit moves without a build input changing: watch HEAD and the
-    // branch refs where git keeps them (in a worktree, `.git` is a file).
-    let head = git(&["rev-parse", "--git-path", "HEAD"]);
-    let common = git(&["rev-parse", "--git-common-dir"]);
-    let refs = common
-        .iter()
-        .flat_map(|c| [format!("{c}/refs/heads"), format!("{c}/packed-refs")]);
-    for p in head.into_iter().chain(refs) {
-        if Path::new(&p).exists() {
-            println!("cargo:rerun-if-changed={p}");
-        }
+    // The commit moves without a build input changing: watch HEAD, the
+    // branch it names and packed-refs, where git keeps them (in a worktree
+    // `.git` is a file, and refs live in the common directory). Watching the
+    // whole of refs/heads would rebuild on every commit to any branch.
+    let branch = git(&["symbolic-ref", "-q", "HEAD"]);
+    let mut watched: Vec<String> = ["HEAD", "packed-refs"]
+        .into_iter()
+        .filter_map(|p| git(&["rev-parse", "--git-path", p]))
+        .collect();
+    if let Some(b) = branch.and_then(|b| git(&["rev-parse", "--git-path", &b])) {
+        let dir = Path::new(&b).parent().map(|d| d.display().to_string());
+        watched.extend(if Path::new(&b).exists() { Some(b) } else { dir });
+    }
+    for p in watched.into_iter().filter(|p| Path::new(p).exists()) {
+        println!("cargo:rerun-if-changed={p}");
     }
 }

@@ -7,7 +7,8 @@
 //! (summaries and figure data), [`render`] (plots), [`golden`] and
 //! [`report`] (snapshot comparison and the literate report); [`partial`]
 //! (sharded replicas and their merging) and [`cache`] (skipping up-to-date
-//! targets), both keyed with [`fingerprint`].
+//! targets), both keyed with [`fingerprint`]; [`slurm`] (batch scripts
+//! for sharded runs on a cluster).
 
 pub mod bench;
 pub mod cache;
@@ -21,5 +22,6 @@ pub mod render;
 pub mod report;
 pub mod scene;
 pub mod seeds;
+pub mod slurm;
 pub mod stats;
 pub mod targets;

@@ -119,14 +119,32 @@ pub fn select(
     let Some((k, m)) = shard_of else {
         return Ok(range);
     };
-    let n = range.end - range.start;
-    if m > n {
+    check_shard_count(
+        &format!("--shard {k}/{m}"),
+        id,
+        quality,
+        range.end - range.start,
+        m,
+    )?;
+    Ok(shard(&range, k, m))
+}
+
+/// Checks that `shards` shards of `replicas` replicas leave none empty;
+/// `flag` names the option in the error.
+pub fn check_shard_count(
+    flag: &str,
+    id: &str,
+    quality: Quality,
+    replicas: u64,
+    shards: u64,
+) -> Result<()> {
+    if shards == 0 || shards > replicas {
         bail!(
-            "--shard {k}/{m}: {m} shards of {n} replicas would leave some empty; \
-             use at most {n} shards (more replicas: raise quality.{quality}.replicas in the scene)"
+            "{flag}: {shards} shards of {id}'s {replicas} replicas at {quality} quality; \
+             use 1 to {replicas} shards (for more, raise quality.{quality}.replicas in the scene)"
         );
     }
-    Ok(shard(&range, k, m))
+    Ok(())
 }
 
 /// Simulates `replicas` of `target` and writes them to `dir`; returns the
