@@ -4,7 +4,7 @@ REPRO  := target/release/repro
 JOBS   ?=
 JOBSFLAG := $(if $(JOBS),--jobs $(JOBS),)
 
-.PHONY: all figures quick test bench report clean
+.PHONY: all figures quick test bench stress stress-long report clean
 
 all: figures
 
@@ -33,6 +33,15 @@ bench: $(REPRO)
 	$(REPRO) bench edmd --collisions 5000000
 	$(REPRO) bench edmd --n 2000 --collisions 5000000
 	$(REPRO) bench edmd --n 20000 --collisions 2000000
+
+## Numerical stress suite: Markdown table on stdout, figures/stress.csv.
+stress: $(REPRO)
+	$(REPRO) stress $(JOBSFLAG)
+
+## The long run: 1e9 collisions of the paper scene, checked every 1e5
+## (about an hour on one core; not in CI), into figures/stress_long.csv.
+stress-long: $(REPRO)
+	$(REPRO) stress --long
 
 ## Rewrite the generated numbers of paper/REPRODUCTION.md from figures/.
 report: $(REPRO)

@@ -5,9 +5,13 @@
 //! (estimates with standard errors), [`scene`] (validated scene files),
 //! [`targets`] (one file a figure, registered in [`registry`]), [`output`]
 //! (summaries and figure data), [`render`] (plots), [`golden`] and
-//! [`report`] (snapshot comparison and the literate report).
+//! [`report`] (snapshot comparison and the literate report). Beside them:
+//! [`bench`] and [`stress`] (engine throughput, and every model at the
+//! edges of its parameters), [`dense_lu`] (the dense solve the stress suite
+//! checks model 3's closed form against).
 
 pub mod bench;
+pub mod dense_lu;
 pub mod golden;
 pub mod models;
 pub mod output;
@@ -17,4 +21,5 @@ pub mod report;
 pub mod scene;
 pub mod seeds;
 pub mod stats;
+pub mod stress;
 pub mod targets;

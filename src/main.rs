@@ -37,6 +37,29 @@ enum Command {
     Report(ReportArgs),
     /// Benchmark an engine.
     Bench(BenchArgs),
+    /// Numerical stress suite: every model at the edges of its parameters
+    /// (Markdown table on stdout, CSV in <out>/stress.csv; exit 1 if a case fails).
+    Stress(StressArgs),
+}
+
+#[derive(Args)]
+struct StressArgs {
+    /// Instead of the suite, the long run of the paper scene (N = 200), checked
+    /// every 1e5 collisions, into <out>/stress_long.csv.
+    #[arg(long)]
+    long: bool,
+    /// Collisions of the long run.
+    #[arg(long, default_value_t = 1_000_000_000, requires = "long")]
+    collisions: u64,
+    /// The fast design of `cargo test` instead of the full one.
+    #[arg(long, conflicts_with = "long")]
+    fast: bool,
+    /// Output directory [default: <root>/figures].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads [default: all cores]; only the rates depend on it.
+    #[arg(long)]
+    jobs: Option<usize>,
 }
 
 #[derive(Args)]
@@ -143,6 +166,7 @@ fn dispatch(cli: &Cli) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench(a) => bench(a),
+        Command::Stress(a) => stress(&cli.root, a),
     }
 }
 
@@ -254,6 +278,48 @@ fn diff(root: &Path, a: &DiffArgs) -> Result<ExitCode> {
         println!("{}", golden::markdown(t.id, &rows, golden::K_SIGMA));
     }
     Ok(if all_pass {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn stress(root: &Path, a: &StressArgs) -> Result<ExitCode> {
+    use repro::stress;
+    set_threads(a.jobs)?;
+    if a.long && a.collisions == 0 {
+        bail!("--collisions must be at least 1");
+    }
+    let out = a.out.clone().unwrap_or_else(|| root.join("figures"));
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let start = Instant::now();
+    let (rows, file) = if a.long {
+        let progress = progress_bar("long");
+        let row = stress::edmd::run_one(&stress::edmd::paper_scene(a.collisions), &progress);
+        progress.finish_and_clear();
+        (vec![row], "stress_long.csv")
+    } else {
+        let design = if a.fast {
+            stress::Design::fast()
+        } else {
+            stress::Design::full()
+        };
+        let progress = progress_bar("stress");
+        let rows = stress::run(&design, &progress);
+        progress.finish_and_clear();
+        (rows, "stress.csv")
+    };
+    let path = out.join(file);
+    write_atomic(&path, &stress::csv(&rows)?)?;
+    println!("{}", stress::markdown(&rows));
+    eprintln!(
+        "stress: {} cases in {:.1} s on {} threads -> {}",
+        rows.len(),
+        start.elapsed().as_secs_f64(),
+        rayon::current_num_threads(),
+        path.display()
+    );
+    Ok(if rows.iter().all(|r| r.outcome.ok()) {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)

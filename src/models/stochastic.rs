@@ -7,6 +7,7 @@
 //! obey a closed 2x2 linear system, solved here in closed form.
 
 use super::mixture::{A, B, Mixture};
+use crate::dense_lu::{Lu, Singular};
 use crate::seeds::ReplicaRng;
 use rand::RngExt;
 
@@ -67,6 +68,19 @@ impl UpdateRule {
             }
         }
     }
+}
+
+/// The stationary mean energies from the dense per-particle system.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DenseStationary {
+    /// Mean energy of each species.
+    pub energy: [f64; 2],
+    /// Unknowns of the system (`2N`).
+    pub unknowns: usize,
+    /// 1-norm condition number of the system matrix.
+    pub condition: f64,
+    /// Pivot growth factor of its LU factorisation.
+    pub growth: f64,
 }
 
 /// The model's 2x2 mean-energy collision matrix `M` and its solutions.
@@ -139,6 +153,56 @@ impl StochasticModel {
     /// (M_ba E_a + (1 - M_aa) E_b)`.
     pub fn gamma_limit(&self, e0: [f64; 2]) -> f64 {
         Mixture::gamma(self.scaled_solution(0.0, e0))
+    }
+
+    /// The stationary mean energies from the per-particle equations, solved
+    /// as a dense linear system without the reduction to two species: with
+    /// `P_ij` the probability that particle `i`'s partner is `j` (the
+    /// [`PartnerRule`]'s draw among `2N` particles, as in
+    /// [`StochasticModel::monte_carlo`]),
+    /// `x_i = f E0_i + (1 - f) sum_j P_ij (self_ij x_i + cross_ij x_j)`.
+    /// An independent check of [`StochasticModel::steady_state`]; its error
+    /// grows with the returned condition number as `f -> 0` when `I - M`
+    /// is singular (elastic collisions conserve energy).
+    pub fn stationary_dense(
+        &self,
+        n_per_species: usize,
+        f: f64,
+        e0: [f64; 2],
+    ) -> Result<DenseStationary, Singular> {
+        let n = n_per_species;
+        let size = 2 * n;
+        let species = |i: usize| usize::from(i >= n);
+        let mut a = vec![0.0; size * size];
+        for i in 0..size {
+            let mut diagonal = 1.0;
+            for j in (0..size).filter(|&j| j != i) {
+                let p = self.partner_probability(n, i, j);
+                let (c_self, c_cross) = self.coeff[species(i)][species(j)];
+                diagonal -= (1.0 - f) * p * c_self;
+                a[i * size + j] = -(1.0 - f) * p * c_cross;
+            }
+            a[i * size + i] = diagonal;
+        }
+        let lu = Lu::factor(size, a)?;
+        let b: Vec<f64> = (0..size).map(|i| f * e0[species(i)]).collect();
+        let x = lu.solve(&b);
+        let mean = |r: std::ops::Range<usize>| x[r].iter().sum::<f64>() / n as f64;
+        Ok(DenseStationary {
+            energy: [mean(0..n), mean(n..size)],
+            unknowns: size,
+            condition: lu.condition_1(),
+            growth: lu.growth(),
+        })
+    }
+
+    /// Probability that particle `i`'s partner is `j != i` among `2n`.
+    fn partner_probability(&self, n: usize, i: usize, j: usize) -> f64 {
+        match self.partner {
+            PartnerRule::OtherParticles { .. } => 1.0 / (2 * n - 1) as f64,
+            PartnerRule::Half if (i < n) == (j < n) => 0.5 / (n - 1) as f64,
+            PartnerRule::Half => 0.5 / n as f64,
+        }
     }
 
     /// Monte Carlo of the same stochastic process: `2N` particle energies,
@@ -252,6 +316,26 @@ mod tests {
         let model = StochasticModel::new(&mix, PartnerRule::Half, UpdateRule::OneDimensional);
         let g = model.gamma(1e9, mix.energy);
         assert!((g - model.gamma_limit(mix.energy)).abs() < 1e-8);
+    }
+
+    #[test]
+    fn dense_stationary_system_reduces_to_the_two_species_one() {
+        let mix = paper_mixture(5.0);
+        for (rule, n) in [
+            (PartnerRule::OtherParticles { n_per_species: 20 }, 20),
+            (PartnerRule::Half, 20),
+        ] {
+            let model = StochasticModel::new(&mix, rule, UpdateRule::OneDimensional);
+            let q = 7.0;
+            let dense = model
+                .stationary_dense(n, 1.0 / (1.0 + q), mix.energy)
+                .unwrap();
+            let t = model.steady_state(q, mix.energy);
+            for s in [A, B] {
+                assert!((dense.energy[s] / t[s] - 1.0).abs() < 1e-12, "{rule:?}");
+            }
+            assert!(dense.condition >= 1.0 && dense.growth.is_finite() && dense.growth > 0.0);
+        }
     }
 
     #[test]
