@@ -6,7 +6,7 @@
 //! [`targets`] (one file a figure, registered in [`registry`]), [`output`]
 //! (summaries and figure data), [`render`] (plots), [`golden`] and
 //! [`report`] (snapshot comparison and the literate report). Beside them:
-//! [`bench`] and [`stress`] (engine throughput, and every model at the
+//! [`mod@bench`] and [`stress`] (engine throughput, and every model at the
 //! edges of its parameters), [`dense_lu`] (the dense solve the stress suite
 //! checks model 3's closed form against).
 

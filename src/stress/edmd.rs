@@ -16,8 +16,9 @@
 //! - the invariants of [`invariants::check`] (no overlap beyond 1e-9 d,
 //!   inside the box, filed in the right cell, finite positions and velocities);
 //! - energy balance over the chunk: wall input minus collisional loss equals
-//!   the change of kinetic energy within a worst-case round-off bound
-//!   ([`balance_bound`]);
+//!   the change of kinetic energy within a first-order worst-case round-off
+//!   bound (`balance_bound`; the table gives the largest residual as a
+//!   fraction of it and in units of u K, u the unit round-off);
 //! - simulated time never goes back, and does not stall: a chunk in which
 //!   the mean time between a disc's collisions falls below the engine's
 //!   collapse threshold [`COLLAPSE_DT`] is stalled. A stall is a collapse in

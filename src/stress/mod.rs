@@ -108,9 +108,13 @@ impl Design {
     /// 2e5, the collapse case, model 2 up to q_avg = 1e4, model 3 down to
     /// f = 1e-12.
     pub fn full() -> Self {
-        let mut cases = edmd::full_product(edmd::MATRIX_N, edmd::MATRIX_COLLISIONS_PER_DISC);
-        cases.extend(edmd::large_n());
+        // The longest cases first, so that the others fill in beside them.
+        let mut cases = edmd::large_n();
         cases.push(edmd::collapse_case());
+        cases.extend(edmd::full_product(
+            edmd::MATRIX_N,
+            edmd::MATRIX_COLLISIONS_PER_DISC,
+        ));
         Self {
             edmd: cases,
             model2: model2::cases(model2::FULL_HEATINGS_PER_PARTICLE),
@@ -147,33 +151,34 @@ impl Design {
 /// design's order whatever the thread count.
 pub fn run(design: &Design, progress: &ProgressBar) -> Vec<Row> {
     progress.set_length(design.len() as u64);
-    let tick = |rows: Vec<Row>| {
-        progress.inc(1);
-        rows
-    };
-    let mut rows: Vec<Row> = design
-        .edmd
-        .par_iter()
-        .map(|c| tick(edmd::run_case(c)))
-        .flatten()
-        .collect();
-    rows.extend(
-        design
-            .model2
-            .par_iter()
-            .map(|c| tick(vec![model2::run_case(c)]))
-            .flatten()
-            .collect::<Vec<_>>(),
-    );
-    rows.extend(
-        design
-            .model3
-            .par_iter()
-            .map(|c| tick(vec![model3::run_case(c)]))
-            .flatten()
-            .collect::<Vec<_>>(),
-    );
+    let mut rows = par_rows(&design.edmd, edmd::run_case, progress);
+    rows.extend(par_rows(
+        &design.model2,
+        |c| vec![model2::run_case(c)],
+        progress,
+    ));
+    rows.extend(par_rows(
+        &design.model3,
+        |c| vec![model3::run_case(c)],
+        progress,
+    ));
     rows
+}
+
+/// The rows of every case, run in parallel, in the order of `cases`.
+fn par_rows<C: Sync>(
+    cases: &[C],
+    run: impl Fn(&C) -> Vec<Row> + Sync,
+    progress: &ProgressBar,
+) -> Vec<Row> {
+    cases
+        .par_iter()
+        .flat_map_iter(|c| {
+            let rows = run(c);
+            progress.inc(1);
+            rows
+        })
+        .collect()
 }
 
 fn rate(x: Option<f64>) -> String {

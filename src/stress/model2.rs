@@ -4,11 +4,15 @@
 //! collisions.
 //!
 //! Checks: every replica's species energies finite and positive, and gamma
-//! within its physical bracket (within K standard errors): between the
-//! heating ratio E_a/E_b (no collisions), the large-N closure gamma at this
-//! q_avg (PHYSICS.md, model 2) and m_a/m_b (the undissipated centre-of-mass
-//! energy that 2N = 200 keeps at large q_avg). The rate is collisions plus
-//! heatings per core-second.
+//! within its physical bracket (within K standard errors). Three limits
+//! bound it: the large-N closure gamma at this q_avg (PHYSICS.md, model 2);
+//! m_a/m_b, the undissipated centre-of-mass energy that 2N = 200 keeps at
+//! large q_avg; and the heating ratio E_a/E_b, which wins as q_avg grows
+//! past 2N: the energy of all but the freshly heated particles then decays
+//! between heatings (50 collisions a particle between two heatings at
+//! q_avg = 1e4), and the samples, taken just after a step's heatings, are
+//! dominated by those particles. The rate is collisions plus heatings per
+//! core-second.
 
 use super::{Outcome, Row, SEED};
 use crate::models::Mixture;
@@ -27,7 +31,7 @@ pub const FAST_HEATINGS_PER_PARTICLE: f64 = 5.0;
 /// Warm-up heatings a particle (memory of the start is lost after one).
 const WARMUP_HEATINGS_PER_PARTICLE: f64 = 2.0;
 /// Independent replicas a case.
-const REPLICAS: u64 = 8;
+pub const REPLICAS: u64 = 8;
 /// Standard errors allowed outside the bracket.
 const K: f64 = 4.0;
 /// Particles a species.
