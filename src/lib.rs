@@ -11,11 +11,14 @@
 //! [`report`] (snapshot comparison and the literate report); [`partial`]
 //! (sharded replicas and their merging) and [`cache`] (skipping up-to-date
 //! targets), both keyed with [`fingerprint`]; [`slurm`] (batch scripts
-//! for sharded runs on a cluster).
+//! for sharded runs on a cluster). Beside them: [`stress`] (every model at
+//! the edges of its parameters) and [`dense_lu`] (the dense solve the
+//! stress suite checks model 3's closed form against).
 
 pub mod accuracy;
 pub mod bench;
 pub mod cache;
+pub mod dense_lu;
 pub mod fingerprint;
 pub mod golden;
 pub mod models;
@@ -28,4 +31,5 @@ pub mod scene;
 pub mod seeds;
 pub mod slurm;
 pub mod stats;
+pub mod stress;
 pub mod targets;
