@@ -38,6 +38,9 @@ bench: $(REPRO)
 	$(REPRO) bench edmd --collisions 5000000
 	$(REPRO) bench edmd --n 2000 --collisions 5000000
 	$(REPRO) bench edmd --n 20000 --collisions 2000000
+	$(REPRO) bench edmd --n 200000 --collisions 2000000
+	$(REPRO) bench accuracy
+	$(REPRO) report
 
 ## Numerical stress suite: Markdown table on stdout, figures/stress.csv.
 stress: $(REPRO)

@@ -496,7 +496,10 @@ fn stress(root: &Path, a: &StressArgs) -> Result<ExitCode> {
     };
     let path = out.join(file);
     write_atomic(&path, &stress::csv(&rows)?)?;
-    println!("{}", stress::markdown(&rows));
+    let table = stress::markdown(&rows);
+    // The report includes the table (its `stress:markdown` marker).
+    write_atomic(&path.with_extension("md"), table.as_bytes())?;
+    println!("{table}");
     eprintln!(
         "stress: {} cases in {:.1} s on {} threads -> {}",
         rows.len(),
