@@ -172,11 +172,18 @@ pub fn fit(measurements: &[Measurement]) -> Vec<Fit> {
         .collect()
 }
 
-/// The log-log plot of sigma against core seconds, with the fits.
+/// The log-log plot of sigma against core seconds, with the fits, for
+/// each target's first headline statistic (the table has them all).
 pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
     let mut series = Vec::new();
     let (mut t_lo, mut t_hi, mut s_lo, mut s_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for (c, f) in fits.iter().enumerate() {
+    let mut shown: Vec<&Fit> = Vec::new();
+    for f in fits {
+        if !shown.iter().any(|s| s.target == f.target) {
+            shown.push(f);
+        }
+    }
+    for (c, f) in shown.into_iter().enumerate() {
         let pts: Vec<Point> = measurements
             .iter()
             .filter(|m| m.target == f.target && m.statistic == f.statistic)
@@ -222,7 +229,7 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
         target: "bench_accuracy".into(),
         panels: vec![Panel {
             id: "a".into(),
-            title: "Standard error against run time (one core); lines: sigma = A t^(-1/2)".into(),
+            title: "First headline statistic of each target; lines: sigma = A t^(-1/2)".into(),
             x_label: "log10 core seconds".into(),
             y_label: "log10 standard error".into(),
             x_log: false,
@@ -230,7 +237,7 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
             y_range: pad(s_lo, s_hi),
             series,
             notes: vec![],
-            legend: Legend::UpperRight,
+            legend: Legend::LowerMiddle,
             equal_aspect: false,
         }],
     }
