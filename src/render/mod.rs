@@ -142,7 +142,8 @@ where
         .y_desc(&panel.y_label)
         .label_style((FONT, 22))
         .axis_desc_style((FONT, 28))
-        .x_label_formatter(&|x| format!("{x}"))
+        // Rounded: tick positions like 0.4 arrive as 0.4000000000001.
+        .x_label_formatter(&|x| format!("{}", (x * 1e6).round() / 1e6))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(210, 210, 210))
         .draw()
