@@ -215,6 +215,7 @@ pub static TARGETS: &[Target] = &[
     crate::targets::fig3::TARGET,
     crate::targets::fig4::TARGET,
     crate::targets::snapshot::TARGET,
+    crate::targets::sweep_gamma::TARGET,
 ];
 
 /// An id that is not registered.

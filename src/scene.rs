@@ -9,6 +9,9 @@ use serde::de::DeserializeOwned;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+pub mod sweep;
+pub use sweep::{Parameter, Spacing, Sweep, SweepPoint};
+
 /// Quality profiles every scene carries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, serde::Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -60,21 +63,18 @@ pub struct Physics {
     pub mass_b: f64,
     /// Heating energy of species a.
     pub energy_a: f64,
-    /// The heating cases E_b/E_a.
+    /// The heating cases E_b/E_a (left out of a scene that sweeps E_b/E_a,
+    /// see [`Sweep`]).
+    #[serde(default)]
     pub energy_ratios: Vec<f64>,
 }
 
 impl Physics {
     /// Checks every field's range.
     pub fn validate(&self, at: &str) -> Result<(), FieldError> {
-        check(
-            &format!("{at}.eta"),
-            self.eta,
-            self.eta > 0.0 && self.eta <= 1.0,
-            "(0, 1]",
-        )?;
+        Parameter::Eta.check(&format!("{at}.eta"), self.eta)?;
         check_positive(&format!("{at}.mass_a"), self.mass_a)?;
-        check_positive(&format!("{at}.mass_b"), self.mass_b)?;
+        Parameter::MassB.check(&format!("{at}.mass_b"), self.mass_b)?;
         check_positive(&format!("{at}.energy_a"), self.energy_a)?;
         if self.energy_ratios.is_empty() {
             return Err(FieldError::new(
@@ -84,7 +84,7 @@ impl Physics {
             ));
         }
         for (k, r) in self.energy_ratios.iter().enumerate() {
-            check_positive(&format!("{at}.energy_ratios[{k}]"), *r)?;
+            Parameter::EnergyRatio.check(&format!("{at}.energy_ratios[{k}]"), *r)?;
         }
         Ok(())
     }

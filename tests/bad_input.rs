@@ -5,16 +5,27 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn scratch(name: &str, scene: &str) -> PathBuf {
+    scratch_for("fig4", name, scene)
+}
+
+/// A scratch project root holding `scene` as the scene of target `id`.
+fn scratch_for(id: &str, name: &str, scene: &str) -> PathBuf {
     let root = std::env::temp_dir().join(format!("repro-bad-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&root);
     std::fs::create_dir_all(root.join("paper/scenes")).unwrap();
-    std::fs::write(root.join("paper/scenes/fig4.yaml"), scene).unwrap();
+    std::fs::write(root.join(format!("paper/scenes/{id}.yaml")), scene).unwrap();
     root
 }
 
 fn original() -> String {
-    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("paper/scenes/fig4.yaml"))
-        .unwrap()
+    original_of("fig4")
+}
+
+fn original_of(id: &str) -> String {
+    std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("paper/scenes/{id}.yaml")),
+    )
+    .unwrap()
 }
 
 /// Runs `repro run <id>` on a scratch root; returns (exit code, stderr, files written).
@@ -36,14 +47,24 @@ fn run(root: &Path, id: &str) -> (i32, String, usize) {
 }
 
 fn expect_field_error(name: &str, from: &str, to: &str, field: &str, range: &str) {
-    let text = original();
+    expect_error_in("fig4", name, from, to, &[field, range]);
+}
+
+/// The scene of `id` with `from` replaced by `to` fails naming the file and
+/// every piece of `expected` (field, allowed range), and writes nothing.
+fn expect_error_in(id: &str, name: &str, from: &str, to: &str, expected: &[&str]) {
+    let text = original_of(id);
     assert!(text.contains(from), "scene has no `{from}`");
-    let root = scratch(name, &text.replacen(from, to, 1));
-    let (code, err, written) = run(&root, "fig4");
+    let root = scratch_for(id, name, &text.replacen(from, to, 1));
+    let (code, err, written) = run(&root, id);
     assert_ne!(code, 0, "{name}: exit 0");
-    assert!(err.contains("fig4.yaml"), "{name}: no file in `{err}`");
-    assert!(err.contains(field), "{name}: no field `{field}` in `{err}`");
-    assert!(err.contains(range), "{name}: no range `{range}` in `{err}`");
+    assert!(
+        err.contains(&format!("{id}.yaml")),
+        "{name}: no file in `{err}`"
+    );
+    for e in expected {
+        assert!(err.contains(e), "{name}: no `{e}` in `{err}`");
+    }
     assert_eq!(written, 0, "{name}: files written");
     std::fs::remove_dir_all(&root).unwrap();
 }
@@ -136,4 +157,100 @@ fn unknown_target_id() {
     );
     assert_eq!(written, 0);
     std::fs::remove_dir_all(&root).unwrap();
+}
+
+const SWEEP: &str = "parameter: energy_ratio\n  values: [1, 2, 5, 10, 25, 50, 100]";
+
+fn expect_sweep_error(name: &str, sweep: &str, expected: &[&str]) {
+    expect_error_in("sweep_gamma", name, SWEEP, sweep, expected);
+}
+
+#[test]
+fn sweep_over_an_unknown_parameter() {
+    expect_sweep_error(
+        "sweep-parameter",
+        "parameter: temperature\n  values: [1, 2]",
+        &[
+            "sweep",
+            "unknown variant `temperature`",
+            "energy_ratio",
+            "eta",
+            "mass_b",
+        ],
+    );
+}
+
+#[test]
+fn sweep_values_empty_out_of_range_or_not_increasing() {
+    expect_sweep_error(
+        "sweep-empty",
+        "parameter: energy_ratio\n  values: []",
+        &["sweep.values", "a non-empty list"],
+    );
+    expect_sweep_error(
+        "sweep-negative",
+        "parameter: energy_ratio\n  values: [1, -2]",
+        &["sweep.values[1]", "(0, inf)"],
+    );
+    expect_sweep_error(
+        "sweep-order",
+        "parameter: energy_ratio\n  values: [1, 5, 2]",
+        &["sweep.values[2]", "strictly increasing"],
+    );
+    expect_sweep_error(
+        "sweep-eta",
+        "parameter: eta\n  values: [0.5, 1.5]",
+        &["sweep.values[1]", "(0, 1]"],
+    );
+}
+
+#[test]
+fn sweep_range_reversed_incomplete_or_mixed() {
+    expect_sweep_error(
+        "sweep-reversed",
+        "parameter: energy_ratio\n  from: 100\n  to: 1\n  points: 8\n  spacing: log",
+        &["sweep.to", "greater than sweep.from = 100"],
+    );
+    expect_sweep_error(
+        "sweep-points",
+        "parameter: energy_ratio\n  from: 1\n  to: 100\n  points: 1\n  spacing: log",
+        &["sweep.points", ">= 2"],
+    );
+    expect_sweep_error(
+        "sweep-spacing",
+        "parameter: energy_ratio\n  from: 1\n  to: 100\n  points: 8",
+        &["sweep.spacing", "log or linear"],
+    );
+    expect_sweep_error(
+        "sweep-spacing-name",
+        "parameter: energy_ratio\n  from: 1\n  to: 100\n  points: 8\n  spacing: cubic",
+        &["sweep", "unknown variant `cubic`", "linear", "log"],
+    );
+    expect_sweep_error(
+        "sweep-both",
+        "parameter: energy_ratio\n  values: [1, 2]\n  from: 1",
+        &[
+            "`sweep`",
+            "either `values: [...]` or `from`, `to`, `points` and `spacing`",
+        ],
+    );
+}
+
+#[test]
+fn sweep_and_heating_cases_disagree() {
+    expect_error_in(
+        "sweep_gamma",
+        "sweep-cases",
+        "energy_a: 1.0",
+        "energy_a: 1.0\n  energy_ratios: [1, 5]",
+        &[
+            "physics.energy_ratios",
+            "left out: the sweep over energy_ratio sets E_b/E_a",
+        ],
+    );
+    expect_sweep_error(
+        "sweep-eta-cases",
+        "parameter: eta\n  values: [0.5, 0.9]",
+        &["physics.energy_ratios", "a single heating case"],
+    );
 }

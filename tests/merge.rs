@@ -12,7 +12,7 @@ fn merged_shards_are_bit_identical_to_a_single_run() {
     let s = Scratch::new("merge-same");
     let (single, parts, merged) = (s.join("single"), s.join("parts"), s.join("merged"));
     // Every kind of replica record; fig2 is fig1's code on a taller box.
-    let ids = ["fig1", "fig3", "fig4", "system"];
+    let ids = ["fig1", "fig3", "fig4", "system", "sweep_gamma"];
     let with = |extra: &[&str], out: &Path| {
         let mut a = vec!["run"];
         a.extend(ids);

@@ -298,8 +298,9 @@ fn q_tag(q: f64) -> String {
     format!("q_{q}")
 }
 
-/// gamma from the replicas' mean energies, pushed in replica order.
-fn gamma_of<'a>(replicas: impl Iterator<Item = &'a [f64; 2]>) -> Estimate {
+/// gamma from the replicas' mean energies `[a, b]`, pushed in replica order
+/// (shared with the event-driven targets).
+pub(crate) fn gamma_of(replicas: impl IntoIterator<Item = [f64; 2]>) -> Estimate {
     let mut est = RatioOfReplicaMeans::new();
     for e in replicas {
         est.push(e[mixture::A], e[mixture::B]);
@@ -397,7 +398,7 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
     let n_mc_points = scene.model3.monte_carlo_q_avg.len();
     let gamma2 = |size: usize, case: usize, point: usize| {
         let at = (size * ratios.len() + case) * qs.len() + point;
-        gamma_of(records.iter().map(|r| &r.model2[at]))
+        gamma_of(records.iter().map(|r| r.model2[at]))
     };
 
     let mut stats = Vec::new();
@@ -460,7 +461,7 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
             let at = c * n_mc_points + k;
             stats.push(Statistic::new(
                 format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                gamma_of(records.iter().map(|rec| &rec.monte_carlo[at])),
+                gamma_of(records.iter().map(|rec| rec.monte_carlo[at])),
             ));
         }
     }

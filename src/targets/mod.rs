@@ -5,3 +5,4 @@ pub mod fig3;
 pub mod fig4;
 pub mod profiles;
 pub mod snapshot;
+pub mod sweep_gamma;

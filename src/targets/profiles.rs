@@ -288,13 +288,18 @@ fn case_of(profiles: &[&Sums]) -> Case {
     Case {
         gamma: (0..bins).map(|k| gamma_in(&[k])).collect(),
         density_ratio: (0..bins).map(|k| density_in(&[k])).collect(),
-        bulk_gamma: ratio_over(profiles, |p| {
-            (p.bulk[0][1] / p.bulk[0][0], p.bulk[1][1] / p.bulk[1][0])
-        }),
+        bulk_gamma: bulk_gamma(profiles.iter().map(|p| &p.bulk)),
         wall_gamma: gamma_in(&walls),
         wall_density_ratio: density_in(&walls),
         centre_density_ratio: density_in(&centre),
     }
+}
+
+/// The bulk gamma from each replica's pooled bulk sums `[count, energy]`
+/// per species (PHYSICS.md, "bulk gamma"): a ratio of the replicas' mean
+/// energies of a and b in the central half (shared with the sweep target).
+pub(crate) fn bulk_gamma<'a>(replicas: impl Iterator<Item = &'a [[f64; 2]; 2]>) -> Estimate {
+    super::fig4::gamma_of(replicas.map(|b| [b[0][1] / b[0][0], b[1][1] / b[1][0]]))
 }
 
 fn difference(a: Estimate, b: Estimate) -> Estimate {

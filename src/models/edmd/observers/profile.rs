@@ -1,6 +1,7 @@
 //! Profiles in z-bins from snapshots: number and kinetic energy of each
 //! species per bin, and the pooled bulk sums over the central half of the
-//! box (PHYSICS.md, "Observables").
+//! box, with the collision counts q of the discs there (PHYSICS.md,
+//! "Observables", "collision count q").
 
 use super::Observer;
 use crate::models::edmd::Edmd;
@@ -18,6 +19,10 @@ pub struct Profile {
     pub energy: [Vec<f64>; 2],
     /// Discs and energy with Lz/4 <= z <= 3Lz/4, `[count, energy]` per species.
     pub bulk: [[f64; 2]; 2],
+    /// Discs with Lz/4 <= z <= 3Lz/4 that have touched a wall, and the sum
+    /// of their collision counts q, `[count, q]` per species (discs yet to
+    /// touch a wall have no q, as in [`super::QStats`]).
+    pub bulk_q: [[f64; 2]; 2],
     /// Samples taken.
     pub samples: u64,
 }
@@ -31,6 +36,7 @@ impl Profile {
             count: [vec![0.0; bins], vec![0.0; bins]],
             energy: [vec![0.0; bins], vec![0.0; bins]],
             bulk: [[0.0; 2]; 2],
+            bulk_q: [[0.0; 2]; 2],
             samples: 0,
         }
     }
@@ -63,6 +69,10 @@ impl Observer for Profile {
             if (0.25 * self.lz..=0.75 * self.lz).contains(&z) {
                 self.bulk[s][0] += 1.0;
                 self.bulk[s][1] += e;
+                if d.last_wall >= 0 {
+                    self.bulk_q[s][0] += 1.0;
+                    self.bulk_q[s][1] += f64::from(d.q);
+                }
             }
         }
         self.samples += 1;

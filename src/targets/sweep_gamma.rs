@@ -1,0 +1,592 @@
+//! Beyond the paper: the bulk gamma against a swept parameter (E_b/E_a from
+//! 1 to 100 in the committed scene) from the three models side by side.
+//!
+//! 1. The event-driven hard discs between thermal walls (model 1): the bulk
+//!    gamma over Lz/4 <= z <= 3Lz/4, as in Figs. 1 and 2, and the mean
+//!    collision count q of the discs found there (PHYSICS.md, "collision
+//!    count q").
+//! 2. The random-collision model (model 2) with `q_avg` matched to that
+//!    bulk mean q.
+//! 3. The stochastic model (model 3, closed form) at the same `q_avg`.
+//!
+//! **Matching.** In models 2 and 3 heating strikes a particle at random,
+//! whatever its history, so the number of collisions since its last heating,
+//! seen at a random sampling time, has mean `q_avg` (model 3 exactly;
+//! model 2 up to `1 - H/(4N)`, 0.5% at H = 2, 2N = 200, from heating after
+//! the collisions of a step). The event-driven counterpart is the mean q of
+//! the discs found in the bulk at the snapshots, pooled over both species
+//! (only discs that have touched a wall have a q). Each replica is matched
+//! to its own event-driven run: `q_r` is that run's bulk mean q, model 2 runs
+//! at the two neighbouring whole collision numbers per step, `2C/H` just
+//! below and just above `q_r`, and its mean energies are interpolated
+//! linearly to `q_r` (gamma(q_avg) is smooth; the curvature error over one
+//! step of `2/H` is far below the statistical one); model 3 is evaluated at
+//! `q_r`. So a replica index stands for one event-driven run and two model-2
+//! runs at every point, and every point's error comes from the replicas.
+
+use super::fig4::gamma_of;
+use super::profiles::{NOMINAL_COLLISIONS_PER_SECOND, Settings, System, bulk_gamma, warmed_up};
+use crate::models::edmd::WallKind;
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::observers::Profile;
+use crate::models::random_collision::{PairSelection, RandomCollisionModel};
+use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
+use crate::scene::{
+    self, FieldError, Physics, Profiles, SceneError, Spacing, Sweep, SweepPoint, Validate, check,
+    check_at_least, check_positive,
+};
+use crate::seeds;
+use crate::stats::{Estimate, MeanOfReplicas};
+use anyhow::{Result, bail};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
+use std::path::Path;
+
+/// The registry entry.
+pub const TARGET: Target = Target {
+    id: "sweep_gamma",
+    description: "bulk gamma vs E_b/E_a: event-driven, model 2 and model 3 at the matched q_avg",
+    replicas: |ctx| {
+        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
+        registry::replica_set(ctx)
+    },
+    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
+    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
+    cost,
+};
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Scene {
+    target: String,
+    seed: u64,
+    physics: Physics,
+    sweep: Sweep,
+    system: System,
+    wall: WallKind,
+    /// Time between the event-driven snapshots.
+    sample_interval: f64,
+    model2: Model2,
+    quality: Profiles<RunLengths>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Model2 {
+    /// H; `q_avg = 2C/H` takes steps of `2/H`.
+    heatings_per_step: u64,
+}
+
+/// Run lengths of one quality profile.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RunLengths {
+    replicas: u64,
+    warmup_collisions_per_disc: f64,
+    sample_collisions_per_disc: f64,
+    /// Model-2 warm-up, in heatings per particle.
+    model2_warmup_heatings: f64,
+    /// Model-2 sampled heatings per particle, each of the two runs.
+    model2_sample_heatings: f64,
+}
+
+impl RunLengths {
+    /// The event-driven part, as the profile targets read it.
+    fn edmd(&self) -> Settings {
+        Settings {
+            replicas: self.replicas,
+            warmup_collisions_per_disc: self.warmup_collisions_per_disc,
+            sample_collisions_per_disc: self.sample_collisions_per_disc,
+        }
+    }
+}
+
+impl Validate for Scene {
+    fn validate(&self) -> Result<(), FieldError> {
+        check(
+            "target",
+            &self.target,
+            self.target == TARGET.id,
+            "`sweep_gamma`",
+        )?;
+        self.sweep.validate("sweep", &self.physics)?;
+        for p in self.points() {
+            self.system.validate(&p.physics)?;
+        }
+        check_positive("sample_interval", self.sample_interval)?;
+        check_at_least("model2.heatings_per_step", self.model2.heatings_per_step, 1)?;
+        Settings::validate(&Profiles {
+            quick: self.quality.quick.edmd(),
+            paper: self.quality.paper.edmd(),
+        })?;
+        for (name, q) in [
+            ("quick", &self.quality.quick),
+            ("paper", &self.quality.paper),
+        ] {
+            let at = format!("quality.{name}");
+            check(
+                &format!("{at}.model2_warmup_heatings"),
+                q.model2_warmup_heatings,
+                q.model2_warmup_heatings.is_finite() && q.model2_warmup_heatings >= 0.0,
+                "[0, inf)",
+            )?;
+            check_positive(
+                &format!("{at}.model2_sample_heatings"),
+                q.model2_sample_heatings,
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl Scene {
+    fn points(&self) -> Vec<SweepPoint> {
+        self.sweep.points(&self.physics)
+    }
+
+    fn n_total(&self) -> f64 {
+        2.0 * self.system.n_per_species as f64
+    }
+
+    /// Model 2 of point `p` with `c` collisions a step, on as many particles
+    /// as the event-driven box.
+    fn model2(&self, p: &SweepPoint, c: u64) -> RandomCollisionModel {
+        RandomCollisionModel {
+            mixture: p.physics.mixture(p.ratio()),
+            n_per_species: self.system.n_per_species as usize,
+            collisions_per_step: c,
+            heatings_per_step: self.model2.heatings_per_step,
+            selection: PairSelection::Uniform,
+        }
+    }
+
+    /// Model 3 of point `p`, the partner drawn from the other 2N - 1
+    /// particles of the box (as in Fig. 4).
+    fn model3(&self, p: &SweepPoint) -> StochasticModel {
+        StochasticModel::new(
+            &p.physics.mixture(p.ratio()),
+            PartnerRule::OtherParticles {
+                n_per_species: self.system.n_per_species as usize,
+            },
+            UpdateRule::OneDimensional,
+        )
+    }
+
+    /// The two whole numbers of collisions a step whose `q_avg = 2C/H`
+    /// bracket `q`.
+    fn bracket(&self, q: f64) -> [u64; 2] {
+        let lower = (q * self.model2.heatings_per_step as f64 / 2.0).floor() as u64;
+        [lower, lower + 1]
+    }
+
+    /// The model-3 limit `q_avg -> infinity` at point `p`.
+    fn model3_limit(&self, p: &SweepPoint) -> f64 {
+        self.model3(p)
+            .gamma_limit(p.physics.mixture(p.ratio()).energy)
+    }
+}
+
+fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
+    let scene: Scene = scene::parse(text, path)?;
+    let q = scene.quality.get(quality);
+    let (warm, sample) = q.edmd().collisions(scene.n_total());
+    let runs = (q.replicas as usize * scene.points().len()) as f64;
+    // Model 2's share depends on the measured q; at q ~ 20 it is a few
+    // percent of the event-driven runs.
+    Ok(Cost {
+        core_seconds: runs * (warm + sample) as f64 / NOMINAL_COLLISIONS_PER_SECOND,
+    })
+}
+
+/// One model-2 run: its collisions a step and its mean energies `[a, b]`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Model2Run {
+    collisions_per_step: u64,
+    mean_energy: [f64; 2],
+}
+
+/// One replica's results at one sweep point.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PointRecord {
+    /// Event-driven bulk sums `[count, energy]` per species ([`Profile::bulk`]).
+    bulk: [[f64; 2]; 2],
+    /// Event-driven bulk `[count, q]` per species ([`Profile::bulk_q`]).
+    bulk_q: [[f64; 2]; 2],
+    /// Model 2 at the two whole collision numbers a step around the bulk q.
+    model2: [Model2Run; 2],
+}
+
+/// The bulk mean q from `[count, q]` sums per species: of species `s`, or
+/// of both pooled (`None`).
+fn mean_q(bulk_q: &[[f64; 2]; 2], s: Option<usize>) -> f64 {
+    let [a, b] = bulk_q;
+    match s {
+        Some(s) => bulk_q[s][1] / bulk_q[s][0],
+        None => (a[1] + b[1]) / (a[0] + b[0]),
+    }
+}
+
+impl PointRecord {
+    /// The bulk mean q of species `s`, or of both pooled (`None`).
+    fn mean_q(&self, s: Option<usize>) -> f64 {
+        mean_q(&self.bulk_q, s)
+    }
+
+    /// Model 2's mean energies interpolated linearly in `q_avg = 2C/H`
+    /// between its two runs to the bulk mean q.
+    fn model2_at_q(&self, heatings_per_step: u64) -> [f64; 2] {
+        let q_of =
+            |run: &Model2Run| 2.0 * run.collisions_per_step as f64 / heatings_per_step as f64;
+        let [lo, hi] = &self.model2;
+        let w = (self.mean_q(None) - q_of(lo)) / (q_of(hi) - q_of(lo));
+        [0, 1].map(|s| (1.0 - w) * lo.mean_energy[s] + w * hi.mean_energy[s])
+    }
+}
+
+/// One replica index's record: one entry a sweep point, in sweep order.
+type Record = Vec<PointRecord>;
+
+fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let set = scene.quality.get(ctx.quality);
+    let points = scene.points();
+    let (warm, sample) = set.edmd().collisions(scene.n_total());
+    let jobs: Vec<(usize, u64)> = replicas
+        .clone()
+        .flat_map(|r| (0..points.len()).map(move |p| (p, r)))
+        .collect();
+    ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
+    let results: Vec<PointRecord> = jobs
+        .par_iter()
+        .map(|&(p, r)| -> Result<PointRecord> {
+            let point = &points[p];
+            let cfg = scene
+                .system
+                .config(&point.physics, scene.wall, point.ratio());
+            let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[0, p as u64, r]), warm)?;
+            ctx.progress.inc(warm);
+            // One bin: only the bulk sums are used.
+            let mut profile = Profile::new(cfg.lz, 1, scene.sample_interval);
+            sim.run(Stop::Collisions(sample), &mut profile)?;
+            ctx.progress.inc(sample);
+            let q = mean_q(&profile.bulk_q, None);
+            if !q.is_finite() {
+                bail!(
+                    "{}: no disc in the bulk had touched a wall at point {p} of replica {r}; \
+                     lengthen the warm-up",
+                    ctx.scene_file.display()
+                );
+            }
+            let cs = scene.bracket(q);
+            let model2 = [0, 1].map(|k| {
+                let m = scene.model2(point, cs[k]);
+                let mut rng = seeds::rng(scene.seed, &[1, p as u64, r, k as u64]);
+                let out = m.run(
+                    m.steps_for(set.model2_warmup_heatings),
+                    m.steps_for(set.model2_sample_heatings),
+                    &mut rng,
+                );
+                Model2Run {
+                    collisions_per_step: cs[k],
+                    mean_energy: out.mean_energy,
+                }
+            });
+            let rec = PointRecord {
+                bulk: profile.bulk,
+                bulk_q: profile.bulk_q,
+                model2,
+            };
+            Ok(rec)
+        })
+        .collect::<Result<_>>()?;
+    Ok(registry::by_replica(
+        &results,
+        (replicas.end - replicas.start) as usize,
+    ))
+}
+
+/// The estimates of one sweep point.
+struct PointEstimates {
+    q: Estimate,
+    q_species: [Estimate; 2],
+    edmd: Estimate,
+    model2: Estimate,
+    model3: Estimate,
+    model3_limit: f64,
+}
+
+fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> PointEstimates {
+    let mean_of = |f: &dyn Fn(&PointRecord) -> f64| {
+        let mut m = MeanOfReplicas::new();
+        for r in runs {
+            m.push(f(r));
+        }
+        m.estimate()
+    };
+    let m3 = scene.model3(point);
+    let e0 = point.physics.mixture(point.ratio()).energy;
+    PointEstimates {
+        q: mean_of(&|r| r.mean_q(None)),
+        q_species: [0, 1].map(|s| mean_of(&|r| r.mean_q(Some(s)))),
+        edmd: bulk_gamma(runs.iter().map(|r| &r.bulk)),
+        model2: gamma_of(
+            runs.iter()
+                .map(|r| r.model2_at_q(scene.model2.heatings_per_step)),
+        ),
+        model3: mean_of(&|r| m3.gamma(r.mean_q(None), e0)),
+        model3_limit: scene.model3_limit(point),
+    }
+}
+
+fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
+    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+    let points = scene.points();
+    let est: Vec<PointEstimates> = points
+        .iter()
+        .enumerate()
+        .map(|(p, point)| {
+            let runs: Vec<&PointRecord> = records.iter().map(|r| &r[p]).collect();
+            point_estimates(&scene, point, &runs)
+        })
+        .collect();
+
+    let mut stats = Vec::new();
+    for (point, e) in points.iter().zip(&est) {
+        let tag = scene.sweep.tag(point.value);
+        stats.push(Statistic::new(format!("q_bulk.{tag}"), e.q).headline());
+        for (s, name) in [(0, "a"), (1, "b")] {
+            stats.push(Statistic::new(
+                format!("q_bulk_{name}.{tag}"),
+                e.q_species[s],
+            ));
+        }
+        for (model, g) in [("edmd", e.edmd), ("model2", e.model2), ("model3", e.model3)] {
+            stats.push(Statistic::new(format!("gamma.{model}.{tag}"), g).headline());
+        }
+        stats.push(Statistic::new(
+            format!("gamma_limit.model3.{tag}"),
+            Estimate::exact(e.model3_limit),
+        ));
+    }
+    let (first, last) = (&est[0], &est[est.len() - 1]);
+    for (model, a, b) in [
+        ("edmd", first.edmd, last.edmd),
+        ("model2", first.model2, last.model2),
+        ("model3", first.model3, last.model3),
+    ] {
+        stats.push(
+            Statistic::new(
+                format!(
+                    "gamma_drop.{model}.{}_to_{}",
+                    scene.sweep.tag(points[0].value),
+                    scene.sweep.tag(points[points.len() - 1].value)
+                ),
+                Estimate {
+                    value: a.value - b.value,
+                    stderr: a.stderr.hypot(b.stderr),
+                },
+            )
+            .headline(),
+        );
+    }
+
+    let figure = figure(&scene, &points, &est);
+    Ok(TargetOutput::new(
+        TARGET.id,
+        ctx.quality,
+        scene.seed,
+        stats,
+        figure,
+    ))
+}
+
+/// Points of the closed-form curves.
+const CURVE_POINTS: u64 = 80;
+
+/// A series of estimates at the sweep values.
+fn series_of(
+    name: &str,
+    label: &str,
+    color: usize,
+    mark: Mark,
+    points: &[SweepPoint],
+    e_ratio: f64,
+    pick: impl Fn(usize) -> Estimate,
+) -> Series {
+    Series {
+        name: name.into(),
+        label: Some(label.into()),
+        e_ratio,
+        color,
+        mark,
+        points: points
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let e = pick(k);
+                Point {
+                    x: p.value,
+                    y: e.value,
+                    y_err: e.stderr,
+                }
+            })
+            .collect(),
+    }
+}
+
+/// Padded y range around every point and its error bar.
+fn y_range(series: &[Series]) -> (f64, f64) {
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| &s.points)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.y - p.y_err), hi.max(p.y + p.y_err))
+        });
+    let pad = 0.08 * (hi - lo);
+    (lo - pad, hi + 3.0 * pad)
+}
+
+fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> FigureData {
+    let sweep = &scene.sweep;
+    let (x0, x1) = (points[0].value, points[points.len() - 1].value);
+    let x_log = sweep.log_axis();
+    let x_range = if x_log {
+        (x0 / 1.3, x1 * 1.3)
+    } else {
+        let pad = 0.05 * (x1 - x0);
+        (x0 - pad, x1 + pad)
+    };
+    // The heating case of every series: one for an eta or mass_b sweep;
+    // an E_b/E_a sweep runs over several, so the CSV column is NaN there.
+    let e_ratio = if points.iter().all(|p| p.ratio() == points[0].ratio()) {
+        points[0].ratio()
+    } else {
+        f64::NAN
+    };
+    let mut gamma = vec![
+        series_of(
+            "edmd",
+            "event-driven discs, bulk",
+            0,
+            Mark::Circle,
+            points,
+            e_ratio,
+            |k| est[k].edmd,
+        ),
+        series_of(
+            "model2",
+            "model 2 at the bulk q",
+            1,
+            Mark::Cross,
+            points,
+            e_ratio,
+            |k| est[k].model2,
+        ),
+        series_of(
+            "model3",
+            "model 3 at the bulk q",
+            2,
+            Mark::Square,
+            points,
+            e_ratio,
+            |k| est[k].model3,
+        ),
+    ];
+    // The limit in closed form, on a fine grid over the swept values.
+    let grid = Sweep {
+        parameter: sweep.parameter,
+        values: None,
+        from: Some(x0),
+        to: Some(x1),
+        points: Some(CURVE_POINTS),
+        spacing: Some(if x_log { Spacing::Log } else { Spacing::Linear }),
+    };
+    let limit = Series {
+        name: "model3_limit".into(),
+        label: Some("model 3, q_avg → ∞".into()),
+        e_ratio,
+        color: 2,
+        mark: Mark::Dotted,
+        points: grid
+            .points(&scene.physics)
+            .iter()
+            .map(|p| Point {
+                x: p.value,
+                y: scene.model3_limit(p),
+                y_err: 0.0,
+            })
+            .collect(),
+    };
+    gamma.push(limit);
+    let range = y_range(&gamma);
+    let q = vec![
+        series_of(
+            "q_bulk",
+            "both species",
+            0,
+            Mark::Circle,
+            points,
+            e_ratio,
+            |k| est[k].q,
+        ),
+        series_of(
+            "q_bulk_a",
+            "light discs a",
+            3,
+            Mark::Cross,
+            points,
+            e_ratio,
+            |k| est[k].q_species[0],
+        ),
+        series_of(
+            "q_bulk_b",
+            "heavy discs b",
+            4,
+            Mark::Square,
+            points,
+            e_ratio,
+            |k| est[k].q_species[1],
+        ),
+    ];
+    let box_size = format!("{} x {} box", scene.system.lx, scene.system.lz);
+    let panel = |id: &str, title: String, y_label: &str, series: Vec<Series>, y, legend| Panel {
+        id: id.into(),
+        title,
+        x_label: sweep.parameter.label().into(),
+        y_label: y_label.into(),
+        x_log,
+        x_range,
+        y_range: y,
+        series,
+        notes: Vec::new(),
+        legend,
+        equal_aspect: false,
+    };
+    let q_range = y_range(&q);
+    FigureData {
+        target: TARGET.id.into(),
+        panels: vec![
+            panel(
+                "a",
+                format!("(a) bulk γ, {box_size}, {} walls", scene.wall.name()),
+                "γ = T_a / T_b",
+                gamma,
+                range,
+                Legend::UpperRight,
+            ),
+            panel(
+                "b",
+                "(b) mean q of the discs in the bulk".into(),
+                "q (collisions since the last wall)",
+                q,
+                (0.0, q_range.1),
+                Legend::LowerRight,
+            ),
+        ],
+    }
+}
