@@ -40,9 +40,10 @@ model2:
   # equal to q_avg (to 1 - H/(4N)); the two runs bracketing the bulk q are
   # interpolated.
   heatings_per_step: 2
-# Warm-up: the q of a disc trapped in the bulk keeps growing until it next
-# meets a wall, so q needs a longer warm-up than gamma (Fig. 1 uses 100):
-# after 100 collisions per disc the bulk mean q is still about 1.5% low.
+# Warm-up: q counts collisions since a disc's last wall hit, and its bulk
+# mean is about 50, so it is stationary only after a few times that many
+# collisions per disc: 50 left it well short; 100, 300 and 1000 agreed
+# within error (at E_b/E_a = 25). The paper profile keeps a margin.
 quality:
   quick:
     replicas: 4

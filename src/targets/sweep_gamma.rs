@@ -194,8 +194,8 @@ fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneE
     let q = scene.quality.get(quality);
     let (warm, sample) = q.edmd().collisions(scene.n_total());
     let runs = (q.replicas as usize * scene.points().len()) as f64;
-    // Model 2's share depends on the measured q; at q ~ 20 it is a few
-    // percent of the event-driven runs.
+    // Model 2's share grows with the measured q, unknown here: at the bulk
+    // q ~ 50 of the committed scene it is about a tenth.
     Ok(Cost {
         core_seconds: runs * (warm + sample) as f64 / NOMINAL_COLLISIONS_PER_SECOND,
     })
