@@ -19,6 +19,7 @@ pub mod partial;
 pub mod registry;
 pub mod render;
 pub mod report;
+pub mod sampling_bench;
 pub mod scene;
 pub mod seeds;
 pub mod stats;

@@ -104,6 +104,8 @@ enum Engine {
     Model2,
     /// Model 1, the event-driven hard-disc engine (paper scene, no observers).
     Edmd,
+    /// Profile sampling of Figs. 1-2: snapshots against exact time averages.
+    Sampling,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -138,6 +140,28 @@ struct BenchArgs {
     /// Check the engine's invariants (overlaps, box, finiteness) during the run.
     #[arg(long)]
     check: bool,
+    #[command(flatten)]
+    sampling: SamplingArgs,
+}
+
+/// Options of `repro bench sampling`.
+#[derive(Args)]
+struct SamplingArgs {
+    /// Sampling bench: independent replicas of each (E_b/E_a, method).
+    #[arg(long, default_value_t = 16)]
+    replicas: u64,
+    /// Sampling bench: simulated time each replica samples, d / sqrt(E_a/m_a).
+    #[arg(long, default_value_t = 2000.0)]
+    time: f64,
+    /// Sampling bench: snapshot intervals compared with the time average.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.25, 1.0, 4.0])]
+    intervals: Vec<f64>,
+    /// Sampling bench: heating cases E_b/E_a.
+    #[arg(long, value_delimiter = ',', default_values_t = [5.0, 25.0])]
+    ratios: Vec<f64>,
+    /// Sampling bench: warm-up in collisions per disc (the paper quality's).
+    #[arg(long, default_value_t = 100.0)]
+    warmup: f64,
 }
 
 fn main() -> ExitCode {
@@ -394,6 +418,36 @@ fn bench(a: &BenchArgs) -> Result<ExitCode> {
                     } else {
                         String::new()
                     }
+                );
+            }
+        }
+        Engine::Sampling => {
+            let s = &a.sampling;
+            let settings = repro::sampling_bench::Settings {
+                replicas: s.replicas,
+                time: s.time,
+                intervals: s.intervals.clone(),
+                ratios: s.ratios.clone(),
+                warmup_collisions_per_disc: s.warmup,
+            };
+            settings.validate()?;
+            let pb = progress_bar("sample");
+            let rows = repro::sampling_bench::run(&settings, &pb)?;
+            pb.finish_and_clear();
+            if a.json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&serde_json::json!({
+                        "settings": settings,
+                        "rows": rows,
+                    }))?
+                );
+            } else {
+                println!(
+                    "48 x 32 box, 200 discs, gaussian walls, {} replicas x {} time units each, one thread:\n\n{}",
+                    settings.replicas,
+                    settings.time,
+                    repro::sampling_bench::markdown(&rows)
                 );
             }
         }

@@ -69,6 +69,7 @@ fn a_elastic_maxwell_walls_give_equilibrium() {
         let (p, h) = obs;
         for k in 0..bins {
             // Temperature ratio: (E_a/N_a)/(E_b/N_b) as a ratio of pooled means.
+            let p = &p.sums;
             let ta = p.energy[0][k] / p.count[0][k];
             let tb = p.energy[1][k] / p.count[1][k];
             gamma_bins[k].push(ta, tb);

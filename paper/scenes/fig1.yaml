@@ -18,6 +18,7 @@ system:
 walls: [gaussian, maxwell]
 profile:
   bins: 32
+  sampling: snapshots
   sample_interval: 1.0
 quality:
   quick:

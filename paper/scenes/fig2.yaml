@@ -18,6 +18,7 @@ system:
 walls: [gaussian, maxwell]
 profile:
   bins: 64
+  sampling: snapshots
   sample_interval: 1.0
 quality:
   quick:

@@ -3,7 +3,7 @@
 //! "bulk gamma"). One module serves both: the scene sets the box.
 
 use crate::models::edmd::engine::Stop;
-use crate::models::edmd::observers::Profile;
+use crate::models::edmd::observers::{ProfileSums, Sampling};
 use crate::models::edmd::{Boundary, Config, Edmd, WallKind, init};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::registry::{self, Cost, ReplicaSet, RunContext, Target, TargetOutput};
@@ -126,8 +126,49 @@ impl System {
 #[serde(deny_unknown_fields)]
 struct ProfileSettings {
     bins: u64,
-    /// Time between snapshots.
-    sample_interval: f64,
+    sampling: SamplingKind,
+    /// Time between snapshots (snapshots only).
+    #[serde(default)]
+    sample_interval: Option<f64>,
+}
+
+/// The scene's `profile.sampling` (PHYSICS.md, "Sampling"; the choice is
+/// measured in paper/REPRODUCTION.md, "Sampling strategy").
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum SamplingKind {
+    TimeAverage,
+    Snapshots,
+}
+
+impl ProfileSettings {
+    fn validate(&self) -> Result<(), FieldError> {
+        check_at_least("profile.bins", self.bins, 4)?;
+        match (self.sampling, self.sample_interval) {
+            (SamplingKind::Snapshots, Some(dt)) => check_positive("profile.sample_interval", dt),
+            (SamplingKind::Snapshots, None) => check(
+                "profile.sample_interval",
+                "(absent)",
+                false,
+                "(0, inf), required with `sampling: snapshots`",
+            ),
+            (SamplingKind::TimeAverage, Some(dt)) => check(
+                "profile.sample_interval",
+                dt,
+                false,
+                "absent with `sampling: time_average` (it has no interval)",
+            ),
+            (SamplingKind::TimeAverage, None) => Ok(()),
+        }
+    }
+
+    /// The validated sampling.
+    fn sampling(&self) -> Sampling {
+        match (self.sampling, self.sample_interval) {
+            (SamplingKind::Snapshots, Some(dt)) => Sampling::Snapshots(dt),
+            _ => Sampling::TimeAverage,
+        }
+    }
 }
 
 /// Run lengths of an event-driven quality profile (shared with Fig. 3).
@@ -184,8 +225,7 @@ impl Scene {
             !self.walls.is_empty(),
             "a non-empty list of gaussian/maxwell",
         )?;
-        check_at_least("profile.bins", self.profile.bins, 4)?;
-        check_positive("profile.sample_interval", self.profile.sample_interval)?;
+        self.profile.validate()?;
         Settings::validate(&self.quality)
     }
 
@@ -222,17 +262,17 @@ fn cost(text: &str, path: &Path, quality: scene::Quality, id: &str) -> Result<Co
     })
 }
 
-/// The sums of one run's profile that the estimates need (see [`Profile`]).
+/// The sums of one run's profile that the estimates need (see [`ProfileSums`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Sums {
+pub(crate) struct Sums {
     count: [Vec<f64>; 2],
     energy: [Vec<f64>; 2],
     bulk: [[f64; 2]; 2],
 }
 
-impl From<Profile> for Sums {
-    fn from(p: Profile) -> Self {
+impl From<ProfileSums> for Sums {
+    fn from(p: ProfileSums) -> Self {
         Self {
             count: p.count,
             energy: p.energy,
@@ -246,10 +286,10 @@ impl From<Profile> for Sums {
 type Record = Vec<Sums>;
 
 /// Per-bin and pooled estimates of one (wall, ratio) case.
-struct Case {
-    gamma: Vec<Estimate>,
-    density_ratio: Vec<Estimate>,
-    bulk_gamma: Estimate,
+pub(crate) struct Case {
+    pub(crate) gamma: Vec<Estimate>,
+    pub(crate) density_ratio: Vec<Estimate>,
+    pub(crate) bulk_gamma: Estimate,
     wall_gamma: Estimate,
     wall_density_ratio: Estimate,
     centre_density_ratio: Estimate,
@@ -278,7 +318,9 @@ fn count(p: &Sums, s: usize, ks: &[usize]) -> f64 {
     ks.iter().map(|&k| p.count[s][k]).sum()
 }
 
-fn case_of(profiles: &[&Sums]) -> Case {
+/// The estimates of one case from its replicas' sums (also used by `repro
+/// bench sampling`, so that it measures the figures' own estimators).
+pub(crate) fn case_of(profiles: &[&Sums]) -> Case {
     let bins = profiles[0].count[0].len();
     let gamma_in =
         |ks: &[usize]| ratio_over(profiles, |p| (mean_energy(p, 0, ks), mean_energy(p, 1, ks)));
@@ -328,14 +370,13 @@ fn simulate(ctx: &RunContext, replicas: Range<u64>, id: &str) -> Result<Vec<Reco
                 .config(&scene.physics, scene.walls[w], ratios[c]);
             let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[w as u64, c as u64, r]), warm)?;
             ctx.progress.inc(warm);
-            let mut profile = Profile::new(
-                cfg.lz,
+            let sums = scene.profile.sampling().run(
+                &mut sim,
+                Stop::Collisions(sample),
                 scene.profile.bins as usize,
-                scene.profile.sample_interval,
-            );
-            sim.run(Stop::Collisions(sample), &mut profile)?;
+            )?;
             ctx.progress.inc(sample);
-            Ok(profile.into())
+            Ok(sums.into())
         })
         .collect::<Result<_>>()?;
     Ok(registry::by_replica(
@@ -416,7 +457,7 @@ fn finish(ctx: &RunContext, records: &[Record], id: &str) -> Result<TargetOutput
         }
     }
 
-    let centres = Profile::new(scene.system.lz, scene.profile.bins as usize, 1.0).centres();
+    let centres = ProfileSums::new(scene.system.lz, scene.profile.bins as usize).centres();
     let mut panels = Vec::new();
     for (pid, title, ylabel, pick, legend) in [
         (

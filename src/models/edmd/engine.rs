@@ -467,6 +467,7 @@ impl Edmd {
                 Kind::None => unreachable!("peek never returns an empty slot"),
             }
         }
+        obs.run_end(self);
         Ok(())
     }
 
@@ -527,6 +528,8 @@ impl Edmd {
                 });
             }
         }
+        obs.before_velocity_change(self, i);
+        obs.before_velocity_change(self, j);
         for (idx, sign, m_other) in [(i, -1.0, mj), (j, 1.0, mi)] {
             let d = &mut self.discs[idx];
             d.v[0] += sign * k * m_other * n[0];
@@ -552,8 +555,9 @@ impl Edmd {
             unreachable!("wall events exist only with walls")
         };
         let t = self.time;
+        self.discs[i].advance(t);
+        obs.before_velocity_change(self, i);
         let d = &mut self.discs[i];
-        d.advance(t);
         let s = d.species as usize;
         let m = self.cfg.mass[s];
         let before = 0.5 * m * d.speed2();

@@ -8,12 +8,14 @@ pub mod collision_count;
 pub mod profile;
 pub mod q_stats;
 pub mod species_energy;
+pub mod time_average_profile;
 pub mod velocity_histogram;
 
 pub use collision_count::CollisionCount;
-pub use profile::Profile;
+pub use profile::{Profile, ProfileSums, Sampling};
 pub use q_stats::QStats;
 pub use species_energy::SpeciesEnergy;
+pub use time_average_profile::TimeAverageProfile;
 pub use velocity_histogram::VelocityHistogram;
 
 /// A disc-disc collision, as reported to observers.
@@ -50,6 +52,12 @@ pub trait Observer {
     fn sample_interval(&self) -> Option<f64> {
         None
     }
+    /// Called just before disc `i`'s velocity changes (for each disc of a
+    /// collision, and at a wall hit before the disc is pinned to the
+    /// contact line), with the disc advanced to the event and still moving
+    /// as before: the end of its straight flight.
+    #[inline(always)]
+    fn before_velocity_change(&mut self, _sim: &Edmd, _i: usize) {}
     /// Called after every disc-disc collision.
     #[inline(always)]
     fn pair_collision(&mut self, _c: &PairCollision) {}
@@ -58,6 +66,9 @@ pub trait Observer {
     fn wall_hit(&mut self, _sim: &Edmd, _w: &WallHit) {}
     /// Called at each sampling time with every disc advanced to it.
     fn sample(&mut self, _sim: &Edmd) {}
+    /// Called when a run stops normally (at its end time, or at the
+    /// collision that completes its count).
+    fn run_end(&mut self, _sim: &Edmd) {}
 }
 
 impl Observer for () {}
@@ -69,6 +80,11 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
         }
+    }
+    #[inline(always)]
+    fn before_velocity_change(&mut self, sim: &Edmd, i: usize) {
+        self.0.before_velocity_change(sim, i);
+        self.1.before_velocity_change(sim, i);
     }
     #[inline(always)]
     fn pair_collision(&mut self, c: &PairCollision) {
@@ -83,6 +99,10 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     fn sample(&mut self, sim: &Edmd) {
         self.0.sample(sim);
         self.1.sample(sim);
+    }
+    fn run_end(&mut self, sim: &Edmd) {
+        self.0.run_end(sim);
+        self.1.run_end(sim);
     }
 }
 

@@ -1,37 +1,37 @@
-//! Profiles in z-bins from snapshots: number and kinetic energy of each
-//! species per bin, and the pooled bulk sums over the central half of the
-//! box (PHYSICS.md, "Observables").
+//! Profiles in z-bins: number and kinetic energy of each species per bin,
+//! and the pooled bulk sums over the central half of the box (PHYSICS.md,
+//! "Observables"). [`ProfileSums`] holds the sums; [`Profile`] fills them
+//! from snapshots at fixed intervals, [`super::TimeAverageProfile`] with
+//! exact time integrals between events (PHYSICS.md, "Sampling").
 
-use super::Observer;
-use crate::models::edmd::Edmd;
+use super::{Observer, TimeAverageProfile};
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::{Edmd, EngineError};
 
-/// Snapshot sums per z-bin and species.
-#[derive(Clone, Debug)]
-pub struct Profile {
-    /// Sampling interval.
-    pub interval: f64,
+/// Sums per z-bin and species. From snapshots a disc found counts 1; from
+/// time averages a disc counts the time it spent there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProfileSums {
     /// Box height.
     pub lz: f64,
-    /// Discs found in each bin, `count[s][bin]`, summed over samples.
+    /// Discs in each bin, `count[s][bin]`, summed over samples (or the
+    /// disc-time spent there).
     pub count: [Vec<f64>; 2],
-    /// Kinetic energy in each bin, `energy[s][bin]`, summed over samples.
+    /// Kinetic energy in each bin, `energy[s][bin]`, summed over samples
+    /// (or energy times the time spent there).
     pub energy: [Vec<f64>; 2],
-    /// Discs and energy with Lz/4 <= z <= 3Lz/4, `[count, energy]` per species.
+    /// The same with Lz/4 <= z <= 3Lz/4, `[count, energy]` per species.
     pub bulk: [[f64; 2]; 2],
-    /// Samples taken.
-    pub samples: u64,
 }
 
-impl Profile {
-    /// `bins` equal bins over [0, lz], sampled every `interval`.
-    pub fn new(lz: f64, bins: usize, interval: f64) -> Self {
+impl ProfileSums {
+    /// `bins` equal bins over [0, lz], all sums zero.
+    pub fn new(lz: f64, bins: usize) -> Self {
         Self {
-            interval,
             lz,
             count: [vec![0.0; bins], vec![0.0; bins]],
             energy: [vec![0.0; bins], vec![0.0; bins]],
             bulk: [[0.0; 2]; 2],
-            samples: 0,
         }
     }
 
@@ -45,6 +45,76 @@ impl Profile {
         let w = self.lz / self.bins() as f64;
         (0..self.bins()).map(|k| (k as f64 + 0.5) * w).collect()
     }
+
+    /// Adds a disc of species `s` and kinetic energy `e` that moved at
+    /// constant velocity from `z0` to `z1` in time `dt`: in each bin, the
+    /// time it spent there and `e` times that time. With `z0 == z1` all of
+    /// `dt` goes to the bin of `z0` (a snapshot is `dt = 1`). Bins and the
+    /// bulk repeat with period Lz, so a flight through a periodic z boundary
+    /// (unwrapped coordinates) is binned right; between walls discs stay
+    /// d/2 inside and nothing wraps.
+    pub fn add_flight(&mut self, s: usize, z0: f64, z1: f64, dt: f64, e: f64) {
+        let nb = self.bins();
+        let w = self.lz / nb as f64;
+        let (lo, hi) = if z0 <= z1 { (z0, z1) } else { (z1, z0) };
+        let bin = |j: f64| (j as i64).rem_euclid(nb as i64) as usize;
+        let length = hi - lo;
+        if length > 0.0 {
+            let per_length = dt / length;
+            let (first, last) = ((lo / w).floor(), (hi / w).floor());
+            let mut j = first;
+            while j <= last {
+                let inside = hi.min((j + 1.0) * w) - lo.max(j * w);
+                if inside > 0.0 {
+                    let t = inside * per_length;
+                    self.count[s][bin(j)] += t;
+                    self.energy[s][bin(j)] += e * t;
+                }
+                j += 1.0;
+            }
+            let t = (self.bulk_length_below(hi) - self.bulk_length_below(lo)) * per_length;
+            self.bulk[s][0] += t;
+            self.bulk[s][1] += e * t;
+        } else {
+            let k = bin((lo / w).floor());
+            self.count[s][k] += dt;
+            self.energy[s][k] += e * dt;
+            if (0.25..=0.75).contains(&(lo / self.lz).rem_euclid(1.0)) {
+                self.bulk[s][0] += dt;
+                self.bulk[s][1] += e * dt;
+            }
+        }
+    }
+
+    /// Length of the bulk (Lz/4..3Lz/4 and its periodic images) below `z`,
+    /// counted from z = 0.
+    fn bulk_length_below(&self, z: f64) -> f64 {
+        let periods = (z / self.lz).floor();
+        let within = z - periods * self.lz;
+        periods * 0.5 * self.lz + (within - 0.25 * self.lz).clamp(0.0, 0.5 * self.lz)
+    }
+}
+
+/// Snapshot profile: every disc binned at each sampling time.
+#[derive(Clone, Debug)]
+pub struct Profile {
+    /// Sampling interval.
+    pub interval: f64,
+    /// The sums over snapshots.
+    pub sums: ProfileSums,
+    /// Samples taken.
+    pub samples: u64,
+}
+
+impl Profile {
+    /// `bins` equal bins over [0, lz], sampled every `interval`.
+    pub fn new(lz: f64, bins: usize, interval: f64) -> Self {
+        Self {
+            interval,
+            sums: ProfileSums::new(lz, bins),
+            samples: 0,
+        }
+    }
 }
 
 impl Observer for Profile {
@@ -52,19 +122,91 @@ impl Observer for Profile {
         Some(self.interval)
     }
     fn sample(&mut self, sim: &Edmd) {
-        let nb = self.bins();
         for (i, d) in sim.discs().iter().enumerate() {
             let z = sim.position(i)[1];
-            let s = d.species as usize;
-            let k = ((z / self.lz * nb as f64) as usize).min(nb - 1);
-            let e = sim.kinetic(i);
-            self.count[s][k] += 1.0;
-            self.energy[s][k] += e;
-            if (0.25 * self.lz..=0.75 * self.lz).contains(&z) {
-                self.bulk[s][0] += 1.0;
-                self.bulk[s][1] += e;
-            }
+            self.sums
+                .add_flight(d.species as usize, z, z, 1.0, sim.kinetic(i));
         }
         self.samples += 1;
+    }
+}
+
+/// How a profile is sampled (PHYSICS.md, "Sampling").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sampling {
+    /// Snapshots of every disc at this fixed time interval ([`Profile`]).
+    Snapshots(f64),
+    /// Exact time averages between events ([`TimeAverageProfile`]).
+    TimeAverage,
+}
+
+impl Sampling {
+    /// Runs `sim` until `stop`, profiling in `bins` z-bins this way.
+    pub fn run(self, sim: &mut Edmd, stop: Stop, bins: usize) -> Result<ProfileSums, EngineError> {
+        match self {
+            Self::Snapshots(interval) => {
+                let mut p = Profile::new(sim.config().lz, bins, interval);
+                sim.run(stop, &mut p)?;
+                Ok(p.sums)
+            }
+            Self::TimeAverage => {
+                let mut p = TimeAverageProfile::new(sim, bins);
+                sim.run(stop, &mut p)?;
+                Ok(p.sums)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn total(v: &[f64]) -> f64 {
+        v.iter().sum()
+    }
+
+    #[test]
+    fn a_flight_splits_its_time_by_the_length_in_each_bin() {
+        // Bins of width 1 over [0, 8]; 1.5 -> 4.0 in 2.5 time units (speed 1).
+        let mut p = ProfileSums::new(8.0, 8);
+        p.add_flight(1, 4.0, 1.5, 2.5, 3.0);
+        let expected = [0.0, 0.5, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        for (k, want) in expected.iter().enumerate() {
+            assert!((p.count[1][k] - want).abs() < 1e-12, "bin {k}");
+            assert!((p.energy[1][k] - 3.0 * want).abs() < 1e-12, "bin {k}");
+        }
+        assert_eq!(total(&p.count[0]), 0.0);
+        // Bulk [2, 6]: 2 of the 2.5 length units.
+        assert!((p.bulk[1][0] - 2.0).abs() < 1e-12);
+        assert!((p.bulk[1][1] - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_flight_through_a_periodic_boundary_wraps() {
+        // 7.5 -> 9.0 (unwrapped): half a unit in bin 7, one in bin 0.
+        let mut p = ProfileSums::new(8.0, 8);
+        p.add_flight(0, 7.5, 9.0, 3.0, 1.0);
+        assert!((p.count[0][7] - 1.0).abs() < 1e-12);
+        assert!((p.count[0][0] - 2.0).abs() < 1e-12);
+        assert!((total(&p.count[0]) - 3.0).abs() < 1e-12);
+        assert_eq!(p.bulk[0][0], 0.0);
+        // Across three periods the bulk holds half of the time.
+        let mut q = ProfileSums::new(8.0, 8);
+        q.add_flight(0, -4.0, 20.0, 24.0, 1.0);
+        assert!((q.bulk[0][0] - 12.0).abs() < 1e-12);
+        assert!(q.count[0].iter().all(|&c| (c - 3.0).abs() < 1e-12));
+    }
+
+    #[test]
+    fn a_resting_disc_and_a_snapshot_fill_one_bin() {
+        let mut p = ProfileSums::new(8.0, 8);
+        p.add_flight(0, 2.0, 2.0, 1.0, 5.0);
+        p.add_flight(0, 6.5, 6.5, 1.0, 5.0);
+        assert_eq!(p.count[0][2], 1.0);
+        assert_eq!(p.count[0][6], 1.0);
+        assert_eq!(total(&p.count[0]), 2.0);
+        // z = 2 = Lz/4 is in the bulk (closed interval), 6.5 is not.
+        assert_eq!(p.bulk[0], [1.0, 5.0]);
     }
 }

@@ -1,0 +1,63 @@
+//! Profiles from exact time averages (PHYSICS.md, "Sampling"): a disc
+//! flies in a straight line at constant kinetic energy between the events
+//! that change its velocity, so the time it spends in each z-bin, and its
+//! energy times that time, are integrated exactly flight by flight.
+
+use super::{Observer, ProfileSums};
+use crate::models::edmd::Edmd;
+
+/// Time-integrated profile: per disc, the flight since its last velocity
+/// change is added when the velocity is about to change again (pair
+/// collision, wall hit) and, for every disc, when a run stops.
+#[derive(Clone, Debug)]
+pub struct TimeAverageProfile {
+    /// The time integrals (`count` in disc-time units).
+    pub sums: ProfileSums,
+    /// Absolute time up to which each disc's flight has been added.
+    since: Vec<f64>,
+    /// Time covered so far (the same for every disc after a run).
+    pub duration: f64,
+    start: f64,
+}
+
+impl TimeAverageProfile {
+    /// `bins` equal bins over the box height, integrating from `sim`'s
+    /// present time on.
+    pub fn new(sim: &Edmd, bins: usize) -> Self {
+        let t = sim.time();
+        Self {
+            sums: ProfileSums::new(sim.config().lz, bins),
+            since: vec![t; sim.discs().len()],
+            duration: 0.0,
+            start: t,
+        }
+    }
+
+    /// Adds disc `i`'s flight from its last update to now. The disc has been
+    /// advanced to now and still has the flight's velocity, so the flight
+    /// ends at its current position. Absolute times keep the flight lengths
+    /// right across the engine's time rebases.
+    #[inline]
+    fn add(&mut self, sim: &Edmd, i: usize) {
+        let t = sim.time();
+        let dt = t - self.since[i];
+        let d = &sim.discs()[i];
+        let z1 = sim.position(i)[1];
+        self.sums
+            .add_flight(d.species as usize, z1 - d.v[1] * dt, z1, dt, sim.kinetic(i));
+        self.since[i] = t;
+    }
+}
+
+impl Observer for TimeAverageProfile {
+    #[inline(always)]
+    fn before_velocity_change(&mut self, sim: &Edmd, i: usize) {
+        self.add(sim, i);
+    }
+    fn run_end(&mut self, sim: &Edmd) {
+        for i in 0..self.since.len() {
+            self.add(sim, i);
+        }
+        self.duration = sim.time() - self.start;
+    }
+}
