@@ -164,6 +164,8 @@ enum Engine {
     /// Run time against standard error for every target (one thread;
     /// writes figures/bench_accuracy.*).
     Accuracy,
+    /// Profile sampling of Figs. 1-2: snapshots against exact time averages.
+    Sampling,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -201,15 +203,35 @@ struct BenchArgs {
     /// accuracy: sampling lengths run, 2^0 to 2^doublings times quick.
     #[arg(long, default_value_t = 3)]
     doublings: u32,
-    /// accuracy: replicas a run.
-    #[arg(long, default_value_t = 8)]
-    replicas: u64,
+    /// accuracy, sampling: replicas a run [default: 8 for accuracy, 16 for
+    /// sampling].
+    #[arg(long)]
+    replicas: Option<u64>,
     /// accuracy: targets to measure [default: all].
     #[arg(long = "target")]
     targets: Vec<String>,
     /// accuracy: output directory [default: <root>/figures].
     #[arg(long)]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    sampling: SamplingArgs,
+}
+
+/// Options of `repro bench sampling`.
+#[derive(Args)]
+struct SamplingArgs {
+    /// Sampling bench: simulated time each replica samples, d / sqrt(E_a/m_a).
+    #[arg(long, default_value_t = 2000.0)]
+    time: f64,
+    /// Sampling bench: snapshot intervals compared with the time average.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.25, 1.0, 4.0])]
+    intervals: Vec<f64>,
+    /// Sampling bench: heating cases E_b/E_a.
+    #[arg(long, value_delimiter = ',', default_values_t = [5.0, 25.0])]
+    ratios: Vec<f64>,
+    /// Sampling bench: warm-up in collisions per disc (the paper quality's).
+    #[arg(long, default_value_t = 100.0)]
+    warmup: f64,
 }
 
 fn main() -> ExitCode {
@@ -520,24 +542,25 @@ fn bench(root: &Path, a: &BenchArgs) -> Result<ExitCode> {
             if a.doublings > 6 {
                 bail!("--doublings must be in 0..=6 (64 times the quick length at most)");
             }
-            if a.replicas < 2 {
+            let replicas = a.replicas.unwrap_or(8);
+            if replicas < 2 {
                 bail!("--replicas must be at least 2 (a standard error needs two)");
             }
             // One thread, so that wall time is core time.
             set_threads(Some(1))?;
             let targets = selected(&a.targets, true)?;
             let pb = progress_bar("accuracy");
-            let m = repro::accuracy::measure(root, &targets, a.doublings, a.replicas, &pb)?;
+            let m = repro::accuracy::measure(root, &targets, a.doublings, replicas, &pb)?;
             pb.finish_and_clear();
             let fits = repro::accuracy::fit(&m);
             let dir = a.out.clone().unwrap_or_else(|| root.join("figures"));
-            repro::accuracy::write(&dir, &m, &fits, a.doublings, a.replicas)?;
+            repro::accuracy::write(&dir, &m, &fits, a.doublings, replicas)?;
             if a.json {
                 println!("{}", serde_json::to_string(&fits)?);
             } else {
                 println!(
                     "{}",
-                    repro::accuracy::markdown(&fits, a.doublings, a.replicas)
+                    repro::accuracy::markdown(&fits, a.doublings, replicas)
                 );
             }
         }
@@ -600,6 +623,36 @@ fn bench(root: &Path, a: &BenchArgs) -> Result<ExitCode> {
                     } else {
                         String::new()
                     }
+                );
+            }
+        }
+        Engine::Sampling => {
+            let s = &a.sampling;
+            let settings = repro::sampling_bench::Settings {
+                replicas: a.replicas.unwrap_or(16),
+                time: s.time,
+                intervals: s.intervals.clone(),
+                ratios: s.ratios.clone(),
+                warmup_collisions_per_disc: s.warmup,
+            };
+            settings.validate()?;
+            let pb = progress_bar("sample");
+            let rows = repro::sampling_bench::run(&settings, &pb)?;
+            pb.finish_and_clear();
+            if a.json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&serde_json::json!({
+                        "settings": settings,
+                        "rows": rows,
+                    }))?
+                );
+            } else {
+                println!(
+                    "48 x 32 box, 200 discs, gaussian walls, {} replicas x {} time units each, one thread:\n\n{}",
+                    settings.replicas,
+                    settings.time,
+                    repro::sampling_bench::markdown(&rows)
                 );
             }
         }

@@ -297,7 +297,7 @@ fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
                 }
             });
             let rec = PointRecord {
-                bulk: profile.bulk,
+                bulk: profile.sums.bulk,
                 bulk_q: profile.bulk_q,
                 model2,
             };
