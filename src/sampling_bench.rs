@@ -336,8 +336,10 @@ pub fn markdown(rows: &[Row]) -> String {
             ),
             None => ("—".into(), "—".into()),
         };
+        // A cost is a variance: twice a sigma's relative error.
+        let cost_error = format!("± {:.0}%", 200.0 * r.sigma_relative_error);
         s.push_str(&format!(
-            "| {} | {} | {:.1} | {:.4} ± {:.4} | {:.2e} | {:.4} | {:.2e} | {:.4} | {} | {} |\n",
+            "| {} | {} | {:.1} | {:.4} ± {:.4} | {:.2e} {cost_error} | {:.4} | {:.2e} {cost_error} | {:.4} | {} | {} |\n",
             r.ratio,
             method,
             r.cpu_seconds,

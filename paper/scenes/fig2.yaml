@@ -1,6 +1,6 @@
 # Fig. 2 of Wang & Menon: the profiles of Fig. 1 in a box twice as high,
 # 48 x 64 with 400 discs (same area fraction), event-driven (PHYSICS.md,
-# model 1). Snapshots at fixed time intervals, as the paper samples.
+# model 1).
 target: fig2
 seed: 2007103202
 physics:
@@ -16,10 +16,17 @@ system:
   cell_size: 1.0
 # The paper's gaussian wall first; the flux-weighted maxwell wall as a variant.
 walls: [gaussian, maxwell]
+# Sampling: exact time averages between events (every disc's straight
+# flights integrated bin by bin), not the paper's snapshots. `repro bench
+# sampling` (paper/REPRODUCTION.md, "Sampling strategy"; 128 replicas of the
+# 48 x 32 box, E_b/E_a = 5 and 25) found that they reach a given error in the
+# gamma(z) bins with 0.6-0.8 times the CPU time of snapshots every time unit
+# and as fast as every 0.25, with no loss for the bulk gamma: its
+# autocorrelation time (1.4-2.9 time units) caps what shorter intervals add.
+# For snapshots instead: `sampling: snapshots` with `sample_interval: <time>`.
 profile:
   bins: 64
-  sampling: snapshots
-  sample_interval: 1.0
+  sampling: time_average
 quality:
   quick:
     replicas: 4

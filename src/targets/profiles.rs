@@ -546,3 +546,55 @@ pub(crate) fn warmed_up(cfg: &Config, mut rng: seeds::ReplicaRng, warmup: u64) -
     sim.run(Stop::Collisions(warmup), &mut ())?;
     Ok(sim)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FIG1: &str = include_str!("../../paper/scenes/fig1.yaml");
+
+    fn sampling_of(text: &str) -> Result<Sampling, String> {
+        parse(text, Path::new("fig1.yaml"), "fig1")
+            .map(|s| s.profile.sampling())
+            .map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn sampling_key_reads_both_methods() {
+        let time_average = "  sampling: time_average\n";
+        assert!(FIG1.contains(time_average));
+        assert_eq!(sampling_of(FIG1), Ok(Sampling::TimeAverage));
+        let snapshots = FIG1.replace(
+            time_average,
+            "  sampling: snapshots\n  sample_interval: 0.5\n",
+        );
+        assert_eq!(sampling_of(&snapshots), Ok(Sampling::Snapshots(0.5)));
+    }
+
+    #[test]
+    fn an_interval_belongs_to_snapshots_only() {
+        let time_average = "  sampling: time_average\n";
+        for (text, range) in [
+            (
+                "  sampling: snapshots\n",
+                "required with `sampling: snapshots`",
+            ),
+            ("  sampling: snapshots\n  sample_interval: -1\n", "(0, inf)"),
+            (
+                "  sampling: time_average\n  sample_interval: 1.0\n",
+                "absent with `sampling: time_average`",
+            ),
+        ] {
+            let err = sampling_of(&FIG1.replace(time_average, text)).unwrap_err();
+            assert!(
+                err.contains("profile.sample_interval") && err.contains(range),
+                "{text:?}: {err}"
+            );
+        }
+        let err = sampling_of(&FIG1.replace(time_average, "  sampling: hourly\n")).unwrap_err();
+        assert!(
+            err.contains("time_average") && err.contains("snapshots"),
+            "{err}"
+        );
+    }
+}
