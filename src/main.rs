@@ -147,8 +147,9 @@ struct BenchArgs {
 /// Options of `repro bench sampling`.
 #[derive(Args)]
 struct SamplingArgs {
-    /// Sampling bench: independent replicas of each (E_b/E_a, method).
-    #[arg(long, default_value_t = 16)]
+    /// Sampling bench: independent replicas of each (E_b/E_a, method)
+    /// [default: those of the report's table].
+    #[arg(long, default_value_t = 128)]
     replicas: u64,
     /// Sampling bench: simulated time each replica samples, d / sqrt(E_a/m_a).
     #[arg(long, default_value_t = 2000.0)]
