@@ -203,8 +203,8 @@ struct BenchArgs {
     /// accuracy: sampling lengths run, 2^0 to 2^doublings times quick.
     #[arg(long, default_value_t = 3)]
     doublings: u32,
-    /// accuracy, sampling: replicas a run [default: 8 for accuracy, 16 for
-    /// sampling].
+    /// accuracy, sampling: replicas a run [default: 8 for accuracy, 128 for
+    /// sampling, as in the report).
     #[arg(long)]
     replicas: Option<u64>,
     /// accuracy: targets to measure [default: all].
@@ -629,7 +629,7 @@ fn bench(root: &Path, a: &BenchArgs) -> Result<ExitCode> {
         Engine::Sampling => {
             let s = &a.sampling;
             let settings = repro::sampling_bench::Settings {
-                replicas: a.replicas.unwrap_or(16),
+                replicas: a.replicas.unwrap_or(128),
                 time: s.time,
                 intervals: s.intervals.clone(),
                 ratios: s.ratios.clone(),
