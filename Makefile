@@ -40,6 +40,7 @@ bench: $(REPRO)
 	$(REPRO) bench edmd --n 20000 --collisions 2000000
 	$(REPRO) bench edmd --n 200000 --collisions 2000000
 	$(REPRO) bench accuracy
+	$(REPRO) bench sampling
 	$(REPRO) report
 
 ## Numerical stress suite: Markdown table on stdout, figures/stress.csv.

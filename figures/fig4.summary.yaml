@@ -2,7 +2,8 @@ target: fig4
 quality: paper
 seed: 20071023
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+5508084c96e1
+code_version: 0.1.0+303a1bf719bb-dirty.src-192ba05c347a7069
+replicas: 16
 statistics:
 - name: model3.gamma_inf.ratio_1
   value: 0.9258192993456205

@@ -204,7 +204,7 @@ struct BenchArgs {
     #[arg(long, default_value_t = 3)]
     doublings: u32,
     /// accuracy, sampling: replicas a run [default: 8 for accuracy, 128 for
-    /// sampling, as in the report).
+    /// sampling, as in the report].
     #[arg(long)]
     replicas: Option<u64>,
     /// accuracy: targets to measure [default: all].
