@@ -1,7 +1,7 @@
 //! Reference reproduction of Wang & Menon, "Heating mechanism affects
 //! equipartition in a binary granular system" (arXiv:0710.3758).
 //!
-//! Benchmarks: [`bench`] (engine speed) and [`accuracy`] (run time against
+//! Benchmarks: [`mod@bench`] (engine speed) and [`accuracy`] (run time against
 //! standard error).
 //!
 //! Layers, from the bottom: [`models`] (the physics, no I/O), [`stats`]
