@@ -61,7 +61,7 @@ pub enum Source<'a> {
 }
 
 /// Benchmark outputs whose Markdown fragments the report includes.
-pub const FRAGMENTS: &[&str] = &["bench_accuracy", "bench_sampling", "stress"];
+pub const FRAGMENTS: &[&str] = &["bench_accuracy", "stress", "stress_long"];
 
 fn generate(part: &str, t: &TargetParts) -> Result<String> {
     let s = t.summary;
