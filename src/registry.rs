@@ -176,6 +176,15 @@ pub fn replica_set(ctx: &RunContext) -> Result<ReplicaSet> {
     })
 }
 
+/// [`replica_set`] after validating the scene as an `S`: the `replicas`
+/// entry of most targets.
+pub fn replicas_of<S: serde::de::DeserializeOwned + crate::scene::Validate>(
+    ctx: &RunContext,
+) -> Result<ReplicaSet> {
+    crate::scene::parse::<S>(&ctx.scene_text, &ctx.scene_file)?;
+    replica_set(ctx)
+}
+
 /// Records of a target's own type as the registry's untyped values.
 pub fn encode<T: Serialize>(records: Vec<T>) -> Result<Vec<Value>> {
     records

@@ -25,10 +25,7 @@ use std::path::Path;
 pub const TARGET: Target = Target {
     id: "fig3",
     description: "gamma(q) for all discs and wall-to-wall flights, P(l | q) (event-driven)",
-    replicas: |ctx| {
-        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
-        registry::replica_set(ctx)
-    },
+    replicas: registry::replicas_of::<Scene>,
     simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
     finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,

@@ -25,10 +25,7 @@ use std::path::Path;
 pub const TARGET: Target = Target {
     id: "fig4",
     description: "gamma vs q_avg: random-collision model (symbols) and stochastic model (curves)",
-    replicas: |ctx| {
-        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
-        registry::replica_set(ctx)
-    },
+    replicas: registry::replicas_of::<Scene>,
     simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
     finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,

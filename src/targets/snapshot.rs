@@ -22,10 +22,7 @@ use std::path::Path;
 pub const TARGET: Target = Target {
     id: "system",
     description: "one steady-state configuration of each box, to scale (E_b/E_a = 25)",
-    replicas: |ctx| {
-        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
-        registry::replica_set(ctx)
-    },
+    replicas: registry::replicas_of::<Scene>,
     simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
     finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,

@@ -49,10 +49,7 @@ use std::path::Path;
 pub const TARGET: Target = Target {
     id: "sweep_gamma",
     description: "bulk gamma vs E_b/E_a: event-driven, model 2 and model 3 at the matched q_avg",
-    replicas: |ctx| {
-        scene::parse::<Scene>(&ctx.scene_text, &ctx.scene_file)?;
-        registry::replica_set(ctx)
-    },
+    replicas: registry::replicas_of::<Scene>,
     simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
     finish: |ctx, records| finish(ctx, &registry::decode(records)?),
     cost,
