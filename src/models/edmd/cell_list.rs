@@ -175,8 +175,8 @@ impl CellList {
     }
 
     /// The neighbour of `(cx, cz)` at offset `(dx, dz)` in {-1, 0, 1}, wrapping
-    /// periodic directions; `None` past a wall. (Wrapping by comparison, not
-    /// `rem_euclid`: an integer division here would dominate the hot loop.)
+    /// periodic directions; `None` past a wall. Builds the block table once;
+    /// the hot loop reads [`CellList::block`] instead.
     #[inline]
     pub fn neighbour(&self, cx: usize, cz: usize, dx: isize, dz: isize) -> Option<usize> {
         let wrap = |c: usize, d: isize, n: usize| -> usize {
