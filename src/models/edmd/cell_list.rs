@@ -18,26 +18,23 @@ pub struct CellList {
     head: Vec<u32>,
     next: Vec<u32>,
     prev: Vec<u32>,
-    /// The cell of each disc.
-    pub cell_of: Vec<u32>,
-    /// Coordinates `(cx, cz)` of each cell (no integer division in the hot loop).
-    cell_coords: Vec<(u32, u32)>,
-    /// The 3 x 3 block around each cell, 9 entries a cell in the order
-    /// `(dz + 1) * 3 + (dx + 1)`, [`NONE`] past a wall.
-    blocks: Vec<[u32; 9]>,
+    /// The cell index of each disc.
+    cell_of: Vec<u32>,
+    /// The cell coordinates `(cx, cz)` of each disc. Neighbours are
+    /// computed from these, not looked up in a table of blocks: at N = 2e5
+    /// with 1.5e6 cells such tables were 67 MB, two cache misses an event
+    /// (issue #3 note).
+    coords_of: Vec<(u32, u32)>,
 }
 
-/// An empty link, or a block entry past a wall.
+/// An empty link.
 pub const NONE: u32 = u32::MAX;
 
 /// For each face a disc crosses (0 = -x, 1 = +x, 2 = -z, 3 = +z), the
-/// entries of the new cell's block that were not in the old cell's block:
-/// the far row or column. With at least 4 cells a periodic side (see
-/// [`CellList::new`]) they are always new cells.
+/// entries of the new cell's block (see [`CellList::block`]) that were not
+/// in the old cell's block: the far row or column. With at least 4 cells a
+/// periodic side (see [`CellList::new`]) they are always new cells.
 pub const FACE_ROW: [[usize; 3]; 4] = [[0, 3, 6], [2, 5, 8], [0, 1, 2], [6, 7, 8]];
-
-/// For each face, the block entry of the cell across it.
-pub const FACE_STEP: [usize; 4] = [3, 5, 1, 7];
 
 impl CellList {
     /// A grid of cells at least `diameter` wide, `min_width` wide where the
@@ -72,38 +69,92 @@ impl CellList {
         };
         let nx = cells(lx, true);
         let nz = cells(lz, periodic_z);
-        let mut grid = Self {
+        Self {
             nx,
             nz,
             wx: lx / nx as f64,
             wz: lz / nz as f64,
             periodic_z,
-            head: vec![NONE; nx * nz],
+            head: vec![NONE; nx * (nz + 1)],
             next: vec![NONE; n_discs],
             prev: vec![NONE; n_discs],
             cell_of: vec![NONE; n_discs],
-            cell_coords: Vec::with_capacity(nx * nz),
-            blocks: Vec::with_capacity(nx * nz),
-        };
-        for c in 0..nx * nz {
-            let (cx, cz) = (c % nx, c / nx);
-            grid.cell_coords.push((cx as u32, cz as u32));
-            let mut block = [NONE; 9];
-            for (k, entry) in block.iter_mut().enumerate() {
-                let (dx, dz) = (k as isize % 3 - 1, k as isize / 3 - 1);
-                if let Some(n) = grid.neighbour(cx, cz, dx, dz) {
-                    *entry = n as u32;
-                }
-            }
-            grid.blocks.push(block);
+            coords_of: vec![(0, 0); n_discs],
         }
-        grid
     }
 
-    /// The 3 x 3 block of cells around cell `c` (see [`FACE_ROW`]).
+    /// Whether a block entry lies past a wall: in the extra row of cells
+    /// below the grid that stays empty, so that a scan needs no test for it.
     #[inline]
-    pub fn block(&self, c: usize) -> &[u32; 9] {
-        &self.blocks[c]
+    pub fn is_past_wall(&self, c: u32) -> bool {
+        c as usize >= self.nx * self.nz
+    }
+
+    /// The 3 x 3 block of cells around `(cx, cz)`, in the order
+    /// `(dz + 1) * 3 + (dx + 1)` (see [`FACE_ROW`]), periodic directions
+    /// wrapped and cells of the empty extra row past a wall.
+    #[inline]
+    pub fn block(&self, cx: usize, cz: usize) -> [u32; 9] {
+        let (columns, rows) = self.around(cx, cz);
+        std::array::from_fn(|k| (rows[k / 3] + columns[k % 3]) as u32)
+    }
+
+    /// The row or column of `(cx, cz)`'s block new to it after crossing
+    /// `face` into it: [`FACE_ROW`]`[face]` of [`CellList::block`], without
+    /// computing the rest.
+    #[inline]
+    pub fn new_row(&self, cx: usize, cz: usize, face: u8) -> [u32; 3] {
+        let (columns, rows) = self.around(cx, cz);
+        FACE_ROW[face as usize & 3].map(|k| (rows[k / 3] + columns[k % 3]) as u32)
+    }
+
+    /// The columns around `cx` and the first cells of the rows around
+    /// `cz`, wrapped, the empty extra row past a wall.
+    #[inline]
+    fn around(&self, cx: usize, cz: usize) -> ([usize; 3], [usize; 3]) {
+        let (nx, nz) = (self.nx, self.nz);
+        let past_wall = nz * nx;
+        let columns = [wrap_down(cx, nx), cx, wrap_up(cx, nx)];
+        let below = if cz > 0 {
+            (cz - 1) * nx
+        } else if self.periodic_z {
+            (nz - 1) * nx
+        } else {
+            past_wall
+        };
+        let above = if cz + 1 < nz {
+            (cz + 1) * nx
+        } else if self.periodic_z {
+            0
+        } else {
+            past_wall
+        };
+        (columns, [below, cz * nx, above])
+    }
+
+    /// The cell across `face` of `(cx, cz)` (0 = -x, 1 = +x, 2 = -z,
+    /// 3 = +z), periodic directions wrapped; `None` past a wall. The step
+    /// is looked up, not matched: the face is a coin toss to the branch
+    /// predictor, while wrapping is rare.
+    #[inline]
+    pub fn across(&self, cx: usize, cz: usize, face: u8) -> Option<(usize, usize)> {
+        const STEP: [(isize, isize); 4] = [(-1, 0), (1, 0), (0, -1), (0, 1)];
+        let (dx, dz) = STEP[face as usize & 3];
+        let wrap = |c: isize, n: usize| -> usize {
+            let n = n as isize;
+            (if c < 0 {
+                c + n
+            } else if c >= n {
+                c - n
+            } else {
+                c
+            }) as usize
+        };
+        let z = cz as isize + dz;
+        if !self.periodic_z && !(0..self.nz as isize).contains(&z) {
+            return None;
+        }
+        Some((wrap(cx as isize + dx, self.nx), wrap(z, self.nz)))
     }
 
     /// The cell coordinates containing point `r` (clamped into the grid).
@@ -113,21 +164,22 @@ impl CellList {
         (cx, cz)
     }
 
+    /// The cell coordinates of disc `i`.
+    #[inline]
+    pub fn disc_coords(&self, i: usize) -> (usize, usize) {
+        let (cx, cz) = self.coords_of[i];
+        (cx as usize, cz as usize)
+    }
+
     /// Cell index of coordinates.
     #[inline]
     pub fn index(&self, cx: usize, cz: usize) -> usize {
         cz * self.nx + cx
     }
 
-    /// Coordinates of a cell index.
-    #[inline]
-    pub fn coords(&self, c: usize) -> (usize, usize) {
-        let (cx, cz) = self.cell_coords[c];
-        (cx as usize, cz as usize)
-    }
-
-    /// Adds disc `i` to cell `c`.
-    pub fn insert(&mut self, i: usize, c: usize) {
+    /// Adds disc `i` to cell `(cx, cz)`.
+    pub fn insert(&mut self, i: usize, cx: usize, cz: usize) {
+        let c = self.index(cx, cz);
         let h = self.head[c];
         self.next[i] = h;
         self.prev[i] = NONE;
@@ -136,6 +188,7 @@ impl CellList {
         }
         self.head[c] = i as u32;
         self.cell_of[i] = c as u32;
+        self.coords_of[i] = (cx as u32, cz as u32);
     }
 
     /// Removes disc `i` from its cell.
@@ -152,10 +205,10 @@ impl CellList {
         self.cell_of[i] = NONE;
     }
 
-    /// Moves disc `i` to cell `c`.
-    pub fn relocate(&mut self, i: usize, c: usize) {
+    /// Moves disc `i` to cell `(cx, cz)`.
+    pub fn relocate(&mut self, i: usize, cx: usize, cz: usize) {
         self.remove(i);
-        self.insert(i, c);
+        self.insert(i, cx, cz);
     }
 
     /// Empties every cell.
@@ -173,78 +226,83 @@ impl CellList {
             k = self.next[k as usize];
         }
     }
+}
 
-    /// The neighbour of `(cx, cz)` at offset `(dx, dz)` in {-1, 0, 1}, wrapping
-    /// periodic directions; `None` past a wall. Builds the block table once;
-    /// the hot loop reads [`CellList::block`] instead.
-    #[inline]
-    pub fn neighbour(&self, cx: usize, cz: usize, dx: isize, dz: isize) -> Option<usize> {
-        let wrap = |c: usize, d: isize, n: usize| -> usize {
-            let c = c as isize + d;
-            if c < 0 {
-                (c + n as isize) as usize
-            } else if c >= n as isize {
-                (c - n as isize) as usize
-            } else {
-                c as usize
-            }
-        };
-        let x = wrap(cx, dx, self.nx);
-        let z = cz as isize + dz;
-        let z = if self.periodic_z {
-            wrap(cz, dz, self.nz)
-        } else if z < 0 || z >= self.nz as isize {
-            return None;
-        } else {
-            z as usize
-        };
-        Some(self.index(x, z))
-    }
+/// `c - 1` in a periodic row of `n` cells.
+#[inline]
+fn wrap_down(c: usize, n: usize) -> usize {
+    if c == 0 { n - 1 } else { c - 1 }
+}
+
+/// `c + 1` in a periodic row of `n` cells.
+#[inline]
+fn wrap_up(c: usize, n: usize) -> usize {
+    if c + 1 == n { 0 } else { c + 1 }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn members(c: &CellList, cell: usize) -> Vec<usize> {
+        let mut m = vec![];
+        c.for_each_in(cell, |i| m.push(i));
+        m.sort();
+        m
+    }
+
     #[test]
     fn insert_remove_relocate() {
         let mut c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 4);
         for i in 0..4 {
-            c.insert(i, 0);
+            c.insert(i, 0, 0);
         }
-        c.relocate(2, 5);
+        c.relocate(2, 5, 0);
         c.remove(0);
-        let mut in0 = vec![];
-        c.for_each_in(0, |i| in0.push(i));
-        in0.sort();
-        assert_eq!(in0, vec![1, 3]);
-        let mut in5 = vec![];
-        c.for_each_in(5, |i| in5.push(i));
-        assert_eq!(in5, vec![2]);
+        assert_eq!(members(&c, 0), vec![1, 3]);
+        assert_eq!(members(&c, 5), vec![2]);
+        assert_eq!(c.disc_coords(2), (5, 0));
     }
 
     #[test]
     fn neighbours_wrap_in_x_and_stop_at_walls() {
         let c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 0);
-        assert_eq!(c.neighbour(0, 0, -1, 0), Some(c.index(9, 0)));
-        assert_eq!(c.neighbour(0, 0, 0, -1), None);
+        assert_eq!(c.across(0, 0, 0), Some((9, 0)));
+        assert_eq!(c.across(9, 3, 1), Some((0, 3)));
+        assert_eq!(c.across(0, 0, 2), None);
+        assert_eq!(c.across(0, 9, 3), None);
         let p = CellList::new(10.0, 10.0, 1.0, 1.0, true, 0);
-        assert_eq!(p.neighbour(0, 0, 0, -1), Some(p.index(0, 9)));
+        assert_eq!(p.across(0, 0, 2), Some((0, 9)));
+        assert_eq!(p.across(0, 9, 3), Some((0, 0)));
+        let b = p.block(0, 0);
+        assert_eq!(b[0] as usize, p.index(9, 9));
+        assert_eq!(b[8] as usize, p.index(1, 1));
     }
 
     #[test]
     fn blocks_and_face_rows() {
         let c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 0);
-        let b = c.block(c.index(0, 0));
+        let b = c.block(0, 0);
         assert_eq!(b[4] as usize, c.index(0, 0));
         assert_eq!(b[3] as usize, c.index(9, 0));
-        assert_eq!(b[0..3], [NONE; 3]);
+        assert!(b[0..3].iter().all(|&e| c.is_past_wall(e)));
+        assert!(b[0..3].iter().all(|&e| c.head[e as usize] == NONE));
         // Crossing +x from (0, 5) into (1, 5): the new column is x = 2.
-        let new = c.block(c.index(1, 5));
+        let new = c.block(1, 5);
         let row: Vec<_> = FACE_ROW[1].iter().map(|&k| new[k] as usize).collect();
         assert_eq!(row, vec![c.index(2, 4), c.index(2, 5), c.index(2, 6)]);
-        let old = c.block(c.index(0, 5));
+        let old = c.block(0, 5);
         assert!(row.iter().all(|r| !old.contains(&(*r as u32))));
+        // For every face, the new row is what the new block has and the
+        // old one lacks.
+        for face in 0..4u8 {
+            let (nx, nz) = c.across(4, 4, face).unwrap();
+            let (old, new) = (c.block(4, 4), c.block(nx, nz));
+            let fresh: Vec<u32> = new.iter().copied().filter(|e| !old.contains(e)).collect();
+            let row: Vec<u32> = FACE_ROW[face as usize].iter().map(|&k| new[k]).collect();
+            assert_eq!(fresh, row, "face {face}");
+            assert_eq!(c.new_row(nx, nz, face).to_vec(), row, "face {face}");
+        }
     }
 
     #[test]

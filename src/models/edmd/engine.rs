@@ -3,7 +3,7 @@
 //! crossing), re-predicts, and reports to the observers. Snapshots for the
 //! observers are synchronisation points where every disc is advanced.
 
-use super::cell_list::{self, CellList, FACE_ROW, FACE_STEP};
+use super::cell_list::CellList;
 use super::event_queue::{Event, EventQueue, Kind};
 use super::observers::{Observer, PairCollision, WallHit};
 use super::predict::{exit_time, minimum_image, pair_time};
@@ -138,6 +138,8 @@ pub enum Stop {
 /// The event-driven simulation.
 pub struct Edmd {
     cfg: Config,
+    /// Whether the z boundary is thermal walls (else periodic).
+    walls: bool,
     discs: Vec<Disc>,
     cells: CellList,
     queue: EventQueue,
@@ -171,6 +173,7 @@ impl Edmd {
         let n = discs.len();
         let time_scale = cfg.diameter / v2.sqrt().max(1e-300);
         let mut sim = Self {
+            walls: !periodic_z,
             cfg,
             discs,
             cells,
@@ -236,7 +239,7 @@ impl Edmd {
         let margin = tol * self.cfg.diameter;
         (0..self.discs.len()).find(|&i| {
             let r = self.discs[i].position_at(self.time);
-            let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
+            let (cx, cz) = self.cells.disc_coords(i);
             let (x0, z0) = (cx as f64 * self.cells.wx, cz as f64 * self.cells.wz);
             let outside_x = r[0] < x0 - margin || r[0] > x0 + self.cells.wx + margin;
             let outside_z = r[1] < z0 - margin || r[1] > z0 + self.cells.wz + margin;
@@ -273,62 +276,58 @@ impl Edmd {
         self.cells.clear();
         for i in 0..self.discs.len() {
             let (cx, cz) = self.cells.coords_of(self.discs[i].position_at(self.time));
-            let c = self.cells.index(cx, cz);
-            self.cells.insert(i, c);
+            self.cells.insert(i, cx, cz);
         }
         for i in 0..self.discs.len() {
             self.predict(i, None);
         }
     }
 
-    /// The earliest wall or cell-crossing event of disc `i`.
+    /// The earliest wall or cell-crossing event of disc `i`: the face of
+    /// its cell ahead of it in x, and in z the face ahead or, in a cell
+    /// at a wall it moves towards, the wall's contact line (a disc reaches
+    /// the wall only from such a cell). Faces are picked by indexing with
+    /// the velocity's signs, not by branching on them: the signs are coin
+    /// tosses, and their mispredictions were a third of the run time
+    /// (issue #3 note). Round-off may leave the disc a hair past the face
+    /// ahead; that costs at most one immediate, harmless crossing.
+    #[inline]
     fn boundary_event(&self, i: usize) -> Event {
         let d = &self.discs[i];
-        let r = d.r;
-        let (cx, cz) = self.cells.coords(self.cells.cell_of[i] as usize);
+        let (cx, cz) = self.cells.disc_coords(i);
         let (wx, wz) = (self.cells.wx, self.cells.wz);
-        let mut best = Event::NONE;
-        let mut consider = |t: f64, kind: Kind| {
-            if t < best.t {
-                best = Event { t, kind };
-            }
-        };
-        // The faces of the disc's cell. Round-off may leave the disc a hair
-        // outside them; the exit face is chosen by the velocity's sign, so
-        // that costs at most one immediate, harmless crossing.
+        let up_x = usize::from(d.v[0] > 0.0);
         let x0 = cx as f64 * wx;
-        if let Some((t, side)) = exit_time(r[0], d.v[0], x0, x0 + wx) {
-            consider(d.t + t, Kind::Cell(side as u8));
-        }
-        let walls = matches!(self.cfg.boundary, Boundary::Walls { .. });
-        let (z0, z1) = (cz as f64 * wz, (cz + 1) as f64 * wz);
-        let lo = if walls && cz == 0 {
-            f64::NEG_INFINITY
+        let tx = d.t + exit_time(d.r[0], d.v[0], [x0, x0 + wx][up_x]);
+        let up_z = usize::from(d.v[1] > 0.0);
+        let at_wall = self.walls && [cz == 0, cz + 1 == self.cells.nz][up_z];
+        let half = 0.5 * self.cfg.diameter;
+        let faces = [
+            [cz as f64 * wz, (cz + 1) as f64 * wz],
+            [half, self.cfg.lz - half],
+        ];
+        let tz = d.t + exit_time(d.r[1], d.v[1], faces[usize::from(at_wall)][up_z]);
+        let z_kind = if at_wall {
+            Kind::Wall(up_z as u8)
         } else {
-            z0
+            Kind::Cell(2 + up_z as u8)
         };
-        let hi = if walls && cz + 1 == self.cells.nz {
-            f64::INFINITY
-        } else {
-            z1
-        };
-        if let Some((t, side)) = exit_time(r[1], d.v[1], lo, hi)
-            && t.is_finite()
-        {
-            consider(d.t + t, Kind::Cell(2 + side as u8));
-        }
-        if walls {
-            let half = 0.5 * self.cfg.diameter;
-            if let Some((t, side)) = exit_time(r[1], d.v[1], half, self.cfg.lz - half) {
-                consider(d.t + t, Kind::Wall(side as u8));
-            }
-        }
-        best
+        let ahead = [
+            Event {
+                t: tx,
+                kind: Kind::Cell(up_x as u8),
+            },
+            Event {
+                t: tz,
+                kind: z_kind,
+            },
+        ];
+        ahead[usize::from(tz < tx)]
     }
 
     /// Lowers `best` to the earliest collision of disc `i` with a disc of
-    /// the listed cells (block entries; [`cell_list::NONE`] is skipped),
-    /// except `skip`.
+    /// the listed cells (block entries), except `skip`. Disc `i` itself
+    /// needs no test: at r = v = 0 it is not approaching.
     fn scan_cells(
         &self,
         i: usize,
@@ -340,14 +339,9 @@ impl Edmd {
         let dd = self.cfg.diameter;
         let (lx, lz) = (self.cfg.lx, self.cfg.lz);
         let periodic_z = self.cells.periodic_z;
+        let skip = skip.unwrap_or(usize::MAX);
         for c in cells {
-            if c == cell_list::NONE {
-                continue;
-            }
             self.cells.for_each_in(c as usize, |j| {
-                if j == i || Some(j) == skip {
-                    return;
-                }
                 let dj = &self.discs[j];
                 // Project j to i's local time.
                 let rj = dj.position_at(di.t);
@@ -356,9 +350,9 @@ impl Edmd {
                     r[1] = minimum_image(r[1], lz);
                 }
                 let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
-                if let Some(t) = pair_time(r, v, dd)
-                    && di.t + t < best.t
-                {
+                let t = pair_time(r, v, dd);
+                let t = if j == skip { f64::INFINITY } else { t };
+                if di.t + t < best.t {
                     *best = Event {
                         t: di.t + t,
                         kind: Kind::Pair {
@@ -390,8 +384,8 @@ impl Edmd {
     /// and a partner that changed predicted afresh, `i` included.
     fn predict(&mut self, i: usize, skip: Option<usize>) {
         let mut best = Event::NONE;
-        let c = self.cells.cell_of[i] as usize;
-        let block = *self.cells.block(c);
+        let (cx, cz) = self.cells.disc_coords(i);
+        let block = self.cells.block(cx, cz);
         self.scan_cells(i, block.into_iter(), skip, &mut best);
         self.best_pair[i] = best;
         self.schedule(i);
@@ -409,8 +403,8 @@ impl Edmd {
             self.predict(i, None);
             return;
         }
-        let block = *self.cells.block(self.cells.cell_of[i] as usize);
-        let row = FACE_ROW[face as usize].map(|k| block[k]);
+        let (cx, cz) = self.cells.disc_coords(i);
+        let row = self.cells.new_row(cx, cz, face);
         self.scan_cells(i, row.into_iter(), None, &mut best);
         self.best_pair[i] = best;
         self.schedule(i);
@@ -589,30 +583,23 @@ impl Edmd {
     fn cell_event(&mut self, i: usize, face: u8) {
         let t = self.time;
         self.discs[i].advance(t);
-        let (dx, dz) = match face {
-            0 => (-1, 0),
-            1 => (1, 0),
-            2 => (0, -1),
-            _ => (0, 1),
-        };
-        let c = self.cells.block(self.cells.cell_of[i] as usize)[FACE_STEP[face as usize]];
-        assert!(c != cell_list::NONE, "no cell crossing into a wall");
-        let c = c as usize;
-        // Keep coordinates within one period: wrap exactly when the crossing
-        // wraps the cell index.
-        let (ncx, ncz) = self.cells.coords(c);
+        let (cx, cz) = self.cells.disc_coords(i);
+        let (ncx, ncz) = self
+            .cells
+            .across(cx, cz, face)
+            .expect("no cell crossing into a wall");
+        // Keep coordinates within one period: shift by one exactly when the
+        // crossing wraps the cell index. Arithmetic on the face, not
+        // branches: the face is a coin toss to the branch predictor.
+        let f = face as usize;
+        let period_shift =
+            |down: bool, up: bool| f64::from(u8::from(down)) - f64::from(u8::from(up));
+        let shift_x = period_shift((f == 0) & (ncx + 1 == self.cells.nx), (f == 1) & (ncx == 0));
+        let shift_z = period_shift((f == 2) & (ncz + 1 == self.cells.nz), (f == 3) & (ncz == 0));
         let d = &mut self.discs[i];
-        if dx == 1 && ncx == 0 {
-            d.r[0] -= self.cfg.lx;
-        } else if dx == -1 && ncx + 1 == self.cells.nx {
-            d.r[0] += self.cfg.lx;
-        }
-        if dz == 1 && ncz == 0 {
-            d.r[1] -= self.cfg.lz;
-        } else if dz == -1 && ncz + 1 == self.cells.nz {
-            d.r[1] += self.cfg.lz;
-        }
-        self.cells.relocate(i, c);
+        d.r[0] += shift_x * self.cfg.lx;
+        d.r[1] += shift_z * self.cfg.lz;
+        self.cells.relocate(i, ncx, ncz);
         self.counts.cell_events += 1;
         self.predict_after_crossing(i, face);
     }

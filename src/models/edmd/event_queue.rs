@@ -44,11 +44,22 @@ impl Event {
     };
 }
 
-/// A tree node: the earliest event time below it and its disc.
-#[derive(Clone, Copy, Debug)]
-struct Node {
-    t: f64,
-    i: u32,
+/// A tree node: the earliest event below it as one integer, the time's
+/// bits in an order-preserving form above the disc index, so that the
+/// earlier of two nodes is a single integer comparison, branch-free, and
+/// ties go to the lower disc index by construction.
+type Node = u128;
+
+/// The node of disc `i` with its event at time `t`.
+#[inline(always)]
+fn node(t: f64, i: usize) -> Node {
+    // NaN is never earliest; with -0.0 as +0.0, the key is monotone in t.
+    let t = if t.is_nan() { f64::INFINITY } else { t + 0.0 };
+    let bits = t.to_bits();
+    // Flip the sign bit of a positive time, every bit of a negative one:
+    // unsigned order of the result is numeric order of the times.
+    let key = bits ^ ((((bits as i64) >> 63) as u64) | (1 << 63));
+    (u128::from(key) << 32) | i as u128
 }
 
 /// One event slot per disc under a tournament tree.
@@ -64,24 +75,13 @@ impl EventQueue {
     /// A queue of `n` empty slots.
     pub fn new(n: usize) -> Self {
         let leaves = n.max(1).next_power_of_two();
-        let mut nodes = vec![
-            Node {
-                t: f64::INFINITY,
-                i: 0
-            };
-            2 * leaves
-        ];
-        for (i, node) in nodes[leaves..].iter_mut().enumerate() {
-            node.i = i as u32;
-        }
-        for k in (1..leaves).rev() {
-            nodes[k] = nodes[2 * k];
-        }
-        Self {
+        let mut queue = Self {
             leaves,
-            nodes,
+            nodes: vec![0; 2 * leaves],
             events: vec![Event::NONE; n],
-        }
+        };
+        queue.clear();
+        queue
     }
 
     /// Makes `e` disc `i`'s next event, replacing the one it had.
@@ -93,36 +93,39 @@ impl EventQueue {
         self.events[i] = e;
         let mut k = self.leaves + i;
         let nodes = &mut self.nodes[..2 * self.leaves];
-        nodes[k].t = e.t;
+        let mut up = node(e.t, i);
+        nodes[k] = up;
+        // Walk to the root, each parent the earlier of the node just
+        // written and its sibling: one load a level and no early exit,
+        // whose extra load and compare cost more than they saved, since
+        // the disc just popped is rescheduled to a later time and so
+        // changes every node up to the root.
         while k > 1 {
+            // SAFETY: k < nodes.len() (checked at the leaf write above,
+            // and k only decreases), so k ^ 1 and k >> 1 are in bounds.
+            // Unchecked because the checks were a third of this hot loop
+            // (cachegrind, issue #3 note).
+            let sibling = unsafe { *nodes.get_unchecked(k ^ 1) };
+            // Which of the two wins is a coin toss, so the winner's index
+            // is arithmetic, not a select: the compiler turns any select
+            // of these 128-bit values (min, mask blend, select_unpredictable)
+            // into a branch, at a misprediction a level (0.53 against 0.63
+            // M collisions/s).
+            let winner = k ^ usize::from(sibling < up);
+            up = unsafe { *nodes.get_unchecked(winner) };
             k >>= 1;
-            let left = 2 * k;
-            // SAFETY: the child indices 2k and 2k + 1 are at most the
-            // previous k or k | 1, below nodes.len() = 2 * leaves, which
-            // is even; the first k was bounds-checked just above. Unchecked
-            // because the checks were a third of this hot loop (cachegrind,
-            // issue #3 note).
-            let (a, b) = unsafe { (*nodes.get_unchecked(left), *nodes.get_unchecked(left + 1)) };
-            // Ties go to the left subtree, i.e. the lower disc index, so the
-            // order of simultaneous events is deterministic (a NaN time is
-            // never earliest). Select, not branch: which child wins is a
-            // coin toss the branch predictor cannot learn.
-            let winner = if b.t < a.t { b } else { a };
-            let node = unsafe { nodes.get_unchecked_mut(k) };
-            if node.i == winner.i && node.t.to_bits() == winner.t.to_bits() {
-                // Unchanged here, so unchanged above.
-                break;
-            }
-            *node = winner;
+            unsafe { *nodes.get_unchecked_mut(k) = up };
         }
     }
 
-    /// The earliest event and its disc, unless every slot is empty.
+    /// The earliest event and its disc, unless every slot is empty. Ties
+    /// go to the lower disc index, so the order of simultaneous events is
+    /// deterministic.
     #[inline]
     pub fn peek(&self) -> Option<(usize, Event)> {
-        let root = self.nodes[1];
-        let e = self.events[root.i as usize];
-        (e.kind != Kind::None).then_some((root.i as usize, e))
+        let i = (self.nodes[1] as u32) as usize;
+        let e = *self.events.get(i)?;
+        (e.kind != Kind::None).then_some((i, e))
     }
 
     /// Disc `i`'s event.
@@ -142,9 +145,14 @@ impl EventQueue {
 
     /// Empties every slot.
     pub fn clear(&mut self) {
-        for i in 0..self.events.len() {
-            self.set(i, Event::NONE);
+        let leaves = self.leaves;
+        for i in 0..leaves {
+            self.nodes[leaves + i] = node(f64::INFINITY, i);
         }
+        for k in (1..leaves).rev() {
+            self.nodes[k] = self.nodes[2 * k].min(self.nodes[2 * k + 1]);
+        }
+        self.events.fill(Event::NONE);
     }
 }
 
@@ -195,23 +203,49 @@ mod tests {
     #[test]
     fn matches_a_sorted_list_under_random_updates() {
         // A fixed pseudo-random sequence of updates against a brute-force
-        // minimum.
-        let n = 37;
-        let mut q = EventQueue::new(n);
-        let mut times = vec![f64::INFINITY; n];
-        let mut x: u64 = 12345;
-        for _ in 0..2000 {
-            x = x
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let i = (x >> 33) as usize % n;
-            let t = ((x >> 11) % 1000) as f64;
-            q.set(i, ev(t));
-            times[i] = t;
-            let best = (0..n)
-                .min_by(|&a, &b| times[a].total_cmp(&times[b]).then(a.cmp(&b)))
-                .unwrap();
-            assert_eq!(q.peek().map(|(i, _)| i), Some(best));
+        // minimum, for trees of one to eleven levels, with many ties (times
+        // are integers below 100) and some emptied slots.
+        for n in [1, 2, 7, 8, 9, 37, 64, 65, 1000] {
+            let mut q = EventQueue::new(n);
+            let mut times = vec![f64::INFINITY; n];
+            let mut x: u64 = 12345;
+            for _ in 0..3000 {
+                x = x
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let i = (x >> 33) as usize % n;
+                let t = ((x >> 11) % 100) as f64;
+                if t == 99.0 {
+                    q.set(i, Event::NONE);
+                    times[i] = f64::INFINITY;
+                } else {
+                    q.set(i, ev(t));
+                    times[i] = t;
+                }
+                let best = (0..n)
+                    .filter(|&a| times[a].is_finite())
+                    .min_by(|&a, &b| times[a].total_cmp(&times[b]).then(a.cmp(&b)));
+                assert_eq!(q.peek().map(|(i, _)| i), best, "n = {n}");
+            }
         }
+    }
+
+    #[test]
+    fn time_order_holds_across_signs_and_nan_is_never_earliest() {
+        let mut q = EventQueue::new(6);
+        for (i, t) in [
+            (0, f64::NAN),
+            (1, 1e-300),
+            (2, 0.0),
+            (3, -0.0),
+            (4, -2.0),
+            (5, 3.0),
+        ] {
+            q.set(i, ev(t));
+        }
+        // -0.0 counts as +0.0, so the tie between discs 2 and 3 goes to 2.
+        let order: Vec<usize> = drain(&mut q).into_iter().map(|(_, i)| i).collect();
+        assert_eq!(order, vec![4, 2, 3, 1, 5, 0]);
+        assert!(EventQueue::new(0).peek().is_none());
     }
 }

@@ -1,8 +1,11 @@
 //! Disc state with lazy updates: a disc's position is stored at its own
 //! local time and advanced only when an event involves it.
 
-/// One disc.
+/// One disc. Aligned to a cache line (it is 56 bytes): an event touches
+/// one line of its disc, not two, which matters once the discs outgrow the
+/// caches (`repro bench edmd --n 200000`, issue #3 note).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(align(64))]
 pub struct Disc {
     /// Position `(x, z)` at local time `t`.
     pub r: [f64; 2],
