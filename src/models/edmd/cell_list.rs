@@ -16,15 +16,22 @@ pub struct CellList {
     /// Whether z wraps (periodic in both directions).
     pub periodic_z: bool,
     head: Vec<u32>,
-    next: Vec<u32>,
-    prev: Vec<u32>,
-    /// The cell index of each disc.
-    cell_of: Vec<u32>,
-    /// The cell coordinates `(cx, cz)` of each disc. Neighbours are
-    /// computed from these, not looked up in a table of blocks: at N = 2e5
-    /// with 1.5e6 cells such tables were 67 MB, two cache misses an event
-    /// (issue #3 note).
-    coords_of: Vec<(u32, u32)>,
+    /// Each disc's list links and cell, together in 16 bytes: one cache
+    /// line touched a disc, not four.
+    links: Vec<Link>,
+}
+
+/// A disc's place in the cells.
+#[derive(Clone, Copy, Debug)]
+#[repr(align(16))]
+struct Link {
+    next: u32,
+    prev: u32,
+    /// The cell coordinates. Neighbours are computed from these, not
+    /// looked up in a table of blocks: at N = 2e5 with 1.5e6 cells such
+    /// tables were 67 MB, two cache misses an event (issue #3 note).
+    cx: u32,
+    cz: u32,
 }
 
 /// An empty link.
@@ -76,10 +83,15 @@ impl CellList {
             wz: lz / nz as f64,
             periodic_z,
             head: vec![NONE; nx * (nz + 1)],
-            next: vec![NONE; n_discs],
-            prev: vec![NONE; n_discs],
-            cell_of: vec![NONE; n_discs],
-            coords_of: vec![(0, 0); n_discs],
+            links: vec![
+                Link {
+                    next: NONE,
+                    prev: NONE,
+                    cx: 0,
+                    cz: 0,
+                };
+                n_discs
+            ],
         }
     }
 
@@ -167,8 +179,8 @@ impl CellList {
     /// The cell coordinates of disc `i`.
     #[inline]
     pub fn disc_coords(&self, i: usize) -> (usize, usize) {
-        let (cx, cz) = self.coords_of[i];
-        (cx as usize, cz as usize)
+        let l = &self.links[i];
+        (l.cx as usize, l.cz as usize)
     }
 
     /// Cell index of coordinates.
@@ -181,28 +193,30 @@ impl CellList {
     pub fn insert(&mut self, i: usize, cx: usize, cz: usize) {
         let c = self.index(cx, cz);
         let h = self.head[c];
-        self.next[i] = h;
-        self.prev[i] = NONE;
+        self.links[i] = Link {
+            next: h,
+            prev: NONE,
+            cx: cx as u32,
+            cz: cz as u32,
+        };
         if h != NONE {
-            self.prev[h as usize] = i as u32;
+            self.links[h as usize].prev = i as u32;
         }
         self.head[c] = i as u32;
-        self.cell_of[i] = c as u32;
-        self.coords_of[i] = (cx as u32, cz as u32);
     }
 
     /// Removes disc `i` from its cell.
     pub fn remove(&mut self, i: usize) {
-        let (p, n) = (self.prev[i], self.next[i]);
-        if p != NONE {
-            self.next[p as usize] = n;
+        let Link { next, prev, cx, cz } = self.links[i];
+        if prev != NONE {
+            self.links[prev as usize].next = next;
         } else {
-            self.head[self.cell_of[i] as usize] = n;
+            let c = self.index(cx as usize, cz as usize);
+            self.head[c] = next;
         }
-        if n != NONE {
-            self.prev[n as usize] = p;
+        if next != NONE {
+            self.links[next as usize].prev = prev;
         }
-        self.cell_of[i] = NONE;
     }
 
     /// Moves disc `i` to cell `(cx, cz)`.
@@ -214,7 +228,6 @@ impl CellList {
     /// Empties every cell.
     pub fn clear(&mut self) {
         self.head.fill(NONE);
-        self.cell_of.fill(NONE);
     }
 
     /// Calls `f` for every disc in cell `c`.
@@ -223,7 +236,7 @@ impl CellList {
         let mut k = self.head[c];
         while k != NONE {
             f(k as usize);
-            k = self.next[k as usize];
+            k = self.links[k as usize].next;
         }
     }
 }
