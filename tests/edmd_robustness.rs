@@ -28,6 +28,28 @@ fn paper_scene_keeps_its_invariants() {
 }
 
 #[test]
+fn discs_at_rest_stop_with_no_events_not_a_hang() {
+    for cfg in [
+        periodic(50, 0.1, 0.9, 5.0),
+        paper_edmd_config(50, DEFAULT_CELL_SIZE),
+    ] {
+        let mut rng = seeds::rng(3, &[]);
+        let mut discs = init::place(&cfg, [1.0, 1.0], &mut rng).unwrap().discs;
+        for d in &mut discs {
+            d.v = [0.0, 0.0];
+        }
+        let mut sim = Edmd::new(cfg, discs, rng);
+        // A time limit, so that an engine that queues events at infinity
+        // fails here instead of hanging.
+        assert_eq!(
+            sim.run(Stop::Time(10.0), &mut ()),
+            Err(EngineError::NoEvents)
+        );
+        assert_eq!(sim.counts().cell_events, 0);
+    }
+}
+
+#[test]
 fn momentum_is_conserved_in_the_periodic_box() {
     // 4000 discs at eta = 0.999: 2500 collisions per disc cool the gas by
     // exp(-(1 - eta^2) 2500 / 2) ~ 0.08 and leave it far from clustering.

@@ -371,6 +371,11 @@ impl Edmd {
         let pair = self.best_pair[i];
         let boundary = self.boundary_event(i);
         let mut e = if pair.t <= boundary.t { pair } else { boundary };
+        if e.t == f64::INFINITY {
+            // At rest, or nothing ahead: an empty slot, so that a system
+            // with no events left stops with `EngineError::NoEvents`.
+            e = Event::NONE;
+        }
         e.t = e.t.max(self.time);
         self.queue.set(i, e);
     }
