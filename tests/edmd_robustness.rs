@@ -50,6 +50,32 @@ fn discs_at_rest_stop_with_no_events_not_a_hang() {
 }
 
 #[test]
+fn a_disc_with_a_nan_state_is_frozen_not_a_spin() {
+    // A broken state (here a NaN velocity) must not make its disc cross
+    // cells at once, forever, at the same time: the run would hang (it did,
+    // before exit_time mapped NaN to never). The NaN component gets no
+    // events, and the others go on. Run in a thread, so that a regression
+    // fails instead of hanging.
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let cfg = paper_edmd_config(200, DEFAULT_CELL_SIZE);
+        let mut rng = seeds::rng(4, &[]);
+        let mut discs = init::place(&cfg, [1.0, 5.0], &mut rng).unwrap().discs;
+        discs[7].v[0] = f64::NAN;
+        let mut sim = Edmd::new(cfg, discs, rng);
+        let result = sim.run(Stop::Time(20.0), &mut ());
+        tx.send((result, sim.time(), sim.counts().collisions))
+            .unwrap();
+    });
+    let (result, time, collisions) = rx
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("the run hung");
+    assert_eq!(result, Ok(()));
+    assert_eq!(time, 20.0);
+    assert!(collisions > 100, "{collisions} collisions");
+}
+
+#[test]
 fn momentum_is_conserved_in_the_periodic_box() {
     // 4000 discs at eta = 0.999: 2500 collisions per disc cool the gas by
     // exp(-(1 - eta^2) 2500 / 2) ~ 0.08 and leave it far from clustering.

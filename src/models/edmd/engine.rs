@@ -373,7 +373,9 @@ impl Edmd {
         let mut e = if pair.t <= boundary.t { pair } else { boundary };
         if e.t == f64::INFINITY {
             // At rest, or nothing ahead: an empty slot, so that a system
-            // with no events left stops with `EngineError::NoEvents`.
+            // with no events left stops with `EngineError::NoEvents`. (The
+            // tie above already picks the empty pair slot; this keeps the
+            // rule from hanging on that tie.)
             e = Event::NONE;
         }
         e.t = e.t.max(self.time);

@@ -30,13 +30,20 @@ pub fn pair_time(r: [f64; 2], v: [f64; 2], d: f64) -> f64 {
 
 /// Time until a coordinate at `x` moving with `v` reaches `face`, the
 /// boundary ahead of it (the caller picks it by the sign of `v`), or
-/// infinity when `v = 0`. Already past the face gives 0.
+/// infinity when `v = 0` or the state is not finite (NaN: never an event,
+/// so a broken state cannot spin on immediate crossings). Already past the
+/// face gives 0.
 #[inline]
 pub fn exit_time(x: f64, v: f64, face: f64) -> f64 {
     if v == 0.0 {
         f64::INFINITY
     } else {
-        ((face - x) / v).max(0.0)
+        let t = (face - x) / v;
+        if t.is_nan() {
+            f64::INFINITY
+        } else {
+            t.max(0.0)
+        }
     }
 }
 
@@ -94,6 +101,8 @@ mod tests {
         assert_eq!(exit_time(0.5, 0.0, 2.0), f64::INFINITY);
         assert_eq!(exit_time(0.5, -0.0, 0.0), f64::INFINITY);
         assert_eq!(exit_time(2.1, 1.0, 2.0), 0.0);
+        assert_eq!(exit_time(f64::NAN, 1.0, 2.0), f64::INFINITY);
+        assert_eq!(exit_time(0.5, f64::NAN, 2.0), f64::INFINITY);
         assert!((minimum_image(47.0, 48.0) + 1.0).abs() < 1e-15);
     }
 }
