@@ -95,13 +95,6 @@ impl CellList {
         }
     }
 
-    /// Whether a block entry lies past a wall: in the extra row of cells
-    /// below the grid that stays empty, so that a scan needs no test for it.
-    #[inline]
-    pub fn is_past_wall(&self, c: u32) -> bool {
-        c as usize >= self.nx * self.nz
-    }
-
     /// The 3 x 3 block of cells around `(cx, cz)`, in the order
     /// `(dz + 1) * 3 + (dx + 1)` (see [`FACE_ROW`]), periodic directions
     /// wrapped and cells of the empty extra row past a wall.
@@ -298,7 +291,8 @@ mod tests {
         let b = c.block(0, 0);
         assert_eq!(b[4] as usize, c.index(0, 0));
         assert_eq!(b[3] as usize, c.index(9, 0));
-        assert!(b[0..3].iter().all(|&e| c.is_past_wall(e)));
+        // Past the wall: the extra row of cells, which stays empty.
+        assert!(b[0..3].iter().all(|&e| e as usize >= c.nx * c.nz));
         assert!(b[0..3].iter().all(|&e| c.head[e as usize] == NONE));
         // Crossing +x from (0, 5) into (1, 5): the new column is x = 2.
         let new = c.block(1, 5);

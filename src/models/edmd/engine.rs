@@ -138,8 +138,6 @@ pub enum Stop {
 /// The event-driven simulation.
 pub struct Edmd {
     cfg: Config,
-    /// Whether the z boundary is thermal walls (else periodic).
-    walls: bool,
     discs: Vec<Disc>,
     cells: CellList,
     queue: EventQueue,
@@ -173,7 +171,6 @@ impl Edmd {
         let n = discs.len();
         let time_scale = cfg.diameter / v2.sqrt().max(1e-300);
         let mut sim = Self {
-            walls: !periodic_z,
             cfg,
             discs,
             cells,
@@ -300,7 +297,7 @@ impl Edmd {
         let x0 = cx as f64 * wx;
         let tx = d.t + exit_time(d.r[0], d.v[0], [x0, x0 + wx][up_x]);
         let up_z = usize::from(d.v[1] > 0.0);
-        let at_wall = self.walls && [cz == 0, cz + 1 == self.cells.nz][up_z];
+        let at_wall = !self.cells.periodic_z && [cz == 0, cz + 1 == self.cells.nz][up_z];
         let half = 0.5 * self.cfg.diameter;
         let faces = [
             [cz as f64 * wz, (cz + 1) as f64 * wz],
