@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 #[allow(dead_code)]
-#[path = "src/fingerprint.rs"]
+#[path = "src/pipeline/fingerprint.rs"]
 mod fingerprint;
 
 /// Everything that goes into the binary: the crate's sources (fonts

@@ -1,36 +1,33 @@
 //! Reference reproduction of Wang & Menon, "Heating mechanism affects
 //! equipartition in a binary granular system" (arXiv:0710.3758).
 //!
-//! Benchmarks: [`mod@bench`] (engine speed) and [`accuracy`] (run time against
-//! standard error).
-//!
-//! Layers, from the bottom: [`models`] (the physics, no I/O), [`stats`]
-//! (estimates with standard errors), [`scene`] (validated scene files),
-//! [`targets`] (one file a figure, registered in [`registry`]), [`output`]
-//! (summaries and figure data), [`render`] (plots), [`golden`] and
-//! [`report`] (snapshot comparison and the literate report); [`partial`]
-//! (sharded replicas and their merging) and [`cache`] (skipping up-to-date
-//! targets), both keyed with [`fingerprint`]; [`slurm`] (batch scripts
-//! for sharded runs on a cluster). Beside them: [`stress`] (every model at
-//! the edges of its parameters) and [`dense_lu`] (the dense solve the
-//! stress suite checks model 3's closed form against).
+//! The code map, with what each module may import and must never know, is
+//! `ARCHITECTURE.md`; every definition the code relies on is in
+//! `paper/CONVENTIONS.md`. Layers, from the bottom: [`models`] (the
+//! physics, no I/O), [`stats`] (estimates with standard errors),
+//! [`paper`] (the paper's parameter point), [`scene`] (validated scene
+//! files), [`target`] (the figure interface) and [`targets`] (one file a
+//! figure, and the table), [`output`] (summaries and figure data),
+//! [`render`] (plots), [`check`] (golden snapshots and the report),
+//! [`provenance`] (the code version on every output),
+//! [`pipeline`] (cache, sharded replicas, SLURM), [`tools`]
+//! (benchmarks) and [`stress`] (every model at the edges of its
+//! parameters).
 
-pub mod accuracy;
-pub mod bench;
-pub mod cache;
-pub mod dense_lu;
-pub mod fingerprint;
-pub mod golden;
+#![deny(unsafe_code)]
+#![warn(unreachable_pub)]
+
+pub mod check;
 pub mod models;
 pub mod output;
-pub mod partial;
-pub mod registry;
+pub mod paper;
+pub mod pipeline;
+pub mod provenance;
 pub mod render;
-pub mod report;
-pub mod sampling_bench;
 pub mod scene;
 pub mod seeds;
-pub mod slurm;
 pub mod stats;
 pub mod stress;
+pub mod target;
 pub mod targets;
+pub mod tools;

@@ -76,7 +76,7 @@ pub struct Summary {
     pub code_version: String,
     /// Independent replicas behind every statistical error (the degrees of
     /// freedom of a golden comparison: see `stats::tolerance`). Stamped by
-    /// the registry when the replicas are aggregated.
+    /// [`crate::target::Target`] when the replicas are aggregated.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub replicas: Option<u64>,
     /// Named statistics.

@@ -20,7 +20,7 @@ wall: gaussian
 q:
   q_max: 60
   plateau: [20, 40]
-  l_ranges: [0, 3, 10, 20, 40, 100000]
+  p_l_q_bounds: [0, 3, 10, 20, 40, 100000]
   l_bin: 0.5
   l_ratio: 5
 sample_interval: 1.0

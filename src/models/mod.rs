@@ -1,5 +1,6 @@
 //! The physical models. They know nothing of figures, files or plots.
 
+pub mod dense_lu;
 pub mod edmd;
 pub mod mixture;
 pub mod random_collision;

@@ -7,7 +7,7 @@
 //! obey a closed 2x2 linear system, solved here in closed form.
 
 use super::mixture::{A, B, Mixture};
-use crate::dense_lu::{Lu, Singular};
+use crate::models::dense_lu::{Lu, Singular};
 use crate::seeds::ReplicaRng;
 use rand::RngExt;
 

@@ -16,6 +16,14 @@ impl Estimate {
     pub fn exact(value: f64) -> Self {
         Self { value, stderr: 0.0 }
     }
+
+    /// `self - other` for independent estimates (errors add in quadrature).
+    pub fn minus(self, other: Estimate) -> Estimate {
+        Estimate {
+            value: self.value - other.value,
+            stderr: self.stderr.hypot(other.stderr),
+        }
+    }
 }
 
 /// Mean of independent replica values, with the standard error of the mean.
@@ -73,6 +81,22 @@ impl RatioOfReplicaMeans {
     /// An empty estimator.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The estimate from every replica's (numerator, denominator), pushed
+    /// in the iterator's order.
+    pub fn of(pairs: impl IntoIterator<Item = (f64, f64)>) -> Estimate {
+        let mut e = Self::new();
+        for (x, y) in pairs {
+            e.push(x, y);
+        }
+        e.estimate()
+    }
+
+    /// gamma from the replicas' mean energies `[a, b]` (CONVENTIONS.md,
+    /// "Estimators and errors").
+    pub fn gamma(energies: impl IntoIterator<Item = [f64; 2]>) -> Estimate {
+        Self::of(energies.into_iter().map(|[a, b]| (a, b)))
     }
 
     /// Adds one replica's (numerator, denominator) means.

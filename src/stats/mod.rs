@@ -3,7 +3,7 @@
 //! Every estimate in this project is built from *independent replicas*: each
 //! replica is one run with its own seed, and its time average is one sample.
 //! Correlated samples inside a run are never treated as independent
-//! (PHYSICS.md, "Sampling"). Replica-level sums are kept, so results from
+//! (CONVENTIONS.md, "Estimators and errors"). Replica-level sums are kept, so results from
 //! different threads or machines merge by concatenation.
 
 pub mod estimate;

@@ -33,11 +33,14 @@
 //! from the same start with the TC guard, which must then pass.
 
 use super::{Outcome, Row, SEED};
-use crate::models::edmd::engine::{COLLAPSE_COUNT, COLLAPSE_DT, DEFAULT_CELL_SIZE, Stop};
-use crate::models::edmd::observers::{EnergyLedger, WallHit};
+use crate::models::edmd::config::DEFAULT_CELL_SIZE;
+use crate::models::edmd::engine::{COLLAPSE_COUNT, COLLAPSE_DT, Stop};
+use crate::models::edmd::observer::WallHit;
+use crate::models::edmd::observers::EnergyLedger;
 use crate::models::edmd::{
-    Boundary, Config, Edmd, EngineError, Observer, WallKind, init, invariants,
+    Boundary, Config, Edmd, EngineError, Observer, View, WallKind, init, invariants,
 };
+use crate::paper;
 use crate::seeds;
 use indicatif::ProgressBar;
 use std::time::Instant;
@@ -70,8 +73,13 @@ pub const COLLAPSE_ETA: f64 = 0.8;
 /// d / v (v the largest initial speed): far below the mean free time of any
 /// case, far above the collapse threshold [`COLLAPSE_DT`].
 pub const TC_GUARD: f64 = 1e-6;
-/// The paper's area fraction, 200 (pi/4) / (48 x 32).
-pub const PAPER_AREA_FRACTION: f64 = 200.0 * std::f64::consts::FRAC_PI_4 / (48.0 * 32.0);
+/// The paper's point `[eta, m_b/m_a, E_b/E_a, area fraction]` at E_b/E_a = 5.
+const PAPER_POINT: [f64; 4] = [
+    paper::ETA,
+    paper::MASS[1] / paper::MASS[0],
+    5.0,
+    paper::AREA_FRACTION,
+];
 
 /// One event-driven stress case.
 #[derive(Clone, Debug, PartialEq)]
@@ -213,7 +221,7 @@ pub fn full_product(n: usize, collisions_per_disc: u64) -> Vec<Case> {
 /// fraction 0.1 are the matrix levels nearest the paper's), then every other
 /// level of each factor with the others held there.
 pub fn one_factor_at_a_time(n: usize, collisions_per_disc: u64) -> Vec<Case> {
-    let base = [0.93, 5.0, 25.0, 0.1];
+    let base = [PAPER_POINT[0], PAPER_POINT[1], 25.0, 0.1];
     let levels: [&[f64]; 4] = [&ETA, &MASS_RATIO, &ENERGY_RATIO, &AREA_FRACTION];
     let mut cases = vec![Case::walls(n, base, collisions_per_disc)];
     for (factor, values) in levels.iter().enumerate() {
@@ -232,7 +240,7 @@ pub fn one_factor_at_a_time(n: usize, collisions_per_disc: u64) -> Vec<Case> {
 /// N = 2e4.
 pub fn large_n() -> Vec<Case> {
     vec![
-        Case::walls(200_000, [0.93, 5.0, 5.0, PAPER_AREA_FRACTION], 10),
+        Case::walls(200_000, PAPER_POINT, 10),
         Case::walls(200_000, [0.99, 50.0, 1000.0, 0.4], 10),
         Case::walls(20_000, [0.5, 50.0, 1000.0, 0.01], 10),
     ]
@@ -259,7 +267,7 @@ pub fn collapse_case() -> Case {
 pub fn paper_scene(collisions: u64) -> Case {
     Case {
         collisions,
-        ..Case::walls(200, [0.93, 5.0, 5.0, PAPER_AREA_FRACTION], 0)
+        ..Case::walls(200, PAPER_POINT, 0)
     }
 }
 
@@ -395,7 +403,7 @@ struct WallScale {
 }
 
 impl Observer for WallScale {
-    fn wall_hit(&mut self, sim: &Edmd, w: &WallHit) {
+    fn wall_hit(&mut self, sim: &View<'_>, w: &WallHit) {
         let after = sim.kinetic(w.i);
         self.after += after;
         self.both += 2.0 * after - w.gain;
@@ -527,7 +535,7 @@ impl Checks {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::edmd::observers::PairCollision;
+    use crate::models::edmd::observer::PairCollision;
 
     /// The loss of the latest collision.
     #[derive(Default)]
@@ -582,6 +590,6 @@ mod tests {
             }
         }
         let phi = paper_scene(1).config().area_fraction();
-        assert!((phi - PAPER_AREA_FRACTION).abs() < 1e-12);
+        assert!((phi - paper::AREA_FRACTION).abs() < 1e-12);
     }
 }

@@ -18,6 +18,7 @@ use super::{Outcome, Row, SEED};
 use crate::models::Mixture;
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::paper;
 use crate::seeds;
 use crate::stats::RatioOfReplicaMeans;
 use std::time::Instant;
@@ -34,15 +35,13 @@ const WARMUP_HEATINGS_PER_PARTICLE: f64 = 2.0;
 pub const REPLICAS: u64 = 8;
 /// Standard errors allowed outside the bracket.
 const K: f64 = 4.0;
-/// Particles a species.
-const N_PER_SPECIES: usize = 100;
+/// Particles a species: the paper's.
+const N_PER_SPECIES: usize = paper::N_PER_SPECIES;
 
 /// The mixture: the paper's, at the matrix's middle heating ratio.
-const MIXTURE: Mixture = Mixture {
-    eta: 0.93,
-    mass: [1.0, 5.0],
-    energy: [1.0, 25.0],
-};
+fn mixture() -> Mixture {
+    paper::mixture(25.0)
+}
 
 /// One model-2 case.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,7 +66,7 @@ pub fn cases(heatings_per_particle: f64) -> Vec<Case> {
 /// Runs `case`: [`REPLICAS`] replicas, then the checks.
 pub fn run_case(case: &Case) -> Row {
     let model = RandomCollisionModel {
-        mixture: MIXTURE,
+        mixture: mixture(),
         n_per_species: N_PER_SPECIES,
         collisions_per_step: case.q_avg,
         heatings_per_step: 2,
@@ -92,11 +91,11 @@ pub fn run_case(case: &Case) -> Row {
         gamma.push(e[0], e[1]);
     }
     let g = gamma.estimate();
-    let closure = StochasticModel::new(&MIXTURE, PartnerRule::Half, UpdateRule::OneDimensional)
-        .gamma(2.0 / 3.0 * case.q_avg as f64, MIXTURE.energy);
+    let closure = StochasticModel::new(&mixture(), PartnerRule::Half, UpdateRule::OneDimensional)
+        .gamma(2.0 / 3.0 * case.q_avg as f64, mixture().energy);
     let limits = [
-        MIXTURE.energy[0] / MIXTURE.energy[1],
-        MIXTURE.mass[0] / MIXTURE.mass[1],
+        mixture().energy[0] / mixture().energy[1],
+        mixture().mass[0] / mixture().mass[1],
         closure,
     ];
     let lo = limits.iter().copied().fold(f64::INFINITY, f64::min) - K * g.stderr;

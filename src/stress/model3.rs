@@ -22,8 +22,8 @@
 //! - T_a: relative difference within `n u rho kappa_1 + 4 u kappa_2x2 + 8 u`.
 
 use super::{Outcome, Row};
-use crate::dense_lu::Lu;
 use crate::models::Mixture;
+use crate::models::dense_lu::Lu;
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
 
 /// Particles a species (the paper's).

@@ -1,46 +1,33 @@
 //! Fig. 3: gamma against the number of collisions q since the last wall hit,
 //! for all discs and for flights from one wall to the other, and the
 //! distribution of the distance l from the last wall for ranges of q
-//! (PHYSICS.md, model 1).
+//! (CONVENTIONS.md, "gamma(q) and the wall-to-wall subset", "P(l | q range)").
 
-use super::profiles::{NOMINAL_COLLISIONS_PER_SECOND, Settings, System, warmed_up};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::QStats;
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
-use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
-use crate::scene::{
-    self, FieldError, Physics, Profiles, SceneError, Validate, check, check_positive,
-};
+use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
+use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_positive};
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
+use crate::target::{Figure, SceneFile};
 use anyhow::Result;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::ops::Range;
-use std::path::Path;
 
-/// The registry entry. A replica index stands for one run of every heating
-/// case.
-pub const TARGET: Target = Target {
-    id: "fig3",
-    description: "gamma(q) for all discs and wall-to-wall flights, P(l | q) (event-driven)",
-    replicas: registry::replicas_of::<Scene>,
-    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
-    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
-    cost,
-};
+/// Fig. 3. A replica index stands for one run of every heating case.
+pub struct Fig3;
 
 /// The sums of one run's [`QStats`] that the estimates need.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Sums {
+pub struct QRecord {
     all: [Vec<[f64; 2]>; 2],
     wall_to_wall: [Vec<[f64; 2]>; 2],
     l_hist: Vec<Vec<f64>>,
 }
 
-impl From<QStats> for Sums {
+impl From<QStats> for QRecord {
     fn from(q: QStats) -> Self {
         Self {
             all: q.all,
@@ -51,11 +38,11 @@ impl From<QStats> for Sums {
 }
 
 /// One replica index's record: the sums of each heating case.
-type Record = Vec<Sums>;
+type Record = Vec<QRecord>;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Scene {
+pub struct Scene {
     target: String,
     seed: u64,
     physics: Physics,
@@ -63,7 +50,7 @@ struct Scene {
     wall: WallKind,
     q: QSettings,
     sample_interval: f64,
-    quality: Profiles<Settings>,
+    quality: ByQuality<RunLengths>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -73,8 +60,9 @@ struct QSettings {
     q_max: usize,
     /// The plateau window `[lo, hi]` of q.
     plateau: [usize; 2],
-    /// Bounds of the q ranges of the P(l) panel.
-    l_ranges: Vec<u32>,
+    /// Bounds of the q ranges of the P(l) panel: range k is
+    /// `p_l_q_bounds[k] <= q < p_l_q_bounds[k + 1]`.
+    p_l_q_bounds: Vec<u32>,
     /// Width of the l bins.
     l_bin: f64,
     /// The heating case drawn in the P(l) panel.
@@ -83,7 +71,6 @@ struct QSettings {
 
 impl Validate for Scene {
     fn validate(&self) -> Result<(), FieldError> {
-        check("target", &self.target, self.target == "fig3", "`fig3`")?;
         self.physics.validate("physics")?;
         self.system.validate(&self.physics)?;
         let q = &self.q;
@@ -95,9 +82,9 @@ impl Validate for Scene {
             "[lo, hi] with lo <= hi <= q_max",
         )?;
         check(
-            "q.l_ranges",
-            format!("{:?}", q.l_ranges),
-            q.l_ranges.len() >= 2 && q.l_ranges.windows(2).all(|w| w[0] < w[1]),
+            "q.p_l_q_bounds",
+            format!("{:?}", q.p_l_q_bounds),
+            q.p_l_q_bounds.len() >= 2 && q.p_l_q_bounds.windows(2).all(|w| w[0] < w[1]),
             "an increasing list of at least two bounds",
         )?;
         check_positive("q.l_bin", q.l_bin)?;
@@ -108,71 +95,98 @@ impl Validate for Scene {
             "one of physics.energy_ratios",
         )?;
         check_positive("sample_interval", self.sample_interval)?;
-        Settings::validate(&self.quality)
+        RunLengths::validate_all(&self.quality)
     }
 }
 
-fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
-    let scene: Scene = scene::parse(text, path)?;
-    let q = scene.quality.get(quality);
-    let (w, s) = q.collisions(2.0 * scene.system.n_per_species as f64);
-    let runs = (q.replicas as usize * scene.physics.energy_ratios.len()) as f64;
-    Ok(Cost {
-        core_seconds: runs * (w + s) as f64 / NOMINAL_COLLISIONS_PER_SECOND,
-    })
+impl SceneFile for Scene {
+    fn target(&self) -> &str {
+        &self.target
+    }
+    fn seed(&self) -> u64 {
+        self.seed
+    }
+    fn replicas(&self, quality: Quality) -> u64 {
+        self.quality.get(quality).replicas
+    }
 }
 
-fn gamma_of(stats: &[&Sums], pick: impl Fn(&Sums) -> [[f64; 2]; 2]) -> Estimate {
-    let mut e = RatioOfReplicaMeans::new();
-    for s in stats {
+fn gamma_of(stats: &[&QRecord], pick: impl Fn(&QRecord) -> [[f64; 2]; 2]) -> Estimate {
+    RatioOfReplicaMeans::gamma(stats.iter().map(|s| {
         let [a, b] = pick(s);
-        e.push(a[1] / a[0], b[1] / b[0]);
+        [a[1] / a[0], b[1] / b[0]]
+    }))
+}
+
+/// One run: heating case `case`, replica `replica`.
+pub struct Job {
+    case: usize,
+    replica: u64,
+}
+
+impl Figure for Fig3 {
+    const ID: &'static str = "fig3";
+    const DESCRIPTION: &'static str =
+        "gamma(q) for all discs and wall-to-wall flights, P(l | q) (event-driven)";
+    const WORK_PER_SECOND: f64 = NOMINAL_COLLISIONS_PER_SECOND;
+    type Scene = Scene;
+    type Job = Job;
+    type Outcome = QRecord;
+    type Record = Record;
+
+    fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
+        (0..scene.physics.energy_ratios.len())
+            .map(|case| Job { case, replica })
+            .collect()
     }
-    e.estimate()
+
+    fn work(scene: &Scene, quality: Quality, _: &Job) -> u64 {
+        let (warm, sample) = scene
+            .quality
+            .get(quality)
+            .collisions(scene.system.n_total());
+        warm + sample
+    }
+
+    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<QRecord> {
+        let (warm, sample) = scene
+            .quality
+            .get(quality)
+            .collisions(scene.system.n_total());
+        let ratio = scene.physics.energy_ratios[job.case];
+        let cfg = scene.system.config(&scene.physics, scene.wall, ratio);
+        let path = [job.case as u64, job.replica];
+        let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
+        let q = &scene.q;
+        let mut obs = QStats::new(
+            cfg.n_total(),
+            q.q_max,
+            q.p_l_q_bounds.clone(),
+            q.l_bin,
+            cfg.lz,
+            scene.sample_interval,
+        );
+        sim.run(Stop::Collisions(sample), &mut obs)?;
+        Ok(obs.into())
+    }
+
+    fn record(_: &Scene, outcomes: Vec<QRecord>) -> Record {
+        outcomes
+    }
+
+    fn finish(
+        scene: &Scene,
+        _: Quality,
+        records: &[Record],
+    ) -> Result<(Vec<Statistic>, FigureData)> {
+        Ok(finish(scene, records))
+    }
 }
 
-fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
-    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
-    let set = scene.quality.get(ctx.quality);
-    let ratios = &scene.physics.energy_ratios;
-    let n = 2 * scene.system.n_per_species as usize;
-    let (warm, sample) = set.collisions(n as f64);
-    let jobs: Vec<(usize, u64)> = replicas
-        .clone()
-        .flat_map(|r| (0..ratios.len()).map(move |c| (c, r)))
-        .collect();
-    ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
-    let q = &scene.q;
-    let results: Vec<Sums> = jobs
-        .par_iter()
-        .map(|&(c, r)| -> Result<Sums> {
-            let cfg = scene.system.config(&scene.physics, scene.wall, ratios[c]);
-            let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[c as u64, r]), warm)?;
-            ctx.progress.inc(warm);
-            let mut obs = QStats::new(
-                n,
-                q.q_max,
-                q.l_ranges.clone(),
-                q.l_bin,
-                cfg.lz,
-                scene.sample_interval,
-            );
-            sim.run(Stop::Collisions(sample), &mut obs)?;
-            ctx.progress.inc(sample);
-            Ok(obs.into())
-        })
-        .collect::<Result<_>>()?;
-    Ok(registry::by_replica(
-        &results,
-        (replicas.end - replicas.start) as usize,
-    ))
-}
-
-fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
-    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
     let q = &scene.q;
-    let cases: Vec<Vec<&Sums>> = (0..ratios.len())
+    let cases: Vec<Vec<&QRecord>> = (0..ratios.len())
         .map(|c| records.iter().map(|r| &r[c]).collect())
         .collect();
     let case = |c: usize| cases[c].as_slice();
@@ -267,7 +281,7 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
         .expect("validated");
     let mut l_series = Vec::new();
     let mut l_top: f64 = 0.0;
-    for k in 0..q.l_ranges.len() - 1 {
+    for k in 0..q.p_l_q_bounds.len() - 1 {
         let nb = case(lc)[0].l_hist[k].len();
         let total: f64 = case(lc)
             .iter()
@@ -283,8 +297,8 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
                 .sum();
             mean_l.push(m / t);
         }
-        let (q0, q1) = (q.l_ranges[k], q.l_ranges[k + 1]);
-        let label = if k + 2 == q.l_ranges.len() && q1 as usize > 100 * q.q_max {
+        let (q0, q1) = (q.p_l_q_bounds[k], q.p_l_q_bounds[k + 1]);
+        let label = if k + 2 == q.p_l_q_bounds.len() && q1 as usize > 100 * q.q_max {
             format!("q ≥ {q0}")
         } else {
             format!("{q0} ≤ q < {q1}")
@@ -293,8 +307,8 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
             format!(
                 "mean_l.ratio_{}.q_{}_{}",
                 q.l_ratio,
-                q.l_ranges[k],
-                q.l_ranges[k + 1]
+                q.p_l_q_bounds[k],
+                q.p_l_q_bounds[k + 1]
             ),
             mean_l.estimate(),
         ));
@@ -348,14 +362,11 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
             equal_aspect: false,
         },
     ];
-    Ok(TargetOutput::new(
-        TARGET.id,
-        ctx.quality,
-        scene.seed,
+    (
         stats,
         FigureData {
-            target: TARGET.id.into(),
+            target: Fig3::ID.into(),
             panels,
         },
-    ))
+    )
 }

@@ -1,40 +1,31 @@
 //! Fig. 4: gamma against q_avg from model 2 (symbols) and model 3 (curves),
 //! with the large-N closure of model 2 as a reference and a second panel at
-//! larger 2N that separates the finite-size drift (PHYSICS.md, models 2-3).
+//! larger 2N that separates the finite-size drift (CONVENTIONS.md, "Model 2: random-collision model", "Model 3:
+//! stochastic model").
 
-use crate::models::mixture;
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
 use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
-use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
 use crate::scene::{
-    self, FieldError, Physics, Profiles, SceneError, Validate, check, check_at_least,
+    ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_non_negative,
     check_positive,
 };
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
+use crate::target::{Figure, SceneFile};
 use anyhow::Result;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
-use std::path::Path;
 
-/// The registry entry. A replica index `r` stands for every model-2 run
-/// (size, case, point, `r`) and every model-3 Monte Carlo run (case, point,
-/// `r`): shards split the replica index, so each costs the same.
-pub const TARGET: Target = Target {
-    id: "fig4",
-    description: "gamma vs q_avg: random-collision model (symbols) and stochastic model (curves)",
-    replicas: registry::replicas_of::<Scene>,
-    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
-    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
-    cost,
-};
+/// Fig. 4. A replica index `r` stands for every model-2 run (size, case,
+/// point, `r`) and every model-3 Monte Carlo run (case, point, `r`): shards
+/// split the replica index, so each costs the same.
+pub struct Fig4;
 
 /// The sufficient statistics of one replica index: mean energies `[a, b]`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Record {
+pub struct Record {
     /// Model 2, one entry per (size, case, point), in that nesting order.
     model2: Vec<[f64; 2]>,
     /// Model-3 Monte Carlo, one entry per (case, Monte Carlo point).
@@ -45,19 +36,15 @@ struct Record {
 /// q_avg and the effective collision number in the large-N closure.
 const MEAN_COS2_IMPACT: f64 = 2.0 / 3.0;
 
-/// Engine speed assumed by `repro list` for cost estimates (collisions per
-/// core-second; `repro bench model2` measures the real one).
-const NOMINAL_COLLISIONS_PER_SECOND: f64 = 5.0e7;
-
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Scene {
+pub struct Scene {
     target: String,
     seed: u64,
     physics: Physics,
     model2: Model2,
     model3: Model3,
-    quality: Profiles<Settings>,
+    quality: ByQuality<RunLengths>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -92,9 +79,10 @@ struct Model3 {
     monte_carlo_q_avg: Vec<f64>,
 }
 
+/// Run lengths of one quality.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Settings {
+struct RunLengths {
     replicas: u64,
     /// Warm-up, in heatings per particle (the relaxation time is about one).
     warmup_heatings: f64,
@@ -119,7 +107,6 @@ fn check_system_size(field: &str, n_total: u64) -> Result<(), FieldError> {
 
 impl Validate for Scene {
     fn validate(&self) -> Result<(), FieldError> {
-        check("target", &self.target, self.target == "fig4", "`fig4`")?;
         self.physics.validate("physics")?;
         let m2 = &self.model2;
         check_system_size("model2.n_total", m2.n_total)?;
@@ -146,31 +133,28 @@ impl Validate for Scene {
         for (k, &q) in self.model3.monte_carlo_q_avg.iter().enumerate() {
             check_positive(&format!("model3.monte_carlo_q_avg[{k}]"), q)?;
         }
-        for (name, s) in [
-            ("quick", &self.quality.quick),
-            ("paper", &self.quality.paper),
-        ] {
-            let at = format!("quality.{name}");
+        self.quality.validate(|at, s| {
             check_at_least(&format!("{at}.replicas"), s.replicas, 2)?;
-            check(
-                &format!("{at}.warmup_heatings"),
-                s.warmup_heatings,
-                s.warmup_heatings.is_finite() && s.warmup_heatings >= 0.0,
-                "[0, inf)",
-            )?;
+            check_non_negative(&format!("{at}.warmup_heatings"), s.warmup_heatings)?;
             check_positive(
                 &format!("{at}.sample_heating_events"),
                 s.sample_heating_events,
             )?;
-            check(
-                &format!("{at}.sample_collisions"),
-                s.sample_collisions,
-                s.sample_collisions.is_finite() && s.sample_collisions >= 0.0,
-                "[0, inf)",
-            )?;
-            check_at_least(&format!("{at}.monte_carlo_sweeps"), s.monte_carlo_sweeps, 1)?;
-        }
-        Ok(())
+            check_non_negative(&format!("{at}.sample_collisions"), s.sample_collisions)?;
+            check_at_least(&format!("{at}.monte_carlo_sweeps"), s.monte_carlo_sweeps, 1)
+        })
+    }
+}
+
+impl SceneFile for Scene {
+    fn target(&self) -> &str {
+        &self.target
+    }
+    fn seed(&self) -> u64 {
+        self.seed
+    }
+    fn replicas(&self, quality: Quality) -> u64 {
+        self.quality.get(quality).replicas
     }
 }
 
@@ -218,7 +202,7 @@ impl Scene {
 
 /// One model-2 replica to run.
 #[derive(Clone, Copy)]
-struct Job {
+pub struct Job {
     size: usize,
     case: usize,
     point: usize,
@@ -234,7 +218,7 @@ impl Job {
         )
     }
 
-    fn steps(&self, scene: &Scene, s: &Settings) -> (u64, u64) {
+    fn steps(&self, scene: &Scene, s: &RunLengths) -> (u64, u64) {
         let m = self.model(scene);
         let events = s
             .sample_heating_events
@@ -243,7 +227,7 @@ impl Job {
         (m.steps_for(s.warmup_heatings), m.steps_for(per_particle))
     }
 
-    fn collisions(&self, scene: &Scene, s: &Settings) -> u64 {
+    fn collisions(&self, scene: &Scene, s: &RunLengths) -> u64 {
         let (w, n) = self.steps(scene, s);
         (w + n) * self.model(scene).collisions_per_step
     }
@@ -275,34 +259,12 @@ fn mc_warmup_sweeps(q: f64) -> u64 {
     (20.0 * (1.0 + q)).ceil() as u64
 }
 
-fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
-    let scene: Scene = scene::parse(text, path)?;
-    let s = scene.quality.get(quality);
-    let collisions: u64 = jobs(&scene, 0..s.replicas)
-        .iter()
-        .map(|j| j.collisions(&scene, s))
-        .sum();
-    Ok(Cost {
-        core_seconds: collisions as f64 / NOMINAL_COLLISIONS_PER_SECOND,
-    })
-}
-
 fn ratio_tag(r: f64) -> String {
     format!("ratio_{r}")
 }
 
 fn q_tag(q: f64) -> String {
     format!("q_{q}")
-}
-
-/// gamma from the replicas' mean energies `[a, b]`, pushed in replica order
-/// (shared with the event-driven targets).
-pub(crate) fn gamma_of(replicas: impl IntoIterator<Item = [f64; 2]>) -> Estimate {
-    let mut est = RatioOfReplicaMeans::new();
-    for e in replicas {
-        est.push(e[mixture::A], e[mixture::B]);
-    }
-    est.estimate()
 }
 
 fn log_grid(x0: f64, x1: f64, n: u64) -> Vec<f64> {
@@ -324,78 +286,112 @@ fn exact_points(xs: &[f64], f: impl Fn(f64) -> f64) -> Vec<Point> {
 /// The paper's symbols for the three heating cases (Fig. 4 caption).
 const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
 
-fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
-    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
-    let set = scene.quality.get(ctx.quality);
-    let ratios = &scene.physics.energy_ratios;
-    let n_mc = scene.model2.n_total;
-    let n_mc_points = scene.model3.monte_carlo_q_avg.len();
-
-    let jobs = jobs(&scene, replicas.clone());
-    let mc_jobs: Vec<(usize, usize, u64)> = replicas
-        .clone()
-        .flat_map(|r| (0..ratios.len()).flat_map(move |c| (0..n_mc_points).map(move |k| (c, k, r))))
-        .collect();
-    let mc_events = |k: usize| {
-        let q = scene.model3.monte_carlo_q_avg[k];
-        (mc_warmup_sweeps(q) + set.monte_carlo_sweeps) * n_mc
-    };
-    let total: u64 = jobs.iter().map(|j| j.collisions(&scene, set)).sum::<u64>()
-        + mc_jobs.iter().map(|&(_, k, _)| mc_events(k)).sum::<u64>();
-    ctx.progress.set_length(total);
-
-    // Model 2: replicas in parallel; each has its own seed and results are
-    // collected in job order, so the numbers do not depend on the threads.
-    let results: Vec<[f64; 2]> = jobs
-        .par_iter()
-        .map(|j| {
-            let (warm, samples) = j.steps(&scene, set);
-            let mut rng = seeds::rng(
-                scene.seed,
-                &[0, j.size as u64, j.case as u64, j.point as u64, j.replica],
-            );
-            let out = j.model(&scene).run(warm, samples, &mut rng);
-            ctx.progress.inc(out.collisions);
-            out.mean_energy
-        })
-        .collect();
-    let mc_results: Vec<[f64; 2]> = mc_jobs
-        .par_iter()
-        .map(|&(c, k, r)| {
-            let q = scene.model3.monte_carlo_q_avg[k];
-            let model = scene.model3(ratios[c], n_mc, UpdateRule::OneDimensional);
-            let mut rng = seeds::rng(scene.seed, &[1, c as u64, k as u64, r]);
-            let e = model.monte_carlo(
-                (n_mc / 2) as usize,
-                q,
-                scene.physics.mixture(ratios[c]).energy,
-                mc_warmup_sweeps(q),
-                set.monte_carlo_sweeps,
-                &mut rng,
-            );
-            ctx.progress.inc(mc_events(k));
-            e
-        })
-        .collect();
-    let n = (replicas.end - replicas.start) as usize;
-    Ok(registry::by_replica(&results, n)
-        .into_iter()
-        .zip(registry::by_replica(&mc_results, n))
-        .map(|(model2, monte_carlo)| Record {
-            model2,
-            monte_carlo,
-        })
-        .collect())
+/// One run of a replica index: a model-2 run, or a model-3 Monte Carlo
+/// run of heating case `case` at Monte Carlo point `point`.
+pub enum Run {
+    Model2(Job),
+    MonteCarlo {
+        case: usize,
+        point: usize,
+        replica: u64,
+    },
 }
 
-fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
-    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+impl Figure for Fig4 {
+    const ID: &'static str = "fig4";
+    const DESCRIPTION: &'static str =
+        "gamma vs q_avg: random-collision model (symbols) and stochastic model (curves)";
+    /// Model-2 collisions (and model-3 events) per core-second; `repro bench
+    /// model2` measures the real speed.
+    const WORK_PER_SECOND: f64 = 5.0e7;
+    type Scene = Scene;
+    type Job = Run;
+    /// Mean energies `[a, b]`.
+    type Outcome = [f64; 2];
+    type Record = Record;
+
+    fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Run> {
+        let mc = (0..scene.physics.energy_ratios.len()).flat_map(|case| {
+            (0..scene.model3.monte_carlo_q_avg.len()).map(move |point| Run::MonteCarlo {
+                case,
+                point,
+                replica,
+            })
+        });
+        jobs(scene, replica..replica + 1)
+            .into_iter()
+            .map(Run::Model2)
+            .chain(mc)
+            .collect()
+    }
+
+    fn work(scene: &Scene, quality: Quality, run: &Run) -> u64 {
+        let set = scene.quality.get(quality);
+        match run {
+            Run::Model2(j) => j.collisions(scene, set),
+            Run::MonteCarlo { point, .. } => {
+                let q = scene.model3.monte_carlo_q_avg[*point];
+                (mc_warmup_sweeps(q) + set.monte_carlo_sweeps) * scene.model2.n_total
+            }
+        }
+    }
+
+    fn run(scene: &Scene, quality: Quality, run: &Run) -> Result<[f64; 2]> {
+        let set = scene.quality.get(quality);
+        Ok(match *run {
+            Run::Model2(j) => {
+                let (warm, samples) = j.steps(scene, set);
+                let path = [0, j.size as u64, j.case as u64, j.point as u64, j.replica];
+                let mut rng = seeds::rng(scene.seed, &path);
+                j.model(scene).run(warm, samples, &mut rng).mean_energy
+            }
+            Run::MonteCarlo {
+                case,
+                point,
+                replica,
+            } => {
+                let n_mc = scene.model2.n_total;
+                let ratio = scene.physics.energy_ratios[case];
+                let q = scene.model3.monte_carlo_q_avg[point];
+                let model = scene.model3(ratio, n_mc, UpdateRule::OneDimensional);
+                let mut rng = seeds::rng(scene.seed, &[1, case as u64, point as u64, replica]);
+                model.monte_carlo(
+                    (n_mc / 2) as usize,
+                    q,
+                    scene.physics.mixture(ratio).energy,
+                    mc_warmup_sweeps(q),
+                    set.monte_carlo_sweeps,
+                    &mut rng,
+                )
+            }
+        })
+    }
+
+    fn record(scene: &Scene, mut outcomes: Vec<[f64; 2]>) -> Record {
+        let model2 = 2 * scene.physics.energy_ratios.len() * scene.model2.q_avg.len();
+        let monte_carlo = outcomes.split_off(model2);
+        Record {
+            model2: outcomes,
+            monte_carlo,
+        }
+    }
+
+    fn finish(
+        scene: &Scene,
+        _: Quality,
+        records: &[Record],
+    ) -> Result<(Vec<Statistic>, FigureData)> {
+        Ok(finish(scene, records))
+    }
+}
+
+fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
     let qs = &scene.model2.q_avg;
     let n_mc_points = scene.model3.monte_carlo_q_avg.len();
     let gamma2 = |size: usize, case: usize, point: usize| {
         let at = (size * ratios.len() + case) * qs.len() + point;
-        gamma_of(records.iter().map(|r| r.model2[at]))
+        RatioOfReplicaMeans::gamma(records.iter().map(|r| r.model2[at]))
     };
 
     let mut stats = Vec::new();
@@ -458,19 +454,12 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
             let at = c * n_mc_points + k;
             stats.push(Statistic::new(
                 format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                gamma_of(records.iter().map(|rec| rec.monte_carlo[at])),
+                RatioOfReplicaMeans::gamma(records.iter().map(|rec| rec.monte_carlo[at])),
             ));
         }
     }
 
-    let figure = figure(&scene, &gamma2);
-    Ok(TargetOutput::new(
-        TARGET.id,
-        ctx.quality,
-        scene.seed,
-        stats,
-        figure,
-    ))
+    (stats, figure(scene, &gamma2))
 }
 
 fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> FigureData {
@@ -557,7 +546,7 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
         });
     }
     FigureData {
-        target: TARGET.id.into(),
+        target: Fig4::ID.into(),
         panels,
     }
 }

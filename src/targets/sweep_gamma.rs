@@ -3,7 +3,7 @@
 //!
 //! 1. The event-driven hard discs between thermal walls (model 1): the bulk
 //!    gamma over Lz/4 <= z <= 3Lz/4, as in Figs. 1 and 2, and the mean
-//!    collision count q of the discs found there (PHYSICS.md, "collision
+//!    collision count q of the discs found there (CONVENTIONS.md, "Collision
 //!    count q").
 //! 2. The random-collision model (model 2) with `q_avg` matched to that
 //!    bulk mean q.
@@ -24,40 +24,29 @@
 //! `q_r`. So a replica index stands for one event-driven run and two model-2
 //! runs at every point, and every point's error comes from the replicas.
 
-use super::fig4::gamma_of;
-use super::profiles::{NOMINAL_COLLISIONS_PER_SECOND, Settings, System, bulk_gamma, warmed_up};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
-use crate::models::edmd::observers::Profile;
+use crate::models::edmd::observers::{SnapshotProfile, profile};
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
-use crate::registry::{self, Cost, RunContext, Target, TargetOutput};
+use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{
-    self, FieldError, Physics, Profiles, SceneError, Spacing, Sweep, SweepPoint, Validate, check,
-    check_at_least, check_positive,
+    ByQuality, FieldError, Physics, Quality, Spacing, Sweep, SweepPoint, Validate, check_at_least,
+    check_non_negative, check_positive,
 };
 use crate::seeds;
-use crate::stats::{Estimate, MeanOfReplicas};
+use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
+use crate::target::{Figure, SceneFile};
 use anyhow::{Result, bail};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::ops::Range;
-use std::path::Path;
 
-/// The registry entry.
-pub const TARGET: Target = Target {
-    id: "sweep_gamma",
-    description: "bulk gamma vs E_b/E_a: event-driven, model 2 and model 3 at the matched q_avg",
-    replicas: registry::replicas_of::<Scene>,
-    simulate: |ctx, range| registry::encode(simulate(ctx, range)?),
-    finish: |ctx, records| finish(ctx, &registry::decode(records)?),
-    cost,
-};
+/// The sweep target.
+pub struct SweepGamma;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Scene {
+pub struct Scene {
     target: String,
     seed: u64,
     physics: Physics,
@@ -67,7 +56,7 @@ struct Scene {
     /// Time between the event-driven snapshots.
     sample_interval: f64,
     model2: Model2,
-    quality: Profiles<RunLengths>,
+    quality: ByQuality<SweepRunLengths>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -77,10 +66,10 @@ struct Model2 {
     heatings_per_step: u64,
 }
 
-/// Run lengths of one quality profile.
+/// Run lengths of one quality: the event-driven runs' and model 2's.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RunLengths {
+struct SweepRunLengths {
     replicas: u64,
     warmup_collisions_per_disc: f64,
     sample_collisions_per_disc: f64,
@@ -90,10 +79,10 @@ struct RunLengths {
     model2_sample_heatings: f64,
 }
 
-impl RunLengths {
-    /// The event-driven part, as the profile targets read it.
-    fn edmd(&self) -> Settings {
-        Settings {
+impl SweepRunLengths {
+    /// The event-driven part, as every event-driven target reads it.
+    fn edmd(&self) -> RunLengths {
+        RunLengths {
             replicas: self.replicas,
             warmup_collisions_per_disc: self.warmup_collisions_per_disc,
             sample_collisions_per_disc: self.sample_collisions_per_disc,
@@ -103,49 +92,41 @@ impl RunLengths {
 
 impl Validate for Scene {
     fn validate(&self) -> Result<(), FieldError> {
-        check(
-            "target",
-            &self.target,
-            self.target == TARGET.id,
-            "`sweep_gamma`",
-        )?;
         self.sweep.validate("sweep", &self.physics)?;
         for p in self.points() {
             self.system.validate(&p.physics)?;
         }
         check_positive("sample_interval", self.sample_interval)?;
         check_at_least("model2.heatings_per_step", self.model2.heatings_per_step, 1)?;
-        Settings::validate(&Profiles {
-            quick: self.quality.quick.edmd(),
-            paper: self.quality.paper.edmd(),
-        })?;
-        for (name, q) in [
-            ("quick", &self.quality.quick),
-            ("paper", &self.quality.paper),
-        ] {
-            let at = format!("quality.{name}");
-            check(
+        self.quality.validate(|at, q| {
+            q.edmd().validate(at)?;
+            check_non_negative(
                 &format!("{at}.model2_warmup_heatings"),
                 q.model2_warmup_heatings,
-                q.model2_warmup_heatings.is_finite() && q.model2_warmup_heatings >= 0.0,
-                "[0, inf)",
             )?;
             check_positive(
                 &format!("{at}.model2_sample_heatings"),
                 q.model2_sample_heatings,
-            )?;
-        }
-        Ok(())
+            )
+        })
+    }
+}
+
+impl SceneFile for Scene {
+    fn target(&self) -> &str {
+        &self.target
+    }
+    fn seed(&self) -> u64 {
+        self.seed
+    }
+    fn replicas(&self, quality: Quality) -> u64 {
+        self.quality.get(quality).replicas
     }
 }
 
 impl Scene {
     fn points(&self) -> Vec<SweepPoint> {
         self.sweep.points(&self.physics)
-    }
-
-    fn n_total(&self) -> f64 {
-        2.0 * self.system.n_per_species as f64
     }
 
     /// Model 2 of point `p` with `c` collisions a step, on as many particles
@@ -186,18 +167,6 @@ impl Scene {
     }
 }
 
-fn cost(text: &str, path: &Path, quality: scene::Quality) -> Result<Cost, SceneError> {
-    let scene: Scene = scene::parse(text, path)?;
-    let q = scene.quality.get(quality);
-    let (warm, sample) = q.edmd().collisions(scene.n_total());
-    let runs = (q.replicas as usize * scene.points().len()) as f64;
-    // Model 2's share grows with the measured q, unknown here: at the bulk
-    // q ~ 50 of the committed scene it is about a tenth.
-    Ok(Cost {
-        core_seconds: runs * (warm + sample) as f64 / NOMINAL_COLLISIONS_PER_SECOND,
-    })
-}
-
 /// One model-2 run: its collisions a step and its mean energies `[a, b]`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -209,10 +178,10 @@ struct Model2Run {
 /// One replica's results at one sweep point.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct PointRecord {
-    /// Event-driven bulk sums `[count, energy]` per species ([`Profile::bulk`]).
+pub struct PointRecord {
+    /// Event-driven bulk sums `[count, energy]` per species ([`profile::ProfileSums::bulk`]).
     bulk: [[f64; 2]; 2],
-    /// Event-driven bulk `[count, q]` per species ([`Profile::bulk_q`]).
+    /// Event-driven bulk `[count, q]` per species ([`SnapshotProfile::bulk_q`]).
     bulk_q: [[f64; 2]; 2],
     /// Model 2 at the two whole collision numbers a step around the bulk q.
     model2: [Model2Run; 2],
@@ -248,63 +217,91 @@ impl PointRecord {
 /// One replica index's record: one entry a sweep point, in sweep order.
 type Record = Vec<PointRecord>;
 
-fn simulate(ctx: &RunContext, replicas: Range<u64>) -> Result<Vec<Record>> {
-    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
-    let set = scene.quality.get(ctx.quality);
-    let points = scene.points();
-    let (warm, sample) = set.edmd().collisions(scene.n_total());
-    let jobs: Vec<(usize, u64)> = replicas
-        .clone()
-        .flat_map(|r| (0..points.len()).map(move |p| (p, r)))
-        .collect();
-    ctx.progress.set_length(jobs.len() as u64 * (warm + sample));
-    let results: Vec<PointRecord> = jobs
-        .par_iter()
-        .map(|&(p, r)| -> Result<PointRecord> {
-            let point = &points[p];
-            let cfg = scene
-                .system
-                .config(&point.physics, scene.wall, point.ratio());
-            let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[0, p as u64, r]), warm)?;
-            ctx.progress.inc(warm);
-            // One bin: only the bulk sums are used.
-            let mut profile = Profile::new(cfg.lz, 1, scene.sample_interval);
-            sim.run(Stop::Collisions(sample), &mut profile)?;
-            ctx.progress.inc(sample);
-            let q = mean_q(&profile.bulk_q, None);
-            if !q.is_finite() {
-                bail!(
-                    "{}: no disc in the bulk had touched a wall at point {p} of replica {r}; \
-                     lengthen the warm-up",
-                    ctx.scene_file.display()
-                );
+/// One run: sweep point `point` of replica `replica`.
+pub struct Job {
+    point: usize,
+    replica: u64,
+}
+
+impl Figure for SweepGamma {
+    const ID: &'static str = "sweep_gamma";
+    const DESCRIPTION: &'static str =
+        "bulk gamma vs E_b/E_a: event-driven, model 2 and model 3 at the matched q_avg";
+    /// Event-driven collisions; model 2's share grows with the measured q,
+    /// unknown beforehand: at the bulk q ~ 50 of the committed scene it is
+    /// about a tenth.
+    const WORK_PER_SECOND: f64 = NOMINAL_COLLISIONS_PER_SECOND;
+    type Scene = Scene;
+    type Job = Job;
+    type Outcome = PointRecord;
+    type Record = Record;
+
+    fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
+        (0..scene.points().len())
+            .map(|point| Job { point, replica })
+            .collect()
+    }
+
+    fn work(scene: &Scene, quality: Quality, _: &Job) -> u64 {
+        let (warm, sample) = scene
+            .quality
+            .get(quality)
+            .edmd()
+            .collisions(scene.system.n_total());
+        warm + sample
+    }
+
+    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<PointRecord> {
+        let set = scene.quality.get(quality);
+        let (warm, sample) = set.edmd().collisions(scene.system.n_total());
+        let (p, r) = (job.point, job.replica);
+        let point = &scene.points()[p];
+        let cfg = scene
+            .system
+            .config(&point.physics, scene.wall, point.ratio());
+        let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[0, p as u64, r]), warm)?;
+        // One bin: only the bulk sums are used.
+        let mut snapshots = SnapshotProfile::new(cfg.lz, 1, scene.sample_interval);
+        sim.run(Stop::Collisions(sample), &mut snapshots)?;
+        let q = mean_q(&snapshots.bulk_q, None);
+        if !q.is_finite() {
+            bail!(
+                "no disc in the bulk had touched a wall at point {p} of replica {r}; \
+                 lengthen the warm-up"
+            );
+        }
+        let cs = scene.bracket(q);
+        let model2 = [0, 1].map(|k| {
+            let m = scene.model2(point, cs[k]);
+            let mut rng = seeds::rng(scene.seed, &[1, p as u64, r, k as u64]);
+            let out = m.run(
+                m.steps_for(set.model2_warmup_heatings),
+                m.steps_for(set.model2_sample_heatings),
+                &mut rng,
+            );
+            Model2Run {
+                collisions_per_step: cs[k],
+                mean_energy: out.mean_energy,
             }
-            let cs = scene.bracket(q);
-            let model2 = [0, 1].map(|k| {
-                let m = scene.model2(point, cs[k]);
-                let mut rng = seeds::rng(scene.seed, &[1, p as u64, r, k as u64]);
-                let out = m.run(
-                    m.steps_for(set.model2_warmup_heatings),
-                    m.steps_for(set.model2_sample_heatings),
-                    &mut rng,
-                );
-                Model2Run {
-                    collisions_per_step: cs[k],
-                    mean_energy: out.mean_energy,
-                }
-            });
-            let rec = PointRecord {
-                bulk: profile.sums.bulk,
-                bulk_q: profile.bulk_q,
-                model2,
-            };
-            Ok(rec)
+        });
+        Ok(PointRecord {
+            bulk: snapshots.sums.bulk,
+            bulk_q: snapshots.bulk_q,
+            model2,
         })
-        .collect::<Result<_>>()?;
-    Ok(registry::by_replica(
-        &results,
-        (replicas.end - replicas.start) as usize,
-    ))
+    }
+
+    fn record(_: &Scene, outcomes: Vec<PointRecord>) -> Record {
+        outcomes
+    }
+
+    fn finish(
+        scene: &Scene,
+        _: Quality,
+        records: &[Record],
+    ) -> Result<(Vec<Statistic>, FigureData)> {
+        Ok(finish(scene, records))
+    }
 }
 
 /// The estimates of one sweep point.
@@ -330,8 +327,8 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
     PointEstimates {
         q: mean_of(&|r| r.mean_q(None)),
         q_species: [0, 1].map(|s| mean_of(&|r| r.mean_q(Some(s)))),
-        edmd: bulk_gamma(runs.iter().map(|r| &r.bulk)),
-        model2: gamma_of(
+        edmd: RatioOfReplicaMeans::gamma(runs.iter().map(|r| profile::mean_energies(&r.bulk))),
+        model2: RatioOfReplicaMeans::gamma(
             runs.iter()
                 .map(|r| r.model2_at_q(scene.model2.heatings_per_step)),
         ),
@@ -340,15 +337,14 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
     }
 }
 
-fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
-    let scene: Scene = scene::parse(&ctx.scene_text, &ctx.scene_file)?;
+fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let points = scene.points();
     let est: Vec<PointEstimates> = points
         .iter()
         .enumerate()
         .map(|(p, point)| {
             let runs: Vec<&PointRecord> = records.iter().map(|r| &r[p]).collect();
-            point_estimates(&scene, point, &runs)
+            point_estimates(scene, point, &runs)
         })
         .collect();
 
@@ -383,23 +379,13 @@ fn finish(ctx: &RunContext, records: &[Record]) -> Result<TargetOutput> {
                     scene.sweep.tag(points[0].value),
                     scene.sweep.tag(points[points.len() - 1].value)
                 ),
-                Estimate {
-                    value: a.value - b.value,
-                    stderr: a.stderr.hypot(b.stderr),
-                },
+                a.minus(b),
             )
             .headline(),
         );
     }
 
-    let figure = figure(&scene, &points, &est);
-    Ok(TargetOutput::new(
-        TARGET.id,
-        ctx.quality,
-        scene.seed,
-        stats,
-        figure,
-    ))
+    (stats, figure(scene, &points, &est))
 }
 
 /// Points of the closed-form curves.
@@ -566,7 +552,7 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
     };
     let q_range = y_range(&q);
     FigureData {
-        target: TARGET.id.into(),
+        target: SweepGamma::ID.into(),
         panels: vec![
             panel(
                 "a",

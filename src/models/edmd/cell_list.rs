@@ -29,7 +29,7 @@ struct Link {
     prev: u32,
     /// The cell coordinates. Neighbours are computed from these, not
     /// looked up in a table of blocks: at N = 2e5 with 1.5e6 cells such
-    /// tables were 67 MB, two cache misses an event (issue #3 note).
+    /// tables were 67 MB, two cache misses an event.
     cx: u32,
     cz: u32,
 }
@@ -76,6 +76,12 @@ impl CellList {
         };
         let nx = cells(lx, true);
         let nz = cells(lz, periodic_z);
+        // Links and heads hold disc indices and cell coordinates in 32 bits,
+        // with u32::MAX for "none".
+        assert!(
+            n_discs < NONE as usize && nx * (nz + 1) < NONE as usize,
+            "{n_discs} discs in {nx} x {nz} cells do not fit the cell list's 32-bit indices"
+        );
         Self {
             nx,
             nz,

@@ -4,64 +4,13 @@
 //! observers are synchronisation points where every disc is advanced.
 
 use super::cell_list::CellList;
+use super::config::{Boundary, Config};
 use super::event_queue::{Event, EventQueue, Kind};
-use super::observers::{Observer, PairCollision, WallHit};
+use super::observer::{Observer, PairCollision, View, WallHit};
 use super::predict::{exit_time, minimum_image, pair_time};
 use super::state::Disc;
-use super::thermal_wall::{self, WallKind};
+use super::thermal_wall;
 use crate::seeds::ReplicaRng;
-
-/// What bounds the box in z.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Boundary {
-    /// Thermal walls at z = 0 and z = Lz heating species s with energy `energy[s]`.
-    Walls {
-        /// Form of the wall.
-        kind: WallKind,
-        /// Heating energies `[E_a, E_b]`.
-        energy: [f64; 2],
-    },
-    /// Periodic in z too (validation runs: equilibrium, homogeneous cooling).
-    Periodic,
-}
-
-/// Parameters of one event-driven system.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Config {
-    /// Box width (periodic), at least 4 diameters.
-    pub lx: f64,
-    /// Box height (at least 4 diameters when periodic).
-    pub lz: f64,
-    /// Disc diameter (both species).
-    pub diameter: f64,
-    /// Discs of each species `[N_a, N_b]`.
-    pub n: [usize; 2],
-    /// Masses `[m_a, m_b]`.
-    pub mass: [f64; 2],
-    /// Restitution coefficient per species pair.
-    pub eta: [[f64; 2]; 2],
-    /// The z boundary.
-    pub boundary: Boundary,
-    /// TC-model guard (Luding and McNamara): a collision within `tc` of
-    /// either disc's previous one is elastic. `None` disables it.
-    pub tc: Option<f64>,
-    /// Minimum cell width, at least the diameter.
-    pub cell_size: f64,
-}
-
-impl Config {
-    /// Total number of discs.
-    pub fn n_total(&self) -> usize {
-        self.n[0] + self.n[1]
-    }
-
-    /// Area fraction `N pi d^2 / 4 / (Lx Lz)`.
-    pub fn area_fraction(&self) -> f64 {
-        self.n_total() as f64 * std::f64::consts::PI * self.diameter.powi(2)
-            / 4.0
-            / (self.lx * self.lz)
-    }
-}
 
 /// Counts of processed (valid) events.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
@@ -121,10 +70,6 @@ pub const COLLAPSE_DT: f64 = 1e-10;
 pub const COLLAPSE_COUNT: u32 = 10_000;
 /// Simulated time between time rebases (units of d / v).
 const REBASE_INTERVAL: f64 = 1000.0;
-
-/// Default minimum cell width, in diameters (chosen by `repro bench edmd
-/// --cell-size`: wider cells mean fewer crossings but more pair tests).
-pub const DEFAULT_CELL_SIZE: f64 = 1.0;
 
 /// When a run stops.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -197,9 +142,15 @@ impl Edmd {
         &self.discs
     }
 
+    /// The read-only view observers get, at the present time.
+    #[inline]
+    pub fn view(&self) -> View<'_> {
+        View::new(&self.cfg, &self.discs, self.time, self.origin)
+    }
+
     /// Absolute simulated time.
     pub fn time(&self) -> f64 {
-        self.origin + self.time
+        self.view().time()
     }
 
     /// Event counts so far.
@@ -209,13 +160,12 @@ impl Edmd {
 
     /// Position of disc `i` now, wrapped into the box in x.
     pub fn position(&self, i: usize) -> [f64; 2] {
-        let r = self.discs[i].position_at(self.time);
-        [r[0].rem_euclid(self.cfg.lx), r[1]]
+        self.view().position(i)
     }
 
     /// Kinetic energy of disc `i`.
     pub fn kinetic(&self, i: usize) -> f64 {
-        0.5 * self.cfg.mass[self.discs[i].species as usize] * self.discs[i].speed2()
+        self.view().kinetic(i)
     }
 
     /// Total momentum.
@@ -437,7 +387,7 @@ impl Edmd {
             if self.next_sample <= e.t.min(end) {
                 self.time = self.next_sample;
                 self.synchronise();
-                obs.sample(self);
+                obs.sample(&self.view());
                 self.next_sample += interval.unwrap_or(f64::INFINITY);
                 continue;
             }
@@ -465,7 +415,7 @@ impl Edmd {
                 Kind::None => unreachable!("peek never returns an empty slot"),
             }
         }
-        obs.run_end(self);
+        obs.run_end(&self.view());
         Ok(())
     }
 
@@ -526,8 +476,8 @@ impl Edmd {
                 });
             }
         }
-        obs.before_velocity_change(self, i);
-        obs.before_velocity_change(self, j);
+        obs.before_velocity_change(&self.view(), i);
+        obs.before_velocity_change(&self.view(), j);
         for (idx, sign, m_other) in [(i, -1.0, mj), (j, 1.0, mi)] {
             let d = &mut self.discs[idx];
             d.v[0] += sign * k * m_other * n[0];
@@ -554,7 +504,7 @@ impl Edmd {
         };
         let t = self.time;
         self.discs[i].advance(t);
-        obs.before_velocity_change(self, i);
+        obs.before_velocity_change(&self.view(), i);
         let d = &mut self.discs[i];
         let s = d.species as usize;
         let m = self.cfg.mass[s];
@@ -572,7 +522,7 @@ impl Edmd {
         let gain = 0.5 * m * d.speed2() - before;
         self.counts.wall_events += 1;
         obs.wall_hit(
-            self,
+            &self.view(),
             &WallHit {
                 i,
                 wall,

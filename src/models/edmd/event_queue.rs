@@ -7,7 +7,12 @@
 //! Why not a binary heap with counter-based invalidation: every prediction
 //! then pushes a new entry and the old ones linger until popped, so about a
 //! third of the pops were stale and the heap grew with the event rate. The
-//! tree's cost is fixed by N alone (`repro bench edmd`, issue #3 note).
+//! tree's cost is fixed by N alone (`repro bench edmd`).
+//!
+//! The one module allowed `unsafe`: the tree walk of [`EventQueue::set`]
+//! reads nodes unchecked, since the bounds checks were a third of the
+//! engine's hottest loop (measured: ENGINEERING.md, "Engine speed").
+#![allow(unsafe_code)]
 
 /// What happens at an event.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -74,6 +79,11 @@ pub struct EventQueue {
 impl EventQueue {
     /// A queue of `n` empty slots.
     pub fn new(n: usize) -> Self {
+        // A node keeps the disc index in 32 bits and a pair event its partner.
+        assert!(
+            n < u32::MAX as usize,
+            "{n} discs do not fit the queue's 32-bit indices"
+        );
         let leaves = n.max(1).next_power_of_two();
         let mut queue = Self {
             leaves,
@@ -94,6 +104,7 @@ impl EventQueue {
         let mut k = self.leaves + i;
         let nodes = &mut self.nodes[..2 * self.leaves];
         let mut up = node(e.t, i);
+        // Bounds-checked: every index below is smaller than this one.
         nodes[k] = up;
         // Walk to the root, each parent the earlier of the node just
         // written and its sibling: one load a level and no early exit,
@@ -101,10 +112,10 @@ impl EventQueue {
         // the disc just popped is rescheduled to a later time and so
         // changes every node up to the root.
         while k > 1 {
-            // SAFETY: k < nodes.len() (checked at the leaf write above,
-            // and k only decreases), so k ^ 1 and k >> 1 are in bounds.
-            // Unchecked because the checks were a third of this hot loop
-            // (cachegrind, issue #3 note).
+            debug_assert!(k < nodes.len() && (k ^ 1) < nodes.len());
+            // SAFETY: 1 < k < nodes.len() (the leaf write above was checked
+            // and k only decreases), and k ^ 1 differs from k in the lowest
+            // bit only, so k ^ 1 <= k | 1 < nodes.len() (nodes.len() is even).
             let sibling = unsafe { *nodes.get_unchecked(k ^ 1) };
             // Which of the two wins is a coin toss, so the winner's index
             // is arithmetic, not a select: the compiler turns any select
@@ -112,8 +123,12 @@ impl EventQueue {
             // into a branch, at a misprediction a level (0.53 against 0.63
             // M collisions/s).
             let winner = k ^ usize::from(sibling < up);
+            debug_assert!(winner < nodes.len());
+            // SAFETY: winner is k or k ^ 1, both in bounds (above).
             up = unsafe { *nodes.get_unchecked(winner) };
             k >>= 1;
+            debug_assert!(k >= 1 && k < nodes.len());
+            // SAFETY: k >> 1 < k < nodes.len(), and k >= 1 since k was > 1.
             unsafe { *nodes.get_unchecked_mut(k) = up };
         }
     }

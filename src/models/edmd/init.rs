@@ -2,7 +2,7 @@
 //! box is too dense for random insertion; velocities from the heating
 //! Gaussians.
 
-use super::engine::{Boundary, Config};
+use super::config::{Boundary, Config};
 use super::state::Disc;
 use crate::seeds::ReplicaRng;
 use rand::RngExt;

@@ -5,7 +5,8 @@
 //! the tests also check physics (equilibrium, collision rates) that missed
 //! collisions would break.
 
-use super::engine::{Boundary, Edmd};
+use super::config::Boundary;
+use super::engine::Edmd;
 
 /// Overlap and wall tolerance, in diameters.
 pub const TOLERANCE: f64 = 1e-9;

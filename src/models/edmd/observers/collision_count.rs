@@ -1,6 +1,6 @@
 //! Disc-disc collisions counted by species pair.
 
-use super::{Observer, PairCollision};
+use crate::models::edmd::observer::{Observer, PairCollision};
 
 /// Collisions by species pair: `counts[s][t]` with `s <= t`.
 #[derive(Clone, Copy, Debug, Default)]

@@ -1,13 +1,11 @@
 //! Profiles in z-bins: number and kinetic energy of each species per bin,
 //! and the pooled bulk sums over the central half of the box (PHYSICS.md,
 //! "Observables"), and from snapshots the collision counts q of the discs
-//! in the bulk ("collision count q"). [`ProfileSums`] holds the sums; [`Profile`] fills them
+//! in the bulk ("collision count q"). [`ProfileSums`] holds the sums; [`SnapshotProfile`] fills them
 //! from snapshots at fixed intervals, [`super::TimeAverageProfile`] with
 //! exact time integrals between events (PHYSICS.md, "Sampling").
 
-use super::{Observer, TimeAverageProfile};
-use crate::models::edmd::engine::Stop;
-use crate::models::edmd::{Edmd, EngineError};
+use crate::models::edmd::observer::{Observer, View};
 
 /// Sums per z-bin and species. From snapshots a disc found counts 1; from
 /// time averages a disc counts the time it spent there.
@@ -23,6 +21,12 @@ pub struct ProfileSums {
     pub energy: [Vec<f64>; 2],
     /// The same with Lz/4 <= z <= 3Lz/4, `[count, energy]` per species.
     pub bulk: [[f64; 2]; 2],
+}
+
+/// Mean kinetic energy of each species from `[count, energy]` sums per
+/// species (the `bulk` of a [`ProfileSums`]).
+pub fn mean_energies(sums: &[[f64; 2]; 2]) -> [f64; 2] {
+    [sums[0][1] / sums[0][0], sums[1][1] / sums[1][0]]
 }
 
 impl ProfileSums {
@@ -98,7 +102,7 @@ impl ProfileSums {
 
 /// Snapshot profile: every disc binned at each sampling time.
 #[derive(Clone, Debug)]
-pub struct Profile {
+pub struct SnapshotProfile {
     /// Sampling interval.
     pub interval: f64,
     /// The sums over snapshots.
@@ -111,7 +115,7 @@ pub struct Profile {
     pub samples: u64,
 }
 
-impl Profile {
+impl SnapshotProfile {
     /// `bins` equal bins over [0, lz], sampled every `interval`.
     pub fn new(lz: f64, bins: usize, interval: f64) -> Self {
         Self {
@@ -123,11 +127,11 @@ impl Profile {
     }
 }
 
-impl Observer for Profile {
+impl Observer for SnapshotProfile {
     fn sample_interval(&self) -> Option<f64> {
         Some(self.interval)
     }
-    fn sample(&mut self, sim: &Edmd) {
+    fn sample(&mut self, sim: &View<'_>) {
         for (i, d) in sim.discs().iter().enumerate() {
             let z = sim.position(i)[1];
             let s = d.species as usize;
@@ -138,33 +142,6 @@ impl Observer for Profile {
             }
         }
         self.samples += 1;
-    }
-}
-
-/// How a profile is sampled (PHYSICS.md, "Sampling").
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Sampling {
-    /// Snapshots of every disc at this fixed time interval ([`Profile`]).
-    Snapshots(f64),
-    /// Exact time averages between events ([`TimeAverageProfile`]).
-    TimeAverage,
-}
-
-impl Sampling {
-    /// Runs `sim` until `stop`, profiling in `bins` z-bins this way.
-    pub fn run(self, sim: &mut Edmd, stop: Stop, bins: usize) -> Result<ProfileSums, EngineError> {
-        match self {
-            Self::Snapshots(interval) => {
-                let mut p = Profile::new(sim.config().lz, bins, interval);
-                sim.run(stop, &mut p)?;
-                Ok(p.sums)
-            }
-            Self::TimeAverage => {
-                let mut p = TimeAverageProfile::new(sim, bins);
-                sim.run(stop, &mut p)?;
-                Ok(p.sums)
-            }
-        }
     }
 }
 

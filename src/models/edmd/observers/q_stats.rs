@@ -1,8 +1,7 @@
 //! Statistics conditioned on the collision count q since the last wall hit
 //! (PHYSICS.md, "gamma(q)", "wall-to-wall subset", "P(l | q range")).
 
-use super::{Observer, WallHit};
-use crate::models::edmd::Edmd;
+use crate::models::edmd::observer::{Observer, View, WallHit};
 
 /// Snapshot sums by q, for all discs and for wall-to-wall flights, and the
 /// distribution of the distance l from the last wall for ranges of q.
@@ -64,7 +63,7 @@ impl Observer for QStats {
         Some(self.interval)
     }
 
-    fn wall_hit(&mut self, _sim: &Edmd, w: &WallHit) {
+    fn wall_hit(&mut self, _sim: &View<'_>, w: &WallHit) {
         let flight = std::mem::take(&mut self.pending[w.i]);
         // A flight counts for the subset only if it started at one wall and
         // ended at the other.
@@ -80,7 +79,7 @@ impl Observer for QStats {
         self.pending[w.i] = reuse;
     }
 
-    fn sample(&mut self, sim: &Edmd) {
+    fn sample(&mut self, sim: &View<'_>) {
         let lz = sim.config().lz;
         for (i, d) in sim.discs().iter().enumerate() {
             if d.last_wall < 0 {

@@ -1,7 +1,6 @@
 //! Mean kinetic energy of each species at every sample (time series).
 
-use super::Observer;
-use crate::models::edmd::Edmd;
+use crate::models::edmd::observer::{Observer, View};
 
 /// `(time, [mean KE of a, mean KE of b])` at each sample.
 #[derive(Clone, Debug)]
@@ -23,7 +22,7 @@ impl SpeciesEnergy {
 }
 
 /// Mean kinetic energy per disc of each species now.
-pub fn mean_energies(sim: &Edmd) -> [f64; 2] {
+pub fn mean_energies(sim: &View<'_>) -> [f64; 2] {
     let mut e = [0.0; 2];
     let mut n = [0usize; 2];
     for (i, d) in sim.discs().iter().enumerate() {
@@ -37,7 +36,7 @@ impl Observer for SpeciesEnergy {
     fn sample_interval(&self) -> Option<f64> {
         Some(self.interval)
     }
-    fn sample(&mut self, sim: &Edmd) {
+    fn sample(&mut self, sim: &View<'_>) {
         self.series.push((sim.time(), mean_energies(sim)));
     }
 }

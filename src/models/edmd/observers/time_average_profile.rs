@@ -3,8 +3,8 @@
 //! that change its velocity, so the time it spends in each z-bin, and its
 //! energy times that time, are integrated exactly flight by flight.
 
-use super::{Observer, ProfileSums};
-use crate::models::edmd::Edmd;
+use super::ProfileSums;
+use crate::models::edmd::observer::{Observer, View};
 
 /// Time-integrated profile: per disc, the flight since its last velocity
 /// change is added when the velocity is about to change again (pair
@@ -23,7 +23,7 @@ pub struct TimeAverageProfile {
 impl TimeAverageProfile {
     /// `bins` equal bins over the box height, integrating from `sim`'s
     /// present time on.
-    pub fn new(sim: &Edmd, bins: usize) -> Self {
+    pub fn new(sim: &View<'_>, bins: usize) -> Self {
         let t = sim.time();
         Self {
             sums: ProfileSums::new(sim.config().lz, bins),
@@ -38,7 +38,7 @@ impl TimeAverageProfile {
     /// ends at its current position. Absolute times keep the flight lengths
     /// right across the engine's time rebases.
     #[inline]
-    fn add(&mut self, sim: &Edmd, i: usize) {
+    fn add(&mut self, sim: &View<'_>, i: usize) {
         let t = sim.time();
         let dt = t - self.since[i];
         let d = &sim.discs()[i];
@@ -51,10 +51,10 @@ impl TimeAverageProfile {
 
 impl Observer for TimeAverageProfile {
     #[inline(always)]
-    fn before_velocity_change(&mut self, sim: &Edmd, i: usize) {
+    fn before_velocity_change(&mut self, sim: &View<'_>, i: usize) {
         self.add(sim, i);
     }
-    fn run_end(&mut self, sim: &Edmd) {
+    fn run_end(&mut self, sim: &View<'_>) {
         for i in 0..self.since.len() {
             self.add(sim, i);
         }

@@ -1,7 +1,6 @@
 //! Histogram of scaled velocity components, per species, from snapshots.
 
-use super::Observer;
-use crate::models::edmd::Edmd;
+use crate::models::edmd::observer::{Observer, View};
 
 /// Counts of `u = v_c / sqrt(T / m_s)` (both components c) in equal bins
 /// over `[-range, range]`; values outside fall in the end bins' tallies `outside`.
@@ -44,7 +43,7 @@ impl Observer for VelocityHistogram {
     fn sample_interval(&self) -> Option<f64> {
         Some(self.interval)
     }
-    fn sample(&mut self, sim: &Edmd) {
+    fn sample(&mut self, sim: &View<'_>) {
         let nb = self.counts[0].len();
         for d in sim.discs() {
             let s = d.species as usize;

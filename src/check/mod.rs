@@ -1,0 +1,6 @@
+//! What a run is checked against and what the reader is told: [`golden`]
+//! (snapshot comparison within statistical tolerances) and [`report`] (the
+//! generated parts of the literate report).
+
+pub mod golden;
+pub mod report;

@@ -1,0 +1,174 @@
+//! The parts every event-driven scene shares: the box ([`System`]), the
+//! run lengths of a quality ([`RunLengths`]), the warm-up from the heating
+//! Gaussians ([`warmed_up`]) and the two ways of sampling a profile
+//! ([`Sampling`]; CONVENTIONS.md, "Sampling").
+//!
+//! Invariant: a validated [`System`] gives an engine configuration the
+//! engine accepts (area fraction below 0.7, box at least 4 x 2 diameters).
+
+use super::{
+    ByQuality, FieldError, Physics, check, check_at_least, check_non_negative, check_positive,
+};
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::observers::{ProfileSums, SnapshotProfile, TimeAverageProfile};
+use crate::models::edmd::{Boundary, Config, Edmd, EngineError, WallKind, init};
+use crate::seeds;
+use anyhow::Result;
+use serde::Deserialize;
+
+/// Event-driven engine speed assumed by `repro list` for every event-driven
+/// target (collisions per core-second at the paper's density; `repro bench
+/// edmd` measures it).
+pub const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
+
+/// The box of an event-driven scene (`system`).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct System {
+    /// Width, periodic, in diameters.
+    pub lx: f64,
+    /// Height between the walls, in diameters.
+    pub lz: f64,
+    /// Discs of each species.
+    pub n_per_species: u64,
+    /// Minimum cell width of the engine's cell list, in diameters.
+    pub cell_size: f64,
+}
+
+impl System {
+    /// Checks the box fields.
+    pub fn validate(&self, physics: &Physics) -> Result<(), FieldError> {
+        check(
+            "system.lx",
+            self.lx,
+            self.lx.is_finite() && self.lx >= 4.0,
+            "[4, inf) diameters",
+        )?;
+        check(
+            "system.lz",
+            self.lz,
+            self.lz.is_finite() && self.lz >= 2.0,
+            "[2, inf) diameters",
+        )?;
+        check_at_least("system.n_per_species", self.n_per_species, 2)?;
+        check(
+            "system.cell_size",
+            self.cell_size,
+            self.cell_size >= 1.0,
+            "[1, inf) diameters",
+        )?;
+        let phi = self
+            .config(physics, WallKind::Gaussian, 1.0)
+            .area_fraction();
+        check(
+            "system.n_per_species",
+            self.n_per_species,
+            phi < 0.7,
+            "values giving an area fraction below 0.7",
+        )
+    }
+
+    /// Discs in all.
+    pub fn n_total(&self) -> f64 {
+        2.0 * self.n_per_species as f64
+    }
+
+    /// The engine configuration for one wall form and heating case.
+    pub fn config(&self, physics: &Physics, wall: WallKind, ratio: f64) -> Config {
+        let m = physics.mixture(ratio);
+        let n = self.n_per_species as usize;
+        Config {
+            lx: self.lx,
+            lz: self.lz,
+            diameter: 1.0,
+            n: [n, n],
+            mass: m.mass,
+            eta: [[m.eta; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: wall,
+                energy: m.energy,
+            },
+            tc: None,
+            cell_size: self.cell_size,
+        }
+    }
+}
+
+/// Run lengths of an event-driven quality (`quality.<name>`).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunLengths {
+    /// Independent replicas.
+    pub replicas: u64,
+    /// Warm-up, in collisions per disc, discarded.
+    pub warmup_collisions_per_disc: f64,
+    /// Sampled collisions per disc.
+    pub sample_collisions_per_disc: f64,
+}
+
+impl RunLengths {
+    /// Checks the lengths at `at` (`quality.quick`, say).
+    pub fn validate(&self, at: &str) -> Result<(), FieldError> {
+        check_at_least(&format!("{at}.replicas"), self.replicas, 2)?;
+        check_non_negative(
+            &format!("{at}.warmup_collisions_per_disc"),
+            self.warmup_collisions_per_disc,
+        )?;
+        check_positive(
+            &format!("{at}.sample_collisions_per_disc"),
+            self.sample_collisions_per_disc,
+        )
+    }
+
+    /// Checks both qualities.
+    pub fn validate_all(lengths: &ByQuality<RunLengths>) -> Result<(), FieldError> {
+        lengths.validate(|at, q| q.validate(at))
+    }
+
+    /// Warm-up and sampled collisions of a run of `n_total` discs.
+    pub fn collisions(&self, n_total: f64) -> (u64, u64) {
+        (
+            (self.warmup_collisions_per_disc * n_total / 2.0).ceil() as u64,
+            (self.sample_collisions_per_disc * n_total / 2.0).ceil() as u64,
+        )
+    }
+}
+
+/// A system between thermal walls, started from the heating Gaussians and
+/// run for `warmup` collisions.
+pub fn warmed_up(cfg: &Config, mut rng: seeds::ReplicaRng, warmup: u64) -> Result<Edmd> {
+    let Boundary::Walls { energy, .. } = cfg.boundary else {
+        anyhow::bail!("figure scenes have thermal walls")
+    };
+    let start = init::place(cfg, energy, &mut rng)?;
+    let mut sim = Edmd::new(cfg.clone(), start.discs, rng);
+    sim.run(Stop::Collisions(warmup), &mut ())?;
+    Ok(sim)
+}
+
+/// How a profile is sampled (CONVENTIONS.md, "Sampling").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sampling {
+    /// Snapshots of every disc at this fixed time interval ([`SnapshotProfile`]).
+    Snapshots(f64),
+    /// Exact time averages between events ([`TimeAverageProfile`]).
+    TimeAverage,
+}
+
+impl Sampling {
+    /// Runs `sim` until `stop`, profiling in `bins` z-bins this way.
+    pub fn run(self, sim: &mut Edmd, stop: Stop, bins: usize) -> Result<ProfileSums, EngineError> {
+        match self {
+            Self::Snapshots(interval) => {
+                let mut p = SnapshotProfile::new(sim.config().lz, bins, interval);
+                sim.run(stop, &mut p)?;
+                Ok(p.sums)
+            }
+            Self::TimeAverage => {
+                let mut p = TimeAverageProfile::new(&sim.view(), bins);
+                sim.run(stop, &mut p)?;
+                Ok(p.sums)
+            }
+        }
+    }
+}

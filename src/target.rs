@@ -1,0 +1,372 @@
+//! The figure interface: what a figure target is, and the one adapter that
+//! turns any [`Figure`] into the type-erased [`Target`] the command line,
+//! the shards and the tests drive.
+//!
+//! A run is split in two so that replicas can be computed on many machines
+//! and merged: [`Figure::jobs`] lists the independent runs that one replica
+//! index stands for, [`fan_out`] runs them (in parallel, each with its own
+//! seed path) and [`Figure::record`] folds one replica's outcomes into a
+//! serialisable record of sufficient statistics ([`crate::pipeline::partial`]).
+//! [`Figure::finish`] aggregates the records of the complete replica set,
+//! in index order. A whole run is exactly `simulate(0..count)` then `finish`,
+//! so a merge of shards gives bit-identical numbers.
+//!
+//! Invariant: the outcome of a job depends only on the scene, the quality
+//! and the job itself (its seed path), never on the thread that ran it or on
+//! the other jobs of the call.
+//!
+//! May import: the scene schema, output types, statistics, provenance.
+//! Must never know: any particular figure (the table is in
+//! [`crate::targets`]).
+
+use crate::output::{FigureData, Statistic, Summary, write_atomic};
+use crate::provenance;
+use crate::scene::{self, Quality, SceneError, Validate};
+use anyhow::{Context, Result, bail};
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+/// A scene schema: strictly parsed and validated, with the fields every
+/// scene shares.
+pub trait SceneFile: DeserializeOwned + Validate + Sync {
+    /// The `target` field: the id the scene is for.
+    fn target(&self) -> &str;
+    /// The scene's base seed.
+    fn seed(&self) -> u64;
+    /// Replicas at `quality` (`quality.<name>.replicas`).
+    fn replicas(&self, quality: Quality) -> u64;
+}
+
+/// A figure of the paper, or beyond it: scene, jobs, records, estimates.
+pub trait Figure: Sync + 'static {
+    /// Id, also the scene and output file stem (`fig4`).
+    const ID: &'static str;
+    /// One-line description (`repro list`).
+    const DESCRIPTION: &'static str;
+    /// Work units (see [`Figure::work`]) a core does in a second, for the
+    /// cost estimate of `repro list`.
+    const WORK_PER_SECOND: f64;
+    /// The scene schema.
+    type Scene: SceneFile;
+    /// One independent run of a replica index.
+    type Job: Sync;
+    /// What one job returns.
+    type Outcome: Send;
+    /// One replica index's sufficient statistics (written to partial results).
+    type Record: Serialize + DeserializeOwned;
+
+    /// The jobs replica index `replica` stands for, in record order. Each
+    /// job derives its own seed from the scene seed and its coordinates.
+    fn jobs(scene: &Self::Scene, quality: Quality, replica: u64) -> Vec<Self::Job>;
+    /// The work of a job (collisions, say), for progress and cost.
+    fn work(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> u64;
+    /// Runs one job.
+    fn run(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> Result<Self::Outcome>;
+    /// One replica's record from its jobs' outcomes (in [`Figure::jobs`] order).
+    fn record(scene: &Self::Scene, outcomes: Vec<Self::Outcome>) -> Self::Record;
+    /// The statistics and figure from the records of every replica, in index order.
+    fn finish(
+        scene: &Self::Scene,
+        quality: Quality,
+        records: &[Self::Record],
+    ) -> Result<(Vec<Statistic>, FigureData)>;
+}
+
+/// Runs the jobs of the replicas in `replicas` in parallel and returns one
+/// list of outcomes per replica, in replica then job order. The only place
+/// where replicas are fanned out: results do not depend on the thread count.
+pub fn fan_out<J: Sync, O: Send>(
+    replicas: Range<u64>,
+    jobs_of: impl Fn(u64) -> Vec<J>,
+    work: impl Fn(&J) -> u64 + Sync,
+    run: impl Fn(&J) -> Result<O> + Sync,
+    progress: &ProgressBar,
+) -> Result<Vec<Vec<O>>> {
+    let per_replica: Vec<Vec<J>> = replicas.map(jobs_of).collect();
+    let counts: Vec<usize> = per_replica.iter().map(Vec::len).collect();
+    let jobs: Vec<J> = per_replica.into_iter().flatten().collect();
+    progress.set_length(jobs.iter().map(&work).sum());
+    let outcomes: Vec<O> = jobs
+        .par_iter()
+        .map(|j| {
+            let o = run(j)?;
+            progress.inc(work(j));
+            Ok(o)
+        })
+        .collect::<Result<_>>()?;
+    let mut it = outcomes.into_iter();
+    Ok(counts
+        .into_iter()
+        .map(|n| it.by_ref().take(n).collect())
+        .collect())
+}
+
+/// Everything a target run needs.
+pub struct RunContext {
+    /// The scene file (for error messages and provenance).
+    pub scene_file: PathBuf,
+    /// The scene file's text.
+    pub scene_text: String,
+    /// Which quality profile to run.
+    pub quality: Quality,
+    /// Progress of the run; the run sets its length and advances it.
+    pub progress: ProgressBar,
+}
+
+impl RunContext {
+    /// The context of target `id`'s committed scene below `root`.
+    pub fn committed(
+        root: &Path,
+        id: &str,
+        quality: Quality,
+        progress: ProgressBar,
+    ) -> Result<Self> {
+        let scene_file = scene::path(root, id);
+        let scene_text = scene::read(&scene_file)?;
+        Ok(Self {
+            scene_file,
+            scene_text,
+            quality,
+            progress,
+        })
+    }
+}
+
+/// What a target run produces.
+pub struct TargetOutput {
+    /// Named statistics with standard errors.
+    pub summary: Summary,
+    /// The plotted data.
+    pub figure: FigureData,
+}
+
+impl TargetOutput {
+    /// The files a run writes for target `id` in `dir`, by extension.
+    pub const FILES: [&'static str; 4] = ["png", "svg", "csv", "summary.yaml"];
+
+    /// The path of output `ext` (one of [`Self::FILES`]) of target `id` in `dir`.
+    pub fn file(dir: &Path, id: &str, ext: &str) -> PathBuf {
+        dir.join(format!("{id}.{ext}"))
+    }
+
+    /// Writes `<id>.{png,svg,csv,summary.yaml}` to `dir`, each atomically.
+    pub fn write(&self, dir: &Path) -> Result<()> {
+        let id = &self.summary.target;
+        let file = |ext| Self::file(dir, id, ext);
+        crate::render::png(&self.figure, &file("png"))?;
+        let svg = crate::render::svg(&self.figure)?;
+        let summary = serde_yaml_ng::to_string(&self.summary)?;
+        for (ext, bytes) in [
+            ("svg", svg.into_bytes()),
+            ("csv", self.figure.to_csv()?),
+            ("summary.yaml", summary.into_bytes()),
+        ] {
+            write_atomic(&file(ext), &bytes)
+                .with_context(|| format!("writing {}", file(ext).display()))?;
+        }
+        Ok(())
+    }
+}
+
+/// A rough cost estimate of a run.
+#[derive(Clone, Copy, Debug)]
+pub struct Cost {
+    /// Core-seconds, from the work count and the nominal engine speed.
+    pub core_seconds: f64,
+}
+
+/// The replicas of a run: what shards divide.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReplicaSet {
+    /// Replica indices run from 0 to `count` (the scene's `replicas` at the
+    /// run's quality).
+    pub count: u64,
+    /// The scene's base seed (provenance of partial results).
+    pub seed: u64,
+}
+
+/// A scene parsed and validated for one target: what every caller of a
+/// target works with, whatever the figure's own types.
+pub trait LoadedScene: Sync {
+    /// The replica set at `quality`.
+    fn replica_set(&self, quality: Quality) -> ReplicaSet;
+    /// The cost of a whole run at `quality`.
+    fn cost(&self, quality: Quality) -> Cost;
+    /// One record per replica of `replicas`, in index order.
+    fn simulate(
+        &self,
+        quality: Quality,
+        replicas: Range<u64>,
+        progress: &ProgressBar,
+    ) -> Result<Vec<Value>>;
+    /// The statistics and figure from the records of the complete replica set.
+    fn finish(&self, quality: Quality, records: &[Value]) -> Result<(Vec<Statistic>, FigureData)>;
+}
+
+/// A registered figure target: the type-erased face of a [`Figure`].
+pub struct Target {
+    /// Id, also the scene and output file stem (`fig4`).
+    pub id: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    load: Loader,
+}
+
+/// Parses and validates a scene's text for one figure.
+type Loader = fn(&str, &Path) -> Result<Box<dyn LoadedScene>, SceneError>;
+
+impl Target {
+    /// The entry of figure `F`.
+    pub const fn of<F: Figure>() -> Self {
+        Self {
+            id: F::ID,
+            description: F::DESCRIPTION,
+            load: load::<F>,
+        }
+    }
+
+    /// Parses and validates scene `text` (read from `path`) for this target.
+    pub fn load(&self, text: &str, path: &Path) -> Result<Box<dyn LoadedScene>, SceneError> {
+        (self.load)(text, path)
+    }
+
+    /// The replica set the context's scene asks for.
+    pub fn replicas(&self, ctx: &RunContext) -> Result<ReplicaSet> {
+        Ok(self
+            .load(&ctx.scene_text, &ctx.scene_file)?
+            .replica_set(ctx.quality))
+    }
+
+    /// A whole run: every replica, then the aggregation.
+    pub fn run(&self, ctx: &RunContext) -> Result<TargetOutput> {
+        let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
+        let set = scene.replica_set(ctx.quality);
+        let records = scene.simulate(ctx.quality, 0..set.count, &ctx.progress)?;
+        self.finish(&*scene, ctx.quality, set, &records)
+    }
+
+    /// The output from the records of the complete replica set, in index order.
+    pub fn aggregate(&self, ctx: &RunContext, records: &[Value]) -> Result<TargetOutput> {
+        let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
+        let set = scene.replica_set(ctx.quality);
+        self.finish(&*scene, ctx.quality, set, records)
+    }
+
+    fn finish(
+        &self,
+        scene: &dyn LoadedScene,
+        quality: Quality,
+        set: ReplicaSet,
+        records: &[Value],
+    ) -> Result<TargetOutput> {
+        if records.len() as u64 != set.count {
+            bail!(
+                "{}: {} replica records for a replica set of {}",
+                self.id,
+                records.len(),
+                set.count
+            );
+        }
+        let (statistics, figure) = scene.finish(quality, records)?;
+        Ok(TargetOutput {
+            summary: Summary {
+                target: self.id.into(),
+                quality,
+                seed: set.seed,
+                seeds: crate::seeds::DERIVATION.into(),
+                code_version: provenance::code_version(),
+                replicas: Some(set.count),
+                statistics,
+            },
+            figure,
+        })
+    }
+
+    /// Runs on the scene text at `scene_file` with a hidden progress bar
+    /// (as the tests and the accuracy bench do).
+    pub fn run_quiet(
+        &self,
+        scene_file: &Path,
+        scene_text: String,
+        quality: Quality,
+    ) -> Result<TargetOutput> {
+        self.run(&RunContext {
+            scene_file: scene_file.to_path_buf(),
+            scene_text,
+            quality,
+            progress: ProgressBar::hidden(),
+        })
+    }
+}
+
+/// The scene of figure `F`.
+struct Loaded<F: Figure>(F::Scene);
+
+fn load<F: Figure>(text: &str, path: &Path) -> Result<Box<dyn LoadedScene>, SceneError> {
+    let scene: F::Scene = scene::parse(text, path)?;
+    if scene.target() != F::ID {
+        return Err(SceneError::Field(
+            path.into(),
+            scene::FieldError::new("target", scene.target(), format!("`{}`", F::ID)),
+        ));
+    }
+    Ok(Box::new(Loaded::<F>(scene)))
+}
+
+impl<F: Figure> LoadedScene for Loaded<F> {
+    fn replica_set(&self, quality: Quality) -> ReplicaSet {
+        ReplicaSet {
+            count: self.0.replicas(quality),
+            seed: self.0.seed(),
+        }
+    }
+
+    fn cost(&self, quality: Quality) -> Cost {
+        let work: u64 = (0..self.0.replicas(quality))
+            .flat_map(|r| F::jobs(&self.0, quality, r))
+            .map(|j| F::work(&self.0, quality, &j))
+            .sum();
+        Cost {
+            core_seconds: work as f64 / F::WORK_PER_SECOND,
+        }
+    }
+
+    fn simulate(
+        &self,
+        quality: Quality,
+        replicas: Range<u64>,
+        progress: &ProgressBar,
+    ) -> Result<Vec<Value>> {
+        let scene = &self.0;
+        fan_out(
+            replicas,
+            |r| F::jobs(scene, quality, r),
+            |j| F::work(scene, quality, j),
+            |j| F::run(scene, quality, j),
+            progress,
+        )?
+        .into_iter()
+        .map(|outcomes| {
+            serde_json::to_value(F::record(scene, outcomes)).context("encoding a replica record")
+        })
+        .collect()
+    }
+
+    fn finish(&self, quality: Quality, records: &[Value]) -> Result<(Vec<Statistic>, FigureData)> {
+        let records: Vec<F::Record> = records
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                F::Record::deserialize(r).with_context(|| {
+                    format!("replica {i}: malformed record (a non-finite number reads as null)")
+                })
+            })
+            .collect::<Result<_>>()?;
+        F::finish(&self.0, quality, &records)
+    }
+}

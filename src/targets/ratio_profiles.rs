@@ -1,0 +1,469 @@
+//! The ratio-profile figures (Figs. 1 and 2): temperature-ratio and
+//! density-ratio profiles across the box from the event-driven engine
+//! (CONVENTIONS.md, "Profiles and binning", "Bulk and centre gamma"). One
+//! implementation serves both; a [`ProfileBox`] names the figure and its
+//! scene sets the box.
+
+use crate::models::edmd::WallKind;
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::observers::{ProfileSums, profile};
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::scene::event_driven::{
+    NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System, warmed_up,
+};
+use crate::scene::{
+    ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_positive,
+};
+use crate::seeds;
+use crate::stats::{Estimate, RatioOfReplicaMeans};
+use crate::target::{Figure, SceneFile};
+use anyhow::Result;
+use serde::{Deserialize, Serialize};
+use std::marker::PhantomData;
+
+/// Names one ratio-profile figure.
+pub trait ProfileBox: Sync + 'static {
+    /// The target id.
+    const ID: &'static str;
+    /// One-line description.
+    const DESCRIPTION: &'static str;
+}
+
+/// The ratio-profile figure of box `B`. A replica index stands for one run
+/// of every (wall form, heating case).
+pub struct RatioProfiles<B>(PhantomData<B>);
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    target: String,
+    seed: u64,
+    physics: Physics,
+    system: System,
+    /// Wall forms: the first is the paper's, the others labelled variants.
+    walls: Vec<WallKind>,
+    profile: ProfileSettings,
+    quality: ByQuality<RunLengths>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ProfileSettings {
+    bins: u64,
+    sampling: SamplingKind,
+    /// Time between snapshots (snapshots only).
+    #[serde(default)]
+    sample_interval: Option<f64>,
+}
+
+/// The scene's `profile.sampling` (CONVENTIONS.md, "Sampling"; the choice
+/// is measured in the engineering report, "Sampling strategy").
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum SamplingKind {
+    TimeAverage,
+    Snapshots,
+}
+
+impl ProfileSettings {
+    fn validate(&self) -> Result<(), FieldError> {
+        check_at_least("profile.bins", self.bins, 4)?;
+        match (self.sampling, self.sample_interval) {
+            (SamplingKind::Snapshots, Some(dt)) => check_positive("profile.sample_interval", dt),
+            (SamplingKind::Snapshots, None) => check(
+                "profile.sample_interval",
+                "(absent)",
+                false,
+                "(0, inf), required with `sampling: snapshots`",
+            ),
+            (SamplingKind::TimeAverage, Some(dt)) => check(
+                "profile.sample_interval",
+                dt,
+                false,
+                "absent with `sampling: time_average` (it has no interval)",
+            ),
+            (SamplingKind::TimeAverage, None) => Ok(()),
+        }
+    }
+
+    /// The validated sampling.
+    fn sampling(&self) -> Sampling {
+        match (self.sampling, self.sample_interval) {
+            (SamplingKind::Snapshots, Some(dt)) => Sampling::Snapshots(dt),
+            _ => Sampling::TimeAverage,
+        }
+    }
+}
+
+impl Validate for Scene {
+    fn validate(&self) -> Result<(), FieldError> {
+        self.physics.validate("physics")?;
+        self.system.validate(&self.physics)?;
+        check(
+            "walls",
+            "[]",
+            !self.walls.is_empty(),
+            "a non-empty list of gaussian/maxwell",
+        )?;
+        self.profile.validate()?;
+        RunLengths::validate_all(&self.quality)
+    }
+}
+
+impl SceneFile for Scene {
+    fn target(&self) -> &str {
+        &self.target
+    }
+    fn seed(&self) -> u64 {
+        self.seed
+    }
+    fn replicas(&self, quality: Quality) -> u64 {
+        self.quality.get(quality).replicas
+    }
+}
+
+/// The sums of one run's profile that the estimates need (see [`ProfileSums`]).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProfileRecord {
+    count: [Vec<f64>; 2],
+    energy: [Vec<f64>; 2],
+    bulk: [[f64; 2]; 2],
+}
+
+impl From<ProfileSums> for ProfileRecord {
+    fn from(p: ProfileSums) -> Self {
+        Self {
+            count: p.count,
+            energy: p.energy,
+            bulk: p.bulk,
+        }
+    }
+}
+
+/// One replica index's record: the sums of each (wall, case), in that
+/// nesting order.
+type Record = Vec<ProfileRecord>;
+
+/// Per-bin and pooled estimates of one (wall, ratio) case.
+pub(crate) struct CaseEstimates {
+    pub(crate) gamma: Vec<Estimate>,
+    pub(crate) density_ratio: Vec<Estimate>,
+    pub(crate) bulk_gamma: Estimate,
+    wall_gamma: Estimate,
+    wall_density_ratio: Estimate,
+    centre_density_ratio: Estimate,
+}
+
+/// Ratio of pooled means over replicas of `(x, y) = f(replica's profile)`.
+fn ratio_over(profiles: &[&ProfileRecord], f: impl Fn(&ProfileRecord) -> (f64, f64)) -> Estimate {
+    RatioOfReplicaMeans::of(profiles.iter().map(|p| f(p)))
+}
+
+/// Mean kinetic energy of species `s` over the bins `ks` of one profile.
+fn mean_energy(p: &ProfileRecord, s: usize, ks: &[usize]) -> f64 {
+    let (e, n) = ks.iter().fold((0.0, 0.0), |(e, n), &k| {
+        (e + p.energy[s][k], n + p.count[s][k])
+    });
+    e / n
+}
+
+/// Discs of species `s` found in the bins `ks` of one profile.
+fn count(p: &ProfileRecord, s: usize, ks: &[usize]) -> f64 {
+    ks.iter().map(|&k| p.count[s][k]).sum()
+}
+
+/// The estimates of one case from its replicas' sums (also used by `repro
+/// bench sampling`, so that it measures the figures' own estimators).
+pub(crate) fn case_of(profiles: &[&ProfileRecord]) -> CaseEstimates {
+    let bins = profiles[0].count[0].len();
+    let gamma_in =
+        |ks: &[usize]| ratio_over(profiles, |p| (mean_energy(p, 0, ks), mean_energy(p, 1, ks)));
+    let density_in = |ks: &[usize]| ratio_over(profiles, |p| (count(p, 0, ks), count(p, 1, ks)));
+    let walls = [0, bins - 1];
+    let centre = [bins / 2 - 1, bins / 2];
+    CaseEstimates {
+        gamma: (0..bins).map(|k| gamma_in(&[k])).collect(),
+        density_ratio: (0..bins).map(|k| density_in(&[k])).collect(),
+        bulk_gamma: bulk_gamma(profiles.iter().map(|p| &p.bulk)),
+        wall_gamma: gamma_in(&walls),
+        wall_density_ratio: density_in(&walls),
+        centre_density_ratio: density_in(&centre),
+    }
+}
+
+/// The bulk gamma from each replica's pooled bulk sums `[count, energy]`
+/// per species (CONVENTIONS.md, "Bulk and centre gamma"): a ratio of the
+/// replicas' mean energies of a and b pooled over the central half.
+fn bulk_gamma<'a>(replicas: impl Iterator<Item = &'a [[f64; 2]; 2]>) -> Estimate {
+    RatioOfReplicaMeans::gamma(replicas.map(profile::mean_energies))
+}
+
+/// One run: wall form `wall`, heating case `case`, replica `replica`.
+pub struct Job {
+    wall: usize,
+    case: usize,
+    replica: u64,
+}
+
+impl<B: ProfileBox> Figure for RatioProfiles<B> {
+    const ID: &'static str = B::ID;
+    const DESCRIPTION: &'static str = B::DESCRIPTION;
+    const WORK_PER_SECOND: f64 = NOMINAL_COLLISIONS_PER_SECOND;
+    type Scene = Scene;
+    type Job = Job;
+    type Outcome = ProfileRecord;
+    type Record = Record;
+
+    fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
+        let cases = scene.physics.energy_ratios.len();
+        (0..scene.walls.len())
+            .flat_map(|wall| {
+                (0..cases).map(move |case| Job {
+                    wall,
+                    case,
+                    replica,
+                })
+            })
+            .collect()
+    }
+
+    fn work(scene: &Scene, quality: Quality, _: &Job) -> u64 {
+        let (warm, sample) = scene
+            .quality
+            .get(quality)
+            .collisions(scene.system.n_total());
+        warm + sample
+    }
+
+    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<ProfileRecord> {
+        let (warm, sample) = scene
+            .quality
+            .get(quality)
+            .collisions(scene.system.n_total());
+        let cfg = scene.system.config(
+            &scene.physics,
+            scene.walls[job.wall],
+            scene.physics.energy_ratios[job.case],
+        );
+        let path = [job.wall as u64, job.case as u64, job.replica];
+        let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
+        let sums = scene.profile.sampling().run(
+            &mut sim,
+            Stop::Collisions(sample),
+            scene.profile.bins as usize,
+        )?;
+        Ok(sums.into())
+    }
+
+    fn record(_: &Scene, outcomes: Vec<ProfileRecord>) -> Record {
+        outcomes
+    }
+
+    fn finish(
+        scene: &Scene,
+        _: Quality,
+        records: &[Record],
+    ) -> Result<(Vec<Statistic>, FigureData)> {
+        Ok(finish(scene, records, B::ID))
+    }
+}
+
+fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, FigureData) {
+    let ratios = &scene.physics.energy_ratios;
+    let mut cases = Vec::new();
+    for w in 0..scene.walls.len() {
+        for c in 0..ratios.len() {
+            let runs: Vec<&ProfileRecord> =
+                records.iter().map(|r| &r[w * ratios.len() + c]).collect();
+            cases.push(case_of(&runs));
+        }
+    }
+    let case = |w: usize, c: usize| &cases[w * ratios.len() + c];
+    let mut stats = Vec::new();
+    for (w, &wall) in scene.walls.iter().enumerate() {
+        let wn = wall.name();
+        for (c, &r) in ratios.iter().enumerate() {
+            let k = case(w, c);
+            let tag = format!("{wn}.ratio_{r}");
+            stats.push(Statistic::new(format!("bulk_gamma.{tag}"), k.bulk_gamma).headline());
+            stats.push(Statistic::new(format!("wall_gamma.{tag}"), k.wall_gamma).headline());
+            stats.push(Statistic::new(
+                format!("wall_density_ratio.{tag}"),
+                k.wall_density_ratio,
+            ));
+            stats.push(
+                Statistic::new(
+                    format!("centre_density_ratio.{tag}"),
+                    k.centre_density_ratio,
+                )
+                .headline(),
+            );
+            if w > 0 {
+                stats.push(
+                    Statistic::new(
+                        format!(
+                            "bulk_gamma_shift.{wn}_minus_{}.ratio_{r}",
+                            scene.walls[0].name()
+                        ),
+                        k.bulk_gamma.minus(case(0, c).bulk_gamma),
+                    )
+                    .headline(),
+                );
+            }
+        }
+        for c in 1..ratios.len() {
+            stats.push(Statistic::new(
+                format!(
+                    "bulk_gamma_spread.{wn}.ratio_{}_minus_ratio_{}",
+                    ratios[c],
+                    ratios[c - 1]
+                ),
+                case(w, c).bulk_gamma.minus(case(w, c - 1).bulk_gamma),
+            ));
+        }
+        for (c, &r) in ratios.iter().enumerate() {
+            for (b, (g, d)) in case(w, c)
+                .gamma
+                .iter()
+                .zip(&case(w, c).density_ratio)
+                .enumerate()
+            {
+                stats.push(Statistic::new(
+                    format!("gamma_z.{wn}.ratio_{r}.bin_{b}"),
+                    *g,
+                ));
+                stats.push(Statistic::new(
+                    format!("density_ratio_z.{wn}.ratio_{r}.bin_{b}"),
+                    *d,
+                ));
+            }
+        }
+    }
+
+    let centres = ProfileSums::new(scene.system.lz, scene.profile.bins as usize).centres();
+    let mut panels = Vec::new();
+    for (pid, title, ylabel, pick, legend) in [
+        (
+            "a",
+            "(a) temperature ratio",
+            "γ(z) = T_a / T_b",
+            0usize,
+            Legend::LowerMiddle,
+        ),
+        (
+            "b",
+            "(b) number density ratio",
+            "n_a(z) / n_b(z)",
+            1,
+            Legend::UpperMiddle,
+        ),
+    ] {
+        let mut series = Vec::new();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (w, &wall) in scene.walls.iter().enumerate() {
+            for (c, &r) in ratios.iter().enumerate() {
+                let k = case(w, c);
+                let est = if pick == 0 {
+                    &k.gamma
+                } else {
+                    &k.density_ratio
+                };
+                let points: Vec<Point> = centres
+                    .iter()
+                    .zip(est)
+                    .map(|(&x, e)| Point {
+                        x,
+                        y: e.value,
+                        y_err: e.stderr,
+                    })
+                    .collect();
+                for p in &points {
+                    lo = lo.min(p.y - p.y_err);
+                    hi = hi.max(p.y + p.y_err);
+                }
+                series.push(Series {
+                    name: format!("{}_walls", wall.name()),
+                    label: Some(format!("E_b/E_a = {r}, {} walls", wall.name())),
+                    e_ratio: r,
+                    color: c,
+                    mark: if w == 0 { Mark::Solid } else { Mark::Dashed },
+                    points,
+                });
+            }
+        }
+        let pad = 0.05 * (hi - lo);
+        panels.push(Panel {
+            id: pid.into(),
+            title: format!("{title}, {} x {} box", scene.system.lx, scene.system.lz),
+            x_label: "z / d".into(),
+            y_label: ylabel.into(),
+            x_log: false,
+            x_range: (0.0, scene.system.lz),
+            y_range: (lo - pad, hi + 3.0 * pad),
+            series,
+            notes: Vec::new(),
+            legend,
+            equal_aspect: false,
+        });
+    }
+    (
+        stats,
+        FigureData {
+            target: id.into(),
+            panels,
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FIG1: &str = include_str!("../../paper/scenes/fig1.yaml");
+
+    fn sampling_of(text: &str) -> Result<Sampling, String> {
+        crate::scene::parse::<Scene>(text, std::path::Path::new("fig1.yaml"))
+            .map(|s| s.profile.sampling())
+            .map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn sampling_key_reads_both_methods() {
+        let time_average = "  sampling: time_average\n";
+        assert!(FIG1.contains(time_average));
+        assert_eq!(sampling_of(FIG1), Ok(Sampling::TimeAverage));
+        let snapshots = FIG1.replace(
+            time_average,
+            "  sampling: snapshots\n  sample_interval: 0.5\n",
+        );
+        assert_eq!(sampling_of(&snapshots), Ok(Sampling::Snapshots(0.5)));
+    }
+
+    #[test]
+    fn an_interval_belongs_to_snapshots_only() {
+        let time_average = "  sampling: time_average\n";
+        for (text, range) in [
+            (
+                "  sampling: snapshots\n",
+                "required with `sampling: snapshots`",
+            ),
+            ("  sampling: snapshots\n  sample_interval: -1\n", "(0, inf)"),
+            (
+                "  sampling: time_average\n  sample_interval: 1.0\n",
+                "absent with `sampling: time_average`",
+            ),
+        ] {
+            let err = sampling_of(&FIG1.replace(time_average, text)).unwrap_err();
+            assert!(
+                err.contains("profile.sample_interval") && err.contains(range),
+                "{text:?}: {err}"
+            );
+        }
+        let err = sampling_of(&FIG1.replace(time_average, "  sampling: hourly\n")).unwrap_err();
+        assert!(
+            err.contains("time_average") && err.contains("snapshots"),
+            "{err}"
+        );
+    }
+}

@@ -1,0 +1,233 @@
+//! A picture of the system itself: one configuration of each box, drawn to
+//! scale, discs coloured by species, walls marked, after the system has
+//! reached its steady state (for the report and for readers new to the
+//! paper). Its statistic is the segregation it shows: the share of heavy
+//! discs in the central half of the box, over independent replicas.
+
+use crate::models::edmd::WallKind;
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
+use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
+use crate::seeds;
+use crate::stats::MeanOfReplicas;
+use crate::target::{Figure, SceneFile};
+use anyhow::Result;
+use serde::{Deserialize, Serialize};
+
+/// The `system` target. A replica index stands for one run of every box;
+/// replica 0's configurations are the pictures.
+pub struct SystemPicture;
+
+/// What one run of one box contributes.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxRun {
+    /// Heavy discs in the central half of the box.
+    heavy_in_central_half: u64,
+    /// Positions and species of every disc, kept for replica 0 only (the
+    /// picture drawn).
+    picture: Option<Vec<([f64; 2], u8)>>,
+}
+
+/// One replica index's record: a run of each box.
+type Record = Vec<BoxRun>;
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    target: String,
+    seed: u64,
+    /// One heating case: `energy_ratios` must hold exactly one value.
+    physics: Physics,
+    wall: WallKind,
+    boxes: Vec<System>,
+    quality: ByQuality<RunLengths>,
+}
+
+impl Validate for Scene {
+    fn validate(&self) -> Result<(), FieldError> {
+        self.physics.validate("physics")?;
+        check(
+            "physics.energy_ratios",
+            format!("{:?}", self.physics.energy_ratios),
+            self.physics.energy_ratios.len() == 1,
+            "a list of exactly one value",
+        )?;
+        check(
+            "boxes",
+            "[]",
+            !self.boxes.is_empty(),
+            "a non-empty list of boxes",
+        )?;
+        for b in &self.boxes {
+            b.validate(&self.physics)?;
+        }
+        RunLengths::validate_all(&self.quality)
+    }
+}
+
+impl SceneFile for Scene {
+    fn target(&self) -> &str {
+        &self.target
+    }
+    fn seed(&self) -> u64 {
+        self.seed
+    }
+    fn replicas(&self, quality: Quality) -> u64 {
+        self.quality.get(quality).replicas
+    }
+}
+
+/// One run: box `bx` of replica `replica`.
+pub struct Job {
+    bx: usize,
+    replica: u64,
+}
+
+impl Figure for SystemPicture {
+    const ID: &'static str = "system";
+    const DESCRIPTION: &'static str =
+        "one steady-state configuration of each box, to scale (E_b/E_a = 25)";
+    const WORK_PER_SECOND: f64 = NOMINAL_COLLISIONS_PER_SECOND;
+    type Scene = Scene;
+    type Job = Job;
+    type Outcome = BoxRun;
+    type Record = Record;
+
+    fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
+        (0..scene.boxes.len())
+            .map(|bx| Job { bx, replica })
+            .collect()
+    }
+
+    /// The picture is the configuration after the warm-up and the "sample"
+    /// collisions of the quality.
+    fn work(scene: &Scene, quality: Quality, job: &Job) -> u64 {
+        let (w, s) = scene
+            .quality
+            .get(quality)
+            .collisions(scene.boxes[job.bx].n_total());
+        w + s
+    }
+
+    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<BoxRun> {
+        let bx = &scene.boxes[job.bx];
+        let cfg = bx.config(&scene.physics, scene.wall, scene.physics.energy_ratios[0]);
+        let path = [job.bx as u64, job.replica];
+        let warm = Self::work(scene, quality, job);
+        let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
+        sim.synchronise();
+        let discs: Vec<([f64; 2], u8)> = (0..sim.discs().len())
+            .map(|i| (sim.position(i), sim.discs()[i].species))
+            .collect();
+        let central = |z: f64| (0.25 * bx.lz..=0.75 * bx.lz).contains(&z);
+        Ok(BoxRun {
+            heavy_in_central_half: discs
+                .iter()
+                .filter(|(p, s)| *s == 1 && central(p[1]))
+                .count() as u64,
+            picture: (job.replica == 0).then_some(discs),
+        })
+    }
+
+    fn record(_: &Scene, outcomes: Vec<BoxRun>) -> Record {
+        outcomes
+    }
+
+    fn finish(
+        scene: &Scene,
+        _: Quality,
+        records: &[Record],
+    ) -> Result<(Vec<Statistic>, FigureData)> {
+        finish(scene, records)
+    }
+}
+
+fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureData)> {
+    let ratio = scene.physics.energy_ratios[0];
+    let mut stats = Vec::new();
+    let mut panels = Vec::new();
+    for (b, bx) in scene.boxes.iter().enumerate() {
+        let mut share = MeanOfReplicas::new();
+        for r in records {
+            share.push(r[b].heavy_in_central_half as f64 / bx.n_per_species as f64);
+        }
+        let picture = records[0][b]
+            .picture
+            .as_deref()
+            .ok_or_else(|| anyhow::anyhow!("replica 0 of box {b} carries no picture"))?;
+        let tag = format!("{}x{}", bx.lx, bx.lz);
+        stats.push(
+            Statistic::new(
+                format!("heavy_share_in_central_half.{tag}"),
+                share.estimate(),
+            )
+            .headline(),
+        );
+        let mut series = Vec::new();
+        for (s, name) in [(0u8, "a (light)"), (1, "b (heavy, m_b = 5 m_a)")] {
+            series.push(Series {
+                name: format!("species_{}", if s == 0 { "a" } else { "b" }),
+                label: Some(format!("species {name}")),
+                e_ratio: ratio,
+                color: s as usize,
+                mark: Mark::Disc,
+                points: picture
+                    .iter()
+                    .filter(|(_, sp)| *sp == s)
+                    .map(|(r, _)| Point {
+                        x: r[0],
+                        y: r[1],
+                        y_err: 0.0,
+                    })
+                    .collect(),
+            });
+        }
+        for (k, z) in [0.0, bx.lz].into_iter().enumerate() {
+            series.push(Series {
+                name: "wall".into(),
+                label: (k == 0).then(|| format!("{} thermal walls", scene.wall.name())),
+                e_ratio: ratio,
+                color: 5,
+                mark: Mark::Solid,
+                points: vec![
+                    Point {
+                        x: 0.0,
+                        y: z,
+                        y_err: 0.0,
+                    },
+                    Point {
+                        x: bx.lx,
+                        y: z,
+                        y_err: 0.0,
+                    },
+                ],
+            });
+        }
+        panels.push(Panel {
+            id: ["a", "b", "c", "d"][b.min(3)].into(),
+            title: format!(
+                "{} x {} box, {} discs, E_b/E_a = {ratio}",
+                bx.lx,
+                bx.lz,
+                2 * bx.n_per_species
+            ),
+            x_label: "x / d (periodic)".into(),
+            y_label: "z / d".into(),
+            x_log: false,
+            x_range: (0.0, bx.lx),
+            y_range: (-0.5, bx.lz + 0.5),
+            series,
+            notes: Vec::new(),
+            legend: Legend::UpperRight,
+            equal_aspect: true,
+        });
+    }
+    Ok((
+        stats,
+        FigureData {
+            target: SystemPicture::ID.into(),
+            panels,
+        },
+    ))
+}

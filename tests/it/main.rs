@@ -1,0 +1,19 @@
+//! The integration tests, one binary (so the crate links once), one module
+//! per concern. Long validation runs are not here: they are `repro stress`
+//! and the validation commands.
+
+mod bad_input;
+mod cache;
+mod cli;
+mod common;
+mod determinism;
+mod edmd_physics;
+mod edmd_robustness;
+mod golden;
+mod golden_bites;
+mod merge;
+mod model2;
+mod model3;
+mod sampling;
+mod stress;
+mod sweep_gamma;
