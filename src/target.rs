@@ -19,7 +19,7 @@
 //! Must never know: any particular figure (the table is in
 //! [`crate::targets`]).
 
-use crate::output::{FigureData, Statistic, Summary, write_atomic};
+use crate::output::{FigureData, Statistic, Summary};
 use crate::provenance;
 use crate::scene::{self, Quality, SceneError, Validate};
 use anyhow::{Context, Result, bail};
@@ -152,24 +152,6 @@ impl TargetOutput {
     /// The path of output `ext` (one of [`Self::FILES`]) of target `id` in `dir`.
     pub fn file(dir: &Path, id: &str, ext: &str) -> PathBuf {
         dir.join(format!("{id}.{ext}"))
-    }
-
-    /// Writes `<id>.{png,svg,csv,summary.yaml}` to `dir`, each atomically.
-    pub fn write(&self, dir: &Path) -> Result<()> {
-        let id = &self.summary.target;
-        let file = |ext| Self::file(dir, id, ext);
-        crate::render::png(&self.figure, &file("png"))?;
-        let svg = crate::render::svg(&self.figure)?;
-        let summary = serde_yaml_ng::to_string(&self.summary)?;
-        for (ext, bytes) in [
-            ("svg", svg.into_bytes()),
-            ("csv", self.figure.to_csv()?),
-            ("summary.yaml", summary.into_bytes()),
-        ] {
-            write_atomic(&file(ext), &bytes)
-                .with_context(|| format!("writing {}", file(ext).display()))?;
-        }
-        Ok(())
     }
 }
 

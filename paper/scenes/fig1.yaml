@@ -1,5 +1,5 @@
 # Fig. 1 of Wang & Menon: gamma(z) = T_a/T_b and n_a(z)/n_b(z) across a
-# 48 x 32 box of 200 discs between thermal walls, event-driven (PHYSICS.md,
+# 48 x 32 box of 200 discs between thermal walls, event-driven (paper/CONVENTIONS.md,
 # model 1).
 target: fig1
 seed: 2007103201

@@ -1,5 +1,5 @@
 # Fig. 2 of Wang & Menon: the profiles of Fig. 1 in a box twice as high,
-# 48 x 64 with 400 discs (same area fraction), event-driven (PHYSICS.md,
+# 48 x 64 with 400 discs (same area fraction), event-driven (paper/CONVENTIONS.md,
 # model 1).
 target: fig2
 seed: 2007103202

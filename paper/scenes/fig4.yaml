@@ -1,6 +1,6 @@
 # Fig. 4 of Wang & Menon: gamma = T_a/T_b against q_avg = 2C/H.
 # Symbols: model 2 (random collisions without space); curves: model 3
-# (stochastic model, closed form). Conventions: ../shared/PHYSICS.md.
+# (stochastic model, closed form). Conventions: paper/CONVENTIONS.md.
 target: fig4
 seed: 20071023
 physics:

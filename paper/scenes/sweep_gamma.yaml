@@ -1,5 +1,5 @@
 # Beyond the paper: the bulk gamma = T_a/T_b against E_b/E_a from 1 to 100,
-# from three models side by side (PHYSICS.md): (1) event-driven discs in the
+# from three models side by side (CONVENTIONS.md, "Model 3: stochastic model"): (1) event-driven discs in the
 # 48 x 32 box of Fig. 1, pooled over Lz/4 <= z <= 3Lz/4; (2) model 2 and
 # (3) model 3 with q_avg matched to the mean collision count q of the discs
 # found in the bulk at the snapshots (per replica; see

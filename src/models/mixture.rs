@@ -1,8 +1,8 @@
 //! The binary mixture shared by every model: two species of equal size.
 
-/// Species index of the light discs (PHYSICS.md: `a`).
+/// Species index of the light discs (CONVENTIONS.md: `a`).
 pub const A: usize = 0;
-/// Species index of the heavy discs (PHYSICS.md: `b`).
+/// Species index of the heavy discs (CONVENTIONS.md: `b`).
 pub const B: usize = 1;
 
 /// Masses, restitution and heating energies of a binary mixture.

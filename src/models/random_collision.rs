@@ -1,5 +1,5 @@
 //! Model 2: the random-collision model without space, after van Zon and
-//! MacKintosh (PHYSICS.md, model 2; the symbols of Fig. 4).
+//! MacKintosh (CONVENTIONS.md, "Model 2: random-collision model"; the symbols of Fig. 4).
 //!
 //! `2N` particles with 2D velocities. One step: `C` collisions of random
 //! pairs with a uniform impact parameter, then `H` heatings (a particle's
@@ -15,7 +15,7 @@ use rand_distr::StandardNormal;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PairSelection {
     /// Every pair `i != j` equally likely (the paper's model; the large-N
-    /// closure of PHYSICS.md holds exactly for it).
+    /// closure of CONVENTIONS.md holds exactly for it).
     Uniform,
     /// Pairs weighted by their relative speed `|g|`, the hard-disc collision
     /// kernel, by rejection against a running bound (Bird's no-time-counter
@@ -77,7 +77,7 @@ impl Particle {
 /// energy changes of both. The normal is the relative velocity's direction
 /// rotated by asin(b), so `p = (g.n) n = sqrt(1-b^2) R(asin b) g` needs no
 /// normalisation of `g`; then `v_i -= (1+eta) m_j/(m_i+m_j) p` and
-/// `v_j += (1+eta) m_i/(m_i+m_j) p` (PHYSICS.md, model 1's rule).
+/// `v_j += (1+eta) m_i/(m_i+m_j) p` (CONVENTIONS.md, "Model 1: event-driven hard discs").
 #[inline(always)]
 fn collide(
     particles: &mut [Particle],

@@ -1,4 +1,4 @@
-//! Model 3: the Shokef-Levine type stochastic model (PHYSICS.md, model 3;
+//! Model 3: the Shokef-Levine type stochastic model (CONVENTIONS.md, "Model 3: stochastic model";
 //! the paper's Eq. 1 and the smooth curves of Fig. 4).
 //!
 //! A particle's energy stays (prob. `1 - P dt`), is updated by a collision
@@ -16,7 +16,7 @@ use rand::RngExt;
 pub enum PartnerRule {
     /// Uniformly from the other `2N - 1` particles: the partner is of the
     /// other species with probability `N / (2N - 1)`. This reproduces the
-    /// caption's asymptotes to three digits (PHYSICS.md).
+    /// caption's asymptotes to three digits (CONVENTIONS.md, "Model 3: stochastic model").
     OtherParticles {
         /// Particles per species, N.
         n_per_species: usize,
@@ -41,12 +41,12 @@ impl PartnerRule {
 /// `<E_i'> = self(lambda) E_i + cross(lambda) E_j`, `lambda = m_i / m_j`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UpdateRule {
-    /// A 1D inelastic collision with uncorrelated velocities (PHYSICS.md):
+    /// A 1D inelastic collision with uncorrelated velocities (CONVENTIONS.md, "Model 3: stochastic model"):
     /// `self = ((lambda - eta)/(1 + lambda))^2`,
     /// `cross = lambda (1 + eta)^2 / (1 + lambda)^2`. Used by the figures.
     OneDimensional,
     /// The paper's Eq. 1 read literally. It does not reproduce the caption's
-    /// asymptotes (PHYSICS.md); kept as a labelled alternative.
+    /// asymptotes (CONVENTIONS.md, "Model 3: stochastic model"); kept as a labelled alternative.
     PaperEq1Literal,
 }
 

@@ -89,9 +89,27 @@ pub fn write(dir: &Path, out: &TargetOutput, stamp: &Stamp) -> Result<()> {
         }
         _ => {}
     }
-    out.write(dir)?;
+    write_outputs(dir, out)?;
     write_atomic(&key, serde_yaml_ng::to_string(stamp)?.as_bytes())
         .with_context(|| format!("writing {}", key.display()))
+}
+
+/// Writes `<id>.{png,svg,csv,summary.yaml}` of `out` to `dir`, each atomically.
+fn write_outputs(dir: &Path, out: &TargetOutput) -> Result<()> {
+    let id = &out.summary.target;
+    let file = |ext| TargetOutput::file(dir, id, ext);
+    crate::render::png(&out.figure, &file("png"))?;
+    let svg = crate::render::svg(&out.figure)?;
+    let summary = serde_yaml_ng::to_string(&out.summary)?;
+    for (ext, bytes) in [
+        ("svg", svg.into_bytes()),
+        ("csv", out.figure.to_csv()?),
+        ("summary.yaml", summary.into_bytes()),
+    ] {
+        write_atomic(&file(ext), &bytes)
+            .with_context(|| format!("writing {}", file(ext).display()))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -1,4 +1,4 @@
-//! Model 1 under stress: the parameter matrix of issue 5, large N, an
+//! Model 1 under stress: the parameter matrix, large N, an
 //! inelastic-collapse case and the long run of the paper scene.
 //!
 //! Design. The matrix eta x m_b/m_a x E_b/E_a x area fraction has

@@ -1,4 +1,4 @@
-//! The numerical stress suite behind `repro stress` (issue #5, part 3):
+//! The numerical stress suite behind `repro stress`:
 //! every model at the edges of its parameter space, each case with a bounded
 //! amount of work, checked and timed. One file a model: [`edmd`] (model 1,
 //! the parameter matrix, large N, inelastic collapse, the long run),
@@ -17,7 +17,7 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::Serialize;
 
-/// Base seed of every stress case (issue 5); a case's stream is derived
+/// Base seed of every stress case; a case's stream is derived
 /// from its parameters, so it does not depend on the design that runs it.
 pub const SEED: u64 = 5;
 

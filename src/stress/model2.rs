@@ -5,7 +5,7 @@
 //!
 //! Checks: every replica's species energies finite and positive, and gamma
 //! within its physical bracket (within K standard errors). Three limits
-//! bound it: the large-N closure gamma at this q_avg (PHYSICS.md, model 2);
+//! bound it: the large-N closure gamma at this q_avg (CONVENTIONS.md, "Model 2: random-collision model");
 //! m_a/m_b, the undissipated centre-of-mass energy that 2N = 200 keeps at
 //! large q_avg; and the heating ratio E_a/E_b, which wins as q_avg grows
 //! past 2N: the energy of all but the freshly heated particles then decays

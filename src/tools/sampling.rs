@@ -1,6 +1,6 @@
 //! `repro bench sampling`: for the profiles of Figs. 1-2, snapshots at fixed
-//! time intervals against exact time averages between events (issue 5;
-//! CONVENTIONS.md, "Sampling"). Every method runs the same replicas (same seeds,
+//! time intervals against exact time averages between events
+//! (CONVENTIONS.md, "Sampling"). Every method runs the same replicas (same seeds,
 //! same warm-up) for the same simulated time on the calling thread, and is
 //! judged by the cost of accuracy, sigma^2 x CPU seconds: the CPU seconds
 //! that would bring sigma to 1 (divide by 1e-6 for sigma = 0.001). The

@@ -1,4 +1,4 @@
-//! Physics validation of the event-driven engine (PHYSICS.md, "Independent
+//! Physics validation of the event-driven engine (CONVENTIONS.md, "Independent
 //! physics checks"). Every estimate has a standard error from independent
 //! replicas; tolerances are stated beside each check.
 

@@ -48,7 +48,7 @@ fn every_target_matches_its_golden_snapshot() {
         // which writes golden/<id>.snap.new for review (or the .snap itself
         // under INSTA_UPDATE=always, and nothing under CI).
         insta::with_settings!({
-            snapshot_path => "../golden",
+            snapshot_path => "../../golden",
             prepend_module_to_snapshot => false,
             omit_expression => true,
         }, {

@@ -2,6 +2,7 @@
 //! per concern. Long validation runs are not here: they are `repro stress`
 //! and the validation commands.
 
+mod architecture;
 mod bad_input;
 mod cache;
 mod cli;

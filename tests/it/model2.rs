@@ -1,4 +1,4 @@
-//! Model 2 (random-collision model): the large-N closure of PHYSICS.md and
+//! Model 2 (random-collision model): the large-N closure of CONVENTIONS.md and
 //! the finite-size drift of 2N = 200.
 
 use repro::models::Mixture;
@@ -68,7 +68,7 @@ fn large_n_agrees_with_the_closure() {
 #[test]
 fn two_hundred_particles_drift_below_the_closure_at_large_q() {
     // Collisions conserve momentum, so the centre-of-mass energy is not
-    // dissipated: at large q_avg gamma falls toward m_a/m_b (PHYSICS.md).
+    // dissipated: at large q_avg gamma falls toward m_a/m_b (CONVENTIONS.md, "Model 3: stochastic model").
     let e = gamma(200, 25.0, 300, 20_000.0, 7);
     let exact = closure(25.0, 300.0);
     assert!(

@@ -31,7 +31,7 @@ fn asymptotes_match_the_caption_to_half_a_unit_in_the_last_digit() {
 
 #[test]
 fn eq1_read_literally_does_not_give_the_caption() {
-    // PHYSICS.md: about 0.933, 0.711, 0.641.
+    // CONVENTIONS.md: about 0.933, 0.712, 0.642.
     let expected = [0.933, 0.712, 0.642];
     for ((r, paper), lit) in PAPER.iter().zip(expected) {
         let m = StochasticModel::new(&mixture(*r), PAPER_PARTNER, UpdateRule::PaperEq1Literal);

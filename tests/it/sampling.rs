@@ -1,5 +1,5 @@
 //! Exact time averages and snapshot averages of a stationary process have
-//! the same expectation (PHYSICS.md, "Sampling"). Both observers watch the
+//! the same expectation (CONVENTIONS.md, "Sampling"). Both observers watch the
 //! same trajectories, so the per-replica differences of their estimates
 //! are small and a wrongly integrated flight stands out: each statistic's
 //! mean difference over independent replicas must be zero within its

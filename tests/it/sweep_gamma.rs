@@ -40,7 +40,7 @@ fn get(name: &str) -> (f64, f64) {
 }
 
 /// The heating mechanism is remembered in the bulk by every model: gamma
-/// falls from E_b/E_a = 1 to 100 by many standard errors (PHYSICS.md; the
+/// falls from E_b/E_a = 1 to 100 by many standard errors (CONVENTIONS.md; the
 /// paper's claim, carried to a hundredfold heating contrast).
 #[test]
 fn every_model_remembers_the_heating_in_the_bulk() {

@@ -235,8 +235,8 @@ impl Edmd {
     /// at a wall it moves towards, the wall's contact line (a disc reaches
     /// the wall only from such a cell). Faces are picked by indexing with
     /// the velocity's signs, not by branching on them: the signs are coin
-    /// tosses, and their mispredictions were a third of the run time
-    /// (issue #3 note). Round-off may leave the disc a hair past the face
+    /// tosses to the branch predictor (ENGINEERING.md, "Engine speed").
+    /// Round-off may leave the disc a hair past the face
     /// ahead; that costs at most one immediate, harmless crossing.
     #[inline]
     fn boundary_event(&self, i: usize) -> Event {

@@ -120,8 +120,7 @@ impl EventQueue {
             // Which of the two wins is a coin toss, so the winner's index
             // is arithmetic, not a select: the compiler turns any select
             // of these 128-bit values (min, mask blend, select_unpredictable)
-            // into a branch, at a misprediction a level (0.53 against 0.63
-            // M collisions/s).
+            // into a branch, a misprediction a level.
             let winner = k ^ usize::from(sibling < up);
             debug_assert!(winner < nodes.len());
             // SAFETY: winner is k or k ^ 1, both in bounds (above).

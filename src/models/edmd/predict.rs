@@ -12,7 +12,7 @@
 ///
 /// Every case is computed and the answer selected, without branches:
 /// whether a pair approaches or misses is a coin toss to the branch
-/// predictor (issue #3 note).
+/// predictor.
 #[inline]
 pub fn pair_time(r: [f64; 2], v: [f64; 2], d: f64) -> f64 {
     let b = r[0] * v[0] + r[1] * v[1];

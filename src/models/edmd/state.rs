@@ -3,7 +3,7 @@
 
 /// One disc. Aligned to a cache line (it is 56 bytes): an event touches
 /// one line of its disc, not two, which matters once the discs outgrow the
-/// caches (`repro bench edmd --n 200000`, issue #3 note).
+/// caches (ENGINEERING.md, "Engine speed").
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(align(64))]
 pub struct Disc {
@@ -17,7 +17,7 @@ pub struct Disc {
     pub species: u8,
     /// Velocity-change counter: events predicted with an older value are stale.
     pub epoch: u32,
-    /// Collisions since the last wall hit (PHYSICS.md, "collision count q").
+    /// Collisions since the last wall hit (CONVENTIONS.md, "Collision count q").
     pub q: u32,
     /// The wall last touched: 0 (z = 0), 1 (z = Lz), or -1 for none yet.
     pub last_wall: i8,

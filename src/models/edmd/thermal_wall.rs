@@ -1,4 +1,4 @@
-//! Thermal walls at z = 0 and z = Lz (PHYSICS.md, model 1).
+//! Thermal walls at z = 0 and z = Lz (CONVENTIONS.md, "Thermal walls").
 
 use crate::seeds::ReplicaRng;
 use rand::RngExt;

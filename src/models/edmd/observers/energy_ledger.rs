@@ -2,8 +2,8 @@
 
 use crate::models::edmd::observer::{Observer, PairCollision, View, WallHit};
 
-/// Energy put in by the walls and lost in collisions (PHYSICS.md,
-/// "energy balance").
+/// Energy put in by the walls and lost in collisions (CONVENTIONS.md,
+/// "Independent checks").
 #[derive(Clone, Copy, Debug, Default)]
 pub struct EnergyLedger {
     /// Total energy the walls put in.

@@ -1,9 +1,9 @@
 //! Profiles in z-bins: number and kinetic energy of each species per bin,
-//! and the pooled bulk sums over the central half of the box (PHYSICS.md,
-//! "Observables"), and from snapshots the collision counts q of the discs
+//! and the pooled bulk sums over the central half of the box (CONVENTIONS.md,
+//! "Profiles and binning"), and from snapshots the collision counts q of the discs
 //! in the bulk ("collision count q"). [`ProfileSums`] holds the sums; [`SnapshotProfile`] fills them
 //! from snapshots at fixed intervals, [`super::TimeAverageProfile`] with
-//! exact time integrals between events (PHYSICS.md, "Sampling").
+//! exact time integrals between events (CONVENTIONS.md, "Sampling").
 
 use crate::models::edmd::observer::{Observer, View};
 

@@ -1,4 +1,4 @@
-//! Profiles from exact time averages (PHYSICS.md, "Sampling"): a disc
+//! Profiles from exact time averages (CONVENTIONS.md, "Sampling"): a disc
 //! flies in a straight line at constant kinetic energy between the events
 //! that change its velocity, so the time it spends in each z-bin, and its
 //! energy times that time, are integrated exactly flight by flight.
