@@ -45,7 +45,7 @@ impl Statistic {
     }
 
     /// Marks the statistic for the report's headline table.
-    pub fn headline(mut self) -> Self {
+    pub(crate) fn headline(mut self) -> Self {
         self.headline = true;
         self
     }
@@ -112,7 +112,7 @@ pub enum Mark {
 
 impl Mark {
     /// Whether the series is drawn as symbols (with error bars) rather than a line.
-    pub fn is_symbol(self) -> bool {
+    pub(crate) fn is_symbol(self) -> bool {
         matches!(self, Self::Circle | Self::Cross | Self::Square)
     }
 }
@@ -209,7 +209,7 @@ pub struct FigureData {
 
 impl FigureData {
     /// The tidy CSV of every plotted point: `target,panel,series,e_ratio,x,y,y_err`.
-    pub fn to_csv(&self) -> anyhow::Result<Vec<u8>> {
+    pub(crate) fn to_csv(&self) -> anyhow::Result<Vec<u8>> {
         let mut w = csv::Writer::from_writer(Vec::new());
         w.write_record(["target", "panel", "series", "e_ratio", "x", "y", "y_err"])?;
         for p in &self.panels {
@@ -233,7 +233,7 @@ impl FigureData {
 
 /// A temporary path beside `path`, with the same extension (plotters picks
 /// the image format from it).
-pub fn temp_path(path: &Path) -> PathBuf {
+pub(crate) fn temp_path(path: &Path) -> PathBuf {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -9,19 +9,17 @@ use crate::models::Mixture;
 use crate::models::edmd::{Boundary, Config, WallKind};
 
 /// Normal restitution coefficient of every pair.
-pub const ETA: f64 = 0.93;
+pub(crate) const ETA: f64 = 0.93;
 /// Masses `[m_a, m_b]`.
-pub const MASS: [f64; 2] = [1.0, 5.0];
+pub(crate) const MASS: [f64; 2] = [1.0, 5.0];
 /// Heating energy of the light species.
-pub const ENERGY_A: f64 = 1.0;
-/// The three heating cases E_b/E_a of every figure.
-pub const ENERGY_RATIOS: [f64; 3] = [1.0, 5.0, 25.0];
+pub(crate) const ENERGY_A: f64 = 1.0;
 /// The box of Figs. 1 and 3, `[Lx, Lz]` in diameters.
-pub const BOX: [f64; 2] = [48.0, 32.0];
+pub(crate) const BOX: [f64; 2] = [48.0, 32.0];
 /// Discs of each species in [`BOX`].
-pub const N_PER_SPECIES: usize = 100;
+pub(crate) const N_PER_SPECIES: usize = 100;
 /// The area fraction `2N (pi/4) / (Lx Lz)` of every box of the paper.
-pub const AREA_FRACTION: f64 =
+pub(crate) const AREA_FRACTION: f64 =
     2.0 * N_PER_SPECIES as f64 * std::f64::consts::FRAC_PI_4 / (BOX[0] * BOX[1]);
 
 /// The paper's mixture at heating case `E_b/E_a = ratio`.

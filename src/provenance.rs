@@ -4,7 +4,7 @@
 /// The code version recorded in summaries and partial results: crate
 /// version, git commit (`-dirty` when a build input differs from it;
 /// `unknown` outside a git checkout) and the hash of the build inputs.
-pub fn code_version() -> String {
+pub(crate) fn code_version() -> String {
     format!(
         "{}+{}.src-{}",
         env!("CARGO_PKG_VERSION"),
@@ -18,7 +18,7 @@ pub fn code_version() -> String {
 /// compiler flags), not the commit, so a commit that touches no build input
 /// (figures, report, README) keeps the cache, and an uncommitted edit of a
 /// source file invalidates it.
-pub fn source_version() -> String {
+pub(crate) fn source_version() -> String {
     format!(
         "{}+src-{}",
         env!("CARGO_PKG_VERSION"),

@@ -22,7 +22,7 @@ pub fn derive(base: u64, path: &[u64]) -> u64 {
 }
 
 /// The project's generator for results: PCG-64 (MCG variant), seeded explicitly.
-pub type ReplicaRng = Pcg64Mcg;
+pub(crate) type ReplicaRng = Pcg64Mcg;
 
 /// A generator for the stream at `path` below `base`.
 pub fn rng(base: u64, path: &[u64]) -> ReplicaRng {
@@ -30,7 +30,7 @@ pub fn rng(base: u64, path: &[u64]) -> ReplicaRng {
 }
 
 /// How seeds are derived, for summaries and the report.
-pub const DERIVATION: &str =
+pub(crate) const DERIVATION: &str =
     "PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica";
 
 #[cfg(test)]

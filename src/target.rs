@@ -4,7 +4,7 @@
 //!
 //! A run is split in two so that replicas can be computed on many machines
 //! and merged: [`Figure::jobs`] lists the independent runs that one replica
-//! index stands for, [`fan_out`] runs them (in parallel, each with its own
+//! index stands for, `fan_out` runs them (in parallel, each with its own
 //! seed path) and [`Figure::record`] folds one replica's outcomes into a
 //! serialisable record of sufficient statistics ([`crate::pipeline::partial`]).
 //! [`Figure::finish`] aggregates the records of the complete replica set,
@@ -80,7 +80,7 @@ pub trait Figure: Sync + 'static {
 /// Runs the jobs of the replicas in `replicas` in parallel and returns one
 /// list of outcomes per replica, in replica then job order. The only place
 /// where replicas are fanned out: results do not depend on the thread count.
-pub fn fan_out<J: Sync, O: Send>(
+pub(crate) fn fan_out<J: Sync, O: Send>(
     replicas: Range<u64>,
     jobs_of: impl Fn(u64) -> Vec<J>,
     work: impl Fn(&J) -> u64 + Sync,

@@ -133,7 +133,7 @@ pub fn compare_all(golden: &Snapshot, new: &Snapshot, k: f64) -> Vec<Row> {
 }
 
 /// Significance of the joint test over a snapshot's statistics.
-pub const FAMILY_ALPHA: f64 = 1e-3;
+pub(crate) const FAMILY_ALPHA: f64 = 1e-3;
 
 /// The joint (family) test: the sum of squared normal scores of every
 /// statistical row against the chi-squared quantile at `1 - FAMILY_ALPHA`.

@@ -17,7 +17,7 @@ const CLOSE: &str = " -->";
 
 /// Formats an estimate for prose: exact values with 4 decimals, estimates
 /// as `value ± stderr` with the error's leading digits.
-pub fn format_estimate(s: &Statistic) -> String {
+pub(crate) fn format_estimate(s: &Statistic) -> String {
     if s.stderr == 0.0 {
         format!("{:.4}", s.value)
     } else {
@@ -61,7 +61,7 @@ pub enum Source<'a> {
 }
 
 /// Benchmark outputs whose Markdown fragments the report includes.
-pub const FRAGMENTS: &[&str] = &["bench_accuracy", "stress", "stress_long"];
+pub(crate) const FRAGMENTS: &[&str] = &["bench_accuracy", "stress", "stress_long"];
 
 fn generate(part: &str, t: &TargetParts) -> Result<String> {
     let s = t.summary;

@@ -8,7 +8,7 @@
 
 /// The matrix has a zero pivot: it is singular to working precision.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Singular {
+pub(crate) struct Singular {
     /// The column where elimination found no non-zero pivot.
     pub column: usize,
 }
@@ -24,7 +24,7 @@ impl std::error::Error for Singular {}
 /// `P A = L U` of a square matrix: `L` (unit diagonal) below the diagonal of
 /// `lu`, `U` on and above it, `perm[k]` the row of `A` in row `k` of `P A`.
 #[derive(Clone, Debug)]
-pub struct Lu {
+pub(crate) struct Lu {
     n: usize,
     lu: Vec<f64>,
     perm: Vec<usize>,
@@ -36,7 +36,7 @@ pub struct Lu {
 
 impl Lu {
     /// Factors the `n x n` row-major matrix `a`.
-    pub fn factor(n: usize, mut a: Vec<f64>) -> Result<Self, Singular> {
+    pub(crate) fn factor(n: usize, mut a: Vec<f64>) -> Result<Self, Singular> {
         assert_eq!(a.len(), n * n, "an n x n matrix has n^2 entries");
         let max_abs = |m: &[f64]| m.iter().fold(0.0_f64, |acc, x| acc.max(x.abs()));
         let norm_1 = (0..n)
@@ -79,7 +79,7 @@ impl Lu {
     }
 
     /// The solution of `A x = b`.
-    pub fn solve(&self, b: &[f64]) -> Vec<f64> {
+    pub(crate) fn solve(&self, b: &[f64]) -> Vec<f64> {
         let n = self.n;
         assert_eq!(b.len(), n, "right-hand side of length n");
         let mut x: Vec<f64> = self.perm.iter().map(|&p| b[p]).collect();
@@ -96,12 +96,12 @@ impl Lu {
 
     /// Pivot growth factor `max |U| / max |A|` (1 to a few for
     /// well-behaved matrices; it enters the backward-error bound).
-    pub fn growth(&self) -> f64 {
+    pub(crate) fn growth(&self) -> f64 {
         self.growth
     }
 
     /// `kappa_1(A) = ||A||_1 ||A^-1||_1`, with `A^-1` formed column by column.
-    pub fn condition_1(&self) -> f64 {
+    pub(crate) fn condition_1(&self) -> f64 {
         let n = self.n;
         let inv_norm = (0..n)
             .map(|j| {

@@ -44,8 +44,6 @@ pub struct EnergyAverages {
     /// Mean kinetic energy per particle of each species, averaged over the
     /// samples taken after each step's heating.
     pub mean_energy: [f64; 2],
-    /// Number of samples (production steps).
-    pub samples: u64,
     /// Collisions performed, warm-up included.
     pub collisions: u64,
 }
@@ -299,7 +297,6 @@ impl RandomCollisionModel {
         let norm = (sample_steps * self.n_per_species as u64) as f64;
         EnergyAverages {
             mean_energy: [acc[A] / norm, acc[B] / norm],
-            samples: sample_steps,
             collisions: (warmup_steps + sample_steps) * self.collisions_per_step,
         }
     }

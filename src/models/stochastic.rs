@@ -27,7 +27,7 @@ pub enum PartnerRule {
 
 impl PartnerRule {
     /// Probability that the partner is of the other species.
-    pub fn p_other(self) -> f64 {
+    pub(crate) fn p_other(self) -> f64 {
         match self {
             Self::OtherParticles { n_per_species } => {
                 n_per_species as f64 / (2 * n_per_species - 1) as f64
@@ -52,7 +52,7 @@ pub enum UpdateRule {
 
 impl UpdateRule {
     /// `(self, cross)` coefficients for `lambda = m_i / m_j`.
-    pub fn coefficients(self, lambda: f64, eta: f64) -> (f64, f64) {
+    pub(crate) fn coefficients(self, lambda: f64, eta: f64) -> (f64, f64) {
         let l1 = (1.0 + lambda).powi(2);
         match self {
             Self::OneDimensional => {
@@ -72,7 +72,7 @@ impl UpdateRule {
 
 /// The stationary mean energies from the dense per-particle system.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DenseStationary {
+pub(crate) struct DenseStationary {
     /// Mean energy of each species.
     pub energy: [f64; 2],
     /// Unknowns of the system (`2N`).
@@ -132,7 +132,7 @@ impl StochasticModel {
     }
 
     /// Steady-state mean energies `T = [I + q (I - M)]^-1 E0`.
-    pub fn steady_state(&self, q_avg: f64, e0: [f64; 2]) -> [f64; 2] {
+    pub(crate) fn steady_state(&self, q_avg: f64, e0: [f64; 2]) -> [f64; 2] {
         let m = &self.matrix;
         let (a11, a12) = (1.0 + q_avg * (1.0 - m[A][A]), -q_avg * m[A][B]);
         let (a21, a22) = (-q_avg * m[B][A], 1.0 + q_avg * (1.0 - m[B][B]));
@@ -164,7 +164,7 @@ impl StochasticModel {
     /// An independent check of [`StochasticModel::steady_state`]; its error
     /// grows with the returned condition number as `f -> 0` when `I - M`
     /// is singular (elastic collisions conserve energy).
-    pub fn stationary_dense(
+    pub(crate) fn stationary_dense(
         &self,
         n_per_species: usize,
         f: f64,

@@ -5,7 +5,7 @@
 //! so an interrupted run leaves no key that vouches for half-written
 //! outputs.
 //!
-//! "Same code" is [`provenance::source_version`]: a hash of the build inputs,
+//! "Same code" is `provenance::source_version`: a hash of the build inputs,
 //! so an uncommitted source edit rebuilds, and a commit that touches no
 //! build input does not.
 
@@ -36,7 +36,7 @@ pub struct Stamp {
     pub seed: u64,
     /// Hash of the scene text.
     pub scene_hash: String,
-    /// [`provenance::source_version`] of the code.
+    /// `provenance::source_version` of the code.
     pub code: String,
 }
 

@@ -11,7 +11,7 @@
 
 /// FNV-1a, 64 bits, fed in pieces.
 #[derive(Clone, Copy, Debug)]
-pub struct Fingerprint(u64);
+pub(crate) struct Fingerprint(u64);
 
 impl Default for Fingerprint {
     fn default() -> Self {
@@ -24,12 +24,12 @@ impl Fingerprint {
     const PRIME: u64 = 0x0000_0100_0000_01b3;
 
     /// The empty hash.
-    pub const fn new() -> Self {
+    pub(crate) const fn new() -> Self {
         Self(Self::OFFSET)
     }
 
     /// Feeds `bytes`.
-    pub fn bytes(mut self, bytes: &[u8]) -> Self {
+    pub(crate) fn bytes(mut self, bytes: &[u8]) -> Self {
         for &b in bytes {
             self.0 ^= u64::from(b);
             self.0 = self.0.wrapping_mul(Self::PRIME);
@@ -39,12 +39,12 @@ impl Fingerprint {
 
     /// Feeds one field: its length, then its bytes, so that a sequence of
     /// fields has one encoding (`"ab", "c"` differs from `"a", "bc"`).
-    pub fn field(self, bytes: &[u8]) -> Self {
+    pub(crate) fn field(self, bytes: &[u8]) -> Self {
         self.bytes(&(bytes.len() as u64).to_le_bytes()).bytes(bytes)
     }
 
     /// The hash as 16 lower-case hex digits.
-    pub fn hex(self) -> String {
+    pub(crate) fn hex(self) -> String {
         format!("{:016x}", self.0)
     }
 }

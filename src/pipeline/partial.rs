@@ -27,13 +27,13 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 /// Version of the file layout; a reader refuses any other.
-pub const FORMAT: u32 = 1;
+pub(crate) const FORMAT: u32 = 1;
 
 /// One partial-results file.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Partial {
-    /// [`FORMAT`].
+    /// `FORMAT`.
     pub format: u32,
     /// Target id.
     pub target: String,
@@ -41,11 +41,11 @@ pub struct Partial {
     pub quality: Quality,
     /// Base seed of the scene.
     pub seed: u64,
-    /// Code version that computed the records ([`provenance::code_version`]).
+    /// Code version that computed the records (`provenance::code_version`).
     pub code_version: String,
     /// The scene file the shard read (provenance and error messages).
     pub scene_file: PathBuf,
-    /// [`scene_hash`] of `scene_text`.
+    /// `scene_hash` of `scene_text`.
     pub scene_hash: String,
     /// The scene text, so that a merge aggregates exactly what was simulated.
     pub scene_text: String,
@@ -58,12 +58,12 @@ pub struct Partial {
 }
 
 /// The hash of a scene text recorded in partial results and cache keys.
-pub fn scene_hash(text: &str) -> String {
+pub(crate) fn scene_hash(text: &str) -> String {
     Fingerprint::new().bytes(text.as_bytes()).hex()
 }
 
 /// The file name of target `id`'s records of `replicas`.
-pub fn file_name(id: &str, replicas: &Range<u64>) -> String {
+pub(crate) fn file_name(id: &str, replicas: &Range<u64>) -> String {
     format!("{id}.partial-{}-{}.json", replicas.start, replicas.end)
 }
 

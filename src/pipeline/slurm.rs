@@ -84,7 +84,7 @@ impl Plan {
     }
 
     /// The job-array script: task K computes shard K of M.
-    pub fn shards_script(&self) -> String {
+    pub(crate) fn shards_script(&self) -> String {
         format!(
             "{}exec {exe} --root {root} run {id} --quality {q} \
              --shard \"$SLURM_ARRAY_TASK_ID/{m}\" --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" --out {out}\n",
@@ -103,7 +103,7 @@ impl Plan {
     }
 
     /// The merge script.
-    pub fn merge_script(&self) -> String {
+    pub(crate) fn merge_script(&self) -> String {
         format!(
             "{}exec {exe} --root {root} merge {partials} --out {out}\n",
             self.header(

@@ -22,7 +22,7 @@ static REGISTER: Once = Once::new();
 const PANEL_SIZE: (u32, u32) = (900, 680);
 
 /// Colour-blind-safe palette (Okabe-Ito), indexed by [`crate::output::Series::color`].
-pub const PALETTE: [RGBColor; 6] = [
+pub(crate) const PALETTE: [RGBColor; 6] = [
     RGBColor(0, 114, 178),
     RGBColor(213, 94, 0),
     RGBColor(0, 158, 115),

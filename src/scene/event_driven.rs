@@ -1,6 +1,6 @@
 //! The parts every event-driven scene shares: the box ([`System`]), the
-//! run lengths of a quality ([`RunLengths`]), the warm-up from the heating
-//! Gaussians ([`warmed_up`]) and the two ways of sampling a profile
+//! run lengths of a quality (`RunLengths`), the warm-up from the heating
+//! Gaussians (`warmed_up`) and the two ways of sampling a profile
 //! ([`Sampling`]; CONVENTIONS.md, "Sampling").
 //!
 //! Invariant: a validated [`System`] gives an engine configuration the
@@ -19,7 +19,7 @@ use serde::Deserialize;
 /// Event-driven engine speed assumed by `repro list` for every event-driven
 /// target (collisions per core-second at the paper's density; `repro bench
 /// edmd` measures it).
-pub const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
+pub(crate) const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
 /// The box of an event-driven scene (`system`).
 #[derive(Clone, Debug, Deserialize)]
@@ -97,7 +97,7 @@ impl System {
 /// Run lengths of an event-driven quality (`quality.<name>`).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RunLengths {
+pub(crate) struct RunLengths {
     /// Independent replicas.
     pub replicas: u64,
     /// Warm-up, in collisions per disc, discarded.
@@ -108,7 +108,7 @@ pub struct RunLengths {
 
 impl RunLengths {
     /// Checks the lengths at `at` (`quality.quick`, say).
-    pub fn validate(&self, at: &str) -> Result<(), FieldError> {
+    pub(crate) fn validate(&self, at: &str) -> Result<(), FieldError> {
         check_at_least(&format!("{at}.replicas"), self.replicas, 2)?;
         check_non_negative(
             &format!("{at}.warmup_collisions_per_disc"),
@@ -121,12 +121,12 @@ impl RunLengths {
     }
 
     /// Checks both qualities.
-    pub fn validate_all(lengths: &ByQuality<RunLengths>) -> Result<(), FieldError> {
+    pub(crate) fn validate_all(lengths: &ByQuality<RunLengths>) -> Result<(), FieldError> {
         lengths.validate(|at, q| q.validate(at))
     }
 
     /// Warm-up and sampled collisions of a run of `n_total` discs.
-    pub fn collisions(&self, n_total: f64) -> (u64, u64) {
+    pub(crate) fn collisions(&self, n_total: f64) -> (u64, u64) {
         (
             (self.warmup_collisions_per_disc * n_total / 2.0).ceil() as u64,
             (self.sample_collisions_per_disc * n_total / 2.0).ceil() as u64,
@@ -136,7 +136,7 @@ impl RunLengths {
 
 /// A system between thermal walls, started from the heating Gaussians and
 /// run for `warmup` collisions.
-pub fn warmed_up(cfg: &Config, mut rng: seeds::ReplicaRng, warmup: u64) -> Result<Edmd> {
+pub(crate) fn warmed_up(cfg: &Config, mut rng: seeds::ReplicaRng, warmup: u64) -> Result<Edmd> {
     let Boundary::Walls { energy, .. } = cfg.boundary else {
         anyhow::bail!("figure scenes have thermal walls")
     };

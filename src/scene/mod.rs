@@ -38,7 +38,7 @@ impl fmt::Display for Quality {
 /// each quality.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ByQuality<Q> {
+pub(crate) struct ByQuality<Q> {
     /// Run lengths for `--quality quick`.
     pub quick: Q,
     /// Run lengths for `--quality paper`.
@@ -47,7 +47,7 @@ pub struct ByQuality<Q> {
 
 impl<Q> ByQuality<Q> {
     /// The run lengths for `quality`.
-    pub fn get(&self, quality: Quality) -> &Q {
+    pub(crate) fn get(&self, quality: Quality) -> &Q {
         match quality {
             Quality::Quick => &self.quick,
             Quality::Paper => &self.paper,
@@ -56,7 +56,7 @@ impl<Q> ByQuality<Q> {
 
     /// Checks both qualities with `check(prefix, lengths)`, the prefix being
     /// `quality.quick` or `quality.paper`: the one place that walks them.
-    pub fn validate(
+    pub(crate) fn validate(
         &self,
         check: impl Fn(&str, &Q) -> Result<(), FieldError>,
     ) -> Result<(), FieldError> {
@@ -154,17 +154,17 @@ pub fn check(
 }
 
 /// A finite, strictly positive number.
-pub fn check_positive(field: &str, value: f64) -> Result<(), FieldError> {
+pub(crate) fn check_positive(field: &str, value: f64) -> Result<(), FieldError> {
     check(field, value, value.is_finite() && value > 0.0, "(0, inf)")
 }
 
 /// A finite number >= 0.
-pub fn check_non_negative(field: &str, value: f64) -> Result<(), FieldError> {
+pub(crate) fn check_non_negative(field: &str, value: f64) -> Result<(), FieldError> {
     check(field, value, value.is_finite() && value >= 0.0, "[0, inf)")
 }
 
 /// A whole number of at least `min`.
-pub fn check_at_least(field: &str, value: u64, min: u64) -> Result<(), FieldError> {
+pub(crate) fn check_at_least(field: &str, value: u64, min: u64) -> Result<(), FieldError> {
     check(
         field,
         value,

@@ -41,7 +41,7 @@ impl Parameter {
     }
 
     /// An axis label.
-    pub fn label(self) -> &'static str {
+    pub(crate) fn label(self) -> &'static str {
         match self {
             Self::EnergyRatio => "E_b / E_a",
             Self::Eta => "η (restitution)",
@@ -240,7 +240,7 @@ impl Sweep {
 
     /// Whether the values are best drawn on a log axis: a log-spaced range,
     /// or a list of positive values spanning a decade or more.
-    pub fn log_axis(&self) -> bool {
+    pub(crate) fn log_axis(&self) -> bool {
         let v = self.values();
         match (self.spacing, v.first(), v.last()) {
             (Some(s), ..) => s == Spacing::Log,

@@ -12,12 +12,12 @@ pub struct Comparison {
 
 /// Relative tolerance for values that carry no statistical error (closed
 /// forms): they must agree to round-off, about 1e-9 relative.
-pub const EXACT_RELATIVE_TOLERANCE: f64 = 1e-9;
+pub(crate) const EXACT_RELATIVE_TOLERANCE: f64 = 1e-9;
 
 /// Compares `x` with `reference` given the combined standard error `sigma`
 /// of their difference and the number of standard errors `k` allowed.
 /// With `sigma == 0` the values are exact and must agree to
-/// [`EXACT_RELATIVE_TOLERANCE`]; a NaN sigma (an error from one replica) fails.
+/// `EXACT_RELATIVE_TOLERANCE`; a NaN sigma (an error from one replica) fails.
 pub fn compare(x: f64, reference: f64, sigma: f64, k: f64) -> Comparison {
     let d = x - reference;
     if !x.is_finite() || !reference.is_finite() || sigma.is_nan() {

@@ -3,16 +3,16 @@
 //!
 //! Design. The matrix eta x m_b/m_a x E_b/E_a x area fraction has
 //! 5 x 3 x 3 x 3 = 135 points. `repro stress` runs the full product at the
-//! paper's N = 200 with [`MATRIX_COLLISIONS_PER_DISC`] collisions a disc
+//! paper's N = 200 with `MATRIX_COLLISIONS_PER_DISC` collisions a disc
 //! (enough for the wall heating to cross the box many times, and a few
-//! minutes in all), plus [`large_n`] cases up to N = 2e5 at corners of the
+//! minutes in all), plus `large_n` cases up to N = 2e5 at corners of the
 //! matrix. `cargo test` runs one factor at a time around the paper's point
-//! ([`one_factor_at_a_time`]: 11 cases, each level of each factor once) with
+//! (`one_factor_at_a_time`: 11 cases, each level of each factor once) with
 //! half the budget. The work of every case is bounded by its
 //! collision budget; at the smallest area fraction (0.01) N = 200 discs still
 //! collide about once per disc per 50 diameters of flight, so every run ends.
 //!
-//! Checks, after every chunk of a case (about [`CHECKS`] a case):
+//! Checks, after every chunk of a case (about `CHECKS` a case):
 //! - the invariants of [`invariants::check`] (no overlap beyond 1e-9 d,
 //!   inside the box, filed in the right cell, finite positions and velocities);
 //! - energy balance over the chunk: wall input minus collisional loss equals
@@ -21,15 +21,15 @@
 //!   fraction of it and in units of u K, u the unit round-off);
 //! - simulated time never goes back, and does not stall: a chunk in which
 //!   the mean time between a disc's collisions falls below the engine's
-//!   collapse threshold [`COLLAPSE_DT`] is stalled. A stall is a collapse in
+//!   collapse threshold `COLLAPSE_DT` is stalled. A stall is a collapse in
 //!   progress; the engine must diagnose it ([`EngineError::Collapse`] once a
-//!   disc has [`COLLAPSE_COUNT`] rapid collisions in a row) or time must
+//!   disc has `COLLAPSE_COUNT` rapid collisions in a row) or time must
 //!   resume. Among N discs that takes at most N (COLLAPSE_COUNT + 1) / 2
 //!   stalled collisions (pigeonhole), so a stall is followed that far, past
 //!   the budget if need be; a longer one is a failure.
 //!
 //! Inelastic collapse ([`EngineError::Collapse`]) is an acceptable end only
-//! where eta is low ([`Case::collapse_acceptable`]); such a case is rerun
+//! where eta is low (`Case::collapse_acceptable`); such a case is rerun
 //! from the same start with the TC guard, which must then pass.
 
 use super::{Outcome, Row, SEED};
@@ -46,33 +46,33 @@ use indicatif::ProgressBar;
 use std::time::Instant;
 
 /// Restitution coefficients of the matrix.
-pub const ETA: [f64; 5] = [0.5, 0.8, 0.93, 0.99, 1.0];
+pub(crate) const ETA: [f64; 5] = [0.5, 0.8, 0.93, 0.99, 1.0];
 /// Mass ratios m_b/m_a of the matrix.
-pub const MASS_RATIO: [f64; 3] = [1.0, 5.0, 50.0];
+pub(crate) const MASS_RATIO: [f64; 3] = [1.0, 5.0, 50.0];
 /// Heating ratios E_b/E_a of the matrix.
-pub const ENERGY_RATIO: [f64; 3] = [1.0, 25.0, 1000.0];
+pub(crate) const ENERGY_RATIO: [f64; 3] = [1.0, 25.0, 1000.0];
 /// Area fractions of the matrix.
-pub const AREA_FRACTION: [f64; 3] = [0.01, 0.1, 0.4];
+pub(crate) const AREA_FRACTION: [f64; 3] = [0.01, 0.1, 0.4];
 /// Discs in every matrix case (the paper's 2N).
-pub const MATRIX_N: usize = 200;
+pub(crate) const MATRIX_N: usize = 200;
 /// Collision budget a disc in `repro stress`.
-pub const MATRIX_COLLISIONS_PER_DISC: u64 = 200;
+pub(crate) const MATRIX_COLLISIONS_PER_DISC: u64 = 200;
 /// Collision budget a disc in `cargo test`.
-pub const FAST_COLLISIONS_PER_DISC: u64 = 100;
+pub(crate) const FAST_COLLISIONS_PER_DISC: u64 = 100;
 /// Checks (invariants, balance, time) a case, at equal collision intervals.
-pub const CHECKS: u64 = 20;
+pub(crate) const CHECKS: u64 = 20;
 /// Largest chunk between two checks: the balance bound grows with the
 /// square of the chunk's events, so long runs check often.
-pub const MAX_CHUNK: u64 = 100_000;
+pub(crate) const MAX_CHUNK: u64 = 100_000;
 /// Restitution at or below which inelastic collapse is an acceptable end.
 /// Collapse needs a cluster in which the relative velocities die out faster
 /// than collisions spread them; for hard discs that takes eta well below
 /// 0.9 (McNamara and Young), so at eta >= 0.93 a collapse is a failure.
-pub const COLLAPSE_ETA: f64 = 0.8;
+pub(crate) const COLLAPSE_ETA: f64 = 0.8;
 /// The TC guard of the guarded reruns, in units of the engine's time scale
 /// d / v (v the largest initial speed): far below the mean free time of any
 /// case, far above the collapse threshold [`COLLAPSE_DT`].
-pub const TC_GUARD: f64 = 1e-6;
+pub(crate) const TC_GUARD: f64 = 1e-6;
 /// The paper's point `[eta, m_b/m_a, E_b/E_a, area fraction]` at E_b/E_a = 5.
 const PAPER_POINT: [f64; 4] = [
     paper::ETA,
@@ -141,7 +141,7 @@ impl Case {
 
     /// Whether an inelastic collapse is an acceptable end: eta at most
     /// [`COLLAPSE_ETA`] and no TC guard (the guard must hold it off).
-    pub fn collapse_acceptable(&self) -> bool {
+    pub(crate) fn collapse_acceptable(&self) -> bool {
         self.eta <= COLLAPSE_ETA && self.tc.is_none()
     }
 
@@ -203,7 +203,7 @@ impl Case {
 }
 
 /// The full product of the matrix, walls, `n` discs.
-pub fn full_product(n: usize, collisions_per_disc: u64) -> Vec<Case> {
+pub(crate) fn full_product(n: usize, collisions_per_disc: u64) -> Vec<Case> {
     let mut cases = Vec::new();
     for eta in ETA {
         for m in MASS_RATIO {
@@ -220,7 +220,7 @@ pub fn full_product(n: usize, collisions_per_disc: u64) -> Vec<Case> {
 /// The paper's point (eta = 0.93, m_b/m_a = 5; E_b/E_a = 25 and area
 /// fraction 0.1 are the matrix levels nearest the paper's), then every other
 /// level of each factor with the others held there.
-pub fn one_factor_at_a_time(n: usize, collisions_per_disc: u64) -> Vec<Case> {
+pub(crate) fn one_factor_at_a_time(n: usize, collisions_per_disc: u64) -> Vec<Case> {
     let base = [PAPER_POINT[0], PAPER_POINT[1], 25.0, 0.1];
     let levels: [&[f64]; 4] = [&ETA, &MASS_RATIO, &ENERGY_RATIO, &AREA_FRACTION];
     let mut cases = vec![Case::walls(n, base, collisions_per_disc)];
@@ -238,7 +238,7 @@ pub fn one_factor_at_a_time(n: usize, collisions_per_disc: u64) -> Vec<Case> {
 /// dense extreme corner (phi = 0.4, m_b/m_a = 50, E_b/E_a = 1000, eta = 0.99)
 /// at N = 2e5, and the dilute inelastic corner (phi = 0.01, eta = 0.5) at
 /// N = 2e4.
-pub fn large_n() -> Vec<Case> {
+pub(crate) fn large_n() -> Vec<Case> {
     vec![
         Case::walls(200_000, PAPER_POINT, 10),
         Case::walls(200_000, [0.99, 50.0, 1000.0, 0.4], 10),

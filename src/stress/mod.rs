@@ -19,7 +19,7 @@ use serde::Serialize;
 
 /// Base seed of every stress case; a case's stream is derived
 /// from its parameters, so it does not depend on the design that runs it.
-pub const SEED: u64 = 5;
+pub(crate) const SEED: u64 = 5;
 
 /// How a case ended.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,7 +27,7 @@ pub enum Outcome {
     /// Every check held.
     Pass,
     /// The engine stopped with an inelastic-collapse diagnostic where one is
-    /// an acceptable end (low eta; see [`edmd::Case::collapse_acceptable`]).
+    /// an acceptable end (low eta; see `edmd::Case::collapse_acceptable`).
     Collapse(String),
     /// A check failed, or the run ended in a way not acceptable for the case.
     Fail(String),
@@ -40,7 +40,7 @@ impl Outcome {
     }
 
     /// Short label for the table.
-    pub fn label(&self) -> &'static str {
+    pub(crate) fn label(&self) -> &'static str {
         match self {
             Self::Pass => "pass",
             Self::Collapse(_) => "collapse (diagnosed)",
@@ -68,7 +68,7 @@ pub struct Row {
 
 impl Row {
     /// Events per core-second, where the case has events.
-    pub fn events_per_second(&self) -> Option<f64> {
+    pub(crate) fn events_per_second(&self) -> Option<f64> {
         (self.events > 0 && self.seconds > 0.0).then(|| self.events as f64 / self.seconds)
     }
 

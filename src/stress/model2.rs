@@ -24,11 +24,11 @@ use crate::stats::RatioOfReplicaMeans;
 use std::time::Instant;
 
 /// q_avg of the cases (C = q_avg collisions and H = 2 heatings a step).
-pub const Q_AVG: [u64; 5] = [1, 10, 100, 1_000, 10_000];
+pub(crate) const Q_AVG: [u64; 5] = [1, 10, 100, 1_000, 10_000];
 /// Production heatings a particle in `repro stress`.
-pub const FULL_HEATINGS_PER_PARTICLE: f64 = 20.0;
+pub(crate) const FULL_HEATINGS_PER_PARTICLE: f64 = 20.0;
 /// Production heatings a particle in `cargo test`.
-pub const FAST_HEATINGS_PER_PARTICLE: f64 = 5.0;
+pub(crate) const FAST_HEATINGS_PER_PARTICLE: f64 = 5.0;
 /// Warm-up heatings a particle (memory of the start is lost after one).
 const WARMUP_HEATINGS_PER_PARTICLE: f64 = 2.0;
 /// Independent replicas a case.
@@ -52,7 +52,7 @@ pub struct Case {
     pub heatings_per_particle: f64,
 }
 
-/// Every q_avg of [`Q_AVG`] at the given length.
+/// Every q_avg of `Q_AVG` at the given length.
 pub fn cases(heatings_per_particle: f64) -> Vec<Case> {
     Q_AVG
         .iter()

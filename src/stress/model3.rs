@@ -33,7 +33,7 @@ const U: f64 = f64::EPSILON / 2.0;
 
 /// Mixtures `(eta, m_b/m_a, E_b/E_a)`: the paper's middle case, the
 /// matrix's near-elastic extreme corner, and the elastic (singular) limit.
-pub const MIXTURES: [(f64, f64, f64); 3] =
+pub(crate) const MIXTURES: [(f64, f64, f64); 3] =
     [(0.93, 5.0, 5.0), (0.99, 50.0, 1000.0), (1.0, 5.0, 5.0)];
 
 /// One model-3 case.
@@ -49,7 +49,7 @@ pub struct Case {
     pub f: f64,
 }
 
-/// Every mixture of [`MIXTURES`] at f = 1e-1, 1e-2, ..., 1e-12.
+/// Every mixture of `MIXTURES` at f = 1e-1, 1e-2, ..., 1e-12.
 pub fn cases() -> Vec<Case> {
     MIXTURES
         .iter()

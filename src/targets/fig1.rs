@@ -5,7 +5,7 @@
 use super::ratio_profiles::{ProfileBox, RatioProfiles};
 
 /// The 48 x 32 box.
-pub struct Box32;
+pub(crate) struct Box32;
 
 impl ProfileBox for Box32 {
     const ID: &'static str = "fig1";
@@ -14,4 +14,4 @@ impl ProfileBox for Box32 {
 }
 
 /// The figure.
-pub type Fig1 = RatioProfiles<Box32>;
+pub(crate) type Fig1 = RatioProfiles<Box32>;

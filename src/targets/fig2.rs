@@ -4,7 +4,7 @@
 use super::ratio_profiles::{ProfileBox, RatioProfiles};
 
 /// The 48 x 64 box.
-pub struct Box64;
+pub(crate) struct Box64;
 
 impl ProfileBox for Box64 {
     const ID: &'static str = "fig2";
@@ -13,4 +13,4 @@ impl ProfileBox for Box64 {
 }
 
 /// The figure.
-pub type Fig2 = RatioProfiles<Box64>;
+pub(crate) type Fig2 = RatioProfiles<Box64>;

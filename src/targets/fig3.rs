@@ -16,12 +16,12 @@ use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
 /// Fig. 3. A replica index stands for one run of every heating case.
-pub struct Fig3;
+pub(crate) struct Fig3;
 
 /// The sums of one run's [`QStats`] that the estimates need.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct QRecord {
+pub(crate) struct QRecord {
     all: [Vec<[f64; 2]>; 2],
     wall_to_wall: [Vec<[f64; 2]>; 2],
     l_hist: Vec<Vec<f64>>,
@@ -42,7 +42,7 @@ type Record = Vec<QRecord>;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scene {
+pub(crate) struct Scene {
     target: String,
     seed: u64,
     physics: Physics,

@@ -20,12 +20,12 @@ use std::ops::Range;
 /// Fig. 4. A replica index `r` stands for every model-2 run (size, case,
 /// point, `r`) and every model-3 Monte Carlo run (case, point, `r`): shards
 /// split the replica index, so each costs the same.
-pub struct Fig4;
+pub(crate) struct Fig4;
 
 /// The sufficient statistics of one replica index: mean energies `[a, b]`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Record {
+pub(crate) struct Record {
     /// Model 2, one entry per (size, case, point), in that nesting order.
     model2: Vec<[f64; 2]>,
     /// Model-3 Monte Carlo, one entry per (case, Monte Carlo point).
@@ -38,7 +38,7 @@ const MEAN_COS2_IMPACT: f64 = 2.0 / 3.0;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scene {
+pub(crate) struct Scene {
     target: String,
     seed: u64,
     physics: Physics,

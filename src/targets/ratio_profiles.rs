@@ -1,7 +1,7 @@
 //! The ratio-profile figures (Figs. 1 and 2): temperature-ratio and
 //! density-ratio profiles across the box from the event-driven engine
 //! (CONVENTIONS.md, "Profiles and binning", "Bulk and centre gamma"). One
-//! implementation serves both; a [`ProfileBox`] names the figure and its
+//! implementation serves both; a `ProfileBox` names the figure and its
 //! scene sets the box.
 
 use crate::models::edmd::WallKind;
@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 use std::marker::PhantomData;
 
 /// Names one ratio-profile figure.
-pub trait ProfileBox: Sync + 'static {
+pub(crate) trait ProfileBox: Sync + 'static {
     /// The target id.
     const ID: &'static str;
     /// One-line description.
@@ -31,11 +31,11 @@ pub trait ProfileBox: Sync + 'static {
 
 /// The ratio-profile figure of box `B`. A replica index stands for one run
 /// of every (wall form, heating case).
-pub struct RatioProfiles<B>(PhantomData<B>);
+pub(crate) struct RatioProfiles<B>(PhantomData<B>);
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scene {
+pub(crate) struct Scene {
     target: String,
     seed: u64,
     physics: Physics,
@@ -125,7 +125,7 @@ impl SceneFile for Scene {
 /// The sums of one run's profile that the estimates need (see [`ProfileSums`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ProfileRecord {
+pub(crate) struct ProfileRecord {
     count: [Vec<f64>; 2],
     energy: [Vec<f64>; 2],
     bulk: [[f64; 2]; 2],

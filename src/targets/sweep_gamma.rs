@@ -42,11 +42,11 @@ use anyhow::{Result, bail};
 use serde::{Deserialize, Serialize};
 
 /// The sweep target.
-pub struct SweepGamma;
+pub(crate) struct SweepGamma;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scene {
+pub(crate) struct Scene {
     target: String,
     seed: u64,
     physics: Physics,
@@ -178,7 +178,7 @@ struct Model2Run {
 /// One replica's results at one sweep point.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct PointRecord {
+pub(crate) struct PointRecord {
     /// Event-driven bulk sums `[count, energy]` per species ([`profile::ProfileSums::bulk`]).
     bulk: [[f64; 2]; 2],
     /// Event-driven bulk `[count, q]` per species ([`SnapshotProfile::bulk_q`]).

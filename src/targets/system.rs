@@ -16,12 +16,12 @@ use serde::{Deserialize, Serialize};
 
 /// The `system` target. A replica index stands for one run of every box;
 /// replica 0's configurations are the pictures.
-pub struct SystemPicture;
+pub(crate) struct SystemPicture;
 
 /// What one run of one box contributes.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct BoxRun {
+pub(crate) struct BoxRun {
     /// Heavy discs in the central half of the box.
     heavy_in_central_half: u64,
     /// Positions and species of every disc, kept for replica 0 only (the
@@ -34,7 +34,7 @@ type Record = Vec<BoxRun>;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scene {
+pub(crate) struct Scene {
     target: String,
     seed: u64,
     /// One heating case: `energy_ratios` must hold exactly one value.

@@ -20,7 +20,7 @@ use std::path::Path;
 use std::time::Instant;
 
 /// The error the cost of accuracy is quoted for.
-pub const SIGMA_TARGET: f64 = 0.001;
+pub(crate) const SIGMA_TARGET: f64 = 0.001;
 
 /// One run of one target at one length.
 #[derive(Clone, Debug, Serialize)]
@@ -50,13 +50,13 @@ pub struct Fit {
     pub ln_a_stderr: f64,
     /// The least-squares slope of log sigma against log t.
     pub slope: f64,
-    /// Core seconds to reach [`SIGMA_TARGET`]: (A / sigma)^2.
+    /// Core seconds to reach `SIGMA_TARGET`: (A / sigma)^2.
     pub seconds_to_target: f64,
 }
 
 /// `text` with every integer `quality.<quality>.sample_*` key multiplied by
 /// `factor`, and the profile's `replicas` set to `replicas`.
-pub fn scale_sampling(
+pub(crate) fn scale_sampling(
     text: &str,
     file: &Path,
     quality: Quality,

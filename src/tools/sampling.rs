@@ -108,7 +108,7 @@ pub struct Row {
 /// CPU time of the calling thread, in seconds (Linux: the scheduler's own
 /// count of the thread's run time, so other processes on a shared machine
 /// do not inflate it).
-pub fn thread_cpu_seconds() -> Result<f64> {
+pub(crate) fn thread_cpu_seconds() -> Result<f64> {
     const PATH: &str = "/proc/thread-self/schedstat";
     let text = std::fs::read_to_string(PATH)
         .with_context(|| format!("reading {PATH} (thread CPU time; Linux only)"))?;
@@ -161,7 +161,7 @@ fn linearised(bulk: &[[[f64; 2]; 2]]) -> Vec<f64> {
 /// (independent replicas of one process), from their autocovariances
 /// averaged over the series, with Sokal's automatic window: the smallest
 /// M with M >= `c` tau(M). `None` if the series are too short to find one.
-pub fn integrated_autocorrelation(series: &[Vec<f64>], c: f64) -> Option<(f64, f64, usize)> {
+pub(crate) fn integrated_autocorrelation(series: &[Vec<f64>], c: f64) -> Option<(f64, f64, usize)> {
     let n = series.iter().map(Vec::len).min()?;
     if n < 4 {
         return None;

@@ -4,7 +4,7 @@
 
 /// Cell grid over `[0, lx) x [0, lz)`.
 #[derive(Clone, Debug)]
-pub struct CellList {
+pub(crate) struct CellList {
     /// Cells along x.
     pub nx: usize,
     /// Cells along z.
@@ -35,13 +35,13 @@ struct Link {
 }
 
 /// An empty link.
-pub const NONE: u32 = u32::MAX;
+pub(crate) const NONE: u32 = u32::MAX;
 
 /// For each face a disc crosses (0 = -x, 1 = +x, 2 = -z, 3 = +z), the
 /// entries of the new cell's block (see [`CellList::block`]) that were not
 /// in the old cell's block: the far row or column. With at least 4 cells a
 /// periodic side (see [`CellList::new`]) they are always new cells.
-pub const FACE_ROW: [[usize; 3]; 4] = [[0, 3, 6], [2, 5, 8], [0, 1, 2], [6, 7, 8]];
+pub(crate) const FACE_ROW: [[usize; 3]; 4] = [[0, 3, 6], [2, 5, 8], [0, 1, 2], [6, 7, 8]];
 
 impl CellList {
     /// A grid of cells at least `diameter` wide, `min_width` wide where the
@@ -53,7 +53,7 @@ impl CellList {
     /// # Panics
     /// If a periodic direction is shorter than 4 diameters (scenes are
     /// validated against this before an engine is built).
-    pub fn new(
+    pub(crate) fn new(
         lx: f64,
         lz: f64,
         diameter: f64,
@@ -105,7 +105,7 @@ impl CellList {
     /// `(dz + 1) * 3 + (dx + 1)` (see [`FACE_ROW`]), periodic directions
     /// wrapped and cells of the empty extra row past a wall.
     #[inline]
-    pub fn block(&self, cx: usize, cz: usize) -> [u32; 9] {
+    pub(crate) fn block(&self, cx: usize, cz: usize) -> [u32; 9] {
         let (columns, rows) = self.around(cx, cz);
         std::array::from_fn(|k| (rows[k / 3] + columns[k % 3]) as u32)
     }
@@ -114,7 +114,7 @@ impl CellList {
     /// `face` into it: [`FACE_ROW`]`[face]` of [`CellList::block`], without
     /// computing the rest.
     #[inline]
-    pub fn new_row(&self, cx: usize, cz: usize, face: u8) -> [u32; 3] {
+    pub(crate) fn new_row(&self, cx: usize, cz: usize, face: u8) -> [u32; 3] {
         let (columns, rows) = self.around(cx, cz);
         FACE_ROW[face as usize & 3].map(|k| (rows[k / 3] + columns[k % 3]) as u32)
     }
@@ -148,7 +148,7 @@ impl CellList {
     /// is looked up, not matched: the face is a coin toss to the branch
     /// predictor, while wrapping is rare.
     #[inline]
-    pub fn across(&self, cx: usize, cz: usize, face: u8) -> Option<(usize, usize)> {
+    pub(crate) fn across(&self, cx: usize, cz: usize, face: u8) -> Option<(usize, usize)> {
         const STEP: [(isize, isize); 4] = [(-1, 0), (1, 0), (0, -1), (0, 1)];
         let (dx, dz) = STEP[face as usize & 3];
         let wrap = |c: isize, n: usize| -> usize {
@@ -169,7 +169,7 @@ impl CellList {
     }
 
     /// The cell coordinates containing point `r` (clamped into the grid).
-    pub fn coords_of(&self, r: [f64; 2]) -> (usize, usize) {
+    pub(crate) fn coords_of(&self, r: [f64; 2]) -> (usize, usize) {
         let cx = ((r[0] / self.wx).floor().max(0.0) as usize).min(self.nx - 1);
         let cz = ((r[1] / self.wz).floor().max(0.0) as usize).min(self.nz - 1);
         (cx, cz)
@@ -177,19 +177,19 @@ impl CellList {
 
     /// The cell coordinates of disc `i`.
     #[inline]
-    pub fn disc_coords(&self, i: usize) -> (usize, usize) {
+    pub(crate) fn disc_coords(&self, i: usize) -> (usize, usize) {
         let l = &self.links[i];
         (l.cx as usize, l.cz as usize)
     }
 
     /// Cell index of coordinates.
     #[inline]
-    pub fn index(&self, cx: usize, cz: usize) -> usize {
+    pub(crate) fn index(&self, cx: usize, cz: usize) -> usize {
         cz * self.nx + cx
     }
 
     /// Adds disc `i` to cell `(cx, cz)`.
-    pub fn insert(&mut self, i: usize, cx: usize, cz: usize) {
+    pub(crate) fn insert(&mut self, i: usize, cx: usize, cz: usize) {
         let c = self.index(cx, cz);
         let h = self.head[c];
         self.links[i] = Link {
@@ -205,7 +205,7 @@ impl CellList {
     }
 
     /// Removes disc `i` from its cell.
-    pub fn remove(&mut self, i: usize) {
+    pub(crate) fn remove(&mut self, i: usize) {
         let Link { next, prev, cx, cz } = self.links[i];
         if prev != NONE {
             self.links[prev as usize].next = next;
@@ -219,19 +219,19 @@ impl CellList {
     }
 
     /// Moves disc `i` to cell `(cx, cz)`.
-    pub fn relocate(&mut self, i: usize, cx: usize, cz: usize) {
+    pub(crate) fn relocate(&mut self, i: usize, cx: usize, cz: usize) {
         self.remove(i);
         self.insert(i, cx, cz);
     }
 
     /// Empties every cell.
-    pub fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         self.head.fill(NONE);
     }
 
     /// Calls `f` for every disc in cell `c`.
     #[inline]
-    pub fn for_each_in(&self, c: usize, mut f: impl FnMut(usize)) {
+    pub(crate) fn for_each_in(&self, c: usize, mut f: impl FnMut(usize)) {
         let mut k = self.head[c];
         while k != NONE {
             f(k as usize);

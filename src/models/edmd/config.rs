@@ -49,7 +49,7 @@ impl Config {
     }
 
     /// Area fraction `N pi d^2 / 4 / (Lx Lz)`.
-    pub fn area_fraction(&self) -> f64 {
+    pub(crate) fn area_fraction(&self) -> f64 {
         self.n_total() as f64 * std::f64::consts::PI * self.diameter.powi(2)
             / 4.0
             / (self.lx * self.lz)

@@ -24,8 +24,6 @@ pub struct EventCounts {
     /// Collisions found stale (the partner changed) when due: the disc
     /// predicted again.
     pub stale_events: u64,
-    /// Pair events found receding at their time (round-off), not collided.
-    pub receding_pairs: u64,
 }
 
 /// Why a run stopped early.
@@ -65,9 +63,9 @@ impl std::error::Error for EngineError {}
 
 /// Collisions of one disc closer in time than this (in units of d / v, with
 /// v the initial speed scale) count as rapid.
-pub const COLLAPSE_DT: f64 = 1e-10;
+pub(crate) const COLLAPSE_DT: f64 = 1e-10;
 /// This many consecutive rapid collisions of one disc are a collapse.
-pub const COLLAPSE_COUNT: u32 = 10_000;
+pub(crate) const COLLAPSE_COUNT: u32 = 10_000;
 /// Simulated time between time rebases (units of d / v).
 const REBASE_INTERVAL: f64 = 1000.0;
 
@@ -137,7 +135,7 @@ impl Edmd {
         &self.cfg
     }
 
-    /// The discs, each at its own local time (see [`Edmd::position`]).
+    /// The discs, each at its own local time (see `Edmd::position`).
     pub fn discs(&self) -> &[Disc] {
         &self.discs
     }
@@ -159,7 +157,7 @@ impl Edmd {
     }
 
     /// Position of disc `i` now, wrapped into the box in x.
-    pub fn position(&self, i: usize) -> [f64; 2] {
+    pub(crate) fn position(&self, i: usize) -> [f64; 2] {
         self.view().position(i)
     }
 
@@ -182,7 +180,7 @@ impl Edmd {
     /// The first disc whose current position lies outside the cell it is
     /// filed in (by more than `tol` diameters), if any: a broken cell list
     /// would hide partners from the prediction.
-    pub fn misfiled_disc(&self, tol: f64) -> Option<usize> {
+    pub(crate) fn misfiled_disc(&self, tol: f64) -> Option<usize> {
         let margin = tol * self.cfg.diameter;
         (0..self.discs.len()).find(|&i| {
             let r = self.discs[i].position_at(self.time);
@@ -442,7 +440,6 @@ impl Edmd {
         if rg >= 0.0 {
             // Receding after round-off: not a collision. Disc i predicts
             // again without j (pair_time would also call the pair receding).
-            self.counts.receding_pairs += 1;
             self.predict(i, Some(j));
             return Ok(());
         }

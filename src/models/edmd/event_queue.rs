@@ -9,7 +9,7 @@
 //! third of the pops were stale and the heap grew with the event rate. The
 //! tree's cost is fixed by N alone (`repro bench edmd`).
 //!
-//! The one module allowed `unsafe`: the tree walk of [`EventQueue::set`]
+//! The one module allowed `unsafe`: the tree walk of `EventQueue::set`
 //! reads nodes unchecked, since the bounds checks were a third of the
 //! engine's hottest loop (measured: ENGINEERING.md, "Engine speed").
 #![allow(unsafe_code)]
@@ -43,7 +43,7 @@ pub struct Event {
 
 impl Event {
     /// The empty slot: never earliest.
-    pub const NONE: Event = Event {
+    pub(crate) const NONE: Event = Event {
         t: f64::INFINITY,
         kind: Kind::None,
     };
@@ -68,7 +68,7 @@ fn node(t: f64, i: usize) -> Node {
 }
 
 /// One event slot per disc under a tournament tree.
-pub struct EventQueue {
+pub(crate) struct EventQueue {
     /// Leaves: a power of two at least the number of discs.
     leaves: usize,
     /// `nodes[1]` is the root; `nodes[leaves + i]` is disc `i`'s leaf.
@@ -78,7 +78,7 @@ pub struct EventQueue {
 
 impl EventQueue {
     /// A queue of `n` empty slots.
-    pub fn new(n: usize) -> Self {
+    pub(crate) fn new(n: usize) -> Self {
         // A node keeps the disc index in 32 bits and a pair event its partner.
         assert!(
             n < u32::MAX as usize,
@@ -99,7 +99,7 @@ impl EventQueue {
     /// # Panics
     /// If `i` is not a slot.
     #[inline]
-    pub fn set(&mut self, i: usize, e: Event) {
+    pub(crate) fn set(&mut self, i: usize, e: Event) {
         self.events[i] = e;
         let mut k = self.leaves + i;
         let nodes = &mut self.nodes[..2 * self.leaves];
@@ -136,29 +136,20 @@ impl EventQueue {
     /// go to the lower disc index, so the order of simultaneous events is
     /// deterministic.
     #[inline]
-    pub fn peek(&self) -> Option<(usize, Event)> {
+    pub(crate) fn peek(&self) -> Option<(usize, Event)> {
         let i = (self.nodes[1] as u32) as usize;
         let e = *self.events.get(i)?;
         (e.kind != Kind::None).then_some((i, e))
     }
 
     /// Disc `i`'s event.
-    pub fn get(&self, i: usize) -> Event {
+    #[cfg(test)]
+    fn get(&self, i: usize) -> Event {
         self.events[i]
     }
 
-    /// Number of slots (discs).
-    pub fn len(&self) -> usize {
-        self.events.len()
-    }
-
-    /// True when there are no slots.
-    pub fn is_empty(&self) -> bool {
-        self.events.is_empty()
-    }
-
     /// Empties every slot.
-    pub fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         let leaves = self.leaves;
         for i in 0..leaves {
             self.nodes[leaves + i] = node(f64::INFINITY, i);

@@ -9,7 +9,7 @@ use super::config::Boundary;
 use super::engine::Edmd;
 
 /// Overlap and wall tolerance, in diameters.
-pub const TOLERANCE: f64 = 1e-9;
+pub(crate) const TOLERANCE: f64 = 1e-9;
 
 /// A broken invariant.
 #[derive(Clone, Debug, PartialEq)]

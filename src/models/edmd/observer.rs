@@ -3,7 +3,7 @@
 //! [`Observer`] trait. Observers see events; they never drive the engine.
 //!
 //! Invariant: a [`View`] is taken at one instant of simulated time. Every
-//! disc it shows is at its own local time; [`View::position`] advances it to
+//! disc it shows is at its own local time; `View::position` advances it to
 //! the view's instant. At a sample every disc has been synchronised; at
 //! `before_velocity_change(i)` disc `i` is at the event.
 
@@ -38,7 +38,7 @@ impl<'a> View<'a> {
         self.cfg
     }
 
-    /// The discs, each at its own local time (see [`View::position`]).
+    /// The discs, each at its own local time (see `View::position`).
     #[inline]
     pub fn discs(&self) -> &'a [Disc] {
         self.discs
@@ -52,7 +52,7 @@ impl<'a> View<'a> {
 
     /// Position of disc `i` now, wrapped into the box in x.
     #[inline]
-    pub fn position(&self, i: usize) -> [f64; 2] {
+    pub(crate) fn position(&self, i: usize) -> [f64; 2] {
         let r = self.discs[i].position_at(self.local_time);
         [r[0].rem_euclid(self.cfg.lx), r[1]]
     }

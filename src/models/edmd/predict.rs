@@ -14,7 +14,7 @@
 /// whether a pair approaches or misses is a coin toss to the branch
 /// predictor.
 #[inline]
-pub fn pair_time(r: [f64; 2], v: [f64; 2], d: f64) -> f64 {
+pub(crate) fn pair_time(r: [f64; 2], v: [f64; 2], d: f64) -> f64 {
     let b = r[0] * v[0] + r[1] * v[1];
     let c = r[0] * r[0] + r[1] * r[1] - d * d;
     let vv = v[0] * v[0] + v[1] * v[1];
@@ -49,7 +49,7 @@ pub fn exit_time(x: f64, v: f64, face: f64) -> f64 {
 
 /// Minimum image of `dx` in a periodic length `l`.
 #[inline]
-pub fn minimum_image(dx: f64, l: f64) -> f64 {
+pub(crate) fn minimum_image(dx: f64, l: f64) -> f64 {
     dx - l * (dx / l).round()
 }
 

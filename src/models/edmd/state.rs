@@ -46,14 +46,14 @@ impl Disc {
 
     /// Position at time `t` (free flight from the local time).
     #[inline]
-    pub fn position_at(&self, t: f64) -> [f64; 2] {
+    pub(crate) fn position_at(&self, t: f64) -> [f64; 2] {
         let dt = t - self.t;
         [self.r[0] + self.v[0] * dt, self.r[1] + self.v[1] * dt]
     }
 
     /// Moves the disc to time `t`.
     #[inline]
-    pub fn advance(&mut self, t: f64) {
+    pub(crate) fn advance(&mut self, t: f64) {
         self.r = self.position_at(t);
         self.t = t;
     }

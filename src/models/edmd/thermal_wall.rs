@@ -28,7 +28,7 @@ impl WallKind {
 /// Draws a disc's velocity leaving `wall` (0: z = 0, moving up; 1: z = Lz,
 /// moving down), with per-component variance `s2 = 2 E_s / m_s` (the paper's
 /// `<v_x^2> = 2E/m`).
-pub fn draw(kind: WallKind, wall: u8, s2: f64, rng: &mut ReplicaRng) -> [f64; 2] {
+pub(crate) fn draw(kind: WallKind, wall: u8, s2: f64, rng: &mut ReplicaRng) -> [f64; 2] {
     let s = s2.sqrt();
     let vx = s * rng.sample::<f64, _>(StandardNormal);
     let vz = match kind {

@@ -25,7 +25,7 @@ pub struct ProfileSums {
 
 /// Mean kinetic energy of each species from `[count, energy]` sums per
 /// species (the `bulk` of a [`ProfileSums`]).
-pub fn mean_energies(sums: &[[f64; 2]; 2]) -> [f64; 2] {
+pub(crate) fn mean_energies(sums: &[[f64; 2]; 2]) -> [f64; 2] {
     [sums[0][1] / sums[0][0], sums[1][1] / sums[1][0]]
 }
 
@@ -46,7 +46,7 @@ impl ProfileSums {
     }
 
     /// Bin centres.
-    pub fn centres(&self) -> Vec<f64> {
+    pub(crate) fn centres(&self) -> Vec<f64> {
         let w = self.lz / self.bins() as f64;
         (0..self.bins()).map(|k| (k as f64 + 0.5) * w).collect()
     }
@@ -58,7 +58,7 @@ impl ProfileSums {
     /// bulk repeat with period Lz, so a flight through a periodic z boundary
     /// (unwrapped coordinates) is binned right; between walls discs stay
     /// d/2 inside and nothing wraps.
-    pub fn add_flight(&mut self, s: usize, z0: f64, z1: f64, dt: f64, e: f64) {
+    pub(crate) fn add_flight(&mut self, s: usize, z0: f64, z1: f64, dt: f64, e: f64) {
         let nb = self.bins();
         let w = self.lz / nb as f64;
         let (lo, hi) = if z0 <= z1 { (z0, z1) } else { (z1, z0) };
@@ -111,8 +111,6 @@ pub struct SnapshotProfile {
     /// of their collision counts q, `[count, q]` per species (discs yet to
     /// touch a wall have no q, as in [`super::QStats`]).
     pub bulk_q: [[f64; 2]; 2],
-    /// Samples taken.
-    pub samples: u64,
 }
 
 impl SnapshotProfile {
@@ -122,7 +120,6 @@ impl SnapshotProfile {
             interval,
             sums: ProfileSums::new(lz, bins),
             bulk_q: [[0.0; 2]; 2],
-            samples: 0,
         }
     }
 }
@@ -141,7 +138,6 @@ impl Observer for SnapshotProfile {
                 self.bulk_q[s][1] += f64::from(d.q);
             }
         }
-        self.samples += 1;
     }
 }
 

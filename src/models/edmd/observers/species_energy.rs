@@ -22,7 +22,7 @@ impl SpeciesEnergy {
 }
 
 /// Mean kinetic energy per disc of each species now.
-pub fn mean_energies(sim: &View<'_>) -> [f64; 2] {
+pub(crate) fn mean_energies(sim: &View<'_>) -> [f64; 2] {
     let mut e = [0.0; 2];
     let mut n = [0usize; 2];
     for (i, d) in sim.discs().iter().enumerate() {
