@@ -5,8 +5,8 @@
 //! A run is split in two so that replicas can be computed on many machines
 //! and merged: [`Figure::jobs`] lists the independent runs that one replica
 //! index stands for, `fan_out` runs them (in parallel, each with its own
-//! seed path) and [`Figure::record`] folds one replica's outcomes into a
-//! serialisable record of sufficient statistics ([`crate::pipeline::partial`]).
+//! seed path); one replica's outcomes, in job order, are its serialisable
+//! record of sufficient statistics (`pipeline::partial` writes them).
 //! [`Figure::finish`] aggregates the records of the complete replica set,
 //! in index order. A whole run is exactly `simulate(0..count)` then `finish`,
 //! so a merge of shards gives bit-identical numbers.
@@ -42,6 +42,26 @@ pub trait SceneFile: DeserializeOwned + Validate + Sync {
     fn replicas(&self, quality: Quality) -> u64;
 }
 
+/// Implements [`SceneFile`] for a scene struct with the shared fields
+/// `target: String`, `seed: u64` and `quality: ByQuality<L>`, where `L` has
+/// a `replicas: u64` field.
+macro_rules! scene_file {
+    ($scene:ty) => {
+        impl $crate::target::SceneFile for $scene {
+            fn target(&self) -> &str {
+                &self.target
+            }
+            fn seed(&self) -> u64 {
+                self.seed
+            }
+            fn replicas(&self, quality: $crate::scene::Quality) -> u64 {
+                self.quality.get(quality).replicas
+            }
+        }
+    };
+}
+pub(crate) use scene_file;
+
 /// A figure of the paper, or beyond it: scene, jobs, records, estimates.
 pub trait Figure: Sync + 'static {
     /// Id, also the scene and output file stem (`fig4`).
@@ -55,10 +75,10 @@ pub trait Figure: Sync + 'static {
     type Scene: SceneFile;
     /// One independent run of a replica index.
     type Job: Sync;
-    /// What one job returns.
-    type Outcome: Send;
-    /// One replica index's sufficient statistics (written to partial results).
-    type Record: Serialize + DeserializeOwned;
+    /// What one job returns: sufficient statistics, serialisable, since a
+    /// replica's record (written to partial results) is the list of its
+    /// jobs' outcomes.
+    type Outcome: Send + Serialize + DeserializeOwned;
 
     /// The jobs replica index `replica` stands for, in record order. Each
     /// job derives its own seed from the scene seed and its coordinates.
@@ -67,13 +87,12 @@ pub trait Figure: Sync + 'static {
     fn work(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> u64;
     /// Runs one job.
     fn run(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> Result<Self::Outcome>;
-    /// One replica's record from its jobs' outcomes (in [`Figure::jobs`] order).
-    fn record(scene: &Self::Scene, outcomes: Vec<Self::Outcome>) -> Self::Record;
-    /// The statistics and figure from the records of every replica, in index order.
+    /// The statistics and figure from the records of every replica, in
+    /// index order; a record is its replica's outcomes in [`Figure::jobs`] order.
     fn finish(
         scene: &Self::Scene,
         quality: Quality,
-        records: &[Self::Record],
+        records: &[Vec<Self::Outcome>],
     ) -> Result<(Vec<Statistic>, FigureData)>;
 }
 
@@ -333,18 +352,16 @@ impl<F: Figure> LoadedScene for Loaded<F> {
             progress,
         )?
         .into_iter()
-        .map(|outcomes| {
-            serde_json::to_value(F::record(scene, outcomes)).context("encoding a replica record")
-        })
+        .map(|outcomes| serde_json::to_value(outcomes).context("encoding a replica record"))
         .collect()
     }
 
     fn finish(&self, quality: Quality, records: &[Value]) -> Result<(Vec<Statistic>, FigureData)> {
-        let records: Vec<F::Record> = records
+        let records: Vec<Vec<F::Outcome>> = records
             .iter()
             .enumerate()
             .map(|(i, r)| {
-                F::Record::deserialize(r).with_context(|| {
+                Vec::<F::Outcome>::deserialize(r).with_context(|| {
                     format!("replica {i}: malformed record (a non-finite number reads as null)")
                 })
             })

@@ -11,7 +11,7 @@ use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Syst
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_positive};
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
-use crate::target::{Figure, SceneFile};
+use crate::target::{Figure, scene_file};
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
@@ -99,17 +99,7 @@ impl Validate for Scene {
     }
 }
 
-impl SceneFile for Scene {
-    fn target(&self) -> &str {
-        &self.target
-    }
-    fn seed(&self) -> u64 {
-        self.seed
-    }
-    fn replicas(&self, quality: Quality) -> u64 {
-        self.quality.get(quality).replicas
-    }
-}
+scene_file!(Scene);
 
 fn gamma_of(stats: &[&QRecord], pick: impl Fn(&QRecord) -> [[f64; 2]; 2]) -> Estimate {
     RatioOfReplicaMeans::gamma(stats.iter().map(|s| {
@@ -132,7 +122,6 @@ impl Figure for Fig3 {
     type Scene = Scene;
     type Job = Job;
     type Outcome = QRecord;
-    type Record = Record;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
         (0..scene.physics.energy_ratios.len())
@@ -168,10 +157,6 @@ impl Figure for Fig3 {
         );
         sim.run(Stop::Collisions(sample), &mut obs)?;
         Ok(obs.into())
-    }
-
-    fn record(_: &Scene, outcomes: Vec<QRecord>) -> Record {
-        outcomes
     }
 
     fn finish(

@@ -12,9 +12,9 @@ use crate::scene::{
 };
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
-use crate::target::{Figure, SceneFile};
+use crate::target::{Figure, scene_file};
 use anyhow::Result;
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use std::ops::Range;
 
 /// Fig. 4. A replica index `r` stands for every model-2 run (size, case,
@@ -22,15 +22,10 @@ use std::ops::Range;
 /// split the replica index, so each costs the same.
 pub(crate) struct Fig4;
 
-/// The sufficient statistics of one replica index: mean energies `[a, b]`.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct Record {
-    /// Model 2, one entry per (size, case, point), in that nesting order.
-    model2: Vec<[f64; 2]>,
-    /// Model-3 Monte Carlo, one entry per (case, Monte Carlo point).
-    monte_carlo: Vec<[f64; 2]>,
-}
+/// One replica index's record: the outcomes of its runs (mean energies
+/// `[a, b]`), the model-2 runs first, one per (size, case, point) in that
+/// nesting order, then one per model-3 Monte Carlo (case, point).
+type Record = Vec<[f64; 2]>;
 
 /// Mean of cos^2 of the impact angle for b ~ U(-1, 1): the factor between
 /// q_avg and the effective collision number in the large-N closure.
@@ -44,7 +39,7 @@ pub(crate) struct Scene {
     physics: Physics,
     model2: Model2,
     model3: Model3,
-    quality: ByQuality<RunLengths>,
+    quality: ByQuality<Fig4RunLengths>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -82,7 +77,7 @@ struct Model3 {
 /// Run lengths of one quality.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RunLengths {
+struct Fig4RunLengths {
     replicas: u64,
     /// Warm-up, in heatings per particle (the relaxation time is about one).
     warmup_heatings: f64,
@@ -146,17 +141,7 @@ impl Validate for Scene {
     }
 }
 
-impl SceneFile for Scene {
-    fn target(&self) -> &str {
-        &self.target
-    }
-    fn seed(&self) -> u64 {
-        self.seed
-    }
-    fn replicas(&self, quality: Quality) -> u64 {
-        self.quality.get(quality).replicas
-    }
-}
+scene_file!(Scene);
 
 impl Scene {
     fn model2(&self, ratio: f64, n_total: u64, q: f64) -> RandomCollisionModel {
@@ -218,7 +203,7 @@ impl Job {
         )
     }
 
-    fn steps(&self, scene: &Scene, s: &RunLengths) -> (u64, u64) {
+    fn steps(&self, scene: &Scene, s: &Fig4RunLengths) -> (u64, u64) {
         let m = self.model(scene);
         let events = s
             .sample_heating_events
@@ -227,7 +212,7 @@ impl Job {
         (m.steps_for(s.warmup_heatings), m.steps_for(per_particle))
     }
 
-    fn collisions(&self, scene: &Scene, s: &RunLengths) -> u64 {
+    fn collisions(&self, scene: &Scene, s: &Fig4RunLengths) -> u64 {
         let (w, n) = self.steps(scene, s);
         (w + n) * self.model(scene).collisions_per_step
     }
@@ -308,7 +293,6 @@ impl Figure for Fig4 {
     type Job = Run;
     /// Mean energies `[a, b]`.
     type Outcome = [f64; 2];
-    type Record = Record;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Run> {
         let mc = (0..scene.physics.energy_ratios.len()).flat_map(|case| {
@@ -367,15 +351,6 @@ impl Figure for Fig4 {
         })
     }
 
-    fn record(scene: &Scene, mut outcomes: Vec<[f64; 2]>) -> Record {
-        let model2 = 2 * scene.physics.energy_ratios.len() * scene.model2.q_avg.len();
-        let monte_carlo = outcomes.split_off(model2);
-        Record {
-            model2: outcomes,
-            monte_carlo,
-        }
-    }
-
     fn finish(
         scene: &Scene,
         _: Quality,
@@ -389,9 +364,10 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
     let qs = &scene.model2.q_avg;
     let n_mc_points = scene.model3.monte_carlo_q_avg.len();
+    let n_model2 = scene.sizes().len() * ratios.len() * qs.len();
     let gamma2 = |size: usize, case: usize, point: usize| {
         let at = (size * ratios.len() + case) * qs.len() + point;
-        RatioOfReplicaMeans::gamma(records.iter().map(|r| r.model2[at]))
+        RatioOfReplicaMeans::gamma(records.iter().map(|r| r[at]))
     };
 
     let mut stats = Vec::new();
@@ -451,10 +427,10 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             ));
         }
         for (k, &q) in scene.model3.monte_carlo_q_avg.iter().enumerate() {
-            let at = c * n_mc_points + k;
+            let at = n_model2 + c * n_mc_points + k;
             stats.push(Statistic::new(
                 format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                RatioOfReplicaMeans::gamma(records.iter().map(|rec| rec.monte_carlo[at])),
+                RatioOfReplicaMeans::gamma(records.iter().map(|rec| rec[at])),
             ));
         }
     }

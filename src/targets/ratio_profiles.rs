@@ -16,7 +16,7 @@ use crate::scene::{
 };
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
-use crate::target::{Figure, SceneFile};
+use crate::target::{Figure, scene_file};
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 use std::marker::PhantomData;
@@ -110,17 +110,7 @@ impl Validate for Scene {
     }
 }
 
-impl SceneFile for Scene {
-    fn target(&self) -> &str {
-        &self.target
-    }
-    fn seed(&self) -> u64 {
-        self.seed
-    }
-    fn replicas(&self, quality: Quality) -> u64 {
-        self.quality.get(quality).replicas
-    }
-}
+scene_file!(Scene);
 
 /// The sums of one run's profile that the estimates need (see [`ProfileSums`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -213,7 +203,6 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
     type Scene = Scene;
     type Job = Job;
     type Outcome = ProfileRecord;
-    type Record = Record;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
         let cases = scene.physics.energy_ratios.len();
@@ -254,10 +243,6 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
             scene.profile.bins as usize,
         )?;
         Ok(sums.into())
-    }
-
-    fn record(_: &Scene, outcomes: Vec<ProfileRecord>) -> Record {
-        outcomes
     }
 
     fn finish(

@@ -37,7 +37,7 @@ use crate::scene::{
 };
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
-use crate::target::{Figure, SceneFile};
+use crate::target::{Figure, scene_file};
 use anyhow::{Result, bail};
 use serde::{Deserialize, Serialize};
 
@@ -112,17 +112,7 @@ impl Validate for Scene {
     }
 }
 
-impl SceneFile for Scene {
-    fn target(&self) -> &str {
-        &self.target
-    }
-    fn seed(&self) -> u64 {
-        self.seed
-    }
-    fn replicas(&self, quality: Quality) -> u64 {
-        self.quality.get(quality).replicas
-    }
-}
+scene_file!(Scene);
 
 impl Scene {
     fn points(&self) -> Vec<SweepPoint> {
@@ -234,7 +224,6 @@ impl Figure for SweepGamma {
     type Scene = Scene;
     type Job = Job;
     type Outcome = PointRecord;
-    type Record = Record;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
         (0..scene.points().len())
@@ -289,10 +278,6 @@ impl Figure for SweepGamma {
             bulk_q: snapshots.bulk_q,
             model2,
         })
-    }
-
-    fn record(_: &Scene, outcomes: Vec<PointRecord>) -> Record {
-        outcomes
     }
 
     fn finish(

@@ -10,7 +10,7 @@ use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Syst
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
 use crate::seeds;
 use crate::stats::MeanOfReplicas;
-use crate::target::{Figure, SceneFile};
+use crate::target::{Figure, scene_file};
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
@@ -66,17 +66,7 @@ impl Validate for Scene {
     }
 }
 
-impl SceneFile for Scene {
-    fn target(&self) -> &str {
-        &self.target
-    }
-    fn seed(&self) -> u64 {
-        self.seed
-    }
-    fn replicas(&self, quality: Quality) -> u64 {
-        self.quality.get(quality).replicas
-    }
-}
+scene_file!(Scene);
 
 /// One run: box `bx` of replica `replica`.
 pub struct Job {
@@ -92,7 +82,6 @@ impl Figure for SystemPicture {
     type Scene = Scene;
     type Job = Job;
     type Outcome = BoxRun;
-    type Record = Record;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
         (0..scene.boxes.len())
@@ -128,10 +117,6 @@ impl Figure for SystemPicture {
                 .count() as u64,
             picture: (job.replica == 0).then_some(discs),
         })
-    }
-
-    fn record(_: &Scene, outcomes: Vec<BoxRun>) -> Record {
-        outcomes
     }
 
     fn finish(
