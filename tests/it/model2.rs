@@ -68,7 +68,7 @@ fn large_n_agrees_with_the_closure() {
 #[test]
 fn two_hundred_particles_drift_below_the_closure_at_large_q() {
     // Collisions conserve momentum, so the centre-of-mass energy is not
-    // dissipated: at large q_avg gamma falls toward m_a/m_b (CONVENTIONS.md, "Model 3: stochastic model").
+    // dissipated: at large q_avg gamma falls toward m_a/m_b (CONVENTIONS.md, "Model 2 sampling phase and the one-step recursion").
     let e = gamma(200, 25.0, 300, 20_000.0, 7);
     let exact = closure(25.0, 300.0);
     assert!(

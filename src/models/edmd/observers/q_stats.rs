@@ -1,5 +1,5 @@
 //! Statistics conditioned on the collision count q since the last wall hit
-//! (CONVENTIONS.md, "gamma(q) and the wall-to-wall subset", "P(l | q range").
+//! (CONVENTIONS.md, "gamma(q) and the wall-to-wall subset", "P(l | q range)").
 
 use crate::models::edmd::observer::{Observer, View, WallHit};
 
