@@ -30,9 +30,9 @@ profile:
 quality:
   quick:
     replicas: 4
-    warmup_collisions_per_disc: 50
+    warmup_collisions_per_disc_per_lz2: 0.05
     sample_collisions_per_disc: 300
   paper:
     replicas: 16
-    warmup_collisions_per_disc: 100
+    warmup_collisions_per_disc_per_lz2: 0.1
     sample_collisions_per_disc: 3000

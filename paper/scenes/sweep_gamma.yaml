@@ -34,6 +34,9 @@ system:
   cell_size: 1.0
 wall: gaussian
 sample_interval: 1.0
+# z-bins of one diameter; the bulk gamma is the mean of gamma(z) over the
+# bins of the central half, as in Figs. 1-2.
+bins: 32
 # Model 2 runs on as many particles as the box (2N = 200), uniform pairs.
 model2:
   # H; q_avg = 2C/H. Small H keeps the mean q at model 2's sampling times
@@ -47,13 +50,13 @@ model2:
 quality:
   quick:
     replicas: 4
-    warmup_collisions_per_disc: 200
+    warmup_collisions_per_disc_per_lz2: 0.2
     sample_collisions_per_disc: 300
     model2_warmup_heatings: 3
-    model2_sample_heatings: 100
+    sample_model2_heatings: 100
   paper:
     replicas: 16
-    warmup_collisions_per_disc: 300
+    warmup_collisions_per_disc_per_lz2: 0.3
     sample_collisions_per_disc: 3000
     model2_warmup_heatings: 5
-    model2_sample_heatings: 400
+    sample_model2_heatings: 400

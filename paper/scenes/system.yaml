@@ -17,9 +17,9 @@ boxes:
 quality:
   quick:
     replicas: 4
-    warmup_collisions_per_disc: 50
+    warmup_collisions_per_disc_per_lz2: 0.05
     sample_collisions_per_disc: 50
   paper:
     replicas: 16
-    warmup_collisions_per_disc: 200
+    warmup_collisions_per_disc_per_lz2: 0.2
     sample_collisions_per_disc: 100

@@ -187,7 +187,7 @@ fn accuracy(root: &Path, a: &AccuracyArgs) -> Result<()> {
     let pb = progress_bar("accuracy");
     let m = accuracy::measure(root, &targets, a.doublings, a.replicas, &pb)?;
     pb.finish_and_clear();
-    let fits = accuracy::fit(&m);
+    let fits = accuracy::fit(&m, a.replicas);
     accuracy::write(&a.out.resolve(root), &m, &fits, a.doublings, a.replicas)?;
     if a.json {
         println!("{}", serde_json::to_string(&fits)?);

@@ -11,7 +11,7 @@ use super::{
 };
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{ProfileSums, SnapshotProfile, TimeAverageProfile};
-use crate::models::edmd::{Boundary, Config, Edmd, EngineError, WallKind, init};
+use crate::models::edmd::{Boundary, Config, Edmd, EngineError, Observer, WallKind, init};
 use crate::seeds;
 use anyhow::Result;
 use serde::Deserialize;
@@ -95,13 +95,20 @@ impl System {
 }
 
 /// Run lengths of an event-driven quality (`quality.<name>`).
+///
+/// The warm-up scales with the square of the box height: a disturbance
+/// relaxes across the box by diffusion, in a number of collisions per disc
+/// that grows as (Lz / mean free path)^2, and at a fixed area fraction the
+/// mean free path is fixed. Its key is the number of collisions per disc
+/// per (Lz/d)^2; that it suffices is measured by the stationarity check of
+/// every event-driven target (CONVENTIONS.md, "Sampling").
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RunLengths {
     /// Independent replicas.
     pub replicas: u64,
-    /// Warm-up, in collisions per disc, discarded.
-    pub warmup_collisions_per_disc: f64,
+    /// Warm-up, discarded: collisions per disc per (Lz/d)^2.
+    pub warmup_collisions_per_disc_per_lz2: f64,
     /// Sampled collisions per disc.
     pub sample_collisions_per_disc: f64,
 }
@@ -111,8 +118,8 @@ impl RunLengths {
     pub(crate) fn validate(&self, at: &str) -> Result<(), FieldError> {
         check_at_least(&format!("{at}.replicas"), self.replicas, 2)?;
         check_non_negative(
-            &format!("{at}.warmup_collisions_per_disc"),
-            self.warmup_collisions_per_disc,
+            &format!("{at}.warmup_collisions_per_disc_per_lz2"),
+            self.warmup_collisions_per_disc_per_lz2,
         )?;
         check_positive(
             &format!("{at}.sample_collisions_per_disc"),
@@ -125,11 +132,12 @@ impl RunLengths {
         lengths.validate(|at, q| q.validate(at))
     }
 
-    /// Warm-up and sampled collisions of a run of `n_total` discs.
-    pub(crate) fn collisions(&self, n_total: f64) -> (u64, u64) {
+    /// Warm-up and sampled collisions of a run in box `system`.
+    pub(crate) fn collisions(&self, system: &System) -> (u64, u64) {
+        let per_disc = |c: f64| (c * system.n_total() / 2.0).ceil() as u64;
         (
-            (self.warmup_collisions_per_disc * n_total / 2.0).ceil() as u64,
-            (self.sample_collisions_per_disc * n_total / 2.0).ceil() as u64,
+            per_disc(self.warmup_collisions_per_disc_per_lz2 * system.lz * system.lz),
+            per_disc(self.sample_collisions_per_disc),
         )
     }
 }
@@ -158,15 +166,26 @@ pub enum Sampling {
 impl Sampling {
     /// Runs `sim` until `stop`, profiling in `bins` z-bins this way.
     pub fn run(self, sim: &mut Edmd, stop: Stop, bins: usize) -> Result<ProfileSums, EngineError> {
+        self.run_with(sim, stop, bins, &mut ())
+    }
+
+    /// [`Sampling::run`] with `other` observing the same run.
+    pub fn run_with(
+        self,
+        sim: &mut Edmd,
+        stop: Stop,
+        bins: usize,
+        other: &mut impl Observer,
+    ) -> Result<ProfileSums, EngineError> {
         match self {
             Self::Snapshots(interval) => {
                 let mut p = SnapshotProfile::new(sim.config().lz, bins, interval);
-                sim.run(stop, &mut p)?;
+                sim.run(stop, &mut (&mut p, other))?;
                 Ok(p.sums)
             }
             Self::TimeAverage => {
                 let mut p = TimeAverageProfile::new(&sim.view(), bins);
-                sim.run(stop, &mut p)?;
+                sim.run(stop, &mut (&mut p, other))?;
                 Ok(p.sums)
             }
         }

@@ -17,6 +17,18 @@ impl Estimate {
         Self { value, stderr: 0.0 }
     }
 
+    /// The stationarity check of a statistic: its estimates from the first
+    /// (`self`) and the second half of every replica's sampling window, as
+    /// the normal score `(second - first) / sqrt(se_1^2 + se_2^2)`. The
+    /// halves of one replica are positively correlated, so the score is
+    /// conservative. A z has unit standard deviation, its stated error.
+    pub fn stationarity_z(self, second: Estimate) -> Estimate {
+        Estimate {
+            value: (second.value - self.value) / self.stderr.hypot(second.stderr),
+            stderr: 1.0,
+        }
+    }
+
     /// `self - other` for independent estimates (errors add in quadrature).
     pub fn minus(self, other: Estimate) -> Estimate {
         Estimate {
@@ -131,6 +143,63 @@ impl RatioOfReplicaMeans {
     }
 }
 
+/// The mean over `K` cells (z-bins, say) of each cell's ratio of pooled
+/// means, `(1/K) sum_k sum_r x_rk / sum_r y_rk`, over replicas `r` of equal
+/// weight: the average of a plotted ratio profile over a region.
+///
+/// The standard error is the delta-method error from the replica residuals
+/// `u_r = (1/K) sum_k (x_rk - R_k y_rk) / ybar_k`; with one cell it is
+/// [`RatioOfReplicaMeans`]'s.
+#[derive(Clone, Debug, Default)]
+pub struct MeanOfRatios {
+    replicas: Vec<Vec<(f64, f64)>>,
+}
+
+impl MeanOfRatios {
+    /// An empty estimator.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds one replica's (numerator, denominator) of every cell, the same
+    /// cells in the same order for every replica.
+    pub fn push(&mut self, cells: Vec<(f64, f64)>) {
+        self.replicas.push(cells);
+    }
+
+    /// The mean ratio and its standard error. Sums run in replica order.
+    pub fn estimate(&self) -> Estimate {
+        let n = self.replicas.len();
+        let k = self.replicas.first().map_or(0, Vec::len);
+        assert!(
+            self.replicas.iter().all(|r| r.len() == k),
+            "every replica needs the same cells"
+        );
+        let sum = |c: usize, pick: fn(&(f64, f64)) -> f64| -> f64 {
+            self.replicas.iter().map(|r| pick(&r[c])).sum()
+        };
+        let ratio: Vec<f64> = (0..k).map(|c| sum(c, |p| p.0) / sum(c, |p| p.1)).collect();
+        let ybar: Vec<f64> = (0..k).map(|c| sum(c, |p| p.1) / n as f64).collect();
+        let value = ratio.iter().sum::<f64>() / k as f64;
+        let ss: f64 = self
+            .replicas
+            .iter()
+            .map(|r| {
+                let u: f64 = (0..k)
+                    .map(|c| (r[c].0 - ratio[c] * r[c].1) / ybar[c])
+                    .sum::<f64>()
+                    / k as f64;
+                u * u
+            })
+            .sum();
+        let nf = n as f64;
+        Estimate {
+            value,
+            stderr: (ss / (nf * (nf - 1.0))).sqrt(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -145,6 +214,36 @@ mod tests {
         assert_eq!(e.value, 2.5);
         // sample variance 5/3, stderr sqrt(5/12)
         assert!((e.stderr - (5.0f64 / 12.0).sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn mean_of_ratios_of_one_cell_is_the_ratio_of_means() {
+        let pairs = [(1.0, 2.0), (2.5, 2.0), (1.7, 3.1), (0.9, 1.4)];
+        let mut m = MeanOfRatios::new();
+        for &p in &pairs {
+            m.push(vec![p]);
+        }
+        let (a, b) = (m.estimate(), RatioOfReplicaMeans::of(pairs));
+        assert!((a.value - b.value).abs() < 1e-15);
+        assert!((a.stderr - b.stderr).abs() < 1e-15);
+    }
+
+    #[test]
+    fn mean_of_ratios_weighs_cells_equally_not_by_their_denominators() {
+        // Cell 0: ratio 1 with large denominators; cell 1: ratio 3, small.
+        let mut m = MeanOfRatios::new();
+        for r in 0..4 {
+            let e = 0.01 * r as f64;
+            m.push(vec![(100.0 + e, 100.0), (3.0 + e, 1.0)]);
+        }
+        let e = m.estimate();
+        assert!(
+            (e.value - (1.0 + 3.0 + 0.015 + 0.0015) / 2.0).abs() < 1e-3,
+            "{e:?}"
+        );
+        // The pooled ratio would be (400 + 12) / 404, near 1.02.
+        let pooled = RatioOfReplicaMeans::of((0..4).map(|_| (103.0, 101.0)));
+        assert!(pooled.value < 1.1);
     }
 
     #[test]

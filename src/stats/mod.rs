@@ -9,5 +9,5 @@
 pub mod estimate;
 pub mod tolerance;
 
-pub use estimate::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
+pub use estimate::{Estimate, MeanOfRatios, MeanOfReplicas, RatioOfReplicaMeans};
 pub use tolerance::{Comparison, compare, compare_replicas};

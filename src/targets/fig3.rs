@@ -3,9 +3,10 @@
 //! distribution of the distance l from the last wall for ranges of q
 //! (CONVENTIONS.md, "gamma(q) and the wall-to-wall subset", "P(l | q range)").
 
+use super::common::{WallRecord, wall_statistics};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
-use crate::models::edmd::observers::QStats;
+use crate::models::edmd::observers::{QStats, WallEmissions};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_positive};
@@ -38,7 +39,40 @@ impl From<QStats> for QRecord {
 }
 
 /// One replica index's record: the sums of each heating case.
-type Record = Vec<QRecord>;
+impl QRecord {
+    /// The sums of two runs (two halves of one window, say).
+    fn plus(&self, other: &QRecord) -> QRecord {
+        let add = |a: &[Vec<[f64; 2]>; 2], b: &[Vec<[f64; 2]>; 2]| {
+            [0, 1].map(|s| {
+                a[s].iter()
+                    .zip(&b[s])
+                    .map(|(x, y)| [x[0] + y[0], x[1] + y[1]])
+                    .collect()
+            })
+        };
+        QRecord {
+            all: add(&self.all, &other.all),
+            wall_to_wall: add(&self.wall_to_wall, &other.wall_to_wall),
+            l_hist: self
+                .l_hist
+                .iter()
+                .zip(&other.l_hist)
+                .map(|(a, b)| a.iter().zip(b).map(|(x, y)| x + y).collect())
+                .collect(),
+        }
+    }
+}
+
+/// One run of one heating case: its sums in each half of the sampling
+/// window, and what the walls emitted over the whole window.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fig3Run {
+    halves: [QRecord; 2],
+    walls: WallRecord,
+}
+
+type Record = Vec<Fig3Run>;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -121,7 +155,7 @@ impl Figure for Fig3 {
     const WORK_PER_SECOND: f64 = NOMINAL_COLLISIONS_PER_SECOND;
     type Scene = Scene;
     type Job = Job;
-    type Outcome = QRecord;
+    type Outcome = Fig3Run;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
         (0..scene.physics.energy_ratios.len())
@@ -130,33 +164,39 @@ impl Figure for Fig3 {
     }
 
     fn work(scene: &Scene, quality: Quality, _: &Job) -> u64 {
-        let (warm, sample) = scene
-            .quality
-            .get(quality)
-            .collisions(scene.system.n_total());
+        let (warm, sample) = scene.quality.get(quality).collisions(&scene.system);
         warm + sample
     }
 
-    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<QRecord> {
-        let (warm, sample) = scene
-            .quality
-            .get(quality)
-            .collisions(scene.system.n_total());
+    /// The sampling window runs in two halves, each with its own sums (the
+    /// stationarity check); the walls are watched over the whole window.
+    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<Fig3Run> {
+        let (warm, sample) = scene.quality.get(quality).collisions(&scene.system);
         let ratio = scene.physics.energy_ratios[job.case];
         let cfg = scene.system.config(&scene.physics, scene.wall, ratio);
         let path = [job.case as u64, job.replica];
         let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
         let q = &scene.q;
-        let mut obs = QStats::new(
-            cfg.n_total(),
-            q.q_max,
-            q.p_l_q_bounds.clone(),
-            q.l_bin,
-            cfg.lz,
-            scene.sample_interval,
-        );
-        sim.run(Stop::Collisions(sample), &mut obs)?;
-        Ok(obs.into())
+        let start = sim.time();
+        let mut walls = WallEmissions::default();
+        let mut half = |n: u64| -> Result<QRecord> {
+            let mut obs = QStats::new(
+                cfg.n_total(),
+                q.q_max,
+                q.p_l_q_bounds.clone(),
+                q.l_bin,
+                cfg.lz,
+                scene.sample_interval,
+            );
+            sim.run(Stop::Collisions(n), &mut (&mut obs, &mut walls))?;
+            Ok(obs.into())
+        };
+        let first = half(sample / 2)?;
+        let second = half(sample - sample / 2)?;
+        Ok(Fig3Run {
+            halves: [first, second],
+            walls: WallRecord::new(walls, sim.time() - start),
+        })
     }
 
     fn finish(
@@ -168,11 +208,34 @@ impl Figure for Fig3 {
     }
 }
 
+/// gamma pooled over `lo <= q <= hi` of the sums `pick` of every replica.
+fn plateau_of(
+    runs: &[&QRecord],
+    lo: usize,
+    hi: usize,
+    pick: fn(&QRecord) -> &[Vec<[f64; 2]>; 2],
+) -> Estimate {
+    gamma_of(runs, |s| {
+        [
+            QStats::pooled(pick(s), 0, lo, hi),
+            QStats::pooled(pick(s), 1, lo, hi),
+        ]
+    })
+}
+
 fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
     let q = &scene.q;
+    let whole: Vec<Vec<QRecord>> = records
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|run| run.halves[0].plus(&run.halves[1]))
+                .collect()
+        })
+        .collect();
     let cases: Vec<Vec<&QRecord>> = (0..ratios.len())
-        .map(|c| records.iter().map(|r| &r[c]).collect())
+        .map(|c| whole.iter().map(|r| &r[c]).collect())
         .collect();
     let case = |c: usize| cases[c].as_slice();
     let [lo, hi] = q.plateau;
@@ -181,18 +244,8 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let mut gamma_series = Vec::new();
     for (c, &r) in ratios.iter().enumerate() {
         let runs = case(c);
-        let plateau = gamma_of(runs, |s| {
-            [
-                QStats::pooled(&s.all, 0, lo, hi),
-                QStats::pooled(&s.all, 1, lo, hi),
-            ]
-        });
-        let plateau_w2w = gamma_of(runs, |s| {
-            [
-                QStats::pooled(&s.wall_to_wall, 0, lo, hi),
-                QStats::pooled(&s.wall_to_wall, 1, lo, hi),
-            ]
-        });
+        let plateau = plateau_of(runs, lo, hi, |s| &s.all);
+        let plateau_w2w = plateau_of(runs, lo, hi, |s| &s.wall_to_wall);
         // Paired difference: both come from the same replicas.
         let mut diff = MeanOfReplicas::new();
         for &s in runs {
@@ -220,6 +273,41 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             ));
         }
         stats.push(Statistic::new(format!("plateau_gamma.{tag}"), plateau).headline());
+        let halves: [Vec<&QRecord>; 2] =
+            [0, 1].map(|h| records.iter().map(|r| &r[c].halves[h]).collect());
+        for (name, pick) in [
+            (
+                "plateau_gamma",
+                (|s| &s.all) as fn(&QRecord) -> &[Vec<[f64; 2]>; 2],
+            ),
+            ("plateau_gamma_wall_to_wall", |s| &s.wall_to_wall),
+        ] {
+            let [first, second] = [0, 1].map(|h| plateau_of(&halves[h], lo, hi, pick));
+            stats.push(Statistic::new(
+                format!("stationarity_z.{name}.{tag}"),
+                first.stationarity_z(second),
+            ));
+        }
+        // gamma of the discs that have not collided since their last wall
+        // hit. Where E_b/E_a = m_b/m_a both species leave the walls with the
+        // same velocity law, and a flight's length does not depend on the
+        // mass, so gamma(q = 0) is m_a/m_b exactly.
+        let q0 = gamma_of(runs, |s| [s.all[0][0], s.all[1][0]]);
+        stats.push(Statistic::new(format!("gamma_q0.{tag}"), q0).headline());
+        let [ma, mb] = [scene.physics.mass_a, scene.physics.mass_b];
+        if r * scene.physics.energy_a / mb == scene.physics.energy_a / ma {
+            stats.push(Statistic::new(
+                format!("gamma_q0_exact.{tag}"),
+                Estimate::exact(ma / mb),
+            ));
+        }
+        let walls: Vec<&WallRecord> = records.iter().map(|rec| &rec[c].walls).collect();
+        stats.extend(wall_statistics(
+            &walls,
+            scene.wall,
+            scene.physics.mixture(r).energy,
+            &tag,
+        ));
         stats.push(
             Statistic::new(format!("plateau_gamma_wall_to_wall.{tag}"), plateau_w2w).headline(),
         );
@@ -236,14 +324,24 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
                     let sums = if subset { &s.wall_to_wall } else { &s.all };
                     [sums[0][k], sums[1][k]]
                 });
-                if g.value.is_finite() && g.stderr.is_finite() {
-                    stats.push(Statistic::new(format!("gamma_q.{name}.{tag}.q_{k}"), g));
-                    points.push(Point {
-                        x: k as f64,
-                        y: g.value,
-                        y_err: g.stderr,
-                    });
+                if !(g.value.is_finite() && g.stderr.is_finite()) {
+                    continue;
                 }
+                // The last bin pools every q >= q_max: a statistic, not a
+                // point at q = q_max.
+                if k == q.q_max {
+                    stats.push(Statistic::new(
+                        format!("gamma_q.{name}.{tag}.q_{k}_plus"),
+                        g,
+                    ));
+                    continue;
+                }
+                stats.push(Statistic::new(format!("gamma_q.{name}.{tag}.q_{k}"), g));
+                points.push(Point {
+                    x: k as f64,
+                    y: g.value,
+                    y_err: g.stderr,
+                });
             }
             gamma_series.push(Series {
                 name: format!("gamma_q_{name}"),
@@ -283,10 +381,11 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             mean_l.push(m / t);
         }
         let (q0, q1) = (q.p_l_q_bounds[k], q.p_l_q_bounds[k + 1]);
-        let label = if k + 2 == q.p_l_q_bounds.len() && q1 as usize > 100 * q.q_max {
-            format!("q ≥ {q0}")
+        let open_ended = k + 2 == q.p_l_q_bounds.len() && q1 as usize > 100 * q.q_max;
+        let (label, range) = if open_ended {
+            (format!("q ≥ {q0}"), format!("q_{q0}_plus"))
         } else {
-            format!("{q0} ≤ q < {q1}")
+            (format!("{q0} ≤ q < {q1}"), format!("q_{q0}_{q1}"))
         };
         stats.push(Statistic::new(
             format!(
@@ -297,20 +396,34 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             ),
             mean_l.estimate(),
         ));
+        // A disc's centre is at least d/2 from either wall, so bins wholly
+        // outside [d/2, Lz - d/2] are empty by construction: not drawn.
+        let half = 0.5;
         let points: Vec<Point> = (0..nb)
+            .filter(|&b| {
+                let (l0, l1) = (b as f64 * q.l_bin, (b + 1) as f64 * q.l_bin);
+                l1 > half && l0 < scene.system.lz - half
+            })
             .map(|b| {
+                // The density in bin b: a ratio of replica means (counts in
+                // the bin over the replica's total times the bin width).
+                let p = RatioOfReplicaMeans::of(case(lc).iter().map(|s| {
+                    let t: f64 = s.l_hist[k].iter().sum();
+                    (s.l_hist[k][b], t * q.l_bin)
+                }));
                 let c: f64 = case(lc).iter().map(|s| s.l_hist[k][b]).sum();
                 let y = c / (total * q.l_bin);
-                l_top = l_top.max(y);
+                debug_assert!((y - p.value).abs() <= 1e-12 * y.abs().max(1.0));
+                l_top = l_top.max(y + p.stderr);
                 Point {
                     x: (b as f64 + 0.5) * q.l_bin,
                     y,
-                    y_err: 0.0,
+                    y_err: p.stderr,
                 }
             })
             .collect();
         l_series.push(Series {
-            name: "p_l".into(),
+            name: format!("p_l.{range}"),
             label: Some(label),
             e_ratio: q.l_ratio,
             color: k,

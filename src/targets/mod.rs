@@ -9,6 +9,7 @@
 
 use crate::target::Target;
 
+mod common;
 pub mod fig1;
 pub mod fig2;
 pub mod fig3;

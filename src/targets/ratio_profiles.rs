@@ -4,9 +4,10 @@
 //! implementation serves both; a `ProfileBox` names the figure and its
 //! scene sets the box.
 
+use super::common::{WallRecord, wall_statistics};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
-use crate::models::edmd::observers::{ProfileSums, profile};
+use crate::models::edmd::observers::{ProfileSums, WallEmissions, profile};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{
     NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System, warmed_up,
@@ -121,6 +122,29 @@ pub(crate) struct ProfileRecord {
     bulk: [[f64; 2]; 2],
 }
 
+impl ProfileRecord {
+    /// The sums of two runs (two halves of one window, say).
+    fn plus(&self, other: &ProfileRecord) -> ProfileRecord {
+        let add = |a: &[Vec<f64>; 2], b: &[Vec<f64>; 2]| {
+            [0, 1].map(|s| a[s].iter().zip(&b[s]).map(|(x, y)| x + y).collect())
+        };
+        ProfileRecord {
+            count: add(&self.count, &other.count),
+            energy: add(&self.energy, &other.energy),
+            bulk: [0, 1].map(|s| [0, 1].map(|k| self.bulk[s][k] + other.bulk[s][k])),
+        }
+    }
+}
+
+/// One run of one (wall, case): its profile in each half of the sampling
+/// window, and what the walls emitted over the whole window.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProfileRun {
+    halves: [ProfileRecord; 2],
+    walls: WallRecord,
+}
+
 impl From<ProfileSums> for ProfileRecord {
     fn from(p: ProfileSums) -> Self {
         Self {
@@ -133,13 +157,20 @@ impl From<ProfileSums> for ProfileRecord {
 
 /// One replica index's record: the sums of each (wall, case), in that
 /// nesting order.
-type Record = Vec<ProfileRecord>;
+type Record = Vec<ProfileRun>;
 
 /// Per-bin and pooled estimates of one (wall, ratio) case.
 pub(crate) struct CaseEstimates {
     pub(crate) gamma: Vec<Estimate>,
     pub(crate) density_ratio: Vec<Estimate>,
+    /// The mean of gamma(z) over the bins of the central half.
     pub(crate) bulk_gamma: Estimate,
+    /// The mean of gamma(z) over the bins within `CENTRE_HALF_WIDTH` of
+    /// the mid-plane.
+    pub(crate) centre_gamma: Estimate,
+    /// The pooled central-half ratio: each species' mean energy over every
+    /// disc found in the central half (weighted by its own density).
+    pub(crate) pooled_central_gamma: Estimate,
     wall_gamma: Estimate,
     wall_density_ratio: Estimate,
     centre_density_ratio: Estimate,
@@ -165,27 +196,32 @@ fn count(p: &ProfileRecord, s: usize, ks: &[usize]) -> f64 {
 
 /// The estimates of one case from its replicas' sums (also used by `repro
 /// bench sampling`, so that it measures the figures' own estimators).
-pub(crate) fn case_of(profiles: &[&ProfileRecord]) -> CaseEstimates {
+pub(crate) fn case_of(profiles: &[&ProfileRecord], lz: f64) -> CaseEstimates {
     let bins = profiles[0].count[0].len();
     let gamma_in =
         |ks: &[usize]| ratio_over(profiles, |p| (mean_energy(p, 0, ks), mean_energy(p, 1, ks)));
     let density_in = |ks: &[usize]| ratio_over(profiles, |p| (count(p, 0, ks), count(p, 1, ks)));
     let walls = [0, bins - 1];
     let centre = [bins / 2 - 1, bins / 2];
+    let mean_of_gamma =
+        |ks: &[usize]| profile::mean_gamma(profiles.iter().map(|p| (&p.count, &p.energy)), ks);
     CaseEstimates {
         gamma: (0..bins).map(|k| gamma_in(&[k])).collect(),
         density_ratio: (0..bins).map(|k| density_in(&[k])).collect(),
-        bulk_gamma: bulk_gamma(profiles.iter().map(|p| &p.bulk)),
+        bulk_gamma: mean_of_gamma(&profile::central_half_bins(lz, bins)),
+        centre_gamma: mean_of_gamma(&profile::centre_bins(lz, bins, profile::CENTRE_HALF_WIDTH)),
+        pooled_central_gamma: pooled_central_gamma(profiles.iter().map(|p| &p.bulk)),
         wall_gamma: gamma_in(&walls),
         wall_density_ratio: density_in(&walls),
         centre_density_ratio: density_in(&centre),
     }
 }
 
-/// The bulk gamma from each replica's pooled bulk sums `[count, energy]`
-/// per species (CONVENTIONS.md, "Bulk and centre gamma"): a ratio of the
-/// replicas' mean energies of a and b pooled over the central half.
-fn bulk_gamma<'a>(replicas: impl Iterator<Item = &'a [[f64; 2]; 2]>) -> Estimate {
+/// The pooled central-half ratio from each replica's pooled bulk sums
+/// `[count, energy]` per species (CONVENTIONS.md, "Bulk and centre gamma"):
+/// a ratio of the replicas' mean energies of a and b pooled over the
+/// central half. Not the bulk gamma where density and temperature vary.
+fn pooled_central_gamma<'a>(replicas: impl Iterator<Item = &'a [[f64; 2]; 2]>) -> Estimate {
     RatioOfReplicaMeans::gamma(replicas.map(profile::mean_energies))
 }
 
@@ -202,7 +238,7 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
     const WORK_PER_SECOND: f64 = NOMINAL_COLLISIONS_PER_SECOND;
     type Scene = Scene;
     type Job = Job;
-    type Outcome = ProfileRecord;
+    type Outcome = ProfileRun;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Job> {
         let cases = scene.physics.energy_ratios.len();
@@ -218,18 +254,15 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
     }
 
     fn work(scene: &Scene, quality: Quality, _: &Job) -> u64 {
-        let (warm, sample) = scene
-            .quality
-            .get(quality)
-            .collisions(scene.system.n_total());
+        let (warm, sample) = scene.quality.get(quality).collisions(&scene.system);
         warm + sample
     }
 
-    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<ProfileRecord> {
-        let (warm, sample) = scene
-            .quality
-            .get(quality)
-            .collisions(scene.system.n_total());
+    /// The sampling window is run in two halves, each profiled on its own
+    /// (their comparison is the stationarity check); the walls are watched
+    /// over the whole window.
+    fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<ProfileRun> {
+        let (warm, sample) = scene.quality.get(quality).collisions(&scene.system);
         let cfg = scene.system.config(
             &scene.physics,
             scene.walls[job.wall],
@@ -237,12 +270,26 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
         );
         let path = [job.wall as u64, job.case as u64, job.replica];
         let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
-        let sums = scene.profile.sampling().run(
-            &mut sim,
-            Stop::Collisions(sample),
-            scene.profile.bins as usize,
-        )?;
-        Ok(sums.into())
+        let start = sim.time();
+        let mut walls = WallEmissions::default();
+        let first = sample / 2;
+        let halves = [first, sample - first].map(|n| {
+            scene
+                .profile
+                .sampling()
+                .run_with(
+                    &mut sim,
+                    Stop::Collisions(n),
+                    scene.profile.bins as usize,
+                    &mut walls,
+                )
+                .map(ProfileRecord::from)
+        });
+        let [a, b] = halves;
+        Ok(ProfileRun {
+            halves: [a?, b?],
+            walls: WallRecord::new(walls, sim.time() - start),
+        })
     }
 
     fn finish(
@@ -256,15 +303,21 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
 
 fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
-    let mut cases = Vec::new();
-    for w in 0..scene.walls.len() {
-        for c in 0..ratios.len() {
-            let runs: Vec<&ProfileRecord> =
-                records.iter().map(|r| &r[w * ratios.len() + c]).collect();
-            cases.push(case_of(&runs));
+    let lz = scene.system.lz;
+    let at = |w: usize, c: usize| w * ratios.len() + c;
+    let estimates = |pick: &dyn Fn(&ProfileRun) -> ProfileRecord| -> Vec<CaseEstimates> {
+        let mut cases = Vec::new();
+        for w in 0..scene.walls.len() {
+            for c in 0..ratios.len() {
+                let runs: Vec<ProfileRecord> = records.iter().map(|r| pick(&r[at(w, c)])).collect();
+                cases.push(case_of(&runs.iter().collect::<Vec<_>>(), lz));
+            }
         }
-    }
-    let case = |w: usize, c: usize| &cases[w * ratios.len() + c];
+        cases
+    };
+    let cases = estimates(&|r| r.halves[0].plus(&r.halves[1]));
+    let halves = [0, 1].map(|h| estimates(&|r: &ProfileRun| r.halves[h].clone()));
+    let case = |w: usize, c: usize| &cases[at(w, c)];
     let mut stats = Vec::new();
     for (w, &wall) in scene.walls.iter().enumerate() {
         let wn = wall.name();
@@ -272,6 +325,34 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
             let k = case(w, c);
             let tag = format!("{wn}.ratio_{r}");
             stats.push(Statistic::new(format!("bulk_gamma.{tag}"), k.bulk_gamma).headline());
+            stats.push(Statistic::new(format!("centre_gamma.{tag}"), k.centre_gamma).headline());
+            stats.push(Statistic::new(
+                format!("pooled_central_gamma.{tag}"),
+                k.pooled_central_gamma,
+            ));
+            let [h1, h2] = [&halves[0][at(w, c)], &halves[1][at(w, c)]];
+            for (name, first, second) in [
+                ("bulk_gamma", h1.bulk_gamma, h2.bulk_gamma),
+                ("centre_gamma", h1.centre_gamma, h2.centre_gamma),
+                ("wall_gamma", h1.wall_gamma, h2.wall_gamma),
+                (
+                    "centre_density_ratio",
+                    h1.centre_density_ratio,
+                    h2.centre_density_ratio,
+                ),
+            ] {
+                stats.push(Statistic::new(
+                    format!("stationarity_z.{name}.{tag}"),
+                    first.stationarity_z(second),
+                ));
+            }
+            let runs: Vec<&WallRecord> = records.iter().map(|rec| &rec[at(w, c)].walls).collect();
+            stats.extend(wall_statistics(
+                &runs,
+                wall,
+                scene.physics.mixture(r).energy,
+                &tag,
+            ));
             stats.push(Statistic::new(format!("wall_gamma.{tag}"), k.wall_gamma).headline());
             stats.push(Statistic::new(
                 format!("wall_density_ratio.{tag}"),

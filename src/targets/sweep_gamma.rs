@@ -55,6 +55,9 @@ pub(crate) struct Scene {
     wall: WallKind,
     /// Time between the event-driven snapshots.
     sample_interval: f64,
+    /// z-bins of the event-driven profile (the bulk gamma is the mean of
+    /// gamma(z) over the bins of the central half).
+    bins: u64,
     model2: Model2,
     quality: ByQuality<SweepRunLengths>,
 }
@@ -71,12 +74,12 @@ struct Model2 {
 #[serde(deny_unknown_fields)]
 struct SweepRunLengths {
     replicas: u64,
-    warmup_collisions_per_disc: f64,
+    warmup_collisions_per_disc_per_lz2: f64,
     sample_collisions_per_disc: f64,
     /// Model-2 warm-up, in heatings per particle.
     model2_warmup_heatings: f64,
     /// Model-2 sampled heatings per particle, each of the two runs.
-    model2_sample_heatings: f64,
+    sample_model2_heatings: f64,
 }
 
 impl SweepRunLengths {
@@ -84,7 +87,7 @@ impl SweepRunLengths {
     fn edmd(&self) -> RunLengths {
         RunLengths {
             replicas: self.replicas,
-            warmup_collisions_per_disc: self.warmup_collisions_per_disc,
+            warmup_collisions_per_disc_per_lz2: self.warmup_collisions_per_disc_per_lz2,
             sample_collisions_per_disc: self.sample_collisions_per_disc,
         }
     }
@@ -97,6 +100,7 @@ impl Validate for Scene {
             self.system.validate(&p.physics)?;
         }
         check_positive("sample_interval", self.sample_interval)?;
+        check_at_least("bins", self.bins, 4)?;
         check_at_least("model2.heatings_per_step", self.model2.heatings_per_step, 1)?;
         self.quality.validate(|at, q| {
             q.edmd().validate(at)?;
@@ -105,8 +109,8 @@ impl Validate for Scene {
                 q.model2_warmup_heatings,
             )?;
             check_positive(
-                &format!("{at}.model2_sample_heatings"),
-                q.model2_sample_heatings,
+                &format!("{at}.sample_model2_heatings"),
+                q.sample_model2_heatings,
             )
         })
     }
@@ -169,12 +173,23 @@ struct Model2Run {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct PointRecord {
+    /// Event-driven per-bin `count` and `energy` sums per species, of the
+    /// first and the second half of the sampling window.
+    halves: [Halves; 2],
     /// Event-driven bulk sums `[count, energy]` per species ([`profile::ProfileSums::bulk`]).
     bulk: [[f64; 2]; 2],
     /// Event-driven bulk `[count, q]` per species ([`SnapshotProfile::bulk_q`]).
     bulk_q: [[f64; 2]; 2],
     /// Model 2 at the two whole collision numbers a step around the bulk q.
     model2: [Model2Run; 2],
+}
+
+/// Per-bin sums of one half of a sampling window.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Halves {
+    count: [Vec<f64>; 2],
+    energy: [Vec<f64>; 2],
 }
 
 /// The bulk mean q from `[count, q]` sums per species: of species `s`, or
@@ -232,27 +247,31 @@ impl Figure for SweepGamma {
     }
 
     fn work(scene: &Scene, quality: Quality, _: &Job) -> u64 {
-        let (warm, sample) = scene
-            .quality
-            .get(quality)
-            .edmd()
-            .collisions(scene.system.n_total());
+        let (warm, sample) = scene.quality.get(quality).edmd().collisions(&scene.system);
         warm + sample
     }
 
     fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<PointRecord> {
         let set = scene.quality.get(quality);
-        let (warm, sample) = set.edmd().collisions(scene.system.n_total());
+        let (warm, sample) = set.edmd().collisions(&scene.system);
         let (p, r) = (job.point, job.replica);
         let point = &scene.points()[p];
         let cfg = scene
             .system
             .config(&point.physics, scene.wall, point.ratio());
         let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &[0, p as u64, r]), warm)?;
-        // One bin: only the bulk sums are used.
-        let mut snapshots = SnapshotProfile::new(cfg.lz, 1, scene.sample_interval);
-        sim.run(Stop::Collisions(sample), &mut snapshots)?;
-        let q = mean_q(&snapshots.bulk_q, None);
+        let first = sample / 2;
+        let mut half = |n: u64| -> Result<SnapshotProfile> {
+            let mut snapshots =
+                SnapshotProfile::new(cfg.lz, scene.bins as usize, scene.sample_interval);
+            sim.run(Stop::Collisions(n), &mut snapshots)?;
+            Ok(snapshots)
+        };
+        let h1 = half(first)?;
+        let h2 = half(sample - first)?;
+        let bulk = [0, 1].map(|s| [0, 1].map(|k| h1.sums.bulk[s][k] + h2.sums.bulk[s][k]));
+        let bulk_q = [0, 1].map(|s| [0, 1].map(|k| h1.bulk_q[s][k] + h2.bulk_q[s][k]));
+        let q = mean_q(&bulk_q, None);
         if !q.is_finite() {
             bail!(
                 "no disc in the bulk had touched a wall at point {p} of replica {r}; \
@@ -265,7 +284,7 @@ impl Figure for SweepGamma {
             let mut rng = seeds::rng(scene.seed, &[1, p as u64, r, k as u64]);
             let out = m.run(
                 m.steps_for(set.model2_warmup_heatings),
-                m.steps_for(set.model2_sample_heatings),
+                m.steps_for(set.sample_model2_heatings),
                 &mut rng,
             );
             Model2Run {
@@ -274,8 +293,12 @@ impl Figure for SweepGamma {
             }
         });
         Ok(PointRecord {
-            bulk: snapshots.sums.bulk,
-            bulk_q: snapshots.bulk_q,
+            halves: [h1, h2].map(|h| Halves {
+                count: h.sums.count,
+                energy: h.sums.energy,
+            }),
+            bulk,
+            bulk_q,
             model2,
         })
     }
@@ -293,7 +316,14 @@ impl Figure for SweepGamma {
 struct PointEstimates {
     q: Estimate,
     q_species: [Estimate; 2],
+    /// The bulk gamma: the mean of gamma(z) over the central half.
     edmd: Estimate,
+    /// The mean of gamma(z) within 2 d of the mid-plane.
+    edmd_centre: Estimate,
+    /// The pooled central-half ratio (not the bulk gamma).
+    edmd_pooled: Estimate,
+    /// The stationarity z of the bulk gamma (first against second half).
+    edmd_stationarity: Estimate,
     model2: Estimate,
     model3: Estimate,
     model3_limit: f64,
@@ -309,10 +339,39 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
     };
     let m3 = scene.model3(point);
     let e0 = point.physics.mixture(point.ratio()).energy;
+    let (lz, bins) = (scene.system.lz, scene.bins as usize);
+    let half = |h: usize| -> Vec<Halves> { runs.iter().map(|r| r.halves[h].clone()).collect() };
+    let whole: Vec<Halves> = runs
+        .iter()
+        .map(|r| {
+            let [a, b] = &r.halves;
+            let add = |x: &[Vec<f64>; 2], y: &[Vec<f64>; 2]| {
+                [0, 1].map(|s| x[s].iter().zip(&y[s]).map(|(p, q)| p + q).collect())
+            };
+            Halves {
+                count: add(&a.count, &b.count),
+                energy: add(&a.energy, &b.energy),
+            }
+        })
+        .collect();
+    let bulk = |hs: &[Halves]| {
+        profile::mean_gamma(
+            hs.iter().map(|h| (&h.count, &h.energy)),
+            &profile::central_half_bins(lz, bins),
+        )
+    };
     PointEstimates {
         q: mean_of(&|r| r.mean_q(None)),
         q_species: [0, 1].map(|s| mean_of(&|r| r.mean_q(Some(s)))),
-        edmd: RatioOfReplicaMeans::gamma(runs.iter().map(|r| profile::mean_energies(&r.bulk))),
+        edmd: bulk(&whole),
+        edmd_centre: profile::mean_gamma(
+            whole.iter().map(|h| (&h.count, &h.energy)),
+            &profile::centre_bins(lz, bins, profile::CENTRE_HALF_WIDTH),
+        ),
+        edmd_pooled: RatioOfReplicaMeans::gamma(
+            runs.iter().map(|r| profile::mean_energies(&r.bulk)),
+        ),
+        edmd_stationarity: bulk(&half(0)).stationarity_z(bulk(&half(1))),
         model2: RatioOfReplicaMeans::gamma(
             runs.iter()
                 .map(|r| r.model2_at_q(scene.model2.heatings_per_step)),
@@ -346,6 +405,18 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
         for (model, g) in [("edmd", e.edmd), ("model2", e.model2), ("model3", e.model3)] {
             stats.push(Statistic::new(format!("gamma.{model}.{tag}"), g).headline());
         }
+        stats.push(Statistic::new(
+            format!("centre_gamma.edmd.{tag}"),
+            e.edmd_centre,
+        ));
+        stats.push(Statistic::new(
+            format!("pooled_central_gamma.edmd.{tag}"),
+            e.edmd_pooled,
+        ));
+        stats.push(Statistic::new(
+            format!("stationarity_z.gamma.edmd.{tag}"),
+            e.edmd_stationarity,
+        ));
         stats.push(Statistic::new(
             format!("gamma_limit.model3.{tag}"),
             Estimate::exact(e.model3_limit),

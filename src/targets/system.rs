@@ -4,7 +4,8 @@
 //! paper). Its statistic is the segregation it shows: the share of heavy
 //! discs in the central half of the box, over independent replicas.
 
-use crate::models::edmd::WallKind;
+use crate::models::edmd::engine::Stop;
+use crate::models::edmd::{Edmd, WallKind};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
@@ -24,6 +25,9 @@ pub(crate) struct SystemPicture;
 pub(crate) struct BoxRun {
     /// Heavy discs in the central half of the box.
     heavy_in_central_half: u64,
+    /// The same at the end of the warm-up: the stationarity check compares
+    /// the two.
+    heavy_after_warmup: u64,
     /// Positions and species of every disc, kept for replica 0 only (the
     /// picture drawn).
     picture: Option<Vec<([f64; 2], u8)>>,
@@ -90,12 +94,10 @@ impl Figure for SystemPicture {
     }
 
     /// The picture is the configuration after the warm-up and the "sample"
-    /// collisions of the quality.
+    /// collisions of the quality; the stationarity check compares the
+    /// heavy share at the two ends of the sample collisions.
     fn work(scene: &Scene, quality: Quality, job: &Job) -> u64 {
-        let (w, s) = scene
-            .quality
-            .get(quality)
-            .collisions(scene.boxes[job.bx].n_total());
+        let (w, s) = scene.quality.get(quality).collisions(&scene.boxes[job.bx]);
         w + s
     }
 
@@ -103,18 +105,23 @@ impl Figure for SystemPicture {
         let bx = &scene.boxes[job.bx];
         let cfg = bx.config(&scene.physics, scene.wall, scene.physics.energy_ratios[0]);
         let path = [job.bx as u64, job.replica];
-        let warm = Self::work(scene, quality, job);
+        let (warm, more) = scene.quality.get(quality).collisions(bx);
         let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
+        let central = |z: f64| (0.25 * bx.lz..=0.75 * bx.lz).contains(&z);
+        let heavy = |sim: &Edmd| {
+            (0..sim.discs().len())
+                .filter(|&i| sim.discs()[i].species == 1 && central(sim.position(i)[1]))
+                .count() as u64
+        };
+        let heavy_after_warmup = heavy(&sim);
+        sim.run(Stop::Collisions(more), &mut ())?;
         sim.synchronise();
         let discs: Vec<([f64; 2], u8)> = (0..sim.discs().len())
             .map(|i| (sim.position(i), sim.discs()[i].species))
             .collect();
-        let central = |z: f64| (0.25 * bx.lz..=0.75 * bx.lz).contains(&z);
         Ok(BoxRun {
-            heavy_in_central_half: discs
-                .iter()
-                .filter(|(p, s)| *s == 1 && central(p[1]))
-                .count() as u64,
+            heavy_in_central_half: heavy(&sim),
+            heavy_after_warmup,
             picture: (job.replica == 0).then_some(discs),
         })
     }
@@ -133,22 +140,24 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
     let mut stats = Vec::new();
     let mut panels = Vec::new();
     for (b, bx) in scene.boxes.iter().enumerate() {
-        let mut share = MeanOfReplicas::new();
-        for r in records {
-            share.push(r[b].heavy_in_central_half as f64 / bx.n_per_species as f64);
-        }
+        let share_of = |pick: fn(&BoxRun) -> u64| {
+            let mut share = MeanOfReplicas::new();
+            for r in records {
+                share.push(pick(&r[b]) as f64 / bx.n_per_species as f64);
+            }
+            share.estimate()
+        };
+        let share = share_of(|r| r.heavy_in_central_half);
         let picture = records[0][b]
             .picture
             .as_deref()
             .ok_or_else(|| anyhow::anyhow!("replica 0 of box {b} carries no picture"))?;
         let tag = format!("{}x{}", bx.lx, bx.lz);
-        stats.push(
-            Statistic::new(
-                format!("heavy_share_in_central_half.{tag}"),
-                share.estimate(),
-            )
-            .headline(),
-        );
+        stats.push(Statistic::new(format!("heavy_share_in_central_half.{tag}"), share).headline());
+        stats.push(Statistic::new(
+            format!("stationarity_z.heavy_share_in_central_half.{tag}"),
+            share_of(|r| r.heavy_after_warmup).stationarity_z(share),
+        ));
         let mut series = Vec::new();
         for (s, name) in [(0u8, "a (light)"), (1, "b (heavy, m_b = 5 m_a)")] {
             series.push(Series {

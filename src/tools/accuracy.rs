@@ -50,6 +50,15 @@ pub struct Fit {
     pub ln_a_stderr: f64,
     /// The least-squares slope of log sigma against log t.
     pub slope: f64,
+    /// Its standard error, from the noise of a measured sigma:
+    /// sd(ln sigma) = 1 / sqrt(2 (replicas - 1)) for replicas of Gaussian
+    /// spread, divided by sqrt(sum (ln t - mean)^2).
+    pub slope_stderr: f64,
+    /// Whether the slope is within 3 standard errors of -1/2: if not, the
+    /// error does not fall as 1/sqrt(time) over these lengths (warm-up
+    /// bias, correlated replicas, or a statistic dominated by rare events),
+    /// and A does not predict the cost of a smaller error.
+    pub slope_consistent: bool,
     /// Core seconds to reach `SIGMA_TARGET`: (A / sigma)^2.
     pub seconds_to_target: f64,
 }
@@ -130,7 +139,8 @@ pub fn measure(
 }
 
 /// Fits every statistic's measurements (in the order first measured).
-pub fn fit(measurements: &[Measurement]) -> Vec<Fit> {
+pub fn fit(measurements: &[Measurement], replicas: u64) -> Vec<Fit> {
+    let sd_ln_sigma = 1.0 / (2.0 * (replicas as f64 - 1.0)).sqrt();
     let mut keys: Vec<(&str, &str)> = Vec::new();
     for m in measurements {
         let key = (m.target.as_str(), m.statistic.as_str());
@@ -160,12 +170,16 @@ pub fn fit(measurements: &[Measurement]) -> Vec<Fit> {
                 .map(|(lt, ls)| (ls + 0.5 * lt - ln_a).powi(2))
                 .sum::<f64>()
                 / (n - 1.0).max(1.0);
+            let slope = if sxx > 0.0 { sxy / sxx } else { f64::NAN };
+            let slope_stderr = sd_ln_sigma / sxx.sqrt();
             Fit {
                 target: target.into(),
                 statistic: statistic.into(),
                 a,
                 ln_a_stderr: (scatter / n).sqrt(),
-                slope: if sxx > 0.0 { sxy / sxx } else { f64::NAN },
+                slope,
+                slope_stderr,
+                slope_consistent: (slope + 0.5).abs() <= 3.0 * slope_stderr,
                 seconds_to_target: (a / SIGMA_TARGET).powi(2),
             }
         })
@@ -249,17 +263,21 @@ pub fn markdown(fits: &[Fit], doublings: u32, replicas: u64) -> String {
         "Quick profile with its `sample_*` lengths times 1 to {}, {replicas} replicas, one \
          thread (`repro bench accuracy`). A is fitted with the slope fixed at -1/2; its \
          error is from the scatter about the fit, and the cost's relative error is twice \
-         that.\n\n\
-         | target | statistic | free slope | A (core s^1/2) | core s to sigma = {SIGMA_TARGET} |\n\
-         |---|---|---|---|---|\n",
+         that. The free slope's error is from the noise of a measured sigma, \
+         1/sqrt(2 (replicas - 1)) in ln sigma; a slope more than 3 errors from -1/2 is \
+         flagged: there A does not predict the cost of a smaller error.\n\n\
+         | target | statistic | free slope | consistent with -1/2 | A (core s^1/2) | core s to sigma = {SIGMA_TARGET} |\n\
+         |---|---|---|---|---|---|\n",
         1u64 << doublings
     );
     for f in fits {
         s.push_str(&format!(
-            "| {} | `{}` | {:.2} | {:.4} ± {:.4} | {:.0} ± {:.0} |\n",
+            "| {} | `{}` | {:.2} ± {:.2} | {} | {:.4} ± {:.4} | {:.0} ± {:.0} |\n",
             f.target,
             f.statistic,
             f.slope,
+            f.slope_stderr,
+            if f.slope_consistent { "yes" } else { "**no**" },
             f.a,
             f.a * f.ln_a_stderr,
             f.seconds_to_target,
@@ -329,7 +347,7 @@ mod tests {
                 sigma: 0.01 / t.sqrt(),
             })
             .collect();
-        let f = &fit(&m)[0];
+        let f = &fit(&m, 8)[0];
         assert!((f.a - 0.01).abs() < 1e-12 && (f.slope + 0.5).abs() < 1e-12);
         assert!((f.seconds_to_target - 100.0).abs() < 1e-6);
     }

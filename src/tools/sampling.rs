@@ -270,7 +270,7 @@ pub fn run(settings: &SamplingBench, progress: &ProgressBar) -> Result<Vec<Row>>
 
 fn row(settings: &SamplingBench, ratio: f64, method: Sampling, run: Runs) -> Row {
     let refs: Vec<&ProfileRecord> = run.sums.iter().collect();
-    let case = case_of(&refs);
+    let case = case_of(&refs, paper::BOX[1]);
     let r = settings.replicas as f64;
     let replica_seconds = median(run.seconds.clone());
     let median_bin_sigma_gamma = median(case.gamma.iter().map(|e| e.stderr).collect());

@@ -18,3 +18,4 @@ mod model3;
 mod sampling;
 mod stress;
 mod sweep_gamma;
+mod walls_and_bulk;

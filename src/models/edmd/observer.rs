@@ -119,6 +119,32 @@ pub trait Observer {
 
 impl Observer for () {}
 
+/// An observer borrowed for a run, so that one can be composed with others
+/// and read afterwards.
+impl<T: Observer> Observer for &mut T {
+    fn sample_interval(&self) -> Option<f64> {
+        (**self).sample_interval()
+    }
+    #[inline(always)]
+    fn before_velocity_change(&mut self, sim: &View<'_>, i: usize) {
+        (**self).before_velocity_change(sim, i);
+    }
+    #[inline(always)]
+    fn pair_collision(&mut self, c: &PairCollision) {
+        (**self).pair_collision(c);
+    }
+    #[inline(always)]
+    fn wall_hit(&mut self, sim: &View<'_>, w: &WallHit) {
+        (**self).wall_hit(sim, w);
+    }
+    fn sample(&mut self, sim: &View<'_>) {
+        (**self).sample(sim);
+    }
+    fn run_end(&mut self, sim: &View<'_>) {
+        (**self).run_end(sim);
+    }
+}
+
 /// Two observers as one. Both sample at the smaller of their intervals.
 impl<A: Observer, B: Observer> Observer for (A, B) {
     fn sample_interval(&self) -> Option<f64> {

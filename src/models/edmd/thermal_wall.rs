@@ -16,6 +16,17 @@ pub enum WallKind {
 }
 
 impl WallKind {
+    /// The mean kinetic energy of a disc leaving the wall, in units of its
+    /// species' heating energy E_s: with per-component variance s^2 = 2E_s/m_s,
+    /// (m/2)(s^2 + <v_z^2>) is 2 E_s for the gaussian wall (<v_z^2> = s^2)
+    /// and 3 E_s for the flux-weighted one (<v_z^2> = 2 s^2).
+    pub fn emission_energy_over_heating(self) -> f64 {
+        match self {
+            Self::Gaussian => 2.0,
+            Self::Maxwell => 3.0,
+        }
+    }
+
     /// The scene-file name of the form.
     pub fn name(self) -> &'static str {
         match self {

@@ -6,6 +6,7 @@
 //! exact time integrals between events (CONVENTIONS.md, "Sampling").
 
 use crate::models::edmd::observer::{Observer, View};
+use crate::stats::{Estimate, MeanOfRatios};
 
 /// Sums per z-bin and species. From snapshots a disc found counts 1; from
 /// time averages a disc counts the time it spent there.
@@ -29,6 +30,48 @@ pub(crate) fn mean_energies(sums: &[[f64; 2]; 2]) -> [f64; 2] {
     [sums[0][1] / sums[0][0], sums[1][1] / sums[1][0]]
 }
 
+/// Centres of `bins` equal bins over [0, lz].
+pub(crate) fn centres(lz: f64, bins: usize) -> Vec<f64> {
+    let w = lz / bins as f64;
+    (0..bins).map(|k| (k as f64 + 0.5) * w).collect()
+}
+
+/// The bins whose centres lie in the central half, Lz/4 <= z <= 3Lz/4: the
+/// region of the bulk gamma (CONVENTIONS.md, "Bulk and centre gamma").
+pub(crate) fn central_half_bins(lz: f64, bins: usize) -> Vec<usize> {
+    let c = centres(lz, bins);
+    (0..bins)
+        .filter(|&k| (0.25 * lz..=0.75 * lz).contains(&c[k]))
+        .collect()
+}
+
+/// Half width of the centre region, in diameters.
+pub(crate) const CENTRE_HALF_WIDTH: f64 = 2.0;
+
+/// The bins whose centres lie within `half_width` of the mid-plane: the
+/// region of the centre gamma (half width 2 d).
+pub(crate) fn centre_bins(lz: f64, bins: usize, half_width: f64) -> Vec<usize> {
+    let c = centres(lz, bins);
+    (0..bins)
+        .filter(|&k| (c[k] - 0.5 * lz).abs() <= half_width)
+        .collect()
+}
+
+/// The mean of gamma(z) = T_a(z)/T_b(z) over the bins `ks`, each bin
+/// weighted equally, from every replica's per-bin `(count, energy)` sums
+/// (CONVENTIONS.md, "Bulk and centre gamma").
+pub(crate) fn mean_gamma<'a>(
+    replicas: impl Iterator<Item = (&'a [Vec<f64>; 2], &'a [Vec<f64>; 2])>,
+    ks: &[usize],
+) -> Estimate {
+    let mut m = MeanOfRatios::new();
+    for (count, energy) in replicas {
+        let t = |s: usize, k: usize| energy[s][k] / count[s][k];
+        m.push(ks.iter().map(|&k| (t(0, k), t(1, k))).collect());
+    }
+    m.estimate()
+}
+
 impl ProfileSums {
     /// `bins` equal bins over [0, lz], all sums zero.
     pub fn new(lz: f64, bins: usize) -> Self {
@@ -47,8 +90,7 @@ impl ProfileSums {
 
     /// Bin centres.
     pub(crate) fn centres(&self) -> Vec<f64> {
-        let w = self.lz / self.bins() as f64;
-        (0..self.bins()).map(|k| (k as f64 + 0.5) * w).collect()
+        centres(self.lz, self.bins())
     }
 
     /// Adds a disc of species `s` and kinetic energy `e` that moved at
