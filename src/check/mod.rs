@@ -1,6 +1,7 @@
 //! What a run is checked against and what the reader is told: [`golden`]
 //! (snapshot comparison within statistical tolerances) and [`report`] (the
-//! generated parts of the literate report).
+//! generated parts of the literate report) and its verdict table.
 
 pub mod golden;
 pub mod report;
+mod verdict;

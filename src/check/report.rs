@@ -156,13 +156,15 @@ pub fn update(report: &Path, figures: &Path, scenes: &Path) -> Result<Vec<String
             .with_context(|| format!("reading {}", scene_path.display()))?;
         loaded.push((t.id, summary, scene_text));
     }
-    let fragments: Vec<(&str, String)> = FRAGMENTS
+    let mut fragments: Vec<(&str, String)> = FRAGMENTS
         .iter()
         .filter_map(|id| {
             let md = std::fs::read_to_string(figures.join(format!("{id}.md"))).ok()?;
             Some((*id, md))
         })
         .collect();
+    let summaries: Vec<(&str, &Summary)> = loaded.iter().map(|(i, s, _)| (*i, s)).collect();
+    fragments.push(("verdicts", super::verdict::table(&summaries)));
     let lookup = |id: &str| {
         loaded
             .iter()
