@@ -43,8 +43,16 @@ fn register_font() -> Result<()> {
     }
 }
 
+/// Rows and columns of panels: one row of up to three, four as two by two.
+fn grid(fig: &FigureData) -> (usize, usize) {
+    let n = fig.panels.len().max(1);
+    let cols = if n == 4 { 2 } else { n.min(3) };
+    (n.div_ceil(cols), cols)
+}
+
 fn size(fig: &FigureData) -> (u32, u32) {
-    (PANEL_SIZE.0 * fig.panels.len().max(1) as u32, PANEL_SIZE.1)
+    let (rows, cols) = grid(fig);
+    (PANEL_SIZE.0 * cols as u32, PANEL_SIZE.1 * rows as u32)
 }
 
 /// Writes the figure as a PNG at `path`: drawn into an RGB buffer, encoded
@@ -89,7 +97,7 @@ fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
 
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &FigureData) -> Result<()> {
     root.fill(&WHITE).map_err(err)?;
-    let areas = root.split_evenly((1, fig.panels.len().max(1)));
+    let areas = root.split_evenly(grid(fig));
     for (area, panel) in areas.iter().zip(&fig.panels) {
         draw_panel(area, panel)?;
     }

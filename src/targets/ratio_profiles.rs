@@ -408,26 +408,35 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
     }
 
     let centres = ProfileSums::new(scene.system.lz, scene.profile.bins as usize).centres();
+    // One row of panels a wall form, gamma(z) then n_a/n_b(z); within a
+    // panel the caption's line styles: E_b/E_a = 1 dotted, 5 solid, 25
+    // dashed (other cases cycle through them).
+    let style = |r: f64| match r {
+        1.0 => Mark::Dotted,
+        5.0 => Mark::Solid,
+        25.0 => Mark::Dashed,
+        _ => [Mark::Dotted, Mark::Solid, Mark::Dashed]
+            [ratios.iter().position(|&x| x == r).unwrap_or(0) % 3],
+    };
+    let letters = "abcdefghijklmnopqrstuvwxyz";
     let mut panels = Vec::new();
-    for (pid, title, ylabel, pick, legend) in [
-        (
-            "a",
-            "(a) temperature ratio",
-            "γ(z) = T_a / T_b",
-            0usize,
-            Legend::LowerMiddle,
-        ),
-        (
-            "b",
-            "(b) number density ratio",
-            "n_a(z) / n_b(z)",
-            1,
-            Legend::UpperMiddle,
-        ),
-    ] {
-        let mut series = Vec::new();
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for (w, &wall) in scene.walls.iter().enumerate() {
+    for (w, &wall) in scene.walls.iter().enumerate() {
+        for (pick, title, ylabel, legend) in [
+            (
+                0usize,
+                "temperature ratio",
+                "γ(z) = T_a / T_b",
+                Legend::LowerMiddle,
+            ),
+            (
+                1,
+                "number density ratio",
+                "n_a(z) / n_b(z)",
+                Legend::UpperMiddle,
+            ),
+        ] {
+            let mut series = Vec::new();
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
             for (c, &r) in ratios.iter().enumerate() {
                 let k = case(w, c);
                 let est = if pick == 0 {
@@ -450,28 +459,35 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                 }
                 series.push(Series {
                     name: format!("{}_walls", wall.name()),
-                    label: Some(format!("E_b/E_a = {r}, {} walls", wall.name())),
+                    label: Some(format!("E_b/E_a = {r}")),
                     e_ratio: r,
                     color: c,
-                    mark: if w == 0 { Mark::Solid } else { Mark::Dashed },
+                    mark: style(r),
                     points,
                 });
             }
+            let pad = 0.05 * (hi - lo);
+            let letter = &letters[panels.len()..panels.len() + 1];
+            panels.push(Panel {
+                id: letter.into(),
+                title: format!(
+                    "({letter}) {title}, {} walls{}, {} x {} box",
+                    wall.name(),
+                    if w == 0 { "" } else { " (variant)" },
+                    scene.system.lx,
+                    scene.system.lz
+                ),
+                x_label: "z / d".into(),
+                y_label: ylabel.into(),
+                x_log: false,
+                x_range: (0.0, scene.system.lz),
+                y_range: (lo - pad, hi + 3.0 * pad),
+                series,
+                notes: Vec::new(),
+                legend,
+                equal_aspect: false,
+            });
         }
-        let pad = 0.05 * (hi - lo);
-        panels.push(Panel {
-            id: pid.into(),
-            title: format!("{title}, {} x {} box", scene.system.lx, scene.system.lz),
-            x_label: "z / d".into(),
-            y_label: ylabel.into(),
-            x_log: false,
-            x_range: (0.0, scene.system.lz),
-            y_range: (lo - pad, hi + 3.0 * pad),
-            series,
-            notes: Vec::new(),
-            legend,
-            equal_aspect: false,
-        });
     }
     (
         stats,
