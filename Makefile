@@ -52,7 +52,7 @@ stress: $(REPRO)
 stress-long: $(REPRO)
 	$(REPRO) stress --long
 
-## Rewrite the generated numbers of paper/REPRODUCTION.md from figures/.
+## Rewrite the generated numbers of paper/REPRODUCTION.md and paper/ENGINEERING.md from figures/.
 report: $(REPRO)
 	$(REPRO) report
 

@@ -36,7 +36,7 @@ enum Command {
     Slurm(slurm::SlurmArgs),
     /// Recompute targets at quick quality and compare with golden/<id>.snap (Markdown table).
     Diff(diff::DiffArgs),
-    /// Rewrite the generated parts of paper/REPRODUCTION.md from figures/*.summary.yaml.
+    /// Rewrite the generated parts of paper/REPRODUCTION.md and paper/ENGINEERING.md from figures/.
     Report(report::ReportArgs),
     /// Benchmark an engine or the method.
     #[command(subcommand)]

@@ -4,7 +4,7 @@
 /// The code version recorded in summaries and partial results: crate
 /// version, git commit (`-dirty` when a build input differs from it;
 /// `unknown` outside a git checkout) and the hash of the build inputs.
-pub(crate) fn code_version() -> String {
+pub fn code_version() -> String {
     format!(
         "{}+{}.src-{}",
         env!("CARGO_PKG_VERSION"),

@@ -18,7 +18,7 @@ system:
 walls: [gaussian, maxwell]
 # Sampling: exact time averages between events (every disc's straight
 # flights integrated bin by bin), not the paper's snapshots. `repro bench
-# sampling` (paper/REPRODUCTION.md, "Sampling strategy"; 128 replicas of the
+# sampling` (paper/ENGINEERING.md, "Sampling strategy"; 128 replicas of the
 # 48 x 32 box, E_b/E_a = 5 and 25) found that they reach a given error in the
 # gamma(z) bins with 0.6-0.8 times the CPU time of snapshots every time unit
 # and as fast as every 0.25, with no loss for the bulk gamma: its

@@ -1,30 +1,21 @@
-//! The generated parts of the literate report `paper/REPRODUCTION.md`.
+//! The generated parts of the literate report (`paper/REPRODUCTION.md`, `paper/ENGINEERING.md`).
 //!
 //! Everything between `<!-- BEGIN generated:<id>:<part> -->` and the matching
 //! `<!-- END generated:<id>:<part> -->` is rewritten from the target's
 //! summary (`figures/<id>.summary.yaml`) and scene; nothing there is typed
 //! by hand. Parts: `headline` (table of the headline statistics against the
 //! paper), `all` (every statistic), `scene` (the scene file), `provenance`
-//! (quality, seed, code version) and `value:<statistic>` (one number inline).
+//! (quality, seed, code version), `select:<prefix>` (a table of the
+//! statistics whose names start with the prefix) and `value:<statistic>`
+//! (one number inline).
 
-use crate::output::{Statistic, Summary};
+use crate::output::{Statistic, Summary, format_estimate};
 use anyhow::{Context, Result, anyhow, bail};
 use std::path::Path;
 
 const BEGIN: &str = "<!-- BEGIN generated:";
 const END: &str = "<!-- END generated:";
 const CLOSE: &str = " -->";
-
-/// Formats an estimate for prose: exact values with 4 decimals, estimates
-/// as `value ± stderr` with the error's leading digits.
-pub(crate) fn format_estimate(s: &Statistic) -> String {
-    if s.stderr == 0.0 {
-        format!("{:.4}", s.value)
-    } else {
-        let digits = (-(s.stderr.log10().floor()) as i32 + 1).clamp(1, 9) as usize;
-        format!("{:.*} ± {:.*}", digits, s.value, digits, s.stderr)
-    }
-}
 
 fn table(stats: &[&Statistic]) -> String {
     let mut s = String::from("| statistic | paper | reproduced |\n|---|---|---|\n");
@@ -82,6 +73,21 @@ fn generate(part: &str, t: &TargetParts) -> Result<String> {
             "Quality `{}`, base seed {} ({}), code version `{}`.\n",
             s.quality, s.seed, s.seeds, s.code_version
         ),
+        _ if part.starts_with("select:") => {
+            let prefix = &part["select:".len()..];
+            let rows: Vec<&Statistic> = s
+                .statistics
+                .iter()
+                .filter(|x| x.name.starts_with(prefix))
+                .collect();
+            if rows.is_empty() {
+                bail!(
+                    "no statistic starting with `{prefix}` in the {} summary",
+                    s.target
+                );
+            }
+            table(&rows)
+        }
         _ => match part.strip_prefix("value:") {
             Some(name) => format_estimate(
                 s.get(name)

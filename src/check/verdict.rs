@@ -70,7 +70,7 @@ struct Row {
 }
 
 fn fmt(e: Estimate) -> String {
-    crate::check::report::format_estimate(&Statistic::new("", e))
+    crate::output::format_estimate(&Statistic::new("", e))
 }
 
 /// The statistics the verdicts read, by target id.

@@ -1,4 +1,5 @@
-//! `repro report`: rewrite the generated parts of the report.
+//! `repro report`: rewrite the generated parts of the report and of its
+//! engineering part.
 
 use anyhow::Result;
 use clap::Args;
@@ -14,8 +15,11 @@ pub(crate) struct ReportArgs {
 
 pub(crate) fn report(root: &Path, a: &ReportArgs) -> Result<ExitCode> {
     let figures = a.figures.clone().unwrap_or_else(|| root.join("figures"));
-    let report = root.join("paper").join("REPRODUCTION.md");
-    let ids = repro::check::report::update(&report, &figures, &root.join("paper").join("scenes"))?;
-    eprintln!("updated {} from {}", report.display(), ids.join(", "));
+    for name in ["REPRODUCTION.md", "ENGINEERING.md"] {
+        let report = root.join("paper").join(name);
+        let ids =
+            repro::check::report::update(&report, &figures, &root.join("paper").join("scenes"))?;
+        eprintln!("updated {} from {}", report.display(), ids.join(", "));
+    }
     Ok(ExitCode::SUCCESS)
 }

@@ -15,6 +15,7 @@ mod golden_bites;
 mod merge;
 mod model2;
 mod model3;
+mod provenance;
 mod sampling;
 mod stress;
 mod sweep_gamma;

@@ -1,0 +1,68 @@
+//! Every committed figure comes from a committed tree: each summary under
+//! `figures/` records a code version without `-dirty`, whose source hash is
+//! the hash of the sources this test was built from. The flow (README,
+//! "Two commands"): commit the code, run `make figures`, commit the figures.
+
+use repro::output::Summary;
+use repro::scene;
+
+/// Why a summary's `code_version` does not vouch for the present sources
+/// `here` (this build's code version), if it does not.
+fn stale(recorded: &str, here: &str) -> Option<String> {
+    let source = |v: &str| v.rsplit_once(".src-").map(|(_, h)| h.to_string());
+    if recorded.contains("-dirty") {
+        return Some(format!("`{recorded}` was built from uncommitted sources"));
+    }
+    match (source(recorded), source(here)) {
+        (Some(a), Some(b)) if a == b => None,
+        _ => Some(format!(
+            "`{recorded}` was built from other sources than this tree (`{here}`): run `make figures`"
+        )),
+    }
+}
+
+#[test]
+fn committed_summaries_come_from_these_committed_sources() {
+    let dir = scene::project_root().join("figures");
+    let here = repro::provenance::code_version();
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if !path.to_string_lossy().ends_with(".summary.yaml") {
+            continue;
+        }
+        let s: Summary = serde_yaml_ng::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        seen += 1;
+        if let Some(why) = stale(&s.code_version, &here) {
+            bad.push(format!("{}: {why}", path.display()));
+        }
+    }
+    assert!(
+        seen >= repro::targets::TARGETS.len(),
+        "{seen} summaries in {}",
+        dir.display()
+    );
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn a_dirty_or_stale_code_version_is_refused() {
+    let here = "0.1.0+abc123.src-00ff";
+    assert!(stale("0.1.0+abc123.src-00ff", here).is_none());
+    assert!(
+        stale("0.1.0+def456.src-00ff", here).is_none(),
+        "the commit may differ"
+    );
+    assert!(
+        stale("0.1.0+abc123-dirty.src-00ff", here)
+            .unwrap()
+            .contains("uncommitted")
+    );
+    assert!(
+        stale("0.1.0+abc123.src-1234", here)
+            .unwrap()
+            .contains("make figures")
+    );
+    assert!(stale("garbage", here).is_some());
+}
