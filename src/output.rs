@@ -260,6 +260,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     result
 }
 
+/// Formats an estimate for prose: exact values with 4 decimals, estimates
+/// as `value ± stderr` with the error's leading digits.
+pub(crate) fn format_estimate(s: &Statistic) -> String {
+    if s.stderr == 0.0 {
+        format!("{:.4}", s.value)
+    } else {
+        let digits = (-(s.stderr.log10().floor()) as i32 + 1).clamp(1, 9) as usize;
+        format!("{:.*} ± {:.*}", digits, s.value, digits, s.stderr)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -277,16 +288,5 @@ mod tests {
             .collect();
         assert_eq!(names.len(), 1);
         std::fs::remove_dir_all(&dir).unwrap();
-    }
-}
-
-/// Formats an estimate for prose: exact values with 4 decimals, estimates
-/// as `value ± stderr` with the error's leading digits.
-pub(crate) fn format_estimate(s: &Statistic) -> String {
-    if s.stderr == 0.0 {
-        format!("{:.4}", s.value)
-    } else {
-        let digits = (-(s.stderr.log10().floor()) as i32 + 1).clamp(1, 9) as usize;
-        format!("{:.*} ± {:.*}", digits, s.value, digits, s.stderr)
     }
 }
