@@ -3,8 +3,15 @@
 //!
 //! `2N` particles with 2D velocities. One step: `C` collisions of random
 //! pairs with a uniform impact parameter, then `H` heatings (a particle's
-//! velocity redrawn from its species' Gaussian), then one sample of the
-//! species energies. `q_avg = 2C/H`.
+//! velocity redrawn from its species' Gaussian). `q_avg = 2C/H`.
+//!
+//! The species energies are sampled in four phases (CONVENTIONS.md, "Model 2
+//! sampling phase and the one-step recursion"): after each step's heatings,
+//! before them, averaged over every event of the step, and the same event
+//! average of the energies in the centre-of-mass frame of all `2N`
+//! particles. The last three are running sums beside the first that draw
+//! nothing, so the random stream and the after-heating averages do not
+//! depend on them.
 
 use super::mixture::{A, B, Mixture};
 use crate::seeds::ReplicaRng;
@@ -38,19 +45,52 @@ pub struct RandomCollisionModel {
     pub selection: PairSelection,
 }
 
-/// Time averages of one replica.
+/// Mean of cos^2 of the impact angle for b ~ U(-1, 1): a collision changes
+/// the mean energies by this fraction of the head-on change along `g`, the
+/// factor between `q_avg` and the effective collision number of the large-N
+/// closure (CONVENTIONS.md, "Model 2: random-collision model").
+pub const MEAN_COS2_IMPACT: f64 = 2.0 / 3.0;
+
+/// Time averages of one replica: the mean kinetic energy per particle of
+/// each species `[a, b]`, in each sampling phase.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EnergyAverages {
-    /// Mean kinetic energy per particle of each species, averaged over the
-    /// samples taken after each step's heating.
+    /// Sampled once per step, right after the step's heatings.
     pub mean_energy: [f64; 2],
+    /// Sampled once per step, after the step's collisions and before its
+    /// heatings.
+    pub before_heating: [f64; 2],
+    /// Sampled after every event (each collision and each heating), every
+    /// event weighing the same: `C + H` samples a step.
+    pub event_average: [f64; 2],
+    /// As `event_average`, but of the peculiar kinetic energy: velocities
+    /// taken relative to the centre-of-mass velocity of all `2N` particles
+    /// (both species), `V = sum m v / sum m`. `event_average - peculiar` is
+    /// the share of the centre-of-mass motion, `(1/2) m_s V^2` a particle.
+    pub peculiar: [f64; 2],
     /// Collisions performed, warm-up included.
     pub collisions: u64,
 }
 
-/// How many update events may pass before the running energy sums are
-/// recomputed from the velocities, bounding round-off drift while keeping
-/// a step's sample O(1) on average.
+/// The peculiar energies per particle `[a, b]` that independent, isotropic,
+/// zero-mean velocities with mean energies `energy` per particle would
+/// give in a system of `n_per_species` of each species, the floor of
+/// `EnergyAverages::event_average - EnergyAverages::peculiar`: the
+/// centre-of-mass motion's share of the energy when nothing correlates the
+/// velocities. With `M = N (m_a + m_b)`, `<P_s.V> = 2 N m_s E_s / M` and
+/// `<V^2> = 2 N (m_a E_a + m_b E_b) / M^2`, so a particle of species `s`
+/// keeps `E_s (1 - 2 m_s/M) + m_s N (m_a E_a + m_b E_b) / M^2`; at equal
+/// energies `E (1 - m_s/M)`, one degree of freedom of `2N` shared by mass.
+pub fn uncorrelated_peculiar(mass: [f64; 2], n_per_species: usize, energy: [f64; 2]) -> [f64; 2] {
+    let n = n_per_species as f64;
+    let total = n * (mass[A] + mass[B]);
+    let shared = n * (mass[A] * energy[A] + mass[B] * energy[B]) / (total * total);
+    [A, B].map(|s| energy[s] * (1.0 - 2.0 * mass[s] / total) + mass[s] * shared)
+}
+
+/// How many update events may pass before the running energy and momentum
+/// sums are recomputed from the velocities, bounding round-off drift while
+/// keeping a step's samples O(1) an event on average.
 const RESYNC_EVENTS: u64 = 1 << 12;
 
 /// One particle, with what a collision needs beside its velocity, so that a
@@ -72,10 +112,12 @@ impl Particle {
 }
 
 /// Collides `i` and `j` with impact parameter `b` and returns the kinetic
-/// energy changes of both. The normal is the relative velocity's direction
-/// rotated by asin(b), so `p = (g.n) n = sqrt(1-b^2) R(asin b) g` needs no
-/// normalisation of `g`; then `v_i -= (1+eta) m_j/(m_i+m_j) p` and
-/// `v_j += (1+eta) m_i/(m_i+m_j) p` (CONVENTIONS.md, "Model 1: event-driven hard discs").
+/// energy changes of both and the momentum `j` gains (and `i` loses). The
+/// normal is the relative velocity's direction rotated by asin(b), so
+/// `p = (g.n) n = sqrt(1-b^2) R(asin b) g` needs no normalisation of `g`;
+/// then `v_i -= (1+eta) m_j/(m_i+m_j) p` and `v_j += (1+eta) m_i/(m_i+m_j) p`
+/// (CONVENTIONS.md, "Model 1: event-driven hard discs"). The impulse is
+/// computed beside the velocities and does not enter them.
 #[inline(always)]
 fn collide(
     particles: &mut [Particle],
@@ -83,7 +125,7 @@ fn collide(
     i: usize,
     j: usize,
     b: f64,
-) -> (f64, f64) {
+) -> (f64, f64, [f64; 2]) {
     let (pi, pj) = (particles[i], particles[j]);
     let g = [pi.v[0] - pj.v[0], pi.v[1] - pj.v[1]];
     let c = (1.0 - b * b).sqrt();
@@ -98,7 +140,8 @@ fn collide(
         0.5 * pi.mass * (vi[0] * vi[0] + vi[1] * vi[1] - pi.v[0] * pi.v[0] - pi.v[1] * pi.v[1]);
     let de_j =
         0.5 * pj.mass * (vj[0] * vj[0] + vj[1] * vj[1] - pj.v[0] * pj.v[0] - pj.v[1] * pj.v[1]);
-    (de_i, de_j)
+    let mu = kj * pj.mass;
+    (de_i, de_j, [mu * p[0], mu * p[1]])
 }
 
 /// A uniform pair `i != j` of `0..m` from one 64-bit draw: each 32-bit half
@@ -125,6 +168,36 @@ fn impact_parameter(rng: &mut ReplicaRng) -> f64 {
     2.0 * rng.random::<f64>() - 1.0
 }
 
+/// What one step's collisions did, summed in the order they happened.
+#[derive(Clone, Copy, Debug, Default)]
+struct CollisionSums {
+    /// Energy change of each species over the step's collisions.
+    de: [f64; 2],
+    /// Sum over the step's collisions of each species' energy change from
+    /// the start of the step to just after that collision. With `E` the
+    /// energy at the start, `C E + sum_de` is the sum of the `C`
+    /// post-collision energies.
+    sum_de: [f64; 2],
+    /// Momentum change of species b over the step's collisions. That of a is
+    /// its negative: a collision conserves the pair's momentum.
+    dp_b: [f64; 2],
+    /// Sum over the collisions of b's momentum change so far, as `sum_de`.
+    sum_dp_b: [f64; 2],
+}
+
+/// One step's samples besides the after-heating one (species `[a, b]`, sums
+/// over the system, not per particle).
+#[derive(Clone, Copy, Debug)]
+struct StepSample {
+    /// Energies after the collisions, before the heatings.
+    before_heating: [f64; 2],
+    /// Sum of the energies over the step's `C + H` events, each taken right
+    /// after its event.
+    event_sum: [f64; 2],
+    /// The same sum of the peculiar energies (centre-of-mass frame).
+    peculiar_sum: [f64; 2],
+}
+
 struct System {
     /// Species a first (`i < n`), then b.
     particles: Vec<Particle>,
@@ -132,8 +205,13 @@ struct System {
     one_plus_eta: f64,
     /// Velocity scale of the heating Gaussian: sqrt(E_s / m_s) per component.
     heat_sigma: [f64; 2],
+    /// Total mass of each species, `N m_s`.
+    species_mass: [f64; 2],
     /// Running total kinetic energy of each species.
     energy: [f64; 2],
+    /// Running total momentum `[x, y]` of each species. Collisions move
+    /// momentum between the species and conserve its total; heatings change it.
+    momentum: [[f64; 2]; 2],
     events_since_resync: u64,
     /// Running bound on |g| for the rejection of [`PairSelection::RelativeSpeed`].
     g_max: f64,
@@ -159,7 +237,9 @@ impl System {
             n,
             one_plus_eta: 1.0 + mix.eta,
             heat_sigma,
+            species_mass: [A, B].map(|s| n as f64 * mix.mass[s]),
             energy: [0.0; 2],
+            momentum: [[0.0; 2]; 2],
             events_since_resync: 0,
             g_max: 4.0 * heat_sigma[A].max(heat_sigma[B]),
         };
@@ -177,10 +257,15 @@ impl System {
 
     fn resync(&mut self) {
         let mut e = [0.0; 2];
-        for (i, p) in self.particles.iter().enumerate() {
-            e[usize::from(i >= self.n)] += p.kinetic();
+        let mut p = [[0.0; 2]; 2];
+        for (i, q) in self.particles.iter().enumerate() {
+            let s = usize::from(i >= self.n);
+            e[s] += q.kinetic();
+            p[s][0] += q.mass * q.v[0];
+            p[s][1] += q.mass * q.v[1];
         }
         self.energy = e;
+        self.momentum = p;
         self.events_since_resync = 0;
     }
 
@@ -188,40 +273,96 @@ impl System {
     #[inline(always)]
     fn heat(&mut self, i: usize, rng: &mut ReplicaRng) {
         let s = self.species(i);
-        let before = self.particles[i].kinetic();
+        let old = self.particles[i];
+        let before = old.kinetic();
         self.particles[i].v = [
             self.heat_sigma[s] * rng.sample::<f64, _>(StandardNormal),
             self.heat_sigma[s] * rng.sample::<f64, _>(StandardNormal),
         ];
         self.energy[s] += self.particles[i].kinetic() - before;
+        let v = self.particles[i].v;
+        self.momentum[s][0] += old.mass * (v[0] - old.v[0]);
+        self.momentum[s][1] += old.mass * (v[1] - old.v[1]);
     }
 
-    /// `count` collisions of uniformly drawn pairs; returns the energy change
-    /// of each species. The changes accumulate in two registers (total, and
-    /// species b through its 0/1 weight) rather than an indexed array.
-    fn collide_uniform_pairs(&mut self, count: u64, rng: &mut ReplicaRng) -> [f64; 2] {
+    /// The centre-of-mass velocity of all `2N` particles for species
+    /// momenta `p`.
+    #[inline(always)]
+    fn centre_of_mass_velocity(&self, p: [[f64; 2]; 2]) -> [f64; 2] {
+        let total = self.species_mass[A] + self.species_mass[B];
+        [(p[A][0] + p[B][0]) / total, (p[A][1] + p[B][1]) / total]
+    }
+
+    /// Peculiar energies `[a, b]` summed over `count` states whose species
+    /// energies and momenta sum to `energy` and `momentum`, all with the
+    /// centre-of-mass velocity `v`. For one state this is
+    /// `sum_{i in s} (1/2) m_i |v_i - V|^2 = E_s - P_s.V + (1/2) M_s V^2`;
+    /// the expansion is linear in `E_s` and `P_s`, so it sums.
+    #[inline(always)]
+    fn peculiar(
+        &self,
+        energy: [f64; 2],
+        momentum: [[f64; 2]; 2],
+        count: f64,
+        v: [f64; 2],
+    ) -> [f64; 2] {
+        let v2 = v[0] * v[0] + v[1] * v[1];
+        [A, B].map(|s| {
+            energy[s] - (momentum[s][0] * v[0] + momentum[s][1] * v[1])
+                + count * 0.5 * self.species_mass[s] * v2
+        })
+    }
+
+    /// `count` collisions of uniformly drawn pairs. The energy changes
+    /// accumulate in two registers (total, and species b through its 0/1
+    /// weight) rather than an indexed array, and so do their running sums.
+    fn collide_uniform_pairs(&mut self, count: u64, rng: &mut ReplicaRng) -> CollisionSums {
         let (mut de_total, mut de_b) = (0.0, 0.0);
+        let (mut sum_de_total, mut sum_de_b) = (0.0, 0.0);
+        let (mut dp_b, mut sum_dp_b) = ([0.0; 2], [0.0; 2]);
         let m = self.particles.len();
         for _ in 0..count {
             let (i, j) = uniform_pair(m, rng);
             let b = impact_parameter(rng);
-            let (de_i, de_j) = collide(&mut self.particles, self.one_plus_eta, i, j, b);
+            let (de_i, de_j, impulse) = collide(&mut self.particles, self.one_plus_eta, i, j, b);
+            let (b_i, b_j) = (self.particles[i].is_b, self.particles[j].is_b);
             de_total += de_i + de_j;
-            de_b += self.particles[i].is_b * de_i + self.particles[j].is_b * de_j;
+            de_b += b_i * de_i + b_j * de_j;
+            // j gains the impulse and i loses it: b's momentum changes only
+            // in a collision across the species, by +-1 times the impulse.
+            let w = b_j - b_i;
+            dp_b[0] += w * impulse[0];
+            dp_b[1] += w * impulse[1];
+            sum_de_total += de_total;
+            sum_de_b += de_b;
+            sum_dp_b[0] += dp_b[0];
+            sum_dp_b[1] += dp_b[1];
         }
-        [de_total - de_b, de_b]
+        CollisionSums {
+            de: [de_total - de_b, de_b],
+            sum_de: [sum_de_total - sum_de_b, sum_de_b],
+            dp_b,
+            sum_dp_b,
+        }
     }
 
-    fn collide_speed_weighted_pairs(&mut self, count: u64, rng: &mut ReplicaRng) -> [f64; 2] {
-        let mut de = [0.0; 2];
+    fn collide_speed_weighted_pairs(&mut self, count: u64, rng: &mut ReplicaRng) -> CollisionSums {
+        let mut sums = CollisionSums::default();
         for _ in 0..count {
             let (i, j) = self.speed_weighted_pair(rng);
             let b = impact_parameter(rng);
-            let (de_i, de_j) = collide(&mut self.particles, self.one_plus_eta, i, j, b);
-            de[self.species(i)] += de_i;
-            de[self.species(j)] += de_j;
+            let (de_i, de_j, impulse) = collide(&mut self.particles, self.one_plus_eta, i, j, b);
+            sums.de[self.species(i)] += de_i;
+            sums.de[self.species(j)] += de_j;
+            let w = self.particles[j].is_b - self.particles[i].is_b;
+            sums.dp_b = [sums.dp_b[0] + w * impulse[0], sums.dp_b[1] + w * impulse[1]];
+            sums.sum_de = [sums.sum_de[A] + sums.de[A], sums.sum_de[B] + sums.de[B]];
+            sums.sum_dp_b = [
+                sums.sum_dp_b[0] + sums.dp_b[0],
+                sums.sum_dp_b[1] + sums.dp_b[1],
+            ];
         }
-        de
+        sums
     }
 
     /// Accepts a uniformly drawn pair with probability `|g| / g_max`. When a
@@ -242,22 +383,52 @@ impl System {
         }
     }
 
-    fn step(&mut self, model: &RandomCollisionModel, rng: &mut ReplicaRng) {
-        let de = match model.selection {
+    /// One step: the collisions, then the heatings, with the samples of the
+    /// step taken on the way. Afterwards `energy` is the after-heating
+    /// sample.
+    fn step(&mut self, model: &RandomCollisionModel, rng: &mut ReplicaRng) -> StepSample {
+        let (energy0, momentum0) = (self.energy, self.momentum);
+        let sums = match model.selection {
             PairSelection::Uniform => self.collide_uniform_pairs(model.collisions_per_step, rng),
             PairSelection::RelativeSpeed => {
                 self.collide_speed_weighted_pairs(model.collisions_per_step, rng)
             }
         };
-        self.energy[A] += de[A];
-        self.energy[B] += de[B];
+        self.energy[A] += sums.de[A];
+        self.energy[B] += sums.de[B];
+        for k in 0..2 {
+            self.momentum[A][k] -= sums.dp_b[k];
+            self.momentum[B][k] += sums.dp_b[k];
+        }
+        let before_heating = self.energy;
+        // The collisions' share of the event sums: C states, all with the
+        // step's starting centre-of-mass velocity (collisions conserve it).
+        let c = model.collisions_per_step as f64;
+        let mut event_sum = [A, B].map(|s| c * energy0[s] + sums.sum_de[s]);
+        let momentum_sum = [
+            [0, 1].map(|k| c * momentum0[A][k] - sums.sum_dp_b[k]),
+            [0, 1].map(|k| c * momentum0[B][k] + sums.sum_dp_b[k]),
+        ];
+        let v0 = self.centre_of_mass_velocity(momentum0);
+        let mut peculiar_sum = self.peculiar(event_sum, momentum_sum, c, v0);
         for _ in 0..model.heatings_per_step {
             let i = rng.random_range(0..2 * self.n);
             self.heat(i, rng);
+            let v = self.centre_of_mass_velocity(self.momentum);
+            let pec = self.peculiar(self.energy, self.momentum, 1.0, v);
+            for s in [A, B] {
+                event_sum[s] += self.energy[s];
+                peculiar_sum[s] += pec[s];
+            }
         }
         self.events_since_resync += model.collisions_per_step + model.heatings_per_step;
         if self.events_since_resync >= RESYNC_EVENTS {
             self.resync();
+        }
+        StepSample {
+            before_heating,
+            event_sum,
+            peculiar_sum,
         }
     }
 }
@@ -277,7 +448,10 @@ impl RandomCollisionModel {
     }
 
     /// Runs one replica: initial velocities from the heating Gaussians,
-    /// `warmup_steps` discarded, then `sample_steps` sampled steps.
+    /// `warmup_steps` discarded, then `sample_steps` steps sampled in the
+    /// four phases of [`EnergyAverages`]. Every sample is O(1) an event,
+    /// from running sums that a resync refreshes every `RESYNC_EVENTS`
+    /// events or so.
     pub fn run(
         &self,
         warmup_steps: u64,
@@ -289,14 +463,24 @@ impl RandomCollisionModel {
             sys.step(self, rng);
         }
         let mut acc = [0.0; 2];
+        let (mut before, mut events, mut peculiar) = ([0.0; 2], [0.0; 2], [0.0; 2]);
         for _ in 0..sample_steps {
-            sys.step(self, rng);
+            let sample = sys.step(self, rng);
             acc[A] += sys.energy[A];
             acc[B] += sys.energy[B];
+            for s in [A, B] {
+                before[s] += sample.before_heating[s];
+                events[s] += sample.event_sum[s];
+                peculiar[s] += sample.peculiar_sum[s];
+            }
         }
         let norm = (sample_steps * self.n_per_species as u64) as f64;
+        let event_norm = norm * (self.collisions_per_step + self.heatings_per_step) as f64;
         EnergyAverages {
             mean_energy: [acc[A] / norm, acc[B] / norm],
+            before_heating: before.map(|e| e / norm),
+            event_average: events.map(|e| e / event_norm),
+            peculiar: peculiar.map(|e| e / event_norm),
             collisions: (warmup_steps + sample_steps) * self.collisions_per_step,
         }
     }
@@ -335,9 +519,17 @@ mod tests {
         let (vi, vj) = (sys.particles[i].v, sys.particles[j].v);
         let g2 = (vi[0] - vj[0]).powi(2) + (vi[1] - vj[1]).powi(2);
         let b = 0.3;
-        let (de_i, de_j) = collide(&mut sys.particles, 1.8, i, j, b);
+        let vj0 = sys.particles[j].v;
+        let (de_i, de_j, impulse) = collide(&mut sys.particles, 1.8, i, j, b);
         let p1 = momentum(&sys);
         assert!((p0[0] - p1[0]).abs() < 1e-13 && (p0[1] - p1[1]).abs() < 1e-13);
+        for k in 0..2 {
+            let gained = 5.0 * (sys.particles[j].v[k] - vj0[k]);
+            assert!(
+                (gained - impulse[k]).abs() < 1e-13,
+                "{gained} vs {impulse:?}"
+            );
+        }
         // Loss = (1 - eta^2)/2 * mu * (g.n)^2 with g.n = |g| sqrt(1 - b^2).
         let loss = 0.5 * (1.0 - 0.64) * (5.0 / 6.0) * g2 * (1.0 - b * b);
         let e1 = sys.particles[i].kinetic() + sys.particles[j].kinetic();
@@ -354,11 +546,137 @@ mod tests {
             for _ in 0..500 {
                 sys.step(&m, &mut rng);
             }
-            let running = sys.energy;
+            let (running, running_p) = (sys.energy, sys.momentum);
             sys.resync();
+            // Momenta are sums of both signs: compare on the scale of one
+            // particle's, sqrt(m E) with m E = 25 for b.
             for s in [A, B] {
                 assert!((running[s] - sys.energy[s]).abs() < 1e-10 * sys.energy[s]);
+                for (p, exact) in running_p[s].iter().zip(sys.momentum[s]) {
+                    assert!((p - exact).abs() < 1e-10 * 5.0);
+                }
             }
+        }
+    }
+
+    /// The species energies and peculiar energies of `sys`, from scratch.
+    fn energies_from_velocities(sys: &System) -> ([f64; 2], [f64; 2]) {
+        let (mut e, mut p, mut mass) = ([0.0; 2], [0.0; 2], 0.0);
+        for q in &sys.particles {
+            p[0] += q.mass * q.v[0];
+            p[1] += q.mass * q.v[1];
+            mass += q.mass;
+        }
+        let v = [p[0] / mass, p[1] / mass];
+        let mut pec = [0.0; 2];
+        for (i, q) in sys.particles.iter().enumerate() {
+            let s = sys.species(i);
+            e[s] += q.kinetic();
+            let u = [q.v[0] - v[0], q.v[1] - v[1]];
+            pec[s] += 0.5 * q.mass * (u[0] * u[0] + u[1] * u[1]);
+        }
+        (e, pec)
+    }
+
+    /// The four phases of `run`, against a brute-force replay of the same
+    /// draws: collisions one at a time (the per-collision draws do not
+    /// depend on the count asked for), energies recomputed from the
+    /// velocities after every event.
+    #[test]
+    fn phase_samples_match_a_brute_force_replay() {
+        for sel in [PairSelection::Uniform, PairSelection::RelativeSpeed] {
+            let m = model(0.8, sel);
+            let (warm, steps) = (20, 300);
+            let fast = m.run(warm, steps, &mut seeds::rng(5, &[]));
+            let mut rng = seeds::rng(5, &[]);
+            let mut sys = System::new(&m, &mut rng);
+            for _ in 0..warm {
+                sys.step(&m, &mut rng);
+            }
+            let (mut after, mut before, mut events, mut peculiar) =
+                ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            let add = |acc: &mut [f64; 2], x: [f64; 2]| {
+                acc[A] += x[A];
+                acc[B] += x[B];
+            };
+            for _ in 0..steps {
+                for _ in 0..m.collisions_per_step {
+                    match sel {
+                        PairSelection::Uniform => sys.collide_uniform_pairs(1, &mut rng),
+                        PairSelection::RelativeSpeed => {
+                            sys.collide_speed_weighted_pairs(1, &mut rng)
+                        }
+                    };
+                    let (e, pec) = energies_from_velocities(&sys);
+                    add(&mut events, e);
+                    add(&mut peculiar, pec);
+                }
+                add(&mut before, energies_from_velocities(&sys).0);
+                for _ in 0..m.heatings_per_step {
+                    let i = rng.random_range(0..2 * sys.n);
+                    sys.heat(i, &mut rng);
+                    let (e, pec) = energies_from_velocities(&sys);
+                    add(&mut events, e);
+                    add(&mut peculiar, pec);
+                }
+                add(&mut after, energies_from_velocities(&sys).0);
+            }
+            let norm = (steps * m.n_per_species as u64) as f64;
+            let event_norm = norm * (m.collisions_per_step + m.heatings_per_step) as f64;
+            let close = |fast: [f64; 2], slow: [f64; 2], norm: f64, what: &str| {
+                for s in [A, B] {
+                    let slow = slow[s] / norm;
+                    assert!(
+                        (fast[s] / slow - 1.0).abs() < 1e-10,
+                        "{sel:?} {what}: {fast:?} vs {slow}"
+                    );
+                }
+            };
+            close(fast.mean_energy, after, norm, "after heating");
+            close(fast.before_heating, before, norm, "before heating");
+            close(fast.event_average, events, event_norm, "event average");
+            close(fast.peculiar, peculiar, event_norm, "peculiar");
+            // The centre-of-mass share is positive and lies in both species.
+            for s in [A, B] {
+                assert!(
+                    fast.peculiar[s] < fast.event_average[s],
+                    "{sel:?}: {fast:?}"
+                );
+            }
+        }
+    }
+
+    /// The floor against independent Gaussian velocities drawn directly.
+    #[test]
+    fn uncorrelated_peculiar_energies_match_independent_draws() {
+        let (mass, energy, n): ([f64; 2], [f64; 2], usize) = ([1.0, 5.0], [0.3, 2.0], 3);
+        let sigma = [A, B].map(|s| (energy[s] / mass[s]).sqrt());
+        let mut rng = seeds::rng(6, &[]);
+        let draws = 200_000;
+        let mut sum = [0.0; 2];
+        for _ in 0..draws {
+            let v: Vec<[f64; 2]> = (0..2 * n)
+                .map(|i| {
+                    let s = usize::from(i >= n);
+                    [0, 1].map(|_| sigma[s] * rng.sample::<f64, _>(StandardNormal))
+                })
+                .collect();
+            let m = |i: usize| mass[usize::from(i >= n)];
+            let total: f64 = (0..2 * n).map(m).sum();
+            let cm = [0, 1].map(|k| (0..2 * n).map(|i| m(i) * v[i][k]).sum::<f64>() / total);
+            for (i, vi) in v.iter().enumerate() {
+                let u2 = (vi[0] - cm[0]).powi(2) + (vi[1] - cm[1]).powi(2);
+                sum[usize::from(i >= n)] += 0.5 * m(i) * u2 / n as f64;
+            }
+        }
+        let expected = uncorrelated_peculiar(mass, n, energy);
+        for s in [A, B] {
+            // A particle's energy has relative spread 1 (2D); 1% is > 4 SE.
+            let got = sum[s] / draws as f64;
+            assert!(
+                (got / expected[s] - 1.0).abs() < 0.01,
+                "{s}: {got} vs {expected:?}"
+            );
         }
     }
 

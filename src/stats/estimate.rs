@@ -99,6 +99,47 @@ impl RatioOfReplicaMeans {
         Self::of(energies.into_iter().map(|[a, b]| (a, b)))
     }
 
+    /// `R_1 - R_2` for two ratios of pooled means measured on the same
+    /// replicas: replica `r` gives `[(x1_r, y1_r), (x2_r, y2_r)]`. The value
+    /// is exactly the difference of the two [`RatioOfReplicaMeans::estimate`]
+    /// values. The error is the delta-method one of the difference: each
+    /// replica's linearised residuals of the two ratios,
+    /// `u_r = (x1_r - R_1 y1_r)/ybar_1 - (x2_r - R_2 y2_r)/ybar_2`, are
+    /// subtracted before squaring, `SE^2 = sum u_r^2 / (n (n-1))`, so the
+    /// correlation of the two within a replica is kept (it cancels most of
+    /// the error when both come from the same run).
+    pub fn paired_difference(pairs: impl IntoIterator<Item = [(f64, f64); 2]>) -> Estimate {
+        let (mut first, mut second) = (Self::new(), Self::new());
+        for [(x1, y1), (x2, y2)] in pairs {
+            first.push(x1, y1);
+            second.push(x2, y2);
+        }
+        let (r1, r2) = (first.estimate().value, second.estimate().value);
+        let n = first.len() as f64;
+        let ybar = |e: &Self| e.pairs.iter().map(|p| p.1).sum::<f64>() / n;
+        let (y1, y2) = (ybar(&first), ybar(&second));
+        let ss: f64 = first
+            .pairs
+            .iter()
+            .zip(&second.pairs)
+            .map(|(a, b)| ((a.0 - r1 * a.1) / y1 - (b.0 - r2 * b.1) / y2).powi(2))
+            .sum();
+        Estimate {
+            value: r1 - r2,
+            stderr: (ss / (n * (n - 1.0))).sqrt(),
+        }
+    }
+
+    /// `gamma_1 - gamma_2` from each replica's two pairs of mean energies
+    /// `[[a_1, b_1], [a_2, b_2]]` ([`RatioOfReplicaMeans::paired_difference`]).
+    pub fn gamma_difference(energies: impl IntoIterator<Item = [[f64; 2]; 2]>) -> Estimate {
+        Self::paired_difference(
+            energies
+                .into_iter()
+                .map(|[[a1, b1], [a2, b2]]| [(a1, b1), (a2, b2)]),
+        )
+    }
+
     /// Adds one replica's (numerator, denominator) means.
     pub fn push(&mut self, x: f64, y: f64) {
         self.pairs.push((x, y));
@@ -145,6 +186,33 @@ mod tests {
         assert_eq!(e.value, 2.5);
         // sample variance 5/3, stderr sqrt(5/12)
         assert!((e.stderr - (5.0f64 / 12.0).sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn paired_difference_is_the_difference_with_the_paired_error() {
+        let first = [(1.0, 2.0), (1.3, 2.1), (0.9, 1.8), (1.1, 2.2)];
+        let exact_second = [(2.0, 4.0), (1.0, 2.0), (3.0, 6.0), (0.5, 1.0)];
+        let r1 = RatioOfReplicaMeans::of(first);
+        // Against a ratio without residuals the error is the first one's.
+        let d = RatioOfReplicaMeans::paired_difference(
+            first.iter().zip(&exact_second).map(|(a, b)| [*a, *b]),
+        );
+        assert_eq!(d.value, r1.value - 0.5);
+        assert!((d.stderr - r1.stderr).abs() < 1e-15);
+        // Against itself the difference and its error vanish.
+        let d = RatioOfReplicaMeans::paired_difference(first.iter().map(|a| [*a, *a]));
+        assert_eq!((d.value, d.stderr), (0.0, 0.0));
+        // A second ratio perfectly anticorrelated with the first: errors add.
+        let mirror: Vec<(f64, f64)> = first
+            .iter()
+            .map(|&(x, y)| (2.0 * r1.value * y - x, y))
+            .collect();
+        let r2 = RatioOfReplicaMeans::of(mirror.iter().copied());
+        let d = RatioOfReplicaMeans::paired_difference(
+            first.iter().zip(&mirror).map(|(a, b)| [*a, *b]),
+        );
+        assert!((d.value - (r1.value - r2.value)).abs() < 1e-15);
+        assert!((d.stderr - (r1.stderr + r2.stderr)).abs() < 1e-12);
     }
 
     #[test]
