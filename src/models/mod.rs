@@ -4,6 +4,7 @@ pub mod dense_lu;
 pub mod edmd;
 pub mod mixture;
 pub mod random_collision;
+pub mod recursion;
 pub mod stochastic;
 
 pub use mixture::Mixture;
