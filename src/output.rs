@@ -105,6 +105,8 @@ pub enum Mark {
     Dashed,
     /// A dotted line.
     Dotted,
+    /// A thin solid line (a secondary reference beside the solid curves).
+    Thin,
     /// Filled discs of diameter 1 in data units, centred at the points
     /// (pictures of configurations).
     Disc,

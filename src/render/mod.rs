@@ -168,6 +168,9 @@ where
         }
         let anno = match s.mark {
             Mark::Solid => chart.draw_series(LineSeries::new(pts, line)).map_err(err)?,
+            Mark::Thin => chart
+                .draw_series(LineSeries::new(pts, color.stroke_width(1)))
+                .map_err(err)?,
             Mark::Dashed => chart
                 .draw_series(DashedLineSeries::new(pts, 14, 9, line))
                 .map_err(err)?,
@@ -286,11 +289,13 @@ impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
                     true,
                 )?;
             }
-            Mark::Solid | Mark::Dashed | Mark::Dotted => {
+            Mark::Solid | Mark::Dashed | Mark::Dotted | Mark::Thin => {
                 // Legend swatch of a line style: a short stroke, gapped for dashes/dots.
-                let s = self.color.stroke_width(3);
+                let s = self
+                    .color
+                    .stroke_width(if self.mark == Mark::Thin { 1 } else { 3 });
                 let (len, gap) = match self.mark {
-                    Mark::Solid => (28, 0),
+                    Mark::Solid | Mark::Thin => (28, 0),
                     Mark::Dashed => (9, 5),
                     _ => (3, 5),
                 };

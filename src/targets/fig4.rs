@@ -1,9 +1,29 @@
 //! Fig. 4: gamma against q_avg from model 2 (symbols) and model 3 (curves),
 //! with the large-N closure of model 2 as a reference and a second panel at
 //! larger 2N that separates the finite-size drift (CONVENTIONS.md, "Model 2: random-collision model", "Model 3:
-//! stochastic model").
+//! stochastic model"), and the one-step recursion of model 2 as a thin
+//! line ("Model 2 sampling phase and the one-step recursion").
+//!
+//! **Convention of the symbols: model 2 sampled once a step, right after
+//! the step's heatings** (`model2.*`). The paper does not say where in a
+//! step it sampled. Its step is "C pairs collide, then H particles are
+//! heated", with statistics accrued step by step, so one sample at the end
+//! of each step, after the heatings, is the literal reading of its
+//! procedure. At 2N = 200 this phase is not neutral: the particles just
+//! heated weigh in at the full heating energy, which lowers gamma at large
+//! q_avg (by 0.06-0.08 at q_avg = 300, E_b/E_a = 5 and 25). The figure
+//! therefore draws the recursion of this very phase beside the symbols,
+//! and the statistics give the same runs sampled in every phase
+//! (`model2_before_heating.*`, `model2_event_average.*`,
+//! `model2_peculiar.*`) and the deviation from the closure split into its
+//! parts (`deviation.*`, see `phase_statistics`). For a comparison with
+//! model 3 free of the phase, read `model2_event_average.*`: its
+//! mean-field value is the closure within 1e-3 at 2N = 200.
 
-use crate::models::random_collision::{PairSelection, RandomCollisionModel};
+use crate::models::random_collision::{
+    EnergyAverages, MEAN_COS2_IMPACT, PairSelection, RandomCollisionModel, uncorrelated_peculiar,
+};
+use crate::models::recursion::{self, OneStepRecursion};
 use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
 use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
 use crate::scene::{
@@ -13,8 +33,8 @@ use crate::scene::{
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use crate::target::{Figure, scene_file};
-use anyhow::Result;
-use serde::Deserialize;
+use anyhow::{Result, bail};
+use serde::{Deserialize, Serialize};
 use std::ops::Range;
 
 /// Fig. 4. A replica index `r` stands for every model-2 run (size, case,
@@ -22,14 +42,77 @@ use std::ops::Range;
 /// split the replica index, so each costs the same.
 pub(crate) struct Fig4;
 
-/// One replica index's record: the outcomes of its runs (mean energies
-/// `[a, b]`), the model-2 runs first, one per (size, case, point) in that
-/// nesting order, then one per model-3 Monte Carlo (case, point).
-type Record = Vec<[f64; 2]>;
+/// One replica index's record: the outcomes of its runs, the model-2 runs
+/// first, one per (size, case, point) in that nesting order, then one per
+/// model-3 Monte Carlo (case, point).
+type Record = Vec<Outcome>;
 
-/// Mean of cos^2 of the impact angle for b ~ U(-1, 1): the factor between
-/// q_avg and the effective collision number in the large-N closure.
-const MEAN_COS2_IMPACT: f64 = 2.0 / 3.0;
+/// What one run returns.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(crate) enum Outcome {
+    /// A model-2 run's mean energies in each sampling phase.
+    Model2(Phases),
+    /// A model-3 Monte Carlo run's mean energies `[a, b]`.
+    MonteCarlo([f64; 2]),
+}
+
+/// A model-2 run's mean energies `[a, b]` in each sampling phase
+/// ([`EnergyAverages`]).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct Phases {
+    after_heating: [f64; 2],
+    before_heating: [f64; 2],
+    event_average: [f64; 2],
+    peculiar: [f64; 2],
+}
+
+impl From<EnergyAverages> for Phases {
+    fn from(e: EnergyAverages) -> Self {
+        Self {
+            after_heating: e.mean_energy,
+            before_heating: e.before_heating,
+            event_average: e.event_average,
+            peculiar: e.peculiar,
+        }
+    }
+}
+
+/// Where in a step model 2 is sampled (CONVENTIONS.md, "Model 2 sampling
+/// phase and the one-step recursion").
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    /// Right after the step's heatings: the symbols of the figure.
+    AfterHeating,
+    /// After the step's collisions, before its heatings.
+    BeforeHeating,
+    /// After every event of the step, each weighing the same.
+    EventAverage,
+    /// As `EventAverage`, in the centre-of-mass frame of all 2N particles.
+    Peculiar,
+}
+
+impl Phase {
+    /// The statistic prefix: `model2` for the figure's symbols.
+    fn prefix(self) -> &'static str {
+        match self {
+            Self::AfterHeating => "model2",
+            Self::BeforeHeating => "model2_before_heating",
+            Self::EventAverage => "model2_event_average",
+            Self::Peculiar => "model2_peculiar",
+        }
+    }
+
+    fn of(self, p: &Phases) -> [f64; 2] {
+        match self {
+            Self::AfterHeating => p.after_heating,
+            Self::BeforeHeating => p.before_heating,
+            Self::EventAverage => p.event_average,
+            Self::Peculiar => p.peculiar,
+        }
+    }
+}
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -291,8 +374,7 @@ impl Figure for Fig4 {
     const WORK_PER_SECOND: f64 = 5.0e7;
     type Scene = Scene;
     type Job = Run;
-    /// Mean energies `[a, b]`.
-    type Outcome = [f64; 2];
+    type Outcome = Outcome;
 
     fn jobs(scene: &Scene, _: Quality, replica: u64) -> Vec<Run> {
         let mc = (0..scene.physics.energy_ratios.len()).flat_map(|case| {
@@ -320,14 +402,14 @@ impl Figure for Fig4 {
         }
     }
 
-    fn run(scene: &Scene, quality: Quality, run: &Run) -> Result<[f64; 2]> {
+    fn run(scene: &Scene, quality: Quality, run: &Run) -> Result<Outcome> {
         let set = scene.quality.get(quality);
         Ok(match *run {
             Run::Model2(j) => {
                 let (warm, samples) = j.steps(scene, set);
                 let path = [0, j.size as u64, j.case as u64, j.point as u64, j.replica];
                 let mut rng = seeds::rng(scene.seed, &path);
-                j.model(scene).run(warm, samples, &mut rng).mean_energy
+                Outcome::Model2(j.model(scene).run(warm, samples, &mut rng).into())
             }
             Run::MonteCarlo {
                 case,
@@ -339,14 +421,14 @@ impl Figure for Fig4 {
                 let q = scene.model3.monte_carlo_q_avg[point];
                 let model = scene.model3(ratio, n_mc, UpdateRule::OneDimensional);
                 let mut rng = seeds::rng(scene.seed, &[1, case as u64, point as u64, replica]);
-                model.monte_carlo(
+                Outcome::MonteCarlo(model.monte_carlo(
                     (n_mc / 2) as usize,
                     q,
                     scene.physics.mixture(ratio).energy,
                     mc_warmup_sweeps(q),
                     set.monte_carlo_sweeps,
                     &mut rng,
-                )
+                ))
             }
         })
     }
@@ -356,19 +438,64 @@ impl Figure for Fig4 {
         _: Quality,
         records: &[Record],
     ) -> Result<(Vec<Statistic>, FigureData)> {
-        Ok(finish(scene, records))
+        Ok(finish(scene, &split(scene, records)?))
     }
 }
 
-fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
+/// One replica's record, checked against the scene's layout and split by
+/// kind: model 2 in (size, case, point) order, then the Monte Carlo runs
+/// in (case, point) order.
+struct Replica {
+    model2: Vec<Phases>,
+    monte_carlo: Vec<[f64; 2]>,
+}
+
+fn split(scene: &Scene, records: &[Record]) -> Result<Vec<Replica>> {
+    let n_model2 =
+        scene.sizes().len() * scene.physics.energy_ratios.len() * scene.model2.q_avg.len();
+    let n_mc = scene.physics.energy_ratios.len() * scene.model3.monte_carlo_q_avg.len();
+    records
+        .iter()
+        .enumerate()
+        .map(|(r, record)| {
+            let (mut model2, mut monte_carlo) = (Vec::new(), Vec::new());
+            for (k, o) in record.iter().enumerate() {
+                match (*o, k < n_model2) {
+                    (Outcome::Model2(p), true) => model2.push(p),
+                    (Outcome::MonteCarlo(e), false) => monte_carlo.push(e),
+                    _ => bail!(
+                        "fig4 record {r}: outcome {k} is not of the kind the scene puts there"
+                    ),
+                }
+            }
+            if model2.len() != n_model2 || monte_carlo.len() != n_mc {
+                bail!(
+                    "fig4 record {r}: {} outcomes, the scene gives {}",
+                    record.len(),
+                    n_model2 + n_mc
+                );
+            }
+            Ok(Replica {
+                model2,
+                monte_carlo,
+            })
+        })
+        .collect()
+}
+
+fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
     let qs = &scene.model2.q_avg;
     let n_mc_points = scene.model3.monte_carlo_q_avg.len();
-    let n_model2 = scene.sizes().len() * ratios.len() * qs.len();
-    let gamma2 = |size: usize, case: usize, point: usize| {
+    let energies = |size: usize, case: usize, point: usize, phase: Phase| {
         let at = (size * ratios.len() + case) * qs.len() + point;
-        RatioOfReplicaMeans::gamma(records.iter().map(|r| r[at]))
+        replicas.iter().map(move |r| phase.of(&r.model2[at]))
     };
+    let gamma_in = |size: usize, case: usize, point: usize, phase: Phase| {
+        RatioOfReplicaMeans::gamma(energies(size, case, point, phase))
+    };
+    let gamma2 =
+        |size: usize, case: usize, point: usize| gamma_in(size, case, point, Phase::AfterHeating);
 
     let mut stats = Vec::new();
     let paper_limits = [(1.0, 0.926), (5.0, 0.798), (25.0, 0.755)];
@@ -427,15 +554,132 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             ));
         }
         for (k, &q) in scene.model3.monte_carlo_q_avg.iter().enumerate() {
-            let at = n_model2 + c * n_mc_points + k;
+            let at = c * n_mc_points + k;
             stats.push(Statistic::new(
                 format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                RatioOfReplicaMeans::gamma(records.iter().map(|rec| rec[at])),
+                RatioOfReplicaMeans::gamma(replicas.iter().map(|rep| rep.monte_carlo[at])),
             ));
         }
     }
+    stats.extend(phase_statistics(scene, &|size, case, point, phase| {
+        energies(size, case, point, phase).collect()
+    }));
 
     (stats, figure(scene, &gamma2))
+}
+
+/// Model 2's mean energies `[a, b]` at (size, case, point) in a phase, one
+/// entry a replica in replica order.
+type EnergiesIn<'a> = dyn Fn(usize, usize, usize, Phase) -> Vec<[f64; 2]> + 'a;
+
+/// The sampling-phase statistics: the closure at every q_avg; for each
+/// (size, case, q_avg) model 2's gamma in the other three phases and the
+/// recursion's fixed point in three; and at `2N = n_total` the
+/// decomposition of the deviation from the closure,
+/// `total = phase + centre_of_mass + left_over`:
+///
+/// - `total = after - closure`,
+/// - `phase = after - event_average`,
+/// - `centre_of_mass = event_average - peculiar`,
+/// - `left_over = peculiar - closure`,
+///
+/// and `centre_of_mass_floor`, the part of `centre_of_mass` that
+/// independent velocities at the measured event-average energies would
+/// give ([`uncorrelated_peculiar`]): the centre of mass's share that the
+/// closure contains too. `centre_of_mass - centre_of_mass_floor` is the
+/// undissipated excess; `left_over + centre_of_mass_floor` is the deviation
+/// of the event average from the closure beyond both.
+///
+/// `phase`, `centre_of_mass` and `centre_of_mass_floor` are differences of
+/// two gammas from the same runs; their errors are the delta-method errors
+/// of the difference over paired replicas
+/// ([`RatioOfReplicaMeans::gamma_difference`]), which keep the
+/// correlation within a run. `total` and `left_over` carry the error of
+/// their measured gamma (the closure is exact). The values add up exactly.
+fn phase_statistics(scene: &Scene, energies: &EnergiesIn) -> Vec<Statistic> {
+    let ratios = &scene.physics.energy_ratios;
+    let qs = &scene.model2.q_avg;
+    let gamma_in =
+        |size, case, point, phase| RatioOfReplicaMeans::gamma(energies(size, case, point, phase));
+    let paired = |first: Vec<[f64; 2]>, second: Vec<[f64; 2]>| {
+        RatioOfReplicaMeans::gamma_difference(first.into_iter().zip(second).map(|(x, y)| [x, y]))
+    };
+    let difference = |size, case, point, [p1, p2]: [Phase; 2]| {
+        paired(
+            energies(size, case, point, p1),
+            energies(size, case, point, p2),
+        )
+    };
+    let mut stats = Vec::new();
+    for (c, &r) in ratios.iter().enumerate() {
+        let e0 = scene.physics.mixture(r).energy;
+        let closure = |q: f64| scene.closure(r).gamma(MEAN_COS2_IMPACT * q, e0);
+        // q_avg = 10 and 100 have theirs beside model 3's.
+        for &q in qs.iter().filter(|&&q| q != 10.0 && q != 100.0) {
+            stats.push(Statistic::new(
+                format!("closure.gamma.{}.{}", ratio_tag(r), q_tag(q)),
+                Estimate::exact(closure(q)),
+            ));
+        }
+        for (size, &n) in scene.sizes().iter().enumerate() {
+            for (k, &q) in qs.iter().enumerate() {
+                let at = format!("n{n}.{}.{}", ratio_tag(r), q_tag(q));
+                for phase in [Phase::BeforeHeating, Phase::EventAverage, Phase::Peculiar] {
+                    stats.push(Statistic::new(
+                        format!("{}.{at}", phase.prefix()),
+                        gamma_in(size, c, k, phase),
+                    ));
+                }
+                let [after, before, events] =
+                    OneStepRecursion::new(&scene.model2(r, n, q)).gammas();
+                for (name, g) in [
+                    ("recursion", after),
+                    ("recursion_before_heating", before),
+                    ("recursion_event_average", events),
+                ] {
+                    stats.push(Statistic::new(
+                        format!("{name}.gamma.{at}"),
+                        Estimate::exact(g),
+                    ));
+                }
+            }
+        }
+        let n = scene.model2.n_total;
+        let mass = scene.physics.mixture(r).mass;
+        for (k, &q) in qs.iter().enumerate() {
+            let at = format!("n{n}.{}.{}", ratio_tag(r), q_tag(q));
+            let closure = Estimate::exact(closure(q));
+            let events = energies(0, c, k, Phase::EventAverage);
+            let floor = events
+                .iter()
+                .map(|&e| uncorrelated_peculiar(mass, (n / 2) as usize, e))
+                .collect();
+            let parts = [
+                (
+                    "total",
+                    gamma_in(0, c, k, Phase::AfterHeating).minus(closure),
+                ),
+                (
+                    "phase",
+                    difference(0, c, k, [Phase::AfterHeating, Phase::EventAverage]),
+                ),
+                (
+                    "centre_of_mass",
+                    difference(0, c, k, [Phase::EventAverage, Phase::Peculiar]),
+                ),
+                (
+                    "left_over",
+                    gamma_in(0, c, k, Phase::Peculiar).minus(closure),
+                ),
+                ("centre_of_mass_floor", paired(events, floor)),
+            ];
+            for (part, e) in parts {
+                let s = Statistic::new(format!("deviation.{part}.{at}"), e);
+                stats.push(if q == 100.0 { s.headline() } else { s });
+            }
+        }
+    }
+    stats
 }
 
 fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> FigureData {
@@ -498,6 +742,23 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
                 color: c,
                 mark: Mark::Dotted,
                 points: exact_points(&[x_range.1 / 20.0, x_range.1], |_| limit),
+            });
+            let recursion_points = exact_points(&grid, |q| {
+                recursion::gamma_after_heating(
+                    &scene.physics.mixture(r),
+                    n,
+                    scene.model2.heatings_per_step,
+                    q,
+                )
+            });
+            y_lo = recursion_points.iter().map(|p| p.y).fold(y_lo, f64::min);
+            series.push(Series {
+                name: "recursion".into(),
+                label: first.then(|| format!("one-step recursion, 2N = {n}")),
+                e_ratio: r,
+                color: c,
+                mark: Mark::Thin,
+                points: recursion_points,
             });
             notes.push(Note {
                 x: x_range.0 * 1.1,
