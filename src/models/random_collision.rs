@@ -207,6 +207,8 @@ struct System {
     heat_sigma: [f64; 2],
     /// Total mass of each species, `N m_s`.
     species_mass: [f64; 2],
+    /// `1 / (N (m_a + m_b))`: a multiplication, not a division, an event.
+    inverse_total_mass: f64,
     /// Running total kinetic energy of each species.
     energy: [f64; 2],
     /// Running total momentum `[x, y]` of each species. Collisions move
@@ -238,6 +240,7 @@ impl System {
             one_plus_eta: 1.0 + mix.eta,
             heat_sigma,
             species_mass: [A, B].map(|s| n as f64 * mix.mass[s]),
+            inverse_total_mass: 1.0 / (n as f64 * (mix.mass[A] + mix.mass[B])),
             energy: [0.0; 2],
             momentum: [[0.0; 2]; 2],
             events_since_resync: 0,
@@ -289,8 +292,8 @@ impl System {
     /// momenta `p`.
     #[inline(always)]
     fn centre_of_mass_velocity(&self, p: [[f64; 2]; 2]) -> [f64; 2] {
-        let total = self.species_mass[A] + self.species_mass[B];
-        [(p[A][0] + p[B][0]) / total, (p[A][1] + p[B][1]) / total]
+        let w = self.inverse_total_mass;
+        [(p[A][0] + p[B][0]) * w, (p[A][1] + p[B][1]) * w]
     }
 
     /// Peculiar energies `[a, b]` summed over `count` states whose species
