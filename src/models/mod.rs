@@ -2,6 +2,7 @@
 
 pub mod dense_lu;
 pub mod edmd;
+pub(crate) mod kinetic_theory;
 pub mod mixture;
 pub mod random_collision;
 pub mod stochastic;

@@ -97,7 +97,7 @@ fn welch_dof(parts: [(f64, Option<u64>); 2]) -> f64 {
 
 /// The normal score with the tail probability of `t` under Student's t
 /// with `dof` degrees of freedom (computed from the smaller tail).
-fn normal_score(t: f64, dof: f64) -> f64 {
+pub(crate) fn normal_score(t: f64, dof: f64) -> f64 {
     use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
     if !dof.is_finite() {
         return t;

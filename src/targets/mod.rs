@@ -16,6 +16,7 @@ pub mod fig4;
 pub mod ratio_profiles;
 pub mod sweep_gamma;
 pub mod system;
+pub mod validation;
 
 /// Every registered target, in the order `--all` runs them.
 pub static TARGETS: &[Target] = &[
@@ -25,6 +26,7 @@ pub static TARGETS: &[Target] = &[
     Target::of::<fig4::Fig4>(),
     Target::of::<system::SystemPicture>(),
     Target::of::<sweep_gamma::SweepGamma>(),
+    Target::of::<validation::Validation>(),
 ];
 
 /// An id that is not registered.

@@ -10,6 +10,7 @@ pub mod q_stats;
 pub mod species_energy;
 pub mod time_average_profile;
 pub mod velocity_histogram;
+pub mod velocity_moments;
 
 pub use collision_count::CollisionCount;
 pub use energy_ledger::EnergyLedger;
@@ -18,3 +19,4 @@ pub use q_stats::QStats;
 pub use species_energy::SpeciesEnergy;
 pub use time_average_profile::TimeAverageProfile;
 pub use velocity_histogram::VelocityHistogram;
+pub use velocity_moments::VelocityMoments;
