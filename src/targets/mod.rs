@@ -17,6 +17,7 @@ pub mod fig4;
 pub mod ratio_profiles;
 pub mod sweep_gamma;
 pub mod system;
+pub mod validation;
 
 /// Every registered target, in the order `--all` runs them.
 pub static TARGETS: &[Target] = &[
@@ -26,6 +27,7 @@ pub static TARGETS: &[Target] = &[
     Target::of::<fig4::Fig4>(),
     Target::of::<system::SystemPicture>(),
     Target::of::<sweep_gamma::SweepGamma>(),
+    Target::of::<validation::Validation>(),
 ];
 
 /// An id that is not registered.
