@@ -454,7 +454,12 @@ impl RandomCollisionModel {
     /// `warmup_steps` discarded, then `sample_steps` steps sampled in the
     /// four phases of [`EnergyAverages`]. Every sample is O(1) an event,
     /// from running sums that a resync refreshes every `RESYNC_EVENTS`
-    /// events or so.
+    /// events or so. They are not free: against the after-heating sample
+    /// alone, `repro bench model2` (2N = 200) runs about 20% longer at
+    /// q_avg = 100 and 10, and about 65% longer at q_avg = 1, where each
+    /// step's two heatings recompute the centre-of-mass velocity and the
+    /// peculiar energies and the step's fixed work is shared by only one
+    /// collision.
     pub fn run(
         &self,
         warmup_steps: u64,
