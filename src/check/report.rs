@@ -5,8 +5,9 @@
 //! summary (`figures/<id>.summary.yaml`) and scene; nothing there is typed
 //! by hand. Parts: `headline` (table of the headline statistics against the
 //! paper), `all` (every statistic), `scene` (the scene file), `provenance`
-//! (quality, seed, code version), `select:<prefix>` (a table of the
-//! statistics whose names start with the prefix) and `value:<statistic>`
+//! (quality, seed, code version), `select:<pattern>` (a table of the
+//! statistics whose names start with the pattern, `*` matching any run of
+//! characters) and `value:<statistic>`
 //! (one number inline).
 
 use crate::output::{Statistic, Summary, format_estimate};
@@ -16,6 +17,23 @@ use std::path::Path;
 const BEGIN: &str = "<!-- BEGIN generated:";
 const END: &str = "<!-- END generated:";
 const CLOSE: &str = " -->";
+
+/// Whether `name` starts with `pattern`, where each `*` of the pattern
+/// stands for any run of characters.
+fn selects(pattern: &str, name: &str) -> bool {
+    let mut parts = pattern.split('*');
+    let first = parts.next().unwrap_or("");
+    let Some(mut rest) = name.strip_prefix(first) else {
+        return false;
+    };
+    for part in parts {
+        match rest.find(part) {
+            Some(i) => rest = &rest[i + part.len()..],
+            None => return false,
+        }
+    }
+    true
+}
 
 fn table(stats: &[&Statistic]) -> String {
     let mut s = String::from("| statistic | paper | reproduced |\n|---|---|---|\n");
@@ -74,17 +92,14 @@ fn generate(part: &str, t: &TargetParts) -> Result<String> {
             s.quality, s.seed, s.seeds, s.code_version
         ),
         _ if part.starts_with("select:") => {
-            let prefix = &part["select:".len()..];
+            let pattern = &part["select:".len()..];
             let rows: Vec<&Statistic> = s
                 .statistics
                 .iter()
-                .filter(|x| x.name.starts_with(prefix))
+                .filter(|x| selects(pattern, &x.name))
                 .collect();
             if rows.is_empty() {
-                bail!(
-                    "no statistic starting with `{prefix}` in the {} summary",
-                    s.target
-                );
+                bail!("no statistic matching `{pattern}` in the {} summary", s.target);
             }
             table(&rows)
         }
@@ -196,6 +211,14 @@ pub fn update(report: &Path, figures: &Path, scenes: &Path) -> Result<Vec<String
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn select_patterns_match_prefixes_with_wildcards() {
+        assert!(selects("bulk_gamma.gaussian", "bulk_gamma.gaussian.ratio_5"));
+        assert!(!selects("bulk_gamma.gaussian", "centre_gamma.gaussian.ratio_5"));
+        assert!(selects("deviation.*.ratio_5.q_100", "deviation.phase.n200.ratio_5.q_100"));
+        assert!(!selects("deviation.*.ratio_5.q_100", "deviation.phase.n200.ratio_25.q_100"));
+    }
     use crate::scene::Quality;
     use crate::stats::Estimate;
 
