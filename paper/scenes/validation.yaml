@@ -57,11 +57,11 @@ dsmc:
 quality:
   quick:
     replicas: 16
-    warmup_collisions_per_disc: 20
-    warmup_balance_collisions_per_disc: 100
-    sample_equilibrium_collisions_per_disc: 400
-    sample_balance_collisions_per_disc: 100
-    sample_frequency_collisions_per_disc: 40
+    warmup_collisions_per_disc: 10
+    warmup_balance_collisions_per_disc: 80
+    sample_equilibrium_collisions_per_disc: 300
+    sample_balance_collisions_per_disc: 80
+    sample_frequency_collisions_per_disc: 30
     sample_cooling_runs: 4
     sample_dsmc_runs: 1
   paper:

@@ -1,8 +1,41 @@
-//! Helpers shared by the event-driven engine tests.
+//! Helpers shared by the integration tests: event-driven starts and boxes,
+//! and the quick summaries of the committed scenes.
 
 use repro::models::edmd::config::DEFAULT_CELL_SIZE;
 use repro::models::edmd::{Boundary, Config, Edmd, init};
+use repro::output::Summary;
+use repro::scene::{self, Quality};
 use repro::seeds;
+use repro::targets::find;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// The quick-quality summary of target `id` from its committed scene,
+/// computed once per test binary: the golden test and the physics checks
+/// that assert on the same summary share one run (a second caller waits
+/// for the first). Runs are deterministic, so sharing changes no result.
+pub fn quick_summary(id: &str) -> Summary {
+    type Cells = Mutex<HashMap<String, Arc<OnceLock<Summary>>>>;
+    static CELLS: OnceLock<Cells> = OnceLock::new();
+    let cell = CELLS
+        .get_or_init(Cells::default)
+        .lock()
+        .unwrap()
+        .entry(id.to_string())
+        .or_default()
+        .clone();
+    cell.get_or_init(|| {
+        let root = scene::project_root();
+        let path = scene::path(&root, id);
+        let text = scene::read(&path).unwrap();
+        find(id)
+            .unwrap()
+            .run_quiet(&path, text, Quality::Quick)
+            .unwrap()
+            .summary
+    })
+    .clone()
+}
 
 /// A simulation of `cfg` from a random start with mean energies `energy`,
 /// seeded by the stream `path` below `seed`.

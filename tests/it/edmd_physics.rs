@@ -1,6 +1,6 @@
 //! Physics validation of the engines (CONVENTIONS.md, "Independent checks"):
 //! assertions on the `validation` target's quick summary, run once for all
-//! the tests of this module. Every statistic there has a standard error
+//! the tests of this module and the golden test. Every statistic there has a standard error
 //! from independent replicas.
 //!
 //! A check passes when `|value - reference| <= allowance + 3 sigma`, where
@@ -11,29 +11,19 @@
 //! reference is exact. The chi-squared sums of the equilibrium profiles are
 //! tested at the 0.1% level.
 
+use crate::common::quick_summary;
 use repro::output::{Statistic, Summary};
-use repro::scene::{self, Quality};
 use repro::stats::compare_replicas;
-use repro::targets::find;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
 use std::sync::OnceLock;
 
 /// Standard errors (normal scores) a check allows beyond its allowance.
 const K_SIGMA: f64 = 3.0;
 
-/// The quick summary, computed once.
+/// The quick summary, computed once (shared with the golden test).
 fn summary() -> &'static Summary {
     static SUMMARY: OnceLock<Summary> = OnceLock::new();
-    SUMMARY.get_or_init(|| {
-        let root = scene::project_root();
-        let path = scene::path(&root, "validation");
-        let text = scene::read(&path).unwrap();
-        find("validation")
-            .unwrap()
-            .run_quiet(&path, text, Quality::Quick)
-            .unwrap()
-            .summary
-    })
+    SUMMARY.get_or_init(|| quick_summary("validation"))
 }
 
 fn stat(name: &str) -> &'static Statistic {

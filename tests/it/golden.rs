@@ -7,8 +7,9 @@
 //! writes `golden/<id>.snap.new` (never under CI=true); accept it with
 //! `cargo insta review`, or rerun with `INSTA_UPDATE=always cargo test`.
 
+use crate::common::quick_summary;
 use repro::check::golden::{self, K_SIGMA, Snapshot};
-use repro::scene::{self, Quality};
+use repro::scene;
 use repro::targets::TARGETS;
 
 fn update_requested() -> bool {
@@ -20,10 +21,7 @@ fn every_target_matches_its_golden_snapshot() {
     let root = scene::project_root();
     let mut failures = Vec::new();
     for t in TARGETS {
-        let scene_file = scene::path(&root, t.id);
-        let text = scene::read(&scene_file).unwrap();
-        let out = t.run_quiet(&scene_file, text, Quality::Quick).unwrap();
-        let new = Snapshot::from(&out.summary);
+        let new = Snapshot::from(&quick_summary(t.id));
         let verdict = golden::read(&golden::path(&root, t.id))
             .map(|g| golden::compare_all(&g, &new, K_SIGMA));
         let pass = match &verdict {
