@@ -99,7 +99,10 @@ fn generate(part: &str, t: &TargetParts) -> Result<String> {
                 .filter(|x| selects(pattern, &x.name))
                 .collect();
             if rows.is_empty() {
-                bail!("no statistic matching `{pattern}` in the {} summary", s.target);
+                bail!(
+                    "no statistic matching `{pattern}` in the {} summary",
+                    s.target
+                );
             }
             table(&rows)
         }
@@ -214,10 +217,22 @@ mod tests {
 
     #[test]
     fn select_patterns_match_prefixes_with_wildcards() {
-        assert!(selects("bulk_gamma.gaussian", "bulk_gamma.gaussian.ratio_5"));
-        assert!(!selects("bulk_gamma.gaussian", "centre_gamma.gaussian.ratio_5"));
-        assert!(selects("deviation.*.ratio_5.q_100", "deviation.phase.n200.ratio_5.q_100"));
-        assert!(!selects("deviation.*.ratio_5.q_100", "deviation.phase.n200.ratio_25.q_100"));
+        assert!(selects(
+            "bulk_gamma.gaussian",
+            "bulk_gamma.gaussian.ratio_5"
+        ));
+        assert!(!selects(
+            "bulk_gamma.gaussian",
+            "centre_gamma.gaussian.ratio_5"
+        ));
+        assert!(selects(
+            "deviation.*.ratio_5.q_100",
+            "deviation.phase.n200.ratio_5.q_100"
+        ));
+        assert!(!selects(
+            "deviation.*.ratio_5.q_100",
+            "deviation.phase.n200.ratio_25.q_100"
+        ));
     }
     use crate::scene::Quality;
     use crate::stats::Estimate;
