@@ -226,7 +226,7 @@ fn rows(l: &Lookup) -> Vec<Row> {
         };
         Some((
             format!(
-                "largest bulk deviation against the wall-to-bulk change, {}",
+                "largest deviation of gamma(z) over the central half about the bulk gamma, {}",
                 parts.join("; ")
             ),
             verdict,
