@@ -2,14 +2,20 @@ target: system
 quality: paper
 seed: 2007103204
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+303a1bf719bb-dirty.src-192ba05c347a7069
+code_version: 0.1.0+269a8b2af44a.src-422b5194445bef64
 replicas: 16
 statistics:
 - name: heavy_share_in_central_half.48x32
-  value: 0.53375
-  stderr: 0.01087332362558324
+  value: 0.52375
+  stderr: 0.012808688457449499
   headline: true
+- name: stationarity_z.heavy_share_in_central_half.48x32
+  value: -1.567206503514387
+  stderr: 1.0
 - name: heavy_share_in_central_half.48x64
-  value: 0.681875
-  stderr: 0.008574125319821255
+  value: 0.6875
+  stderr: 0.007416198487095658
   headline: true
+- name: stationarity_z.heavy_share_in_central_half.48x64
+  value: 1.1739191864117067
+  stderr: 1.0
