@@ -125,12 +125,9 @@ pub(crate) struct ProfileRecord {
 impl ProfileRecord {
     /// The sums of two runs (two halves of one window, say).
     fn plus(&self, other: &ProfileRecord) -> ProfileRecord {
-        let add = |a: &[Vec<f64>; 2], b: &[Vec<f64>; 2]| {
-            [0, 1].map(|s| a[s].iter().zip(&b[s]).map(|(x, y)| x + y).collect())
-        };
         ProfileRecord {
-            count: add(&self.count, &other.count),
-            energy: add(&self.energy, &other.energy),
+            count: profile::add_bins(&self.count, &other.count),
+            energy: profile::add_bins(&self.energy, &other.energy),
             bulk: [0, 1].map(|s| [0, 1].map(|k| self.bulk[s][k] + other.bulk[s][k])),
         }
     }

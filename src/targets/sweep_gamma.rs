@@ -345,12 +345,9 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
         .iter()
         .map(|r| {
             let [a, b] = &r.halves;
-            let add = |x: &[Vec<f64>; 2], y: &[Vec<f64>; 2]| {
-                [0, 1].map(|s| x[s].iter().zip(&y[s]).map(|(p, q)| p + q).collect())
-            };
             Halves {
-                count: add(&a.count, &b.count),
-                energy: add(&a.energy, &b.energy),
+                count: profile::add_bins(&a.count, &b.count),
+                energy: profile::add_bins(&a.energy, &b.energy),
             }
         })
         .collect();

@@ -30,6 +30,12 @@ pub(crate) fn mean_energies(sums: &[[f64; 2]; 2]) -> [f64; 2] {
     [sums[0][1] / sums[0][0], sums[1][1] / sums[1][0]]
 }
 
+/// Per-species per-bin sums of two runs added bin by bin (the two halves of
+/// one sampling window, say).
+pub(crate) fn add_bins(a: &[Vec<f64>; 2], b: &[Vec<f64>; 2]) -> [Vec<f64>; 2] {
+    [0, 1].map(|s| a[s].iter().zip(&b[s]).map(|(x, y)| x + y).collect())
+}
+
 /// Centres of `bins` equal bins over [0, lz].
 pub(crate) fn centres(lz: f64, bins: usize) -> Vec<f64> {
     let w = lz / bins as f64;
