@@ -90,6 +90,33 @@ impl Summary {
     }
 }
 
+/// How long a target's last computed run took, written beside its outputs
+/// as `<id>.time.yaml` (a run skipped as up to date leaves it alone). It is
+/// a measurement of the machine, so it stays out of the summary, which must
+/// be reproducible bit for bit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunTime {
+    /// Target id.
+    pub target: String,
+    /// Quality profile run.
+    pub quality: Quality,
+    /// Wall time of simulation, aggregation and writing, in seconds.
+    pub seconds: f64,
+    /// Worker threads.
+    pub threads: usize,
+}
+
+impl RunTime {
+    /// `<dir>/<id>.time.yaml`.
+    pub fn path(dir: &Path, id: &str) -> PathBuf {
+        dir.join(format!("{id}.time.yaml"))
+    }
+}
+
+/// Colours in the renderer's palette; [`Series::color`] wraps around it.
+pub(crate) const COLOURS: usize = 6;
+
 /// A panel's plotted series style.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mark {
@@ -143,6 +170,9 @@ pub struct Series {
     pub color: usize,
     /// Symbol or line style.
     pub mark: Mark,
+    /// For a symbol series, the line style joining its points (and shown
+    /// with the symbol in the legend key); `None` draws symbols alone.
+    pub join: Option<Mark>,
     /// The data.
     pub points: Vec<Point>,
 }
@@ -181,9 +211,12 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Text notes.
     pub notes: Vec<Note>,
-    /// Where the legend goes (an empty corner of the data).
+    /// Where the legend goes: a corner of the plot known to be empty of
+    /// data, or beside the plot.
     pub legend: Legend,
-    /// Draw x and y to the same scale (the ranges are widened to fit).
+    /// Draw x and y to the same scale. A figure whose panels all have it
+    /// stacks them in one column at one common scale, each panel as tall as
+    /// its y range needs; otherwise the ranges are widened to fit the panel.
     pub equal_aspect: bool,
 }
 
@@ -198,6 +231,9 @@ pub enum Legend {
     LowerRight,
     /// Bottom, centre.
     LowerMiddle,
+    /// Beside the plot, to its right: never over data, for panels with no
+    /// empty corner.
+    Right,
 }
 
 /// Everything a figure draws.

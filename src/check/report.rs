@@ -8,9 +8,11 @@
 //! (quality, seed, code version), `select:<pattern>` (a table of the
 //! statistics whose names start with the pattern, `*` matching any run of
 //! characters) and `value:<statistic>`
-//! (one number inline).
+//! (one number inline). A fragment's only part is `markdown`: the
+//! benchmarks' Markdown (`figures/<id>.md`), the verdict table (`verdicts`)
+//! and the project's status for the README (`status`).
 
-use crate::output::{Statistic, Summary, format_estimate};
+use crate::output::{RunTime, Statistic, Summary, format_estimate};
 use anyhow::{Context, Result, anyhow, bail};
 use std::path::Path;
 
@@ -162,11 +164,79 @@ pub fn rewrite<'a>(text: &str, lookup: &dyn Fn(&str) -> Option<Source<'a>>) -> R
     Ok(out)
 }
 
-/// Rewrites the report at `report` from the summaries in `figures` and the
-/// scenes in `scenes`, atomically.
-pub fn update(report: &Path, figures: &Path, scenes: &Path) -> Result<Vec<String>> {
-    let text =
-        std::fs::read_to_string(report).with_context(|| format!("reading {}", report.display()))?;
+/// The README's status block: every target with its replicas and the time
+/// of its last computed run (`<id>.time.yaml`), their total, and the number
+/// of tests, counted from the `#[test]` attributes under `src/` and `tests/`.
+fn status(root: &Path, summaries: &[(&str, &Summary)], figures: &Path) -> Result<String> {
+    let mut md =
+        String::from("| target | what it computes | replicas | last run |\n|---|---|---|---|\n");
+    let mut total = 0.0;
+    let mut threads = Vec::new();
+    for t in crate::targets::TARGETS {
+        let replicas = summaries
+            .iter()
+            .find(|(id, _)| *id == t.id)
+            .and_then(|(_, s)| s.replicas.map(|r| format!("{r} ({})", s.quality)))
+            .unwrap_or_else(|| "not run".into());
+        let path = RunTime::path(figures, t.id);
+        let time = match std::fs::read_to_string(&path) {
+            Ok(text) => {
+                let r: RunTime = serde_yaml_ng::from_str(&text)
+                    .with_context(|| format!("parsing {}", path.display()))?;
+                total += r.seconds;
+                threads.push(r.threads);
+                format!("{:.0} s on {} threads", r.seconds, r.threads)
+            }
+            Err(_) => "not timed".into(),
+        };
+        md.push_str(&format!(
+            "| `{}` | {} | {replicas} | {time} |\n",
+            t.id,
+            t.description.replace('|', "\\|")
+        ));
+    }
+    threads.sort_unstable();
+    threads.dedup();
+    md.push_str(&format!(
+        "\nThe last runs took {:.0} s in all (wall time{}, build excluded).",
+        total,
+        match threads.as_slice() {
+            [n] => format!(" on {n} threads"),
+            _ => String::new(),
+        }
+    ));
+    let (unit, integration) = (
+        count_tests(&root.join("src"))?,
+        count_tests(&root.join("tests"))?,
+    );
+    md.push_str(&format!(
+        " The tests are {unit} unit tests beside the code and {integration} in the \
+         integration binary `tests/it`, {} in all.\n",
+        unit + integration
+    ));
+    Ok(md)
+}
+
+/// `#[test]` attributes in the Rust files under `dir`, recursively.
+fn count_tests(dir: &Path) -> Result<usize> {
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).with_context(|| format!("reading {}", dir.display()))? {
+        let path = entry?.path();
+        if path.is_dir() {
+            n += count_tests(&path)?;
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            let text = std::fs::read_to_string(&path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            n += text.lines().filter(|l| l.trim() == "#[test]").count();
+        }
+    }
+    Ok(n)
+}
+
+/// `text` with every generated block rewritten from the summaries and
+/// timings in `figures`, the scenes in `scenes` and, for the status, the
+/// project tree at `root`.
+pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Result<String> {
     let mut loaded = Vec::new();
     for t in crate::targets::TARGETS {
         let sp = figures.join(format!("{}.summary.yaml", t.id));
@@ -189,6 +259,7 @@ pub fn update(report: &Path, figures: &Path, scenes: &Path) -> Result<Vec<String
         .collect();
     let summaries: Vec<(&str, &Summary)> = loaded.iter().map(|(i, s, _)| (*i, s)).collect();
     fragments.push(("verdicts", super::verdict::table(&summaries)));
+    fragments.push(("status", status(root, &summaries, figures)?));
     let lookup = |id: &str| {
         loaded
             .iter()
@@ -206,10 +277,20 @@ pub fn update(report: &Path, figures: &Path, scenes: &Path) -> Result<Vec<String
                     .map(|(_, md)| Source::Fragment(md))
             })
     };
-    let new = rewrite(&text, &lookup)?;
-    crate::output::write_atomic(report, new.as_bytes())?;
-    Ok(loaded.iter().map(|(i, _, _)| i.to_string()).collect())
+    rewrite(text, &lookup)
 }
+
+/// Rewrites the document at `path` in place, atomically (see [`regenerate`]).
+pub fn update(path: &Path, root: &Path, figures: &Path, scenes: &Path) -> Result<()> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let new = regenerate(&text, root, figures, scenes)?;
+    crate::output::write_atomic(path, new.as_bytes())?;
+    Ok(())
+}
+
+/// The documents `repro report` rewrites, relative to the project root.
+pub const DOCUMENTS: &[&str] = &["paper/REPRODUCTION.md", "paper/ENGINEERING.md", "README.md"];
 
 #[cfg(test)]
 mod tests {

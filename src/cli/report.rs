@@ -1,5 +1,5 @@
-//! `repro report`: rewrite the generated parts of the report and of its
-//! engineering part.
+//! `repro report`: rewrite the generated parts of the report, of its
+//! engineering part and of the README.
 
 use anyhow::Result;
 use clap::Args;
@@ -15,11 +15,11 @@ pub(crate) struct ReportArgs {
 
 pub(crate) fn report(root: &Path, a: &ReportArgs) -> Result<ExitCode> {
     let figures = a.figures.clone().unwrap_or_else(|| root.join("figures"));
-    for name in ["REPRODUCTION.md", "ENGINEERING.md"] {
-        let report = root.join("paper").join(name);
-        let ids =
-            repro::check::report::update(&report, &figures, &root.join("paper").join("scenes"))?;
-        eprintln!("updated {} from {}", report.display(), ids.join(", "));
+    let scenes = root.join("paper").join("scenes");
+    for doc in repro::check::report::DOCUMENTS {
+        let path = root.join(doc);
+        repro::check::report::update(&path, root, &figures, &scenes)?;
+        eprintln!("updated {} from {}", path.display(), figures.display());
     }
     Ok(ExitCode::SUCCESS)
 }

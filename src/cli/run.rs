@@ -3,6 +3,7 @@
 use super::{Jobs, OutDir, outputs, progress_bar, selected};
 use anyhow::Result;
 use clap::Args;
+use repro::output::{RunTime, write_atomic};
 use repro::pipeline::{cache, partial};
 use repro::scene::Quality;
 use repro::target::RunContext;
@@ -74,11 +75,21 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
         let result = t.run(&ctx);
         ctx.progress.finish_and_clear();
         cache::write(&out, &result?, &stamp)?;
+        let time = RunTime {
+            target: t.id.into(),
+            quality: a.quality,
+            seconds: start.elapsed().as_secs_f64(),
+            threads,
+        };
+        write_atomic(
+            &RunTime::path(&out, t.id),
+            serde_yaml_ng::to_string(&time)?.as_bytes(),
+        )?;
         eprintln!(
             "{}: {} quality in {:.1} s on {threads} threads -> {}",
             t.id,
             a.quality,
-            start.elapsed().as_secs_f64(),
+            time.seconds,
             outputs(&out, t.id)
         );
     }

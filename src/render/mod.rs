@@ -2,13 +2,14 @@
 //! DejaVu Sans font (`src/render/fonts/`, Bitstream Vera licence) so that no
 //! system font is needed.
 
-use crate::output::{FigureData, Legend, Mark, Panel, write_atomic};
+use crate::output::{COLOURS, FigureData, Legend, Mark, Panel, write_atomic};
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
-use plotters::coord::ranged1d::{Ranged, ValueFormatter};
+use plotters::coord::ranged1d::{BoldPoints, Ranged, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::element::{Drawable, ErrorBar, PointCollection};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters_backend::{BackendCoord, DrawingErrorKind};
 use std::path::Path;
 use std::sync::Once;
@@ -22,7 +23,7 @@ static REGISTER: Once = Once::new();
 const PANEL_SIZE: (u32, u32) = (900, 680);
 
 /// Colour-blind-safe palette (Okabe-Ito), indexed by [`crate::output::Series::color`].
-pub(crate) const PALETTE: [RGBColor; 6] = [
+pub(crate) const PALETTE: [RGBColor; COLOURS] = [
     RGBColor(0, 114, 178),
     RGBColor(213, 94, 0),
     RGBColor(0, 158, 115),
@@ -50,9 +51,109 @@ fn grid(fig: &FigureData) -> (usize, usize) {
     (n.div_ceil(cols), cols)
 }
 
-fn size(fig: &FigureData) -> (u32, u32) {
+/// Pixels a panel spends outside its plotting area, (x, y): margins, label
+/// areas and caption (see [`draw_panel`]).
+const CHROME: (u32, u32) = (90 + 2 * 18, 70 + 2 * 18 + 40);
+
+/// Tick labels per axis; [`tick_decimals`] sees the same ticks the mesh draws.
+const N_LABELS: usize = 10;
+
+/// Font size of legend labels, and the width of a legend key.
+const LEGEND_FONT: u32 = 20;
+const LEGEND_KEY: i32 = 28;
+
+/// Width of a legend drawn beside the plot ([`Legend::Right`]), 0 otherwise.
+fn legend_width(panel: &Panel) -> u32 {
+    if panel.legend != Legend::Right {
+        return 0;
+    }
+    let font = (FONT, LEGEND_FONT).into_font();
+    panel
+        .series
+        .iter()
+        .filter_map(|s| s.label.as_deref())
+        .map(|l| font.box_size(l).map_or(0, |(w, _)| w))
+        .max()
+        .map_or(0, |w| w + LEGEND_KEY as u32 + 48)
+}
+
+/// A panel's place in the figure: `(left, top, width, height)` in pixels.
+type Cell = (i32, i32, u32, u32);
+
+/// Where each panel goes, and the
+/// figure's size. Panels that all keep equal aspect are stacked in one
+/// column at one common scale (data units per pixel), each as tall as its
+/// y range needs, so that no panel carries empty space; others sit in
+/// [`grid`] cells of [`PANEL_SIZE`], widened by any legend beside the plot.
+fn layout(fig: &FigureData) -> (Vec<Cell>, (u32, u32)) {
+    let legend = fig.panels.iter().map(legend_width).max().unwrap_or(0);
+    let width = PANEL_SIZE.0 + legend;
+    if !fig.panels.is_empty() && fig.panels.iter().all(|p| p.equal_aspect) {
+        let extent = |r: (f64, f64)| (r.1 - r.0).abs().max(f64::MIN_POSITIVE);
+        let widest = fig
+            .panels
+            .iter()
+            .map(|p| extent(p.x_range))
+            .fold(0.0, f64::max);
+        let pixels_per_unit = f64::from(PANEL_SIZE.0 - CHROME.0) / widest;
+        let mut top = 0;
+        let mut cells = Vec::new();
+        for p in &fig.panels {
+            let h = CHROME.1 + (pixels_per_unit * extent(p.y_range)).ceil() as u32;
+            cells.push((0, top as i32, width, h));
+            top += h;
+        }
+        return (cells, (width, top));
+    }
     let (rows, cols) = grid(fig);
-    (PANEL_SIZE.0 * cols as u32, PANEL_SIZE.1 * rows as u32)
+    let cells = (0..fig.panels.len())
+        .map(|k| {
+            let (r, c) = ((k / cols) as u32, (k % cols) as u32);
+            (
+                (c * width) as i32,
+                (r * PANEL_SIZE.1) as i32,
+                width,
+                PANEL_SIZE.1,
+            )
+        })
+        .collect();
+    (cells, (width * cols as u32, PANEL_SIZE.1 * rows as u32))
+}
+
+fn size(fig: &FigureData) -> (u32, u32) {
+    layout(fig).1
+}
+
+/// The fewest decimals that print every tick exactly, so that an axis has
+/// one format (`0.80, 0.85, 0.90`, not `0.8, 0.85, 0.9`).
+fn tick_decimals(ticks: &[f64]) -> usize {
+    let spacing = ticks
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .filter(|d| *d > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let tol = if spacing.is_finite() {
+        1e-6 * spacing
+    } else {
+        1e-9
+    };
+    (0..=6)
+        .find(|&d| {
+            let scale = 10f64.powi(d as i32);
+            ticks
+                .iter()
+                .all(|t| ((t * scale).round() / scale - t).abs() <= tol)
+        })
+        .unwrap_or(6)
+}
+
+/// A tick label with `decimals` places; never `-0`.
+fn tick_label(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
 }
 
 /// Writes the figure as a PNG at `path`: drawn into an RGB buffer, encoded
@@ -97,14 +198,19 @@ fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
 
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &FigureData) -> Result<()> {
     root.fill(&WHITE).map_err(err)?;
-    let areas = root.split_evenly(grid(fig));
-    for (area, panel) in areas.iter().zip(&fig.panels) {
-        draw_panel(area, panel)?;
+    for (&(x, y, w, h), panel) in layout(fig).0.iter().zip(&fig.panels) {
+        draw_panel(&root.clone().shrink((x, y), (w, h)), panel)?;
     }
     Ok(())
 }
 
 fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> Result<()> {
+    let legend = legend_width(panel);
+    let (plot, beside) = area.split_horizontally(area.dim_in_pixel().0.saturating_sub(legend));
+    if legend > 0 {
+        draw_legend_beside(&beside, panel)?;
+    }
+    let area = &plot;
     let mut builder = ChartBuilder::on(area);
     builder
         .caption(&panel.title, (FONT, 28))
@@ -117,8 +223,8 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
         // The plotting area left after the margins, label areas and caption.
         let (w, h) = area.dim_in_pixel();
         let (pw, ph) = (
-            (w as f64 - 90.0 - 36.0).max(1.0),
-            (h as f64 - 70.0 - 36.0 - 40.0).max(1.0),
+            f64::from(w.saturating_sub(CHROME.0).max(1)),
+            f64::from(h.saturating_sub(CHROME.1).max(1)),
         );
         let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
         let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
@@ -144,14 +250,19 @@ where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    let spec = chart.as_coord_spec();
+    let dx = tick_decimals(&spec.x_spec().key_points(BoldPoints(N_LABELS)));
+    let dy = tick_decimals(&spec.y_spec().key_points(BoldPoints(N_LABELS)));
     chart
         .configure_mesh()
         .x_desc(&panel.x_label)
         .y_desc(&panel.y_label)
         .label_style((FONT, 22))
         .axis_desc_style((FONT, 28))
-        // Rounded: tick positions like 0.4 arrive as 0.4000000000001.
-        .x_label_formatter(&|x| format!("{}", (x * 1e6).round() / 1e6))
+        .x_labels(N_LABELS)
+        .y_labels(N_LABELS)
+        .x_label_formatter(&|x| tick_label(*x, dx))
+        .y_label_formatter(&|y| tick_label(*y, dy))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(210, 210, 210))
         .draw()
@@ -160,7 +271,6 @@ where
     for s in &panel.series {
         let color = PALETTE[s.color % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
-        let line = color.stroke_width(3);
         if s.points.iter().any(|p| p.y_err > 0.0) {
             // One standard error: bold bars on symbols, thin ones on lines.
             let (style, cap) = if s.mark.is_symbol() {
@@ -174,17 +284,13 @@ where
                 }))
                 .map_err(err)?;
         }
+        if let Some(join) = s.join {
+            draw_line(&mut chart, pts.clone(), join, color)?;
+        }
         let anno = match s.mark {
-            Mark::Solid => chart.draw_series(LineSeries::new(pts, line)).map_err(err)?,
-            Mark::Thin => chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(1)))
-                .map_err(err)?,
-            Mark::Dashed => chart
-                .draw_series(DashedLineSeries::new(pts, 14, 9, line))
-                .map_err(err)?,
-            Mark::Dotted => chart
-                .draw_series(DashedLineSeries::new(pts, 3, 6, line))
-                .map_err(err)?,
+            Mark::Solid | Mark::Thin | Mark::Dashed | Mark::Dotted => {
+                draw_line(&mut chart, pts, s.mark, color)?
+            }
             Mark::Disc => {
                 let (xa, _) = chart.backend_coord(&(panel.x_range.0, 0.0));
                 let (xb, _) = chart.backend_coord(&(panel.x_range.0 + 0.5, 0.0));
@@ -203,16 +309,16 @@ where
                     .draw_series(
                         s.points
                             .iter()
-                            .map(move |p| Symbol::new(mark, (p.x, p.y), color)),
+                            .map(move |p| Symbol::new(mark, None, (p.x, p.y), color)),
                     )
                     .map_err(err)?
             }
         };
         if let Some(label) = &s.label {
             any_label = true;
-            let mark = s.mark;
+            let (mark, join) = (s.mark, s.join);
             anno.label(label)
-                .legend(move |(x, y)| Symbol::new(mark, (x + 14, y), color));
+                .legend(move |(x, y)| Symbol::new(mark, join, (x + 14, y), color));
         }
     }
     for n in &panel.notes {
@@ -225,14 +331,14 @@ where
             )))
             .map_err(err)?;
     }
-    if any_label {
+    if any_label && panel.legend != Legend::Right {
         chart
             .configure_series_labels()
             .position(match panel.legend {
                 Legend::UpperRight => SeriesLabelPosition::UpperRight,
                 Legend::UpperMiddle => SeriesLabelPosition::UpperMiddle,
                 Legend::LowerRight => SeriesLabelPosition::LowerRight,
-                Legend::LowerMiddle => SeriesLabelPosition::LowerMiddle,
+                Legend::LowerMiddle | Legend::Right => SeriesLabelPosition::LowerMiddle,
             })
             .label_font((FONT, 20))
             .background_style(WHITE.mix(0.85))
@@ -243,17 +349,72 @@ where
     Ok(())
 }
 
-/// A symbol drawn at a coordinate: circle, cross or square, or a line
-/// style's legend swatch.
+/// Draws `pts` as a line in one of the line styles.
+fn draw_line<'a, 'b, DB, X>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
+    pts: Vec<(f64, f64)>,
+    mark: Mark,
+    color: RGBColor,
+) -> Result<&'b mut plotters::chart::SeriesAnno<'a, DB>>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let line = color.stroke_width(3);
+    match mark {
+        Mark::Thin => chart.draw_series(LineSeries::new(pts, color.stroke_width(1))),
+        Mark::Dashed => chart.draw_series(DashedLineSeries::new(pts, 14, 9, line)),
+        Mark::Dotted => chart.draw_series(DashedLineSeries::new(pts, 3, 6, line)),
+        _ => chart.draw_series(LineSeries::new(pts, line)),
+    }
+    .map_err(err)
+}
+
+/// The legend of a [`Legend::Right`] panel: its keys in a column beside
+/// the plot, from the level of the plot's top.
+fn draw_legend_beside<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+) -> Result<()> {
+    let font = (FONT, LEGEND_FONT)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    let mut y = 18 + 40 + 12;
+    for s in &panel.series {
+        let Some(label) = &s.label else { continue };
+        let color = PALETTE[s.color % PALETTE.len()];
+        area.draw(&Symbol::new(s.mark, s.join, (8 + LEGEND_KEY / 2, y), color))
+            .map_err(err)?;
+        area.draw(&Text::new(
+            label.clone(),
+            (8 + LEGEND_KEY + 12, y),
+            font.clone(),
+        ))
+        .map_err(err)?;
+        y += 30;
+    }
+    Ok(())
+}
+
+/// A symbol drawn at a coordinate (circle, cross, square or disc), or a
+/// line style's legend key; with `join`, the key of symbols joined by a
+/// line: the line's swatch with the symbol on it.
 struct Symbol<C> {
     mark: Mark,
+    join: Option<Mark>,
     at: C,
     color: RGBColor,
 }
 
 impl<C> Symbol<C> {
-    fn new(mark: Mark, at: C, color: RGBColor) -> Self {
-        Self { mark, at, color }
+    fn new(mark: Mark, join: Option<Mark>, at: C, color: RGBColor) -> Self {
+        Self {
+            mark,
+            join,
+            at,
+            color,
+        }
     }
 }
 
@@ -263,6 +424,29 @@ impl<'b, C: 'b> PointCollection<'b, C> for &'b Symbol<C> {
     fn point_iter(self) -> Self::IntoIter {
         std::iter::once(&self.at)
     }
+}
+
+/// A line style's legend key centred at `(x, y)`: a short stroke, gapped
+/// for dashes and dots.
+fn swatch<DB: DrawingBackend>(
+    backend: &mut DB,
+    (x, y): BackendCoord,
+    mark: Mark,
+    color: RGBColor,
+) -> Result<(), DrawingErrorKind<DB::ErrorType>> {
+    let s = color.stroke_width(if mark == Mark::Thin { 1 } else { 3 });
+    let (len, gap) = match mark {
+        Mark::Dashed => (9, 5),
+        Mark::Dotted => (3, 5),
+        _ => (LEGEND_KEY, 0),
+    };
+    let half = LEGEND_KEY / 2;
+    let mut x0 = x - half;
+    while x0 < x + half {
+        backend.draw_line((x0, y), ((x0 + len).min(x + half), y), &s)?;
+        x0 += len + gap.max(1);
+    }
+    Ok(())
 }
 
 impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
@@ -275,6 +459,9 @@ impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
         let Some((x, y)) = pos.next() else {
             return Ok(());
         };
+        if let Some(join) = self.join {
+            swatch(backend, (x, y), join, self.color)?;
+        }
         let r = 8;
         match self.mark {
             Mark::Circle => {
@@ -298,22 +485,29 @@ impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
                 )?;
             }
             Mark::Solid | Mark::Dashed | Mark::Dotted | Mark::Thin => {
-                // Legend swatch of a line style: a short stroke, gapped for dashes/dots.
-                let s = self
-                    .color
-                    .stroke_width(if self.mark == Mark::Thin { 1 } else { 3 });
-                let (len, gap) = match self.mark {
-                    Mark::Solid | Mark::Thin => (28, 0),
-                    Mark::Dashed => (9, 5),
-                    _ => (3, 5),
-                };
-                let mut x0 = x - 14;
-                while x0 < x + 14 {
-                    backend.draw_line((x0, y), ((x0 + len).min(x + 14), y), &s)?;
-                    x0 += len + gap.max(1);
-                }
+                swatch(backend, (x, y), self.mark, self.color)?;
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_share_one_format_and_never_read_minus_zero() {
+        let ticks = [0.8, 0.85, 0.9000000000000001, 0.95];
+        let d = tick_decimals(&ticks);
+        assert_eq!(d, 2);
+        let labels: Vec<_> = ticks.iter().map(|&t| tick_label(t, d)).collect();
+        assert_eq!(labels, ["0.80", "0.85", "0.90", "0.95"]);
+        assert_eq!(tick_decimals(&[1.0, 10.0, 100.0]), 0);
+        assert_eq!(
+            tick_label(-1e-17, tick_decimals(&[-0.2, -1e-17, 0.2])),
+            "0.0"
+        );
+        assert_eq!(tick_label(-0.2, 1), "-0.2");
     }
 }

@@ -352,6 +352,7 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
                 e_ratio: r,
                 color: c,
                 mark,
+                join: None,
                 points,
             });
         }
@@ -428,6 +429,7 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             e_ratio: q.l_ratio,
             color: k,
             mark: Mark::Solid,
+            join: None,
             points,
         });
     }

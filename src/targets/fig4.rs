@@ -682,6 +682,21 @@ fn phase_statistics(scene: &Scene, energies: &EnergiesIn) -> Vec<Statistic> {
     stats
 }
 
+/// The caption's line styles of the smooth (model 3) curves, by heating
+/// case: `E_a = E_b` dotted, `E_b/5` solid, `E_b/25` dashed.
+const CURVES: [Mark; 3] = [Mark::Dotted, Mark::Solid, Mark::Dashed];
+
+/// `p`, the probability that a partner is of the other species, as the
+/// figure states it.
+fn p_text(rule: PartnerRule) -> String {
+    match rule {
+        PartnerRule::OtherParticles { n_per_species: n } => {
+            format!("p = N/(2N-1) = {n}/{}", 2 * n - 1)
+        }
+        PartnerRule::Half => "p = 1/2".into(),
+    }
+}
+
 fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> FigureData {
     let ratios = &scene.physics.energy_ratios;
     let qs = &scene.model2.q_avg;
@@ -692,13 +707,17 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
     let mut panels = Vec::new();
     for (size, &n) in scene.sizes().iter().enumerate() {
         let mut series = Vec::new();
-        let mut notes = Vec::new();
+        // The asymptotes depend on N through p: state both.
+        let mut notes = vec![Note {
+            x: x_range.0 * 1.1,
+            y: 1.19,
+            text: format!("model 3 as q_avg → ∞, {}:", p_text(scene.partner(n))),
+            color: 5,
+        }];
         let mut y_lo = f64::INFINITY;
         for (c, &r) in ratios.iter().enumerate() {
             let e0 = scene.physics.mixture(r).energy;
-            let first = c == 0;
             let m3 = scene.model3(r, n, UpdateRule::OneDimensional);
-            let closure = scene.closure(r);
             let pts: Vec<Point> = (0..qs.len())
                 .map(|k| {
                     let g = gamma2(size, c, k);
@@ -716,32 +735,17 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
                 e_ratio: r,
                 color: c,
                 mark: SYMBOLS[c % SYMBOLS.len()],
+                join: Some(Mark::Thin),
                 points: pts,
             });
             series.push(Series {
                 name: "model3".into(),
-                label: first.then(|| "model 3 (closed form)".into()),
+                label: Some(format!("model 3, E_b/E_a = {r}")),
                 e_ratio: r,
                 color: c,
-                mark: Mark::Solid,
+                mark: CURVES[c % CURVES.len()],
+                join: None,
                 points: exact_points(&grid, |q| m3.gamma(q, e0)),
-            });
-            series.push(Series {
-                name: "closure_large_n".into(),
-                label: first.then(|| "large-N closure, q_eff = 2q/3".into()),
-                e_ratio: r,
-                color: c,
-                mark: Mark::Dashed,
-                points: exact_points(&grid, |q| closure.gamma(MEAN_COS2_IMPACT * q, e0)),
-            });
-            let limit = m3.gamma_limit(e0);
-            series.push(Series {
-                name: "model3_limit".into(),
-                label: first.then(|| "model 3, q_avg → ∞".into()),
-                e_ratio: r,
-                color: c,
-                mark: Mark::Dotted,
-                points: exact_points(&[x_range.1 / 20.0, x_range.1], |_| limit),
             });
             let recursion_points = exact_points(&grid, |q| {
                 recursion::gamma_after_heating(
@@ -754,16 +758,18 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
             y_lo = recursion_points.iter().map(|p| p.y).fold(y_lo, f64::min);
             series.push(Series {
                 name: "recursion".into(),
-                label: first.then(|| format!("one-step recursion, 2N = {n}")),
+                label: (c + 1 == ratios.len())
+                    .then(|| format!("thin: one-step recursion, 2N = {n}")),
                 e_ratio: r,
                 color: c,
                 mark: Mark::Thin,
+                join: None,
                 points: recursion_points,
             });
             notes.push(Note {
                 x: x_range.0 * 1.1,
-                y: 1.19 - 0.045 * c as f64,
-                text: format!("E_b/E_a = {r}: model 3 γ(q_avg → ∞) = {limit:.3}"),
+                y: 1.145 - 0.045 * c as f64,
+                text: format!("E_b/E_a = {r}: γ → {:.3}", m3.gamma_limit(e0)),
                 color: c,
             });
             y_lo = y_lo.min(m3.gamma(x_range.0, e0));

@@ -460,6 +460,7 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                     e_ratio: r,
                     color: c,
                     mark: style(r),
+                    join: None,
                     points,
                 });
             }

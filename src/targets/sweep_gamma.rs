@@ -460,6 +460,7 @@ fn series_of(
         e_ratio,
         color,
         mark,
+        join: None,
         points: points
             .iter()
             .enumerate()
@@ -548,6 +549,7 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
         e_ratio,
         color: 2,
         mark: Mark::Dotted,
+        join: None,
         points: grid
             .points(&scene.physics)
             .iter()

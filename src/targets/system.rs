@@ -166,6 +166,7 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
                 e_ratio: ratio,
                 color: s as usize,
                 mark: Mark::Disc,
+                join: None,
                 points: picture
                     .iter()
                     .filter(|(_, sp)| *sp == s)
@@ -184,6 +185,7 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
                 e_ratio: ratio,
                 color: 5,
                 mark: Mark::Solid,
+                join: None,
                 points: vec![
                     Point {
                         x: 0.0,
@@ -213,7 +215,7 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
             y_range: (-0.5, bx.lz + 0.5),
             series,
             notes: Vec::new(),
-            legend: Legend::UpperRight,
+            legend: Legend::Right,
             equal_aspect: true,
         });
     }

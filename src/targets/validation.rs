@@ -1082,6 +1082,7 @@ fn equilibrium(
         e_ratio: 1.0,
         color: 5,
         mark: Mark::Solid,
+        join: None,
         points: vec![
             Point {
                 x: 0.0,
@@ -1114,6 +1115,7 @@ fn equilibrium(
                 e_ratio: 1.0,
                 color: 0,
                 mark: Mark::Circle,
+                join: None,
                 points: gamma_points,
             },
             Series {
@@ -1122,6 +1124,7 @@ fn equilibrium(
                 e_ratio: 1.0,
                 color: 1,
                 mark: Mark::Square,
+                join: None,
                 points: density_points,
             },
         ],
@@ -1286,6 +1289,7 @@ fn haff(scene: &Scene, runs: &[&HaffRun], stats: &mut Vec<Statistic>) -> Panel {
                 e_ratio: 1.0,
                 color: 5,
                 mark: Mark::Solid,
+                join: None,
                 points: curve,
             },
             Series {
@@ -1294,6 +1298,7 @@ fn haff(scene: &Scene, runs: &[&HaffRun], stats: &mut Vec<Statistic>) -> Panel {
                 e_ratio: 1.0,
                 color: 0,
                 mark: Mark::Circle,
+                join: None,
                 points: measured,
             },
         ],
@@ -1414,6 +1419,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 5,
                 mark: Mark::Solid,
+                join: None,
                 points: level(theory, 0.0),
             },
             Series {
@@ -1427,6 +1433,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 2,
                 mark: Mark::Dashed,
+                join: None,
                 points: level(oracle.value, d0 as f64),
             },
             Series {
@@ -1438,6 +1445,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 0,
                 mark: Mark::Dotted,
+                join: None,
                 points: level(gamma.value, c.window[0] as f64),
             },
             Series {
@@ -1446,6 +1454,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 0,
                 mark: Mark::Circle,
+                join: None,
                 points: edmd,
             },
         ],
@@ -1488,6 +1497,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 5,
                 mark: Mark::Solid,
+                join: None,
                 points: curve,
             },
             Series {
@@ -1496,6 +1506,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 2,
                 mark: Mark::Square,
+                join: None,
                 points: dsmc_points,
             },
             Series {
@@ -1504,6 +1515,7 @@ fn cooling(
                 e_ratio: 1.0,
                 color: 0,
                 mark: Mark::Circle,
+                join: None,
                 points: vec![Point {
                     x: c.eta,
                     y: gamma.value,

@@ -226,7 +226,8 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
             label: Some(name.clone()),
             e_ratio: 0.0,
             color: c,
-            mark: Mark::Circle,
+            mark: [Mark::Circle, Mark::Cross, Mark::Square][(c / output::COLOURS) % 3],
+            join: None,
             points: pts,
         });
         series.push(Series {
@@ -235,6 +236,7 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
             e_ratio: 0.0,
             color: c,
             mark: Mark::Solid,
+            join: None,
             points: vec![line(x0), line(x1)],
         });
     }
@@ -251,7 +253,7 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
             y_range: pad(s_lo, s_hi),
             series,
             notes: vec![],
-            legend: Legend::LowerMiddle,
+            legend: Legend::Right,
             equal_aspect: false,
         }],
     }

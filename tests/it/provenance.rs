@@ -66,3 +66,30 @@ fn a_dirty_or_stale_code_version_is_refused() {
     );
     assert!(stale("garbage", here).is_some());
 }
+
+/// The README's status and every generated block of the report are what
+/// `repro report` writes from the committed summaries, timings and tree:
+/// a number in them cannot go stale.
+#[test]
+fn generated_documents_are_current() {
+    let root = scene::project_root();
+    let (figures, scenes) = (root.join("figures"), root.join("paper").join("scenes"));
+    let mut stale = Vec::new();
+    for doc in repro::check::report::DOCUMENTS {
+        let text = std::fs::read_to_string(root.join(doc)).unwrap();
+        let now = repro::check::report::regenerate(&text, &root, &figures, &scenes).unwrap();
+        if now != text {
+            let line = text
+                .lines()
+                .zip(now.lines())
+                .position(|(a, b)| a != b)
+                .map_or(text.lines().count().min(now.lines().count()), |k| k);
+            stale.push(format!("{doc}, from line {}", line + 1));
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "not what `repro report` writes now (run `make figures` or `repro report`): {}",
+        stale.join("; ")
+    );
+}
