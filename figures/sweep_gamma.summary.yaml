@@ -2,7 +2,7 @@ target: sweep_gamma
 quality: paper
 seed: 2007103210
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+36d678dfdf4e.src-83485415bc6b3341
+code_version: 0.1.0+fc437af314c9.src-8e4dab5bcce2cf5f
 replicas: 16
 statistics:
 - name: q_bulk.energy_ratio_1

@@ -2,7 +2,7 @@ target: system
 quality: paper
 seed: 2007103204
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+36d678dfdf4e.src-83485415bc6b3341
+code_version: 0.1.0+fc437af314c9.src-8e4dab5bcce2cf5f
 replicas: 16
 statistics:
 - name: heavy_share_in_central_half.48x32

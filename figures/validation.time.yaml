@@ -1,0 +1,4 @@
+target: validation
+quality: paper
+seconds: 19.811271435
+threads: 2
