@@ -79,6 +79,14 @@ pub struct Summary {
     /// [`crate::target::Target`] when the replicas are aggregated.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub replicas: Option<u64>,
+    /// The scene file run, where it is not the committed
+    /// `paper/scenes/<id>.yaml` or was overridden (the effective scene is
+    /// written beside the summary as `<id>.scene.yaml`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene: Option<String>,
+    /// The `--set` overrides applied to the scene, in order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub overrides: Vec<String>,
     /// Named statistics.
     pub statistics: Vec<Statistic>,
 }

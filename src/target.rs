@@ -135,6 +135,11 @@ pub struct RunContext {
     pub quality: Quality,
     /// Progress of the run; the run sets its length and advances it.
     pub progress: ProgressBar,
+    /// The overrides applied to the scene file's text (`--set`, a sweep's
+    /// point), recorded in the summary; `scene_text` is the effective scene.
+    pub overrides: Vec<String>,
+    /// Whether `scene_text` differs from the committed scene of the target.
+    pub custom: bool,
 }
 
 impl RunContext {
@@ -152,6 +157,8 @@ impl RunContext {
             scene_text,
             quality,
             progress,
+            overrides: Vec::new(),
+            custom: false,
         })
     }
 }
@@ -248,23 +255,24 @@ impl Target {
         let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
         let set = scene.replica_set(ctx.quality);
         let records = scene.simulate(ctx.quality, 0..set.count, &ctx.progress)?;
-        self.finish(&*scene, ctx.quality, set, &records)
+        self.finish(&*scene, ctx, set, &records)
     }
 
     /// The output from the records of the complete replica set, in index order.
     pub fn aggregate(&self, ctx: &RunContext, records: &[Value]) -> Result<TargetOutput> {
         let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
         let set = scene.replica_set(ctx.quality);
-        self.finish(&*scene, ctx.quality, set, records)
+        self.finish(&*scene, ctx, set, records)
     }
 
     fn finish(
         &self,
         scene: &dyn LoadedScene,
-        quality: Quality,
+        ctx: &RunContext,
         set: ReplicaSet,
         records: &[Value],
     ) -> Result<TargetOutput> {
+        let quality = ctx.quality;
         if records.len() as u64 != set.count {
             bail!(
                 "{}: {} replica records for a replica set of {}",
@@ -282,6 +290,8 @@ impl Target {
                 seeds: crate::seeds::DERIVATION.into(),
                 code_version: provenance::code_version(),
                 replicas: Some(set.count),
+                scene: ctx.custom.then(|| ctx.scene_file.display().to_string()),
+                overrides: ctx.overrides.clone(),
                 statistics,
             },
             figure,
@@ -301,6 +311,8 @@ impl Target {
             scene_text,
             quality,
             progress: ProgressBar::hidden(),
+            overrides: Vec::new(),
+            custom: false,
         })
     }
 }

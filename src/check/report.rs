@@ -327,6 +327,8 @@ mod tests {
             seeds: "s".into(),
             code_version: "v".into(),
             replicas: Some(4),
+            scene: None,
+            overrides: Vec::new(),
             statistics: vec![
                 Statistic::new(
                     "g",

@@ -1,14 +1,17 @@
-//! `repro run`: targets to their outputs, or some replicas to partial results.
+//! `repro run`: targets to their outputs, or some replicas to partial
+//! results; a scene from any file, fields overridden, or a sweep over one.
 
 use super::{Jobs, OutDir, outputs, progress_bar, selected};
-use anyhow::Result;
+use anyhow::{Context, Result, bail};
 use clap::Args;
-use repro::output::{RunTime, write_atomic};
-use repro::pipeline::{cache, partial};
-use repro::scene::Quality;
-use repro::target::RunContext;
+use repro::output::{RunTime, Summary, write_atomic};
+use repro::pipeline::{cache, partial, sweep};
+use repro::scene::overrides::{self, Override, Sweep};
+use repro::scene::{self, Quality};
+use repro::target::{RunContext, Target};
+use repro::targets;
 use std::ops::Range;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -37,16 +40,187 @@ pub(crate) struct RunArgs {
     /// given) and write partial results to --out.
     #[arg(long, value_parser = partial::parse_shard, requires = "out")]
     shard: Option<(u64, u64)>,
+    /// Read the scene from FILE instead of paper/scenes/<id>.yaml; the
+    /// target is the file's `target` (name it too, and it must agree).
+    #[arg(long, value_name = "FILE", conflicts_with = "all")]
+    scene: Option<PathBuf>,
+    /// Override a scene field, validated as the scene file would be
+    /// (repeatable; `null` removes an optional key), e.g.
+    /// --set physics.mass_b=2 --set system.lz=64.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Run the target once per value of a numeric scene field, each point
+    /// with a seed of its own, e.g. --sweep system.lz=16,32,64; writes every
+    /// point's outputs and <id>.sweep.{csv,png,svg}.
+    #[arg(long, value_name = "KEY=V1,V2,...", conflicts_with_all = ["replicas", "shard", "all"])]
+    sweep: Option<String>,
+}
+
+/// One run to make: a target, its effective scene, and where it goes.
+struct Planned {
+    target: &'static Target,
+    ctx: RunContext,
+    out: PathBuf,
+}
+
+/// The `target:` of the scene file at `path`.
+fn target_of(path: &Path, text: &str) -> Result<&'static Target> {
+    let tree: serde_yaml_ng::Value = serde_yaml_ng::from_str(text)
+        .map_err(|e| scene::SceneError::Parse(path.into(), e.to_string()))?;
+    let Some(id) = tree.get("target").and_then(|t| t.as_str()) else {
+        bail!(
+            "{}: invalid scene: no `target` (one of: {})",
+            path.display(),
+            targets::TARGETS
+                .iter()
+                .map(|t| t.id)
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    };
+    targets::find(id).with_context(|| format!("--scene {}: field `target`", path.display()))
+}
+
+/// The base scene of each target: (target, scene file, text).
+fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, PathBuf, String)>> {
+    let Some(file) = &a.scene else {
+        return selected(&a.ids, a.all)?
+            .into_iter()
+            .map(|t| {
+                let path = scene::path(root, t.id);
+                let text = scene::read(&path)?;
+                Ok((t, path, text))
+            })
+            .collect();
+    };
+    let text = scene::read(file)?;
+    let t = target_of(file, &text)?;
+    match a.ids.as_slice() {
+        [] => {}
+        [id] if id == t.id => {}
+        [id] => bail!(
+            "--scene {}: field `target` is `{}`, not the `{id}` named (a scene file belongs to one target)",
+            file.display(),
+            t.id
+        ),
+        _ => bail!("--scene reads one target's scene: name at most that target"),
+    }
+    Ok(vec![(t, file.clone(), text)])
+}
+
+/// The context of `target` on `text` (read from `file`) with `overrides`,
+/// validated: every error a scene file can have is reported here, before
+/// anything is written.
+fn context(
+    root: &Path,
+    target: &Target,
+    file: &Path,
+    text: &str,
+    overrides: &[Override],
+    quality: Quality,
+) -> Result<RunContext> {
+    let effective = overrides::apply(text, overrides)
+        .with_context(|| format!("{}: applying the overrides", file.display()))?;
+    // Errors name the file and the overrides: their line numbers are those
+    // of the effective scene.
+    let shown = if overrides.is_empty() {
+        file.to_path_buf()
+    } else {
+        let list: Vec<&str> = overrides.iter().map(Override::text).collect();
+        PathBuf::from(format!(
+            "{} with --set {}",
+            file.display(),
+            list.join(" --set ")
+        ))
+    };
+    target.load(&effective, &shown)?;
+    let committed = scene::read(&scene::path(root, target.id)).ok();
+    Ok(RunContext {
+        scene_file: file.to_path_buf(),
+        custom: committed.as_deref() != Some(effective.as_str()),
+        scene_text: effective,
+        quality,
+        progress: progress_bar(target.id),
+        overrides: overrides.iter().map(|o| o.text().to_string()).collect(),
+    })
+}
+
+/// Where a run goes: `--out`, else `figures/` for the committed scene, else
+/// `runs/<id>-<hash of the effective scene>/`, so that a custom scene never
+/// writes into `figures/` by accident.
+fn out_dir(root: &Path, a: &RunArgs, id: &str, ctx: &RunContext, tag: &str) -> PathBuf {
+    match &a.out.out {
+        Some(dir) => dir.clone(),
+        None if !ctx.custom && tag.is_empty() => a.out.resolve(root),
+        None => {
+            let hash = partial::scene_hash(&ctx.scene_text);
+            root.join("runs").join(format!("{id}{tag}-{}", &hash[..8]))
+        }
+    }
 }
 
 pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     a.jobs.apply()?;
-    let targets = selected(&a.ids, a.all)?;
-    let out = a.out.create(root)?;
+    let sets = a
+        .sets
+        .iter()
+        .map(|s| Override::parse(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    let sweep = a.sweep.as_deref().map(Sweep::parse).transpose()?;
+    let bases = scenes(root, a)?;
+    if sweep.is_some() && bases.len() != 1 {
+        bail!("--sweep runs one target: name exactly one");
+    }
+    let mut plan = Vec::new();
+    for (t, file, text) in &bases {
+        let base = context(root, t, file, text, &sets, a.quality)?;
+        match &sweep {
+            None => {
+                let out = out_dir(root, a, t.id, &base, "");
+                plan.push(Planned {
+                    target: t,
+                    ctx: base,
+                    out,
+                });
+            }
+            Some(sw) => {
+                sw.check_numeric(&base.scene_text)?;
+                let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
+                let key = sw.key();
+                let top = out_dir(root, a, t.id, &base, &format!("-sweep-{key}"));
+                for k in 0..sw.values.len() {
+                    let mut point = sets.clone();
+                    point.push(sw.point(k));
+                    point.push(Override::parse(&format!(
+                        "seed={}",
+                        sweep::point_seed(seed, k)
+                    ))?);
+                    let ctx = context(root, t, file, text, &point, a.quality)
+                        .with_context(|| format!("sweep point {key}={}", sw.values[k]))?;
+                    plan.push(Planned {
+                        target: t,
+                        ctx,
+                        out: top.join(format!("{key}_{}", sw.values[k])),
+                    });
+                }
+            }
+        }
+    }
+    for p in &plan {
+        if p.ctx.custom {
+            eprintln!(
+                "{}: the scene differs from the committed one; writing to {}",
+                p.target.id,
+                p.out.display()
+            );
+        }
+    }
     let threads = rayon::current_num_threads();
-    for t in targets {
+    let mut done: Vec<(f64, Summary)> = Vec::new();
+    for (k, p) in plan.into_iter().enumerate() {
+        let (t, ctx, out) = (p.target, p.ctx, p.out);
+        std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
         let start = Instant::now();
-        let ctx = RunContext::committed(root, t.id, a.quality, progress_bar(t.id))?;
         let set = t.replicas(&ctx)?;
         if a.replicas.is_some() || a.shard.is_some() {
             let range = partial::select(t.id, a.quality, set.count, a.replicas.clone(), a.shard)?;
@@ -65,32 +239,66 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
             continue;
         }
         let stamp = cache::Stamp::new(t.id, a.quality, set.seed, &ctx.scene_text);
+        if ctx.custom {
+            write_atomic(
+                &out.join(format!("{}.scene.yaml", t.id)),
+                ctx.scene_text.as_bytes(),
+            )?;
+        }
+        let summary_path = out.join(format!("{}.summary.yaml", t.id));
         if !a.force && cache::up_to_date(&out, &stamp) {
             eprintln!(
                 "{}: up to date (hash {}), skipped; --force rebuilds",
                 t.id, stamp.key
             );
-            continue;
+        } else {
+            let result = t.run(&ctx);
+            ctx.progress.finish_and_clear();
+            cache::write(&out, &result?, &stamp)?;
+            let time = RunTime {
+                target: t.id.into(),
+                quality: a.quality,
+                seconds: start.elapsed().as_secs_f64(),
+                threads,
+            };
+            write_atomic(
+                &RunTime::path(&out, t.id),
+                serde_yaml_ng::to_string(&time)?.as_bytes(),
+            )?;
+            eprintln!(
+                "{}: {} quality in {:.1} s on {threads} threads -> {}",
+                t.id,
+                a.quality,
+                time.seconds,
+                outputs(&out, t.id)
+            );
         }
-        let result = t.run(&ctx);
-        ctx.progress.finish_and_clear();
-        cache::write(&out, &result?, &stamp)?;
-        let time = RunTime {
-            target: t.id.into(),
-            quality: a.quality,
-            seconds: start.elapsed().as_secs_f64(),
-            threads,
-        };
+        if let Some(sw) = &sweep {
+            let text = std::fs::read_to_string(&summary_path)
+                .with_context(|| format!("reading {}", summary_path.display()))?;
+            done.push((sw.values[k], serde_yaml_ng::from_str(&text)?));
+        }
+    }
+    if let (Some(sw), Some((t, _, _))) = (&sweep, bases.first()) {
+        let key = sw.key();
+        let base = context(root, t, &bases[0].1, &bases[0].2, &sets, a.quality)?;
+        let top = out_dir(root, a, t.id, &base, &format!("-sweep-{key}"));
+        let fig = sweep::figure(t.id, &key, &done);
+        let stem = top.join(format!("{}.sweep", t.id));
         write_atomic(
-            &RunTime::path(&out, t.id),
-            serde_yaml_ng::to_string(&time)?.as_bytes(),
+            &stem.with_extension("sweep.csv"),
+            &sweep::table(&key, &done)?,
+        )?;
+        repro::render::png(&fig, &stem.with_extension("sweep.png"))?;
+        write_atomic(
+            &stem.with_extension("sweep.svg"),
+            repro::render::svg(&fig)?.as_bytes(),
         )?;
         eprintln!(
-            "{}: {} quality in {:.1} s on {threads} threads -> {}",
+            "{}: sweep over {key} ({} points) -> {}",
             t.id,
-            a.quality,
-            time.seconds,
-            outputs(&out, t.id)
+            done.len(),
+            stem.with_extension("sweep.{csv,png,svg}").display()
         );
     }
     Ok(ExitCode::SUCCESS)

@@ -6,3 +6,4 @@ pub mod cache;
 pub mod fingerprint;
 pub mod partial;
 pub mod slurm;
+pub mod sweep;

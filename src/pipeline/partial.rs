@@ -49,6 +49,12 @@ pub struct Partial {
     pub scene_hash: String,
     /// The scene text, so that a merge aggregates exactly what was simulated.
     pub scene_text: String,
+    /// The overrides behind `scene_text` (`RunContext::overrides`).
+    #[serde(default)]
+    pub overrides: Vec<String>,
+    /// Whether `scene_text` is not the committed scene (`RunContext::custom`).
+    #[serde(default)]
+    pub custom: bool,
     /// Size of the whole replica set.
     pub replica_count: u64,
     /// The replicas held, `[start, end)`.
@@ -58,7 +64,7 @@ pub struct Partial {
 }
 
 /// The hash of a scene text recorded in partial results and cache keys.
-pub(crate) fn scene_hash(text: &str) -> String {
+pub fn scene_hash(text: &str) -> String {
     Fingerprint::new().bytes(text.as_bytes()).hex()
 }
 
@@ -169,6 +175,8 @@ pub fn compute(
         scene_file: ctx.scene_file.clone(),
         scene_hash: scene_hash(&ctx.scene_text),
         scene_text: ctx.scene_text.clone(),
+        overrides: ctx.overrides.clone(),
+        custom: ctx.custom,
         replica_count: set.count,
         replicas: [replicas.start, replicas.end],
         records,
@@ -333,6 +341,8 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>) -> Result<Merged> {
         scene_text: first.scene_text.clone(),
         quality: first.quality,
         progress: ProgressBar::hidden(),
+        overrides: first.overrides.clone(),
+        custom: first.custom,
     };
     let records = parts.into_iter().flat_map(|(_, p)| p.records).collect();
     Ok(Merged {

@@ -21,7 +21,11 @@ use serde::Deserialize;
 /// edmd` measures it).
 pub(crate) const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
-/// The box of an event-driven scene (`system`).
+/// The box of an event-driven scene (`system`). The disc count is given
+/// either directly (`n_per_species`) or by the area fraction it fills
+/// (`area_fraction`), so that a change of box size at a fixed
+/// `area_fraction` keeps the density; `heavy_fraction` is the share of
+/// heavy discs (species b), one half unless given.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct System {
@@ -29,8 +33,15 @@ pub struct System {
     pub lx: f64,
     /// Height between the walls, in diameters.
     pub lz: f64,
-    /// Discs of each species.
-    pub n_per_species: u64,
+    /// Discs of each species (with the default `heavy_fraction`).
+    #[serde(default)]
+    pub n_per_species: Option<u64>,
+    /// Area fraction of the discs, `N pi d^2 / (4 lx lz)`.
+    #[serde(default)]
+    pub area_fraction: Option<f64>,
+    /// Share of species b among the discs.
+    #[serde(default)]
+    pub heavy_fraction: Option<f64>,
     /// Minimum cell width of the engine's cell list, in diameters.
     pub cell_size: f64,
 }
@@ -50,38 +61,85 @@ impl System {
             self.lz.is_finite() && self.lz >= 2.0,
             "[2, inf) diameters",
         )?;
-        check_at_least("system.n_per_species", self.n_per_species, 2)?;
+        match (self.n_per_species, self.area_fraction) {
+            (Some(n), None) => check_at_least("system.n_per_species", n, 2)?,
+            (None, Some(phi)) => check(
+                "system.area_fraction",
+                phi,
+                phi.is_finite() && phi > 0.0 && phi < 0.7,
+                "(0, 0.7)",
+            )?,
+            (Some(n), Some(_)) => check(
+                "system.n_per_species",
+                n,
+                false,
+                "absent when `system.area_fraction` is given (give one of them; \
+                 `--set system.n_per_species=null` removes it)",
+            )?,
+            (None, None) => check(
+                "system.n_per_species",
+                "(absent)",
+                false,
+                "[2, inf), or give `system.area_fraction` instead",
+            )?,
+        }
+        if let Some(x) = self.heavy_fraction {
+            check(
+                "system.heavy_fraction",
+                x,
+                x.is_finite() && x > 0.0 && x < 1.0,
+                "(0, 1)",
+            )?;
+        }
+        let n = self.counts();
         check(
-            "system.cell_size",
-            self.cell_size,
-            self.cell_size >= 1.0,
-            "[1, inf) diameters",
+            "system.heavy_fraction",
+            format!("{n:?} discs of species a and b"),
+            n[0] >= 2 && n[1] >= 2,
+            "values leaving at least 2 discs of each species",
         )?;
         let phi = self
             .config(physics, WallKind::Gaussian, 1.0)
             .area_fraction();
         check(
             "system.n_per_species",
-            self.n_per_species,
+            self.n_per_species.unwrap_or(n[0] + n[1]),
             phi < 0.7,
             "values giving an area fraction below 0.7",
         )
     }
 
+    /// Discs of species a and b.
+    pub fn counts(&self) -> [u64; 2] {
+        let total = match (self.n_per_species, self.area_fraction) {
+            (Some(n), _) => 2 * n,
+            (None, Some(phi)) => {
+                (phi * self.lx * self.lz / (std::f64::consts::PI / 4.0)).round() as u64
+            }
+            (None, None) => 0,
+        };
+        let b = match self.heavy_fraction {
+            None if self.n_per_species.is_some() => total / 2,
+            x => (x.unwrap_or(0.5) * total as f64).round() as u64,
+        };
+        [total - b, b]
+    }
+
     /// Discs in all.
     pub fn n_total(&self) -> f64 {
-        2.0 * self.n_per_species as f64
+        let [a, b] = self.counts();
+        (a + b) as f64
     }
 
     /// The engine configuration for one wall form and heating case.
     pub fn config(&self, physics: &Physics, wall: WallKind, ratio: f64) -> Config {
         let m = physics.mixture(ratio);
-        let n = self.n_per_species as usize;
+        let [a, b] = self.counts();
         Config {
             lx: self.lx,
             lz: self.lz,
             diameter: 1.0,
-            n: [n, n],
+            n: [a as usize, b as usize],
             mass: m.mass,
             eta: [[m.eta; 2]; 2],
             boundary: Boundary::Walls {

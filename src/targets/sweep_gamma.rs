@@ -32,8 +32,8 @@ use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{
-    ByQuality, FieldError, Physics, Quality, Spacing, Sweep, SweepPoint, Validate, check_at_least,
-    check_non_negative, check_positive,
+    ByQuality, FieldError, Physics, Quality, Spacing, Sweep, SweepPoint, Validate, check,
+    check_at_least, check_non_negative, check_positive,
 };
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
@@ -98,6 +98,13 @@ impl Validate for Scene {
         self.sweep.validate("sweep", &self.physics)?;
         for p in self.points() {
             self.system.validate(&p.physics)?;
+            let [a, b] = self.system.counts();
+            check(
+                "system.heavy_fraction",
+                format!("{a} and {b} discs of species a and b"),
+                a == b,
+                "one half: models 2 and 3 here have as many discs of each species",
+            )?;
         }
         check_positive("sample_interval", self.sample_interval)?;
         check_at_least("bins", self.bins, 4)?;
@@ -128,7 +135,7 @@ impl Scene {
     fn model2(&self, p: &SweepPoint, c: u64) -> RandomCollisionModel {
         RandomCollisionModel {
             mixture: p.physics.mixture(p.ratio()),
-            n_per_species: self.system.n_per_species as usize,
+            n_per_species: self.system.counts()[0] as usize,
             collisions_per_step: c,
             heatings_per_step: self.model2.heatings_per_step,
             selection: PairSelection::Uniform,
@@ -141,7 +148,7 @@ impl Scene {
         StochasticModel::new(
             &p.physics.mixture(p.ratio()),
             PartnerRule::OtherParticles {
-                n_per_species: self.system.n_per_species as usize,
+                n_per_species: self.system.counts()[0] as usize,
             },
             UpdateRule::OneDimensional,
         )

@@ -143,7 +143,7 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
         let share_of = |pick: fn(&BoxRun) -> u64| {
             let mut share = MeanOfReplicas::new();
             for r in records {
-                share.push(pick(&r[b]) as f64 / bx.n_per_species as f64);
+                share.push(pick(&r[b]) as f64 / bx.counts()[1] as f64);
             }
             share.estimate()
         };
@@ -206,7 +206,7 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
                 "{} x {} box, {} discs, E_b/E_a = {ratio}",
                 bx.lx,
                 bx.lz,
-                2 * bx.n_per_species
+                bx.n_total()
             ),
             x_label: "x / d (periodic)".into(),
             y_label: "z / d".into(),

@@ -1,0 +1,144 @@
+//! A `--sweep` over one numeric scene field: the tidy table of every
+//! point's statistics and the figure of the headline statistics against the
+//! swept value. Each point is a whole run of the target on its own scene
+//! (the base scene with the point's value and a seed of its own); this
+//! module only gathers their summaries, in the order of the values given.
+
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Summary};
+use anyhow::Result;
+
+/// The seed path of sweep point `k` below the scene's base seed: every
+/// point draws independent replicas.
+pub fn point_seed(base: u64, k: usize) -> u64 {
+    crate::seeds::derive(base, &[u64::from(u32::MAX), k as u64])
+}
+
+/// The tidy CSV of every statistic of every point:
+/// `target,statistic,<key>,value,stderr`, the swept key as a column.
+pub fn table(key: &str, points: &[(f64, Summary)]) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(["target", "statistic", key, "value", "stderr"])?;
+    for (x, s) in points {
+        for st in &s.statistics {
+            w.write_record([
+                s.target.clone(),
+                st.name.clone(),
+                x.to_string(),
+                st.value.to_string(),
+                st.stderr.to_string(),
+            ])?;
+        }
+    }
+    Ok(w.into_inner()?)
+}
+
+/// The headline statistics against the swept value: one panel for each
+/// leading name (`bulk_gamma`, `centre_gamma`, ...), one series for each
+/// rest of the name, symbols with their standard errors joined by lines.
+pub fn figure(id: &str, key: &str, points: &[(f64, Summary)]) -> FigureData {
+    let Some((_, first)) = points.first() else {
+        return FigureData {
+            target: format!("{id}.sweep"),
+            panels: Vec::new(),
+        };
+    };
+    let mut names: Vec<&str> = first
+        .statistics
+        .iter()
+        .filter(|s| s.headline)
+        .map(|s| s.name.as_str())
+        .collect();
+    if names.is_empty() {
+        names = first
+            .statistics
+            .iter()
+            .take(6)
+            .map(|s| s.name.as_str())
+            .collect();
+    }
+    let mut groups: Vec<(&str, Vec<(&str, &str)>)> = Vec::new();
+    for name in names {
+        let (head, rest) = name.split_once('.').unwrap_or((name, ""));
+        match groups.iter_mut().find(|(h, _)| *h == head) {
+            Some((_, members)) => members.push((name, rest)),
+            None => groups.push((head, vec![(name, rest)])),
+        }
+    }
+    let xs: Vec<f64> = points.iter().map(|(x, _)| *x).collect();
+    let (x_lo, x_hi) = xs
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    let x_log = x_lo > 0.0 && x_hi / x_lo >= 10.0;
+    let x_range = if x_log {
+        (x_lo / 1.3, x_hi * 1.3)
+    } else {
+        let pad = 0.08 * (x_hi - x_lo).max(x_hi.abs().max(1.0) * 0.1);
+        (x_lo - pad, x_hi + pad)
+    };
+    let letters = "abcdefghijklmnopqrstuvwxyz";
+    let panels = groups
+        .iter()
+        .enumerate()
+        .map(|(g, (head, members))| {
+            let mut y = (f64::INFINITY, f64::NEG_INFINITY);
+            let series: Vec<Series> = members
+                .iter()
+                .enumerate()
+                .map(|(c, (name, rest))| {
+                    let pts: Vec<Point> = points
+                        .iter()
+                        .filter_map(|(x, s)| {
+                            s.get(name).map(|st| Point {
+                                x: *x,
+                                y: st.value,
+                                y_err: st.stderr,
+                            })
+                        })
+                        .filter(|p| p.y.is_finite())
+                        .collect();
+                    for p in &pts {
+                        y = (y.0.min(p.y - p.y_err), y.1.max(p.y + p.y_err));
+                    }
+                    Series {
+                        name: name.to_string(),
+                        label: Some(if rest.is_empty() {
+                            head.to_string()
+                        } else {
+                            rest.to_string()
+                        }),
+                        e_ratio: f64::NAN,
+                        color: c,
+                        mark: [Mark::Circle, Mark::Cross, Mark::Square]
+                            [(c / crate::output::COLOURS) % 3],
+                        join: Some(Mark::Thin),
+                        points: pts,
+                    }
+                })
+                .collect();
+            let pad = 0.08 * (y.1 - y.0).max(1e-9 + 0.02 * y.1.abs());
+            Panel {
+                id: letters[g % 26..g % 26 + 1].to_string(),
+                title: format!("({}) {head}", &letters[g % 26..g % 26 + 1]),
+                x_label: key.to_string(),
+                y_label: head.to_string(),
+                x_log,
+                x_range,
+                y_range: if y.0.is_finite() {
+                    (y.0 - pad, y.1 + pad)
+                } else {
+                    (0.0, 1.0)
+                },
+                series,
+                notes: Vec::new(),
+                legend: Legend::Right,
+                equal_aspect: false,
+            }
+        })
+        .collect();
+    FigureData {
+        target: format!("{id}.sweep"),
+        panels,
+    }
+}
