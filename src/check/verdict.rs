@@ -24,6 +24,10 @@ enum Rule {
     /// The largest deviation of gamma(z) from the bulk gamma over the
     /// central half is below [`FLAT_FRACTION`] of the bulk gamma.
     NearlyConstant,
+    /// The magnitude of a difference at the largest box against the
+    /// smallest: shrinks or grows by more than [`DISTINCT_SIGMA`] combined
+    /// standard errors, else no significant change.
+    Shrinks,
 }
 
 /// Combined standard errors a difference must exceed to count.
@@ -52,6 +56,11 @@ impl Rule {
             Rule::Increasing => {
                 format!("holds if each step up exceeds {DISTINCT_SIGMA} combined standard errors")
             }
+            Rule::Shrinks => format!(
+                "shrinks (grows) if |spread| at the tallest box is below (above) its value in the \
+                 lowest by more than {DISTINCT_SIGMA} combined standard errors; each case against \
+                 the cooling gamma: coincide within {COINCIDE_SIGMA} sigma, else differ by z sigma"
+            ),
             Rule::NearlyConstant => format!(
                 "holds if the largest deviation of gamma(z) from the bulk gamma over the central \
                  half is below {FLAT_FRACTION} of the bulk gamma"
@@ -426,6 +435,64 @@ fn rows(l: &Lookup) -> Vec<Row> {
         Rule::Digits,
         asymptotes,
     );
+
+    // 11. Beyond the paper: does the heating's effect on the centre gamma
+    // fade in taller boxes, and toward what?
+    let height = (|| {
+        let (_, s) = l.0.iter().find(|(i, _)| *i == "height")?;
+        let spreads: Vec<(f64, Estimate)> = s
+            .statistics
+            .iter()
+            .filter_map(|st| {
+                let rest = st.name.strip_prefix("centre_gamma_spread.lz_")?;
+                let lz: f64 = rest.split_once(".ratio_")?.0.parse().ok()?;
+                Some((lz, st.estimate()))
+            })
+            .collect();
+        let (&(lo, a), &(hi, b)) = (spreads.first()?, spreads.last()?);
+        let cooling = l.get("height", "cooling_gamma_garzo_dufty")?;
+        let d = Estimate {
+            value: b.value.abs() - a.value.abs(),
+            stderr: a.stderr.hypot(b.stderr),
+        };
+        let z = d.value / d.stderr;
+        let trend = if z < -DISTINCT_SIGMA {
+            format!("the spread shrinks ({z:.1} sigma from Lz = {lo} to {hi})")
+        } else if z > DISTINCT_SIGMA {
+            format!("the spread grows ({z:.1} sigma from Lz = {lo} to {hi})")
+        } else {
+            format!("no significant change of the spread ({z:.1} sigma from Lz = {lo} to {hi})")
+        };
+        let mut tallest = Vec::new();
+        let mut against = Vec::new();
+        for &r in &CASES {
+            let g = l.get("height", &format!("centre_gamma.lz_{hi}.ratio_{r}"))?;
+            tallest.push(format!("{}: {}", case_label(r), fmt(g)));
+            against.push(format!("{}: {}", case_label(r), coincide(g.minus(cooling))));
+        }
+        Some((
+            format!(
+                "centre gamma, E_b/E_a = 25 minus 1: {}; at Lz = {hi}: {}; cooling gamma {}",
+                spreads
+                    .iter()
+                    .map(|(lz, e)| format!("Lz = {lz}: {}", fmt(*e)))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                tallest.join(", "),
+                fmt(cooling)
+            ),
+            format!(
+                "{trend}; at Lz = {hi} against the cooling gamma, {}",
+                against.join("; ")
+            ),
+        ))
+    })();
+    push(
+        "beyond the paper: the heating's effect on the centre gamma in taller boxes (the `height` target)",
+        "open: \"straightforward to simulate substantially taller systems\"",
+        Rule::Shrinks,
+        height,
+    );
     rows
 }
 
@@ -471,6 +538,6 @@ mod tests {
     #[test]
     fn a_missing_summary_says_so_instead_of_judging() {
         let t = table(&[]);
-        assert_eq!(t.matches("not computed").count(), 10, "{t}");
+        assert_eq!(t.matches("not computed").count(), 11, "{t}");
     }
 }

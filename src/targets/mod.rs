@@ -14,6 +14,7 @@ pub mod fig1;
 pub mod fig2;
 pub mod fig3;
 pub mod fig4;
+pub mod height;
 pub mod ratio_profiles;
 pub mod sweep_gamma;
 pub mod system;
@@ -28,6 +29,7 @@ pub static TARGETS: &[Target] = &[
     Target::of::<system::SystemPicture>(),
     Target::of::<sweep_gamma::SweepGamma>(),
     Target::of::<validation::Validation>(),
+    Target::of::<height::Height>(),
 ];
 
 /// An id that is not registered.

@@ -5,9 +5,9 @@
 //! scene sets the box.
 
 use super::common::{WallRecord, wall_statistics};
-use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{ProfileSums, WallEmissions, profile};
+use crate::models::edmd::{Config, WallKind};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{
     NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System, warmed_up,
@@ -15,7 +15,7 @@ use crate::scene::event_driven::{
 use crate::scene::{
     ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_positive,
 };
-use crate::seeds;
+use crate::seeds::{self, ReplicaRng};
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use crate::target::{Figure, scene_file};
 use anyhow::Result;
@@ -123,8 +123,13 @@ pub(crate) struct ProfileRecord {
 }
 
 impl ProfileRecord {
+    /// Profile bins.
+    pub(crate) fn bins(&self) -> usize {
+        self.count[0].len()
+    }
+
     /// The sums of two runs (two halves of one window, say).
-    fn plus(&self, other: &ProfileRecord) -> ProfileRecord {
+    pub(crate) fn plus(&self, other: &ProfileRecord) -> ProfileRecord {
         ProfileRecord {
             count: profile::add_bins(&self.count, &other.count),
             energy: profile::add_bins(&self.energy, &other.energy),
@@ -138,8 +143,15 @@ impl ProfileRecord {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ProfileRun {
-    halves: [ProfileRecord; 2],
-    walls: WallRecord,
+    pub(crate) halves: [ProfileRecord; 2],
+    pub(crate) walls: WallRecord,
+}
+
+impl ProfileRun {
+    /// The sums of the whole window.
+    pub(crate) fn whole(&self) -> ProfileRecord {
+        self.halves[0].plus(&self.halves[1])
+    }
 }
 
 impl From<ProfileSums> for ProfileRecord {
@@ -155,6 +167,33 @@ impl From<ProfileSums> for ProfileRecord {
 /// One replica index's record: the sums of each (wall, case), in that
 /// nesting order.
 type Record = Vec<ProfileRun>;
+
+/// One run of box `cfg` from `rng`: `warm` collisions of warm-up, then
+/// `sample` collisions in two halves, each profiled on its own in `bins`
+/// bins (their comparison is the stationarity check), with the walls
+/// watched over the whole window.
+pub(crate) fn profile_run(
+    cfg: &Config,
+    rng: ReplicaRng,
+    (warm, sample): (u64, u64),
+    bins: usize,
+    sampling: Sampling,
+) -> Result<ProfileRun> {
+    let mut sim = warmed_up(cfg, rng, warm)?;
+    let start = sim.time();
+    let mut walls = WallEmissions::default();
+    let first = sample / 2;
+    let halves = [first, sample - first].map(|n| {
+        sampling
+            .run_with(&mut sim, Stop::Collisions(n), bins, &mut walls)
+            .map(ProfileRecord::from)
+    });
+    let [a, b] = halves;
+    Ok(ProfileRun {
+        halves: [a?, b?],
+        walls: WallRecord::new(walls, sim.time() - start),
+    })
+}
 
 /// Per-bin and pooled estimates of one (wall, ratio) case.
 pub(crate) struct CaseEstimates {
@@ -187,7 +226,7 @@ fn mean_energy(p: &ProfileRecord, s: usize, ks: &[usize]) -> f64 {
 }
 
 /// Discs of species `s` found in the bins `ks` of one profile.
-fn count(p: &ProfileRecord, s: usize, ks: &[usize]) -> f64 {
+pub(crate) fn count(p: &ProfileRecord, s: usize, ks: &[usize]) -> f64 {
     ks.iter().map(|&k| p.count[s][k]).sum()
 }
 
@@ -255,38 +294,20 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
         warm + sample
     }
 
-    /// The sampling window is run in two halves, each profiled on its own
-    /// (their comparison is the stationarity check); the walls are watched
-    /// over the whole window.
     fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<ProfileRun> {
-        let (warm, sample) = scene.quality.get(quality).collisions(&scene.system);
         let cfg = scene.system.config(
             &scene.physics,
             scene.walls[job.wall],
             scene.physics.energy_ratios[job.case],
         );
         let path = [job.wall as u64, job.case as u64, job.replica];
-        let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
-        let start = sim.time();
-        let mut walls = WallEmissions::default();
-        let first = sample / 2;
-        let halves = [first, sample - first].map(|n| {
-            scene
-                .profile
-                .sampling()
-                .run_with(
-                    &mut sim,
-                    Stop::Collisions(n),
-                    scene.profile.bins as usize,
-                    &mut walls,
-                )
-                .map(ProfileRecord::from)
-        });
-        let [a, b] = halves;
-        Ok(ProfileRun {
-            halves: [a?, b?],
-            walls: WallRecord::new(walls, sim.time() - start),
-        })
+        profile_run(
+            &cfg,
+            seeds::rng(scene.seed, &path),
+            scene.quality.get(quality).collisions(&scene.system),
+            scene.profile.bins as usize,
+            scene.profile.sampling(),
+        )
     }
 
     fn finish(
@@ -312,7 +333,7 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
         }
         cases
     };
-    let cases = estimates(&|r| r.halves[0].plus(&r.halves[1]));
+    let cases = estimates(&|r| r.whole());
     let halves = [0, 1].map(|h| estimates(&|r: &ProfileRun| r.halves[h].clone()));
     let case = |w: usize, c: usize| &cases[at(w, c)];
     let mut stats = Vec::new();

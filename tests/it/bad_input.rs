@@ -254,3 +254,106 @@ fn sweep_and_heating_cases_disagree() {
         &["physics.energy_ratios", "a single heating case"],
     );
 }
+
+/// `repro run fig1 <args>` on a scratch copy of the committed scenes of fig1
+/// and fig2: (exit code, stderr, whether anything was written).
+fn run_with(name: &str, args: &[&str]) -> (i32, String, bool) {
+    let root = scratch_for("fig1", name, &original_of("fig1"));
+    std::fs::write(root.join("paper/scenes/fig2.yaml"), original_of("fig2")).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_repro"))
+        .current_dir(&root)
+        .arg("--root")
+        .arg(&root)
+        .args(["run", "--quality", "quick"])
+        .args(args)
+        .output()
+        .unwrap();
+    let written =
+        root.join("out").exists() || root.join("runs").exists() || root.join("figures").exists();
+    std::fs::remove_dir_all(&root).unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+        written,
+    )
+}
+
+/// Every bad flag of a custom run exits 2 naming the flag or key and what
+/// is allowed, and writes nothing (neither `--out` nor `runs/`).
+#[test]
+fn bad_overrides_sweeps_and_scene_files() {
+    let cases: &[(&str, &[&str], &[&str])] = &[
+        (
+            "unknown key",
+            &["fig1", "--set", "physics.mass_bb=2"],
+            &[
+                "physics.mass_bb=2",
+                "unknown field `mass_bb`",
+                "expected one of",
+                "mass_b",
+            ],
+        ),
+        (
+            "unknown block",
+            &["fig1", "--set", "physic.mass_b=2"],
+            &["unknown key `physic.mass_b`", "physics"],
+        ),
+        (
+            "wrong type",
+            &["fig1", "--set", "physics.mass_b=abc"],
+            &["physics.mass_b", "invalid type", "expected f64"],
+        ),
+        (
+            "out of range",
+            &["fig1", "--set", "physics.eta=1.5"],
+            &[
+                "fig1.yaml with --set physics.eta=1.5",
+                "physics.eta",
+                "(0, 1]",
+            ],
+        ),
+        (
+            "malformed set",
+            &["fig1", "--set", "physics"],
+            &["--set `physics`", "expected key.path=value"],
+        ),
+        (
+            "sweep over a list",
+            &["fig1", "--sweep", "walls=1,2"],
+            &["--sweep walls", "a list, not a number"],
+        ),
+        (
+            "sweep over a name",
+            &["fig1", "--sweep", "system.lz=16,big"],
+            &["`big` is not a number"],
+        ),
+        (
+            "empty sweep",
+            &["fig1", "--sweep", "system.lz="],
+            &["--sweep `system.lz=`", "no values"],
+        ),
+        (
+            "sweep point out of range",
+            &["fig1", "--sweep", "physics.eta=0.9,1.5"],
+            &["sweep point physics.eta=1.5", "physics.eta", "(0, 1]"],
+        ),
+        (
+            "missing scene file",
+            &["fig1", "--scene", "no-such-scene.yaml"],
+            &["no-such-scene.yaml", "cannot read scene file"],
+        ),
+        (
+            "foreign scene file",
+            &["fig1", "--scene", "paper/scenes/fig2.yaml"],
+            &["field `target` is `fig2`", "not the `fig1` named"],
+        ),
+    ];
+    for (name, args, expected) in cases {
+        let (code, err, written) = run_with(&name.replace(' ', "-"), args);
+        assert_eq!(code, 2, "{name}: exit {code}: {err}");
+        for e in *expected {
+            assert!(err.contains(e), "{name}: no `{e}` in `{err}`");
+        }
+        assert!(!written, "{name}: something was written");
+    }
+}

@@ -102,3 +102,40 @@ fn bulk_and_centre_gamma_are_means_of_the_plotted_profile() {
         }
     }
 }
+
+/// In the boxes of the height study from Lz = 32 up the heavy discs gather
+/// in the central half (their share there exceeds the box's; at Lz = 16
+/// and E_a = E_b the excess is below what 4 replicas resolve), and the spread of the centre
+/// gamma between the heating cases is smaller in the tallest box than in
+/// the lowest (the quick summary shared with the golden test; 4 replicas,
+/// so the bar is 6 standard errors).
+#[test]
+fn height_study_segregates_and_its_spread_falls() {
+    let s = crate::common::quick_summary("height");
+    let mut shares = 0;
+    for st in &s.statistics {
+        if st.name.starts_with("heavy_share_in_central_half.") && !st.name.contains(".lz_16.") {
+            shares += 1;
+            assert!(
+                st.value - 0.5 > 6.0 * st.stderr,
+                "{}: {} ± {}",
+                st.name,
+                st.value,
+                st.stderr
+            );
+        }
+    }
+    assert_eq!(shares, 9, "3 heights x 3 heating cases");
+    let spread = |lz: u32| {
+        s.get(&format!(
+            "centre_gamma_spread.lz_{lz}.ratio_25_minus_ratio_1"
+        ))
+        .unwrap()
+        .estimate()
+    };
+    let (low, tall) = (spread(16), spread(64));
+    assert!(
+        low.value.abs() - tall.value.abs() > 6.0 * low.stderr.hypot(tall.stderr),
+        "|spread| at Lz = 16: {low:?}, at 64: {tall:?}"
+    );
+}
