@@ -4,7 +4,7 @@
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{bench, diff, list, merge, report, run, slurm, stress};
+use cli::{bench, diff, list, merge, report, run, scene, slurm, stress};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -29,6 +29,9 @@ enum Command {
     /// Run targets and write <id>.{png,svg,csv,summary.yaml}, or with
     /// --replicas/--shard the partial results of some replicas.
     Run(run::RunArgs),
+    /// Print a target's effective scene (after --scene and --set), every key
+    /// with its meaning and allowed values.
+    Scene(scene::SceneArgs),
     /// Merge partial results into the outputs a single run writes.
     Merge(merge::MergeArgs),
     /// Write SLURM batch scripts (a job array of shards and a dependent merge)
@@ -36,7 +39,7 @@ enum Command {
     Slurm(slurm::SlurmArgs),
     /// Recompute targets at quick quality and compare with golden/<id>.snap (Markdown table).
     Diff(diff::DiffArgs),
-    /// Rewrite the generated parts of paper/REPRODUCTION.md and paper/ENGINEERING.md from figures/.
+    /// Rewrite the generated parts of paper/REPRODUCTION.md, paper/ENGINEERING.md and README.md from figures/.
     Report(report::ReportArgs),
     /// Benchmark an engine or the method.
     #[command(subcommand)]
@@ -52,6 +55,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::List => list::list(root),
         Command::Run(a) => run::run(root, a),
+        Command::Scene(a) => scene::show(root, a),
         Command::Merge(a) => merge::merge(root, a),
         Command::Slurm(a) => slurm::submit(root, a),
         Command::Diff(a) => diff::diff(root, a),

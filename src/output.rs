@@ -145,6 +145,9 @@ pub enum Mark {
     /// Filled discs of diameter 1 in data units, centred at the points
     /// (pictures of configurations).
     Disc,
+    /// Not drawn: a series the CSV exports beside the plotted ones (the
+    /// species' own profiles behind a plotted ratio, say).
+    Data,
 }
 
 impl Mark {

@@ -8,6 +8,7 @@ pub(crate) mod list;
 pub(crate) mod merge;
 pub(crate) mod report;
 pub(crate) mod run;
+pub(crate) mod scene;
 pub(crate) mod slurm;
 pub(crate) mod stress;
 

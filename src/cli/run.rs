@@ -82,7 +82,7 @@ fn target_of(path: &Path, text: &str) -> Result<&'static Target> {
 }
 
 /// The base scene of each target: (target, scene file, text).
-fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, PathBuf, String)>> {
+pub(crate) fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, PathBuf, String)>> {
     let Some(file) = &a.scene else {
         return selected(&a.ids, a.all)?
             .into_iter()
@@ -111,7 +111,7 @@ fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, PathBuf, Str
 /// The context of `target` on `text` (read from `file`) with `overrides`,
 /// validated: every error a scene file can have is reported here, before
 /// anything is written.
-fn context(
+pub(crate) fn context(
     root: &Path,
     target: &Target,
     file: &Path,

@@ -268,7 +268,7 @@ where
         .draw()
         .map_err(err)?;
     let mut any_label = false;
-    for s in &panel.series {
+    for s in panel.series.iter().filter(|s| s.mark != Mark::Data) {
         let color = PALETTE[s.color % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
         if s.points.iter().any(|p| p.y_err > 0.0) {
@@ -288,7 +288,7 @@ where
             draw_line(&mut chart, pts.clone(), join, color)?;
         }
         let anno = match s.mark {
-            Mark::Solid | Mark::Thin | Mark::Dashed | Mark::Dotted => {
+            Mark::Solid | Mark::Thin | Mark::Dashed | Mark::Dotted | Mark::Data => {
                 draw_line(&mut chart, pts, s.mark, color)?
             }
             Mark::Disc => {
@@ -381,7 +381,7 @@ fn draw_legend_beside<DB: DrawingBackend>(
         .color(&BLACK)
         .pos(Pos::new(HPos::Left, VPos::Center));
     let mut y = 18 + 40 + 12;
-    for s in &panel.series {
+    for s in panel.series.iter().filter(|s| s.mark != Mark::Data) {
         let Some(label) = &s.label else { continue };
         let color = PALETTE[s.color % PALETTE.len()];
         area.draw(&Symbol::new(s.mark, s.join, (8 + LEGEND_KEY / 2, y), color))
@@ -487,6 +487,7 @@ impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
             Mark::Solid | Mark::Dashed | Mark::Dotted | Mark::Thin => {
                 swatch(backend, (x, y), self.mark, self.color)?;
             }
+            Mark::Data => {}
         }
         Ok(())
     }

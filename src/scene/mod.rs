@@ -12,6 +12,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 pub mod event_driven;
+pub mod keys;
 pub mod overrides;
 pub mod sweep;
 pub use sweep::{Parameter, Spacing, Sweep, SweepPoint};

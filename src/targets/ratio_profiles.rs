@@ -199,6 +199,10 @@ pub(crate) fn profile_run(
 pub(crate) struct CaseEstimates {
     pub(crate) gamma: Vec<Estimate>,
     pub(crate) density_ratio: Vec<Estimate>,
+    /// Each species' temperature (mean kinetic energy per disc) by bin.
+    temperature: [Vec<Estimate>; 2],
+    /// Each species' share of its discs found in each bin.
+    bin_share: [Vec<Estimate>; 2],
     /// The mean of gamma(z) over the bins of the central half.
     pub(crate) bulk_gamma: Estimate,
     /// The mean of gamma(z) over the bins within `CENTRE_HALF_WIDTH` of
@@ -241,7 +245,18 @@ pub(crate) fn case_of(profiles: &[&ProfileRecord], lz: f64) -> CaseEstimates {
     let centre = [bins / 2 - 1, bins / 2];
     let mean_of_gamma =
         |ks: &[usize]| profile::mean_gamma(profiles.iter().map(|p| (&p.count, &p.energy)), ks);
+    let all: Vec<usize> = (0..bins).collect();
     CaseEstimates {
+        temperature: [0, 1].map(|s| {
+            (0..bins)
+                .map(|k| ratio_over(profiles, |p| (p.energy[s][k], p.count[s][k])))
+                .collect()
+        }),
+        bin_share: [0, 1].map(|s| {
+            (0..bins)
+                .map(|k| ratio_over(profiles, |p| (p.count[s][k], count(p, s, &all))))
+                .collect()
+        }),
         gamma: (0..bins).map(|k| gamma_in(&[k])).collect(),
         density_ratio: (0..bins).map(|k| density_in(&[k])).collect(),
         bulk_gamma: mean_of_gamma(&profile::central_half_bins(lz, bins)),
@@ -484,6 +499,42 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                     join: None,
                     points,
                 });
+            }
+            // The species' own profiles behind the ratio, exported, not drawn:
+            // T_s(z) in the temperature panel, n_s(z) (discs per unit area)
+            // in the density panel.
+            let counts = scene.system.counts();
+            let bin_area = scene.system.lx * scene.system.lz / centres.len() as f64;
+            for (c, &r) in ratios.iter().enumerate() {
+                let k = case(w, c);
+                for (s, sp) in [(0, "a"), (1, "b")] {
+                    let (name, scale, est) = if pick == 0 {
+                        (format!("T_{sp}"), 1.0, &k.temperature[s])
+                    } else {
+                        (
+                            format!("n_{sp}"),
+                            counts[s] as f64 / bin_area,
+                            &k.bin_share[s],
+                        )
+                    };
+                    series.push(Series {
+                        name: format!("{name}.{}_walls", wall.name()),
+                        label: None,
+                        e_ratio: r,
+                        color: c,
+                        mark: Mark::Data,
+                        join: None,
+                        points: centres
+                            .iter()
+                            .zip(est)
+                            .map(|(&x, e)| Point {
+                                x,
+                                y: scale * e.value,
+                                y_err: scale * e.stderr,
+                            })
+                            .collect(),
+                    });
+                }
             }
             let pad = 0.05 * (hi - lo);
             let letter = &letters[panels.len()..panels.len() + 1];
