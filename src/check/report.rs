@@ -9,8 +9,9 @@
 //! statistics whose names start with the pattern, `*` matching any run of
 //! characters) and `value:<statistic>`
 //! (one number inline). A fragment's only part is `markdown`: the
-//! benchmarks' Markdown (`figures/<id>.md`), the verdict table (`verdicts`)
-//! and the project's status for the README (`status`).
+//! benchmarks' Markdown (`figures/<id>.md`), the verdict table (`verdicts`),
+//! the sentences on model 2's pair selection (`pair_selection`) and the
+//! project's status for the README (`status`).
 
 use crate::output::{RunTime, Statistic, Summary, format_estimate};
 use anyhow::{Context, Result, anyhow, bail};
@@ -259,6 +260,7 @@ pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Res
         .collect();
     let summaries: Vec<(&str, &Summary)> = loaded.iter().map(|(i, s, _)| (*i, s)).collect();
     fragments.push(("verdicts", super::verdict::table(&summaries)));
+    fragments.push(("pair_selection", super::verdict::pair_selection(&summaries)));
     fragments.push(("status", status(root, &summaries, figures)?));
     let lookup = |id: &str| {
         loaded

@@ -147,15 +147,23 @@ impl Sweep {
         let tree: Value = serde_yaml_ng::from_str(text)
             .map_err(|e| OverrideError(format!("the scene is not YAML: {e}")))?;
         let mut node = &tree;
-        for (depth, seg) in self.path.iter().enumerate() {
+        let (last, blocks) = self.path.split_last().expect("a key path has a segment");
+        for (depth, seg) in blocks.iter().enumerate() {
             node = node
                 .as_mapping()
                 .and_then(|m| m.get(seg.as_str()))
                 .ok_or_else(|| unknown(&self.key(), &self.path[..depth], node))?;
         }
-        match node {
-            Value::Number(_) => Ok(()),
-            other => Err(OverrideError(format!(
+        // An optional field the file leaves out may be swept: the scene's
+        // schema then checks the key and each value.
+        match node.as_mapping().map(|m| m.get(last.as_str())) {
+            None => Err(OverrideError(format!(
+                "--sweep {}: `{}` is not a block of keys",
+                self.key(),
+                blocks.join(".")
+            ))),
+            Some(None) | Some(Some(Value::Number(_))) => Ok(()),
+            Some(Some(other)) => Err(OverrideError(format!(
                 "--sweep {}: the scene's value there is {}, not a number; \
                  a sweep runs over a numeric field",
                 self.key(),
@@ -307,10 +315,12 @@ mod tests {
             .check_numeric(SCENE)
             .unwrap_err();
         assert!(e.to_string().contains("a list, not a number"), "{e}");
-        let e = Sweep::parse("system.lx=1")
+        let e = Sweep::parse("systm.lx=1")
             .unwrap()
             .check_numeric(SCENE)
             .unwrap_err();
         assert!(e.to_string().contains("unknown key"), "{e}");
+        let optional = Sweep::parse("system.heavy_fraction=0.25").unwrap();
+        assert!(optional.check_numeric(SCENE).is_ok());
     }
 }

@@ -131,14 +131,14 @@ impl Scene {
     }
 
     /// Model 2 of point `p` with `c` collisions a step, on as many particles
-    /// as the event-driven box.
-    fn model2(&self, p: &SweepPoint, c: u64) -> RandomCollisionModel {
+    /// as the event-driven box, its pairs chosen by `selection`.
+    fn model2(&self, p: &SweepPoint, c: u64, selection: PairSelection) -> RandomCollisionModel {
         RandomCollisionModel {
             mixture: p.physics.mixture(p.ratio()),
             n_per_species: self.system.counts()[0] as usize,
             collisions_per_step: c,
             heatings_per_step: self.model2.heatings_per_step,
-            selection: PairSelection::Uniform,
+            selection,
         }
     }
 
@@ -187,8 +187,10 @@ pub(crate) struct PointRecord {
     bulk: [[f64; 2]; 2],
     /// Event-driven bulk `[count, q]` per species ([`SnapshotProfile::bulk_q`]).
     bulk_q: [[f64; 2]; 2],
-    /// Model 2 at the two whole collision numbers a step around the bulk q.
-    model2: [Model2Run; 2],
+    /// Model 2 at the two whole collision numbers a step around the bulk q:
+    /// the paper's uniform pairs, then pairs weighted by their relative
+    /// speed (the hard-disc kernel).
+    model2: [[Model2Run; 2]; 2],
 }
 
 /// Per-bin sums of one half of a sampling window.
@@ -215,12 +217,13 @@ impl PointRecord {
         mean_q(&self.bulk_q, s)
     }
 
-    /// Model 2's mean energies interpolated linearly in `q_avg = 2C/H`
-    /// between its two runs to the bulk mean q.
-    fn model2_at_q(&self, heatings_per_step: u64) -> [f64; 2] {
+    /// Model 2's mean energies (pair selection `sel`: 0 uniform, 1 by
+    /// relative speed) interpolated linearly in `q_avg = 2C/H` between its
+    /// two runs to the bulk mean q.
+    fn model2_at_q(&self, sel: usize, heatings_per_step: u64) -> [f64; 2] {
         let q_of =
             |run: &Model2Run| 2.0 * run.collisions_per_step as f64 / heatings_per_step as f64;
-        let [lo, hi] = &self.model2;
+        let [lo, hi] = &self.model2[sel];
         let w = (self.mean_q(None) - q_of(lo)) / (q_of(hi) - q_of(lo));
         [0, 1].map(|s| (1.0 - w) * lo.mean_energy[s] + w * hi.mean_energy[s])
     }
@@ -286,18 +289,22 @@ impl Figure for SweepGamma {
             );
         }
         let cs = scene.bracket(q);
-        let model2 = [0, 1].map(|k| {
-            let m = scene.model2(point, cs[k]);
-            let mut rng = seeds::rng(scene.seed, &[1, p as u64, r, k as u64]);
-            let out = m.run(
-                m.steps_for(set.model2_warmup_heatings),
-                m.steps_for(set.sample_model2_heatings),
-                &mut rng,
-            );
-            Model2Run {
-                collisions_per_step: cs[k],
-                mean_energy: out.mean_energy,
-            }
+        // Seed paths [1, ...] for uniform pairs, [2, ...] for relative-speed ones.
+        let selections = [PairSelection::Uniform, PairSelection::RelativeSpeed];
+        let model2 = [0, 1].map(|sel| {
+            [0, 1].map(|k| {
+                let m = scene.model2(point, cs[k], selections[sel]);
+                let mut rng = seeds::rng(scene.seed, &[1 + sel as u64, p as u64, r, k as u64]);
+                let out = m.run(
+                    m.steps_for(set.model2_warmup_heatings),
+                    m.steps_for(set.sample_model2_heatings),
+                    &mut rng,
+                );
+                Model2Run {
+                    collisions_per_step: cs[k],
+                    mean_energy: out.mean_energy,
+                }
+            })
         });
         Ok(PointRecord {
             halves: [h1, h2].map(|h| Halves {
@@ -332,6 +339,10 @@ struct PointEstimates {
     /// The stationarity z of the bulk gamma (first against second half).
     edmd_stationarity: Estimate,
     model2: Estimate,
+    /// Model 2 with relative-speed pairs.
+    model2_relative_speed: Estimate,
+    /// Relative-speed minus uniform pairs, paired by replica.
+    model2_selection_shift: Estimate,
     model3: Estimate,
     model3_limit: f64,
 }
@@ -347,6 +358,7 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
     let m3 = scene.model3(point);
     let e0 = point.physics.mixture(point.ratio()).energy;
     let (lz, bins) = (scene.system.lz, scene.bins as usize);
+    let h = scene.model2.heatings_per_step;
     let half = |h: usize| -> Vec<Halves> { runs.iter().map(|r| r.halves[h].clone()).collect() };
     let whole: Vec<Halves> = runs
         .iter()
@@ -376,9 +388,11 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
             runs.iter().map(|r| profile::mean_energies(&r.bulk)),
         ),
         edmd_stationarity: bulk(&half(0)).stationarity_z(bulk(&half(1))),
-        model2: RatioOfReplicaMeans::gamma(
+        model2: RatioOfReplicaMeans::gamma(runs.iter().map(|r| r.model2_at_q(0, h))),
+        model2_relative_speed: RatioOfReplicaMeans::gamma(runs.iter().map(|r| r.model2_at_q(1, h))),
+        model2_selection_shift: RatioOfReplicaMeans::gamma_difference(
             runs.iter()
-                .map(|r| r.model2_at_q(scene.model2.heatings_per_step)),
+                .map(|r| [r.model2_at_q(1, h), r.model2_at_q(0, h)]),
         ),
         model3: mean_of(&|r| m3.gamma(r.mean_q(None), e0)),
         model3_limit: scene.model3_limit(point),
@@ -409,6 +423,17 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
         for (model, g) in [("edmd", e.edmd), ("model2", e.model2), ("model3", e.model3)] {
             stats.push(Statistic::new(format!("gamma.{model}.{tag}"), g).headline());
         }
+        stats.push(
+            Statistic::new(
+                format!("gamma.model2_relative_speed.{tag}"),
+                e.model2_relative_speed,
+            )
+            .headline(),
+        );
+        stats.push(Statistic::new(
+            format!("gamma_shift.model2_relative_speed_minus_uniform.{tag}"),
+            e.model2_selection_shift,
+        ));
         stats.push(Statistic::new(
             format!("centre_gamma.edmd.{tag}"),
             e.edmd_centre,
@@ -530,6 +555,15 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
             points,
             e_ratio,
             |k| est[k].model2,
+        ),
+        series_of(
+            "model2_relative_speed",
+            "model 2, relative-speed pairs",
+            3,
+            Mark::Cross,
+            points,
+            e_ratio,
+            |k| est[k].model2_relative_speed,
         ),
         series_of(
             "model3",
