@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 12.692220978
+seconds: 12.669980801
 threads: 2

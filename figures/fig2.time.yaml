@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 29.663777576
+seconds: 28.192576745
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 8.028952481
+seconds: 6.017005436
 threads: 2

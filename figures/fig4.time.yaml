@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 15.016900861
+seconds: 10.99430998
 threads: 2

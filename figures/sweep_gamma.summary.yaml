@@ -2,7 +2,7 @@ target: sweep_gamma
 quality: paper
 seed: 2007103210
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+fc437af314c9.src-8e4dab5bcce2cf5f
+code_version: 0.1.0+8dc5a7cba55d.src-7fc49bcd0facd241
 replicas: 16
 statistics:
 - name: q_bulk.energy_ratio_1
@@ -27,6 +27,13 @@ statistics:
   value: 0.9280924285570086
   stderr: 8.608523021042096e-6
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_1
+  value: 0.8597512694396922
+  stderr: 0.0004208550317705244
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_1
+  value: -0.06482287008030674
+  stderr: 0.0007637121207647839
 - name: centre_gamma.edmd.energy_ratio_1
   value: 0.8944638445240526
   stderr: 0.0018786348849935592
@@ -61,6 +68,13 @@ statistics:
   value: 0.8448589282459602
   stderr: 0.000038902239697678665
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_2
+  value: 0.7964609753456667
+  stderr: 0.00041769802992430515
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_2
+  value: -0.028186136955025143
+  stderr: 0.0005410491279588451
 - name: centre_gamma.edmd.energy_ratio_2
   value: 0.8767501452903373
   stderr: 0.002340641196062509
@@ -95,6 +109,13 @@ statistics:
   value: 0.7689340877001919
   stderr: 0.00009461650640935047
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_5
+  value: 0.7333821510402981
+  stderr: 0.0002287297359932487
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_5
+  value: -0.002480582183927771
+  stderr: 0.0005131399816247183
 - name: centre_gamma.edmd.energy_ratio_5
   value: 0.8398391665350542
   stderr: 0.0016201370739222158
@@ -129,6 +150,13 @@ statistics:
   value: 0.7357785654810084
   stderr: 0.00009282602413142324
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_10
+  value: 0.7001851229809334
+  stderr: 0.0002708420769352832
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_10
+  value: 0.0020149317909696762
+  stderr: 0.00046678264790909644
 - name: centre_gamma.edmd.energy_ratio_10
   value: 0.8046424461451308
   stderr: 0.0025730944088964386
@@ -163,6 +191,13 @@ statistics:
   value: 0.7127318937657926
   stderr: 0.00012809608545974807
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_25
+  value: 0.6739840842839357
+  stderr: 0.00040085900522882485
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_25
+  value: 0.0023800807094822574
+  stderr: 0.0005802197674955223
 - name: centre_gamma.edmd.energy_ratio_25
   value: 0.78757969293622
   stderr: 0.0027676269076547322
@@ -197,6 +232,13 @@ statistics:
   value: 0.7043789508152875
   stderr: 0.00011017360257589194
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_50
+  value: 0.6618698439366425
+  stderr: 0.00040165163717033114
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_50
+  value: -0.0004283359323796754
+  stderr: 0.0006241199312698421
 - name: centre_gamma.edmd.energy_ratio_50
   value: 0.7822535317051726
   stderr: 0.0026362294285768926
@@ -231,6 +273,13 @@ statistics:
   value: 0.6998949599306284
   stderr: 0.0001403052772613784
   headline: true
+- name: gamma.model2_relative_speed.energy_ratio_100
+  value: 0.6552613729072695
+  stderr: 0.00041222376381694494
+  headline: true
+- name: gamma_shift.model2_relative_speed_minus_uniform.energy_ratio_100
+  value: -0.0016417594621939147
+  stderr: 0.000736048200041064
 - name: centre_gamma.edmd.energy_ratio_100
   value: 0.7796804234981947
   stderr: 0.0033418532900057153

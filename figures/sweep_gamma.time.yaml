@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 18.838766145
+seconds: 62.34766079
 threads: 2

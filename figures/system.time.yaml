@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.43182739
+seconds: 1.442488714
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 19.811271435
+seconds: 17.176362826
 threads: 2

@@ -562,15 +562,17 @@ pub(crate) fn table(summaries: &[(&str, &Summary)]) -> String {
         "| # | claim of the paper | paper | reproduced (± one standard error) | verdict | rule |\n\
          |---|---|---|---|---|---|\n",
     );
+    // A cell may not hold a bare `|` (|x| in a rule, say).
+    let cell = |t: &str| t.replace('|', "\\|");
     for (k, r) in rows.iter().enumerate() {
         s.push_str(&format!(
             "| {} | {} | {} | {} | **{}** | {} |\n",
             k + 1,
-            r.claim,
-            r.paper,
-            r.reproduced,
-            r.verdict,
-            r.rule.text()
+            cell(r.claim),
+            cell(&r.paper),
+            cell(&r.reproduced),
+            cell(&r.verdict),
+            cell(&r.rule.text())
         ));
     }
     s

@@ -184,13 +184,13 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                 });
             }
             Some(sw) => {
-                sw.check_numeric(&base.scene_text)?;
+                let list = sw.check_numeric(&base.scene_text)?;
                 let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
                 let key = sw.key();
                 let top = out_dir(root, a, t.id, &base, &format!("-sweep-{key}"));
                 for k in 0..sw.values.len() {
                     let mut point = sets.clone();
-                    point.push(sw.point(k));
+                    point.push(sw.point(k, list));
                     point.push(Override::parse(&format!(
                         "seed={}",
                         sweep::point_seed(seed, k)

@@ -32,6 +32,13 @@ pub fn table(key: &str, points: &[(f64, Summary)]) -> Result<Vec<u8>> {
     Ok(w.into_inner()?)
 }
 
+/// The name of statistic `name` at a point of value `x` with the point's
+/// own heating case written as `ratio_*`, so that a sweep over the energy
+/// ratio (whose names carry it) draws one series across its points.
+fn canonical(name: &str, x: f64) -> String {
+    name.replace(&format!("ratio_{x}"), "ratio_*")
+}
+
 /// The headline statistics against the swept value: one panel for each
 /// leading name (`bulk_gamma`, `centre_gamma`, ...), one series for each
 /// rest of the name, symbols with their standard errors joined by lines.
@@ -42,22 +49,24 @@ pub fn figure(id: &str, key: &str, points: &[(f64, Summary)]) -> FigureData {
             panels: Vec::new(),
         };
     };
-    let mut names: Vec<&str> = first
+    let x0 = points[0].0;
+    let mut names: Vec<String> = first
         .statistics
         .iter()
         .filter(|s| s.headline)
-        .map(|s| s.name.as_str())
+        .map(|s| canonical(&s.name, x0))
         .collect();
     if names.is_empty() {
         names = first
             .statistics
             .iter()
             .take(6)
-            .map(|s| s.name.as_str())
+            .map(|s| canonical(&s.name, x0))
             .collect();
     }
     let mut groups: Vec<(&str, Vec<(&str, &str)>)> = Vec::new();
-    for name in names {
+    for name in &names {
+        let name = name.as_str();
         let (head, rest) = name.split_once('.').unwrap_or((name, ""));
         match groups.iter_mut().find(|(h, _)| *h == head) {
             Some((_, members)) => members.push((name, rest)),
@@ -90,7 +99,11 @@ pub fn figure(id: &str, key: &str, points: &[(f64, Summary)]) -> FigureData {
                     let pts: Vec<Point> = points
                         .iter()
                         .filter_map(|(x, s)| {
-                            s.get(name).map(|st| Point {
+                            let at = s
+                                .statistics
+                                .iter()
+                                .find(|st| canonical(&st.name, *x) == *name);
+                            at.map(|st| Point {
                                 x: *x,
                                 y: st.value,
                                 y_err: st.stderr,

@@ -126,24 +126,35 @@ impl Sweep {
     }
 
     /// The override of point `k`. A whole value is written as an integer,
-    /// so that integer fields (`system.n_per_species`) accept it.
-    pub fn point(&self, k: usize) -> Override {
+    /// so that integer fields (`system.n_per_species`) accept it; for a
+    /// field that holds a list of numbers (`physics.energy_ratios`) the
+    /// point is the one-element list, one case a point.
+    pub fn point(&self, k: usize, list: bool) -> Override {
         let v = self.values[k];
-        let value = if v.fract() == 0.0 && v.abs() < 9.0e15 {
+        let number = if v.fract() == 0.0 && v.abs() < 9.0e15 {
             Value::Number((v as i64).into())
         } else {
             Value::Number(v.into())
         };
+        let (value, text) = if list {
+            (
+                Value::Sequence(vec![number]),
+                format!("{}=[{v}]", self.key()),
+            )
+        } else {
+            (number, format!("{}={v}", self.key()))
+        };
         Override {
             path: self.path.clone(),
             value,
-            text: format!("{}={v}", self.key()),
+            text,
         }
     }
 
     /// Refuses a sweep whose key holds no number in the scene `text` (a
-    /// list, a name or a block): only numeric fields can be swept.
-    pub fn check_numeric(&self, text: &str) -> Result<(), OverrideError> {
+    /// name, a block, a list of names): only numeric fields can be swept.
+    /// Returns whether the field is a list of numbers (see [`Sweep::point`]).
+    pub fn check_numeric(&self, text: &str) -> Result<bool, OverrideError> {
         let tree: Value = serde_yaml_ng::from_str(text)
             .map_err(|e| OverrideError(format!("the scene is not YAML: {e}")))?;
         let mut node = &tree;
@@ -162,10 +173,11 @@ impl Sweep {
                 self.key(),
                 blocks.join(".")
             ))),
-            Some(None) | Some(Some(Value::Number(_))) => Ok(()),
+            Some(None) | Some(Some(Value::Number(_))) => Ok(false),
+            Some(Some(Value::Sequence(items))) if items.iter().all(Value::is_number) => Ok(true),
             Some(Some(other)) => Err(OverrideError(format!(
-                "--sweep {}: the scene's value there is {}, not a number; \
-                 a sweep runs over a numeric field",
+                "--sweep {}: the scene's value there is {}, not a number or a list of \
+                 numbers; a sweep runs over a numeric field",
                 self.key(),
                 describe(other)
             ))),
@@ -300,8 +312,15 @@ mod tests {
     fn sweeps_need_numbers_and_numeric_fields() {
         let s = Sweep::parse("system.lz=16, 32,64.5").unwrap();
         assert_eq!(s.values, [16.0, 32.0, 64.5]);
-        assert_eq!(s.point(0).value, Value::from(16));
-        assert!(s.check_numeric(SCENE).is_ok());
+        assert_eq!(s.point(0, false).value, Value::from(16));
+        assert_eq!(s.check_numeric(SCENE), Ok(false));
+        let ratios = "physics:\n  energy_ratios: [1, 5]\n";
+        let r = Sweep::parse("physics.energy_ratios=2,3").unwrap();
+        assert_eq!(r.check_numeric(ratios), Ok(true));
+        assert_eq!(
+            r.point(1, true).value,
+            Value::Sequence(vec![Value::from(3)])
+        );
         for (flag, needle) in [
             ("system.lz", "expected key.path=v1,v2"),
             ("system.lz=", "no values"),
@@ -314,7 +333,14 @@ mod tests {
             .unwrap()
             .check_numeric(SCENE)
             .unwrap_err();
-        assert!(e.to_string().contains("a list, not a number"), "{e}");
+        assert!(e.to_string().contains("is a list, not a number"), "{e}");
+        let names = "walls: [gaussian]\n";
+        assert!(
+            Sweep::parse("walls=1")
+                .unwrap()
+                .check_numeric(names)
+                .is_err()
+        );
         let e = Sweep::parse("systm.lx=1")
             .unwrap()
             .check_numeric(SCENE)

@@ -320,7 +320,7 @@ fn bad_overrides_sweeps_and_scene_files() {
         (
             "sweep over a list",
             &["fig1", "--sweep", "walls=1,2"],
-            &["--sweep walls", "a list, not a number"],
+            &["--sweep walls", "is a list, not a number"],
         ),
         (
             "sweep over a name",

@@ -7,6 +7,7 @@ mod bad_input;
 mod cache;
 mod cli;
 mod common;
+mod custom_runs;
 mod determinism;
 mod edmd_physics;
 mod edmd_robustness;
