@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 12.669980801
+seconds: 10.831452388
 threads: 2

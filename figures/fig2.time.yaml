@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 28.192576745
+seconds: 23.798257442
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 6.017005436
+seconds: 5.288602378
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 10.99430998
+seconds: 8.86465929
 threads: 2

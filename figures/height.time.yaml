@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 53.285012868
+seconds: 48.522416362
 threads: 2

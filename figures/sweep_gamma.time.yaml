@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 62.34766079
+seconds: 56.464409722
 threads: 2

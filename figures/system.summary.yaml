@@ -2,7 +2,7 @@ target: system
 quality: paper
 seed: 2007103204
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+8dc5a7cba55d.src-7fc49bcd0facd241
+code_version: 0.1.0+4ee760bf5692.src-d47a5c426226074f
 replicas: 16
 statistics:
 - name: heavy_share_in_central_half.48x32

@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.442488714
+seconds: 1.164059778
 threads: 2

@@ -2,7 +2,7 @@ target: validation
 quality: paper
 seed: 2007103210
 seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+8dc5a7cba55d.src-7fc49bcd0facd241
+code_version: 0.1.0+4ee760bf5692.src-d47a5c426226074f
 replicas: 32
 statistics:
 - name: equilibrium.gamma_z.bin_0

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 17.176362826
+seconds: 15.061797564999999
 threads: 2
