@@ -30,8 +30,7 @@ pub fn rng(base: u64, path: &[u64]) -> ReplicaRng {
 }
 
 /// How seeds are derived, for summaries and the report.
-pub(crate) const DERIVATION: &str =
-    "PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica";
+pub(crate) const DERIVATION: &str = "PCG64Mcg seeded with SplitMix64 of the base seed and the job's coordinates (per target: CONVENTIONS.md, \"Seeds and determinism\"); one stream per job";
 
 #[cfg(test)]
 mod tests {

@@ -159,6 +159,19 @@ fn out_dir(root: &Path, a: &RunArgs, id: &str, ctx: &RunContext, tag: &str) -> P
     }
 }
 
+/// Where a sweep goes: `--out`, else `runs/<id>-sweep-<key>-<hash>/`, the
+/// hash covering the base scene and the swept values.
+fn sweep_dir(root: &Path, a: &RunArgs, id: &str, base: &RunContext, sw: &Sweep) -> PathBuf {
+    match &a.out.out {
+        Some(dir) => dir.clone(),
+        None => {
+            let hash = partial::scene_hash(&format!("{}\n{:?}", base.scene_text, sw.values));
+            root.join("runs")
+                .join(format!("{id}-sweep-{}-{}", sw.key(), &hash[..8]))
+        }
+    }
+}
+
 pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     a.jobs.apply()?;
     let sets = a
@@ -187,7 +200,7 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                 let list = sw.check_numeric(&base.scene_text)?;
                 let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
                 let key = sw.key();
-                let top = out_dir(root, a, t.id, &base, &format!("-sweep-{key}"));
+                let top = sweep_dir(root, a, t.id, &base, sw);
                 for k in 0..sw.values.len() {
                     let mut point = sets.clone();
                     point.push(sw.point(k, list));
@@ -204,6 +217,19 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                     });
                 }
             }
+        }
+    }
+    // Partial runs: every replica range is checked before anything runs.
+    if a.replicas.is_some() || a.shard.is_some() {
+        for p in &plan {
+            let set = p.target.replicas(&p.ctx)?;
+            partial::select(
+                p.target.id,
+                a.quality,
+                set.count,
+                a.replicas.clone(),
+                a.shard,
+            )?;
         }
     }
     for p in &plan {
@@ -282,8 +308,9 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     if let (Some(sw), Some((t, _, _))) = (&sweep, bases.first()) {
         let key = sw.key();
         let base = context(root, t, &bases[0].1, &bases[0].2, &sets, a.quality)?;
-        let top = out_dir(root, a, t.id, &base, &format!("-sweep-{key}"));
-        let fig = sweep::figure(t.id, &key, &done);
+        let top = sweep_dir(root, a, t.id, &base, sw);
+        let list = sw.check_numeric(&base.scene_text)?;
+        let fig = sweep::figure(t.id, &key, &done, list);
         let stem = top.join(format!("{}.sweep", t.id));
         write_atomic(
             &stem.with_extension("sweep.csv"),

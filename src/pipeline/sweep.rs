@@ -32,17 +32,24 @@ pub fn table(key: &str, points: &[(f64, Summary)]) -> Result<Vec<u8>> {
     Ok(w.into_inner()?)
 }
 
-/// The name of statistic `name` at a point of value `x` with the point's
-/// own heating case written as `ratio_*`, so that a sweep over the energy
-/// ratio (whose names carry it) draws one series across its points.
-fn canonical(name: &str, x: f64) -> String {
-    name.replace(&format!("ratio_{x}"), "ratio_*")
+/// The name of statistic `name` at a point of value `x` of a sweep over a
+/// list field (`list`, the energy ratios): the point's own heating case is
+/// written as `ratio_*`, so that one series runs across the points.
+fn canonical(name: &str, x: f64, list: bool) -> String {
+    let own = format!("ratio_{x}");
+    if !list {
+        return name.to_string();
+    }
+    name.split('.')
+        .map(|seg| if seg == own { "ratio_*" } else { seg })
+        .collect::<Vec<_>>()
+        .join(".")
 }
 
 /// The headline statistics against the swept value: one panel for each
 /// leading name (`bulk_gamma`, `centre_gamma`, ...), one series for each
 /// rest of the name, symbols with their standard errors joined by lines.
-pub fn figure(id: &str, key: &str, points: &[(f64, Summary)]) -> FigureData {
+pub fn figure(id: &str, key: &str, points: &[(f64, Summary)], list: bool) -> FigureData {
     let Some((_, first)) = points.first() else {
         return FigureData {
             target: format!("{id}.sweep"),
@@ -54,14 +61,14 @@ pub fn figure(id: &str, key: &str, points: &[(f64, Summary)]) -> FigureData {
         .statistics
         .iter()
         .filter(|s| s.headline)
-        .map(|s| canonical(&s.name, x0))
+        .map(|s| canonical(&s.name, x0, list))
         .collect();
     if names.is_empty() {
         names = first
             .statistics
             .iter()
             .take(6)
-            .map(|s| canonical(&s.name, x0))
+            .map(|s| canonical(&s.name, x0, list))
             .collect();
     }
     let mut groups: Vec<(&str, Vec<(&str, &str)>)> = Vec::new();
@@ -102,7 +109,7 @@ pub fn figure(id: &str, key: &str, points: &[(f64, Summary)]) -> FigureData {
                             let at = s
                                 .statistics
                                 .iter()
-                                .find(|st| canonical(&st.name, *x) == *name);
+                                .find(|st| canonical(&st.name, *x, list) == *name);
                             at.map(|st| Point {
                                 x: *x,
                                 y: st.value,

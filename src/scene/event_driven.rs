@@ -21,6 +21,13 @@ use serde::Deserialize;
 /// edmd` measures it).
 pub(crate) const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
+/// Largest box side, in diameters.
+const MAX_SIDE: f64 = 1e5;
+/// Most cells of the cell list.
+const MAX_CELLS: f64 = 1e8;
+/// Most discs of a box.
+const MAX_DISCS: u64 = 10_000_000;
+
 /// The box of an event-driven scene (`system`). The disc count is given
 /// either directly (`n_per_species`) or by the area fraction it fills
 /// (`area_fraction`), so that a change of box size at a fixed
@@ -52,17 +59,38 @@ impl System {
         check(
             "system.lx",
             self.lx,
-            self.lx.is_finite() && self.lx >= 4.0,
-            "[4, inf) diameters",
+            self.lx.is_finite() && (4.0..=MAX_SIDE).contains(&self.lx),
+            "[4, 1e5] diameters",
         )?;
         check(
             "system.lz",
             self.lz,
-            self.lz.is_finite() && self.lz >= 2.0,
-            "[2, inf) diameters",
+            self.lz.is_finite() && (2.0..=MAX_SIDE).contains(&self.lz),
+            "[2, 1e5] diameters",
+        )?;
+        check(
+            "system.cell_size",
+            self.cell_size,
+            self.cell_size >= 1.0 && self.cell_size.is_finite(),
+            "[1, inf) diameters",
+        )?;
+        let cells = (self.lx / self.cell_size).floor() * (self.lz / self.cell_size).floor();
+        check(
+            "system.cell_size",
+            self.cell_size,
+            cells <= MAX_CELLS,
+            "values leaving at most 1e8 cells in the box (the cell list's size)",
         )?;
         match (self.n_per_species, self.area_fraction) {
-            (Some(n), None) => check_at_least("system.n_per_species", n, 2)?,
+            (Some(n), None) => {
+                check_at_least("system.n_per_species", n, 2)?;
+                check(
+                    "system.n_per_species",
+                    n,
+                    n <= MAX_DISCS / 2,
+                    "[2, 5e6] (the engine's 32-bit indices and memory)",
+                )?
+            }
             (None, Some(phi)) => check(
                 "system.area_fraction",
                 phi,
@@ -91,9 +119,28 @@ impl System {
                 "(0, 1)",
             )?;
         }
+        // The key that sets the disc count, for the errors below.
+        let count_key = if self.area_fraction.is_some() {
+            "system.area_fraction"
+        } else {
+            "system.n_per_species"
+        };
+        let total = self.area_fraction.map_or(0.0, |phi| {
+            phi * self.lx * self.lz / (std::f64::consts::PI / 4.0)
+        });
+        check(
+            count_key,
+            format!("{total:.0} discs"),
+            total <= MAX_DISCS as f64,
+            "values giving at most 1e7 discs (the engine's 32-bit indices and memory)",
+        )?;
         let n = self.counts();
         check(
-            "system.heavy_fraction",
+            if self.heavy_fraction.is_some() {
+                "system.heavy_fraction"
+            } else {
+                count_key
+            },
             format!("{n:?} discs of species a and b"),
             n[0] >= 2 && n[1] >= 2,
             "values leaving at least 2 discs of each species",
@@ -102,8 +149,8 @@ impl System {
             .config(physics, WallKind::Gaussian, 1.0)
             .area_fraction();
         check(
-            "system.n_per_species",
-            self.n_per_species.unwrap_or(n[0] + n[1]),
+            count_key,
+            format!("area fraction {phi:.3}"),
             phi < 0.7,
             "values giving an area fraction below 0.7",
         )
@@ -112,7 +159,7 @@ impl System {
     /// Discs of species a and b.
     pub fn counts(&self) -> [u64; 2] {
         let total = match (self.n_per_species, self.area_fraction) {
-            (Some(n), _) => 2 * n,
+            (Some(n), _) => n.saturating_mul(2),
             (None, Some(phi)) => {
                 (phi * self.lx * self.lz / (std::f64::consts::PI / 4.0)).round() as u64
             }

@@ -35,7 +35,7 @@ const KEYS: &[(&str, &str, &str)] = &[
         "heating cases E_b/E_a, one run each",
         "a non-empty list of values in (0, inf)",
     ),
-    ("system.lx", "box width, periodic, in diameters", "[4, inf)"),
+    ("system.lx", "box width, periodic, in diameters", "[4, 1e5]"),
     (
         "system.lz",
         "box height between the walls, in diameters",
@@ -69,7 +69,7 @@ const KEYS: &[(&str, &str, &str)] = &[
     (
         "boxes.heights",
         "box heights Lz, one set of runs each",
-        "a strictly increasing list of heights >= 4 diameters",
+        "a strictly increasing list of heights from 4 to 1e5 diameters",
     ),
     (
         "boxes.area_fraction",
@@ -97,11 +97,11 @@ const KEYS: &[(&str, &str, &str)] = &[
         "thermal wall forms, the first the paper's, the others variants",
         "a non-empty list of gaussian | maxwell",
     ),
-    ("profile.bins", "profile bins across the height", "[4, inf)"),
+    ("profile.bins", "profile bins across the height", "[4, 1e5]"),
     (
         "profile.bins_per_diameter",
         "profile bins per diameter of height",
-        "(0, inf), at least 8 bins a box",
+        "(0, inf), 8 to 1e5 bins a box",
     ),
     (
         "profile.sampling",

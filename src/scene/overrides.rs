@@ -97,12 +97,14 @@ impl Sweep {
             ))
         })?;
         let path = key_path("--sweep", text, key)?;
-        let items: Vec<&str> = values
-            .split(',')
-            .map(str::trim)
-            .filter(|v| !v.is_empty())
-            .collect();
-        if items.is_empty() {
+        if path == ["seed"] {
+            return Err(OverrideError(format!(
+                "--sweep `{text}`: every point derives its own seed from the scene's; \
+                 sweep another field (replicas already differ in seed)"
+            )));
+        }
+        let items: Vec<&str> = values.split(',').map(str::trim).collect();
+        if items.iter().all(|v| v.is_empty()) {
             return Err(OverrideError(format!(
                 "--sweep `{text}`: no values; give at least one, e.g. {key}=1,2,5"
             )));
@@ -117,6 +119,15 @@ impl Sweep {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
+        if let Some(v) = values
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| values[..i].contains(v).then_some(v))
+        {
+            return Err(OverrideError(format!(
+                "--sweep `{text}`: {v} is given twice; each point needs its own value"
+            )));
+        }
         Ok(Self { path, values })
     }
 
@@ -325,6 +336,9 @@ mod tests {
             ("system.lz", "expected key.path=v1,v2"),
             ("system.lz=", "no values"),
             ("system.lz=16,abc", "not a number"),
+            ("system.lz=16,,32", "`` is not a number"),
+            ("system.lz=16,16", "given twice"),
+            ("seed=1,2", "derives its own seed"),
         ] {
             let e = Sweep::parse(flag).unwrap_err().to_string();
             assert!(e.contains(needle), "{e}");

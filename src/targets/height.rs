@@ -12,7 +12,7 @@ use crate::models::edmd::observers::profile;
 use crate::models::kinetic_theory::{self as theory, Mixture2d};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System};
-use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least};
+use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use crate::target::{Figure, scene_file};
@@ -97,9 +97,11 @@ impl Validate for Scene {
             "boxes.heights",
             format!("{:?}", b.heights),
             !b.heights.is_empty()
-                && b.heights.iter().all(|h| h.is_finite() && *h >= 4.0)
+                && b.heights
+                    .iter()
+                    .all(|h| h.is_finite() && (4.0..=1e5).contains(h))
                 && b.heights.windows(2).all(|w| w[0] < w[1]),
-            "a non-empty, strictly increasing list of heights of at least 4 diameters",
+            "a non-empty, strictly increasing list of heights from 4 to 1e5 diameters",
         )?;
         check(
             "profile.bins_per_diameter",
@@ -112,13 +114,33 @@ impl Validate for Scene {
             // reported under `boxes`.
             self.system(k).validate(&self.physics).map_err(|e| {
                 FieldError::new(
-                    e.field.replacen("system.", "boxes.", 1),
+                    if e.field == "system.lz" {
+                        "boxes.heights".to_string()
+                    } else {
+                        e.field.replacen("system.", "boxes.", 1)
+                    },
                     format!("{} (height {})", e.value, b.heights[k]),
                     e.allowed,
                 )
             })?;
-            check_at_least("profile.bins_per_diameter x height", self.bins(k) as u64, 8)?;
+            check(
+                "profile.bins_per_diameter",
+                format!(
+                    "{} ({} bins in height {})",
+                    self.profile.bins_per_diameter,
+                    self.bins(k),
+                    b.heights[k]
+                ),
+                (8..=100_000).contains(&self.bins(k)),
+                "values giving 8 to 1e5 bins in every box",
+            )?;
         }
+        check(
+            "boxes",
+            "the mixture of the boxes",
+            self.cooling_gamma().is_ok(),
+            "a mixture whose cooling rates balance at some gamma (Garzó-Dufty)",
+        )?;
         RunLengths::validate_all(&self.quality)
     }
 }
@@ -197,7 +219,13 @@ impl Figure for Height {
             scene.wall,
             scene.physics.energy_ratios[job.case],
         );
-        let path = [job.height as u64, job.case as u64, job.replica];
+        // The height itself, not its index, keys the stream: a run of one
+        // more height shares no stream with the committed ones.
+        let path = [
+            scene.boxes.heights[job.height].to_bits(),
+            job.case as u64,
+            job.replica,
+        ];
         profile_run(
             &cfg,
             seeds::rng(scene.seed, &path),
@@ -282,10 +310,9 @@ const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
 fn figure(scene: &Scene, points: &[Vec<Point3>], hcs: f64) -> FigureData {
     let ratios = &scene.physics.energy_ratios;
     let heights = &scene.boxes.heights;
-    let (h_lo, h_hi) = (heights[0], heights[heights.len() - 1]);
+    let h_hi = heights[heights.len() - 1];
     // Linear in Lz: a log axis over less than a decade would carry one tick.
     let x_range = (0.0, h_hi * 1.08);
-    let _ = h_lo;
     let flat = |name: &str, y: f64, label: &str| Series {
         name: name.into(),
         label: Some(label.into()),
@@ -411,7 +438,7 @@ fn figure(scene: &Scene, points: &[Vec<Point3>], hcs: f64) -> FigureData {
         panels: vec![
             panel(
                 "a",
-                &format!("(a) centre gamma (|z - Lz/2| < 2 d), area fraction {phi}"),
+                &format!("(a) centre gamma (|z - Lz/2| ≤ 2 d), area fraction {phi}"),
                 "γ = T_a / T_b",
                 &|p| p.centre,
                 reference(),

@@ -69,6 +69,7 @@ enum SamplingKind {
 impl ProfileSettings {
     fn validate(&self) -> Result<(), FieldError> {
         check_at_least("profile.bins", self.bins, 4)?;
+        check("profile.bins", self.bins, self.bins <= 100_000, "[4, 1e5]")?;
         match (self.sampling, self.sample_interval) {
             (SamplingKind::Snapshots, Some(dt)) => check_positive("profile.sample_interval", dt),
             (SamplingKind::Snapshots, None) => check(

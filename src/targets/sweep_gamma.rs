@@ -100,10 +100,16 @@ impl Validate for Scene {
             self.system.validate(&p.physics)?;
             let [a, b] = self.system.counts();
             check(
-                "system.heavy_fraction",
+                if self.system.heavy_fraction.is_some() {
+                    "system.heavy_fraction"
+                } else if self.system.area_fraction.is_some() {
+                    "system.area_fraction"
+                } else {
+                    "system.n_per_species"
+                },
                 format!("{a} and {b} discs of species a and b"),
                 a == b,
-                "one half: models 2 and 3 here have as many discs of each species",
+                "values giving as many discs of each species (models 2 and 3 here have equal species)",
             )?;
         }
         check_positive("sample_interval", self.sample_interval)?;

@@ -313,6 +313,26 @@ fn bad_overrides_sweeps_and_scene_files() {
             ],
         ),
         (
+            "a box too large for the engine",
+            &["fig1", "--set", "system.lx=1e10"],
+            &["system.lx", "[4, 1e5]"],
+        ),
+        (
+            "too many discs",
+            &["fig1", "--set", "system.n_per_species=9223372036854775807"],
+            &["system.n_per_species", "[2, 5e6]"],
+        ),
+        (
+            "a sweep over the seed",
+            &["fig1", "--sweep", "seed=1,2"],
+            &["derives its own seed"],
+        ),
+        (
+            "a value swept twice",
+            &["fig1", "--sweep", "system.lz=16,16"],
+            &["given twice"],
+        ),
+        (
             "malformed set",
             &["fig1", "--set", "physics"],
             &["--set `physics`", "expected key.path=value"],
