@@ -1,8 +1,8 @@
 target: fig1
 quality: paper
 seed: 2007103201
-seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+4ee760bf5692.src-d47a5c426226074f
+seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
+code_version: 0.1.0+ada0affe8791.src-206c8fafa92e9fb4
 replicas: 16
 statistics:
 - name: bulk_gamma.gaussian.ratio_1

@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 10.831452388
+seconds: 11.463167516
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 23.798257442
+seconds: 25.124659645
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 5.288602378
+seconds: 6.173778513
 threads: 2

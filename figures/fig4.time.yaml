@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 8.86465929
+seconds: 9.740808204
 threads: 2

@@ -1,8 +1,8 @@
 target: height
 quality: paper
 seed: 2007103205
-seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+4ee760bf5692.src-d47a5c426226074f
+seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
+code_version: 0.1.0+ada0affe8791.src-206c8fafa92e9fb4
 replicas: 16
 statistics:
 - name: cooling_gamma_garzo_dufty
@@ -10,270 +10,270 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.lz_16.ratio_1
-  value: 0.907129967697418
-  stderr: 0.0021866817742909363
+  value: 0.912091396513721
+  stderr: 0.003737052940305673
   headline: true
 - name: bulk_gamma.lz_16.ratio_1
-  value: 0.9070318758413923
-  stderr: 0.0018143547240925817
+  value: 0.9122092672751524
+  stderr: 0.0027702602240330157
   headline: true
 - name: heavy_share_in_central_half.lz_16.ratio_1
-  value: 0.5079278701425368
-  stderr: 0.000502284220380643
+  value: 0.5082090580426483
+  stderr: 0.000538259014009027
   headline: true
 - name: stationarity_z.centre_gamma.lz_16.ratio_1
-  value: 0.38029234471591494
+  value: 0.17193967206807992
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_16.ratio_1
-  value: 0.33114108154343774
+  value: 0.15742063691302055
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_16.ratio_1
-  value: 0.7170018730624654
+  value: -0.3185992825105566
   stderr: 1.0
 - name: centre_gamma.lz_16.ratio_5
-  value: 0.7176601138977512
-  stderr: 0.002709851080942336
+  value: 0.7206084419161773
+  stderr: 0.0018187511465666928
   headline: true
 - name: bulk_gamma.lz_16.ratio_5
-  value: 0.7022370409669197
-  stderr: 0.0025696702462262443
+  value: 0.704292149871987
+  stderr: 0.001385499728065818
   headline: true
 - name: heavy_share_in_central_half.lz_16.ratio_5
-  value: 0.5383500577604978
-  stderr: 0.000481094421172934
+  value: 0.5381630816966713
+  stderr: 0.00045836122010573617
   headline: true
 - name: stationarity_z.centre_gamma.lz_16.ratio_5
-  value: -0.3114117037831109
+  value: -0.39666630700825356
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_16.ratio_5
-  value: 0.19503096204060102
+  value: 0.8259216994606596
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_16.ratio_5
-  value: -0.8375439795044973
+  value: -1.4412802103577143
   stderr: 1.0
 - name: centre_gamma.lz_16.ratio_25
-  value: 0.6020207434647822
-  stderr: 0.0014163527079244917
+  value: 0.6068669185420423
+  stderr: 0.001729204248709666
   headline: true
 - name: bulk_gamma.lz_16.ratio_25
-  value: 0.5774025993737294
-  stderr: 0.0011374579975950018
+  value: 0.5797963195384007
+  stderr: 0.0012700756080715686
   headline: true
 - name: heavy_share_in_central_half.lz_16.ratio_25
-  value: 0.5722049074442798
-  stderr: 0.0006045763812432847
+  value: 0.5720139127557917
+  stderr: 0.0005652242358856089
   headline: true
 - name: stationarity_z.centre_gamma.lz_16.ratio_25
-  value: -0.6584789681496596
+  value: -0.21985258829381285
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_16.ratio_25
-  value: 0.21910546864116545
+  value: 0.38318693908233065
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_16.ratio_25
-  value: -0.4519793141157713
+  value: -0.1648481854532702
   stderr: 1.0
 - name: centre_gamma_spread.lz_16.ratio_25_minus_ratio_1
-  value: -0.30510922423263587
-  stderr: 0.0026053084606743205
+  value: -0.3052244779716786
+  stderr: 0.004117731415768012
   headline: true
 - name: centre_gamma.lz_32.ratio_1
-  value: 0.901743032629458
-  stderr: 0.0018969635688863157
+  value: 0.8965265339229455
+  stderr: 0.0017772896969085556
   headline: true
 - name: bulk_gamma.lz_32.ratio_1
-  value: 0.9092806261748771
-  stderr: 0.0012161468236111146
+  value: 0.9056893295531304
+  stderr: 0.0014252937515020704
   headline: true
 - name: heavy_share_in_central_half.lz_32.ratio_1
-  value: 0.5249735007668656
-  stderr: 0.0005335090213585356
+  value: 0.525065293777601
+  stderr: 0.000610551698386054
   headline: true
 - name: stationarity_z.centre_gamma.lz_32.ratio_1
-  value: 2.384720173353828
+  value: 1.142119125453468
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_32.ratio_1
-  value: 1.5240097113555686
+  value: 0.3445144565434261
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_32.ratio_1
-  value: -1.4550667842112652
+  value: -1.3338483553679106
   stderr: 1.0
 - name: centre_gamma.lz_32.ratio_5
-  value: 0.8350687658730311
-  stderr: 0.002673188752941339
+  value: 0.8339885739803958
+  stderr: 0.002193755720492001
   headline: true
 - name: bulk_gamma.lz_32.ratio_5
-  value: 0.8194780541323727
-  stderr: 0.001733582546718497
+  value: 0.8191917952991006
+  stderr: 0.0015486853357607581
   headline: true
 - name: heavy_share_in_central_half.lz_32.ratio_5
-  value: 0.5424149848528114
-  stderr: 0.0006723388441318726
+  value: 0.5427171271418859
+  stderr: 0.0004961035342979933
   headline: true
 - name: stationarity_z.centre_gamma.lz_32.ratio_5
-  value: 0.32015939912544944
+  value: 0.17556221995663893
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_32.ratio_5
-  value: -0.050078218402322884
+  value: -0.009515701561631307
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_32.ratio_5
-  value: 0.2033263605631808
+  value: 0.7422933443142697
   stderr: 1.0
 - name: centre_gamma.lz_32.ratio_25
-  value: 0.7891294218927232
-  stderr: 0.0015845995265198784
+  value: 0.7854881255951
+  stderr: 0.0022945492656252092
   headline: true
 - name: bulk_gamma.lz_32.ratio_25
-  value: 0.7622340553268366
-  stderr: 0.0017006945597747114
+  value: 0.7589812417749261
+  stderr: 0.0015331531728851602
   headline: true
 - name: heavy_share_in_central_half.lz_32.ratio_25
-  value: 0.562841037686891
-  stderr: 0.00034159627035988785
+  value: 0.5643299709511831
+  stderr: 0.0005258857837710916
   headline: true
 - name: stationarity_z.centre_gamma.lz_32.ratio_25
-  value: 1.4864139713615603
+  value: -0.3828631088968307
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_32.ratio_25
-  value: 1.355478622441488
+  value: -0.6620183812728997
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_32.ratio_25
-  value: 0.5632363163382158
+  value: 1.7452319959055396
   stderr: 1.0
 - name: centre_gamma_spread.lz_32.ratio_25_minus_ratio_1
-  value: -0.11261361073673481
-  stderr: 0.002471725397597583
+  value: -0.1110384083278455
+  stderr: 0.0029023636917379072
   headline: true
 - name: centre_gamma.lz_64.ratio_1
-  value: 0.877021501238521
-  stderr: 0.002408120877554869
+  value: 0.8762371567804038
+  stderr: 0.002898650821121188
   headline: true
 - name: bulk_gamma.lz_64.ratio_1
-  value: 0.919123478988603
-  stderr: 0.0019294379170202297
+  value: 0.9189639959051189
+  stderr: 0.001005274399773424
   headline: true
 - name: heavy_share_in_central_half.lz_64.ratio_1
-  value: 0.5551745787507272
-  stderr: 0.0005590079968272274
+  value: 0.5574505812822017
+  stderr: 0.0004941691851733657
   headline: true
 - name: stationarity_z.centre_gamma.lz_64.ratio_1
-  value: -3.118833345627364
+  value: 0.5849154903233742
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_64.ratio_1
-  value: -0.9554041980717782
+  value: -0.26435670978286224
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_64.ratio_1
-  value: -0.37384249569858724
+  value: 0.13565002376386473
   stderr: 1.0
 - name: centre_gamma.lz_64.ratio_5
-  value: 0.8518370184342705
-  stderr: 0.0029978796437662224
+  value: 0.8541394973421013
+  stderr: 0.0026504276755436795
   headline: true
 - name: bulk_gamma.lz_64.ratio_5
-  value: 0.868409000208656
-  stderr: 0.001585891708910552
+  value: 0.8701305492062831
+  stderr: 0.0017432282687575205
   headline: true
 - name: heavy_share_in_central_half.lz_64.ratio_5
-  value: 0.5638243533259351
-  stderr: 0.0005070495253357743
+  value: 0.5630804559380386
+  stderr: 0.0005672996033135324
   headline: true
 - name: stationarity_z.centre_gamma.lz_64.ratio_5
-  value: 0.042503286356824405
+  value: 1.929026968306556
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_64.ratio_5
-  value: 0.18903575043334636
+  value: 1.32842816289661
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_64.ratio_5
-  value: -0.30327876175107
+  value: 0.029029510381426198
   stderr: 1.0
 - name: centre_gamma.lz_64.ratio_25
-  value: 0.8255620837798161
-  stderr: 0.003216772511267994
+  value: 0.8250052813165698
+  stderr: 0.002070256390150389
   headline: true
 - name: bulk_gamma.lz_64.ratio_25
-  value: 0.8166762360480464
-  stderr: 0.001510659410200377
+  value: 0.8205026144807579
+  stderr: 0.0017134138317052904
   headline: true
 - name: heavy_share_in_central_half.lz_64.ratio_25
-  value: 0.5731738762650433
-  stderr: 0.0005031274138499966
+  value: 0.5750178385021216
+  stderr: 0.0006474899203105873
   headline: true
 - name: stationarity_z.centre_gamma.lz_64.ratio_25
-  value: -1.3943864040467229
+  value: -0.729386328942996
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_64.ratio_25
-  value: -2.5018067708104166
+  value: -0.8585855195639607
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_64.ratio_25
-  value: 0.02919586526031118
+  value: -0.07224177598080206
   stderr: 1.0
 - name: centre_gamma_spread.lz_64.ratio_25_minus_ratio_1
-  value: -0.05145941745870486
-  stderr: 0.004018292118570405
+  value: -0.05123187546383401
+  stderr: 0.0035620412832735467
   headline: true
 - name: centre_gamma.lz_128.ratio_1
-  value: 0.9612858892106095
-  stderr: 0.010258563340665881
+  value: 0.9601010584723281
+  stderr: 0.009646258135357607
   headline: true
 - name: bulk_gamma.lz_128.ratio_1
-  value: 1.0786054583012339
-  stderr: 0.008110669767123591
+  value: 1.083723941382421
+  stderr: 0.005363987986418075
   headline: true
 - name: heavy_share_in_central_half.lz_128.ratio_1
-  value: 0.5635346080311607
-  stderr: 0.0003600186261118841
+  value: 0.5629837823125213
+  stderr: 0.000362111466260801
   headline: true
 - name: stationarity_z.centre_gamma.lz_128.ratio_1
-  value: -0.4069580349915483
+  value: 0.3187944494988652
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_128.ratio_1
-  value: -0.7923602673249258
+  value: 0.7794688280684711
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_128.ratio_1
-  value: 0.07343574481209342
+  value: 0.32289757040031997
   stderr: 1.0
 - name: centre_gamma.lz_128.ratio_5
-  value: 0.9677623702514153
-  stderr: 0.01094015259644801
+  value: 0.9611184854751718
+  stderr: 0.012896467293956168
   headline: true
 - name: bulk_gamma.lz_128.ratio_5
-  value: 1.0919712965045605
-  stderr: 0.01180201044447973
+  value: 1.0765373608775226
+  stderr: 0.009534726337316009
   headline: true
 - name: heavy_share_in_central_half.lz_128.ratio_5
-  value: 0.5673676080353549
-  stderr: 0.00033111246953068885
+  value: 0.567503434173665
+  stderr: 0.0005306324976932353
   headline: true
 - name: stationarity_z.centre_gamma.lz_128.ratio_5
-  value: -1.4239221643426727
+  value: 2.80284943676145
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_128.ratio_5
-  value: -1.5777280549248747
+  value: 2.2290414058397174
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_128.ratio_5
-  value: 0.054693900685291064
+  value: 1.5438360521894527
   stderr: 1.0
 - name: centre_gamma.lz_128.ratio_25
-  value: 0.9283017127497317
-  stderr: 0.011830079341996846
+  value: 0.9298993577841127
+  stderr: 0.013009821470564613
   headline: true
 - name: bulk_gamma.lz_128.ratio_25
-  value: 1.0428897596532345
-  stderr: 0.010051361118719727
+  value: 1.0496838802902622
+  stderr: 0.011443027850817931
   headline: true
 - name: heavy_share_in_central_half.lz_128.ratio_25
-  value: 0.5773119159777854
-  stderr: 0.0008446691561783438
+  value: 0.5773979693879089
+  stderr: 0.0007545663600049846
   headline: true
 - name: stationarity_z.centre_gamma.lz_128.ratio_25
-  value: 1.736425577983615
+  value: 0.2877816552111611
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lz_128.ratio_25
-  value: 2.5399618083734876
+  value: -0.5363378853252678
   stderr: 1.0
 - name: stationarity_z.heavy_share_in_central_half.lz_128.ratio_25
-  value: 0.9970673201714525
+  value: -1.6425801969382094
   stderr: 1.0
 - name: centre_gamma_spread.lz_128.ratio_25_minus_ratio_1
-  value: -0.03298417646087781
-  stderr: 0.015658508838723897
+  value: -0.03020170068821537
+  stderr: 0.016195855973362965
   headline: true

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 48.522416362
+seconds: 60.109907672
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 56.464409722
+seconds: 61.833711673
 threads: 2

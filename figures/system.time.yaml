@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.164059778
+seconds: 1.307108295
 threads: 2

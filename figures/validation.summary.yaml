@@ -1,8 +1,8 @@
 target: validation
 quality: paper
 seed: 2007103210
-seeds: PCG64Mcg seeded with SplitMix64(base, case, point, replica); one stream per replica
-code_version: 0.1.0+4ee760bf5692.src-d47a5c426226074f
+seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
+code_version: 0.1.0+ada0affe8791.src-206c8fafa92e9fb4
 replicas: 32
 statistics:
 - name: equilibrium.gamma_z.bin_0

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 15.061797564999999
+seconds: 18.345631344
 threads: 2

@@ -562,8 +562,8 @@ pub(crate) fn pair_selection(summaries: &[(&str, &Summary)]) -> String {
     };
     format!(
         "Relative-speed pairs move model 2 toward the event-driven bulk gamma at {} of {} points \
-         ({}), away from it at {} ({}), and leave the gap unchanged within {COINCIDE_SIGMA} \
-         combined standard errors at {} ({}). The z is the change of |gamma_edmd - gamma_model2| \
+         ({}), away from it at {} ({}), and leave the gap unchanged within {COINCIDE_SIGMA} standard \
+         errors at {} ({}). The z is the change of |gamma_edmd - gamma_model2| \
          in units of the error of the paired shift (of the three errors combined where the two \
          model-2 values lie on either side of the event-driven one).\n",
         toward.len(),
