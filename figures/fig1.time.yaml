@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 11.463167516
+seconds: 12.585655438
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 25.124659645
+seconds: 26.404216888
 threads: 2

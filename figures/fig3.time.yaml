@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 6.173778513
+seconds: 6.816085735
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 9.740808204
+seconds: 12.668639851
 threads: 2

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 60.109907672
+seconds: 60.359848562
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 61.833711673
+seconds: 65.66576734
 threads: 2

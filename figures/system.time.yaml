@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.307108295
+seconds: 1.431856896
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 18.345631344
+seconds: 19.448422174
 threads: 2
