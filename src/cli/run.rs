@@ -93,9 +93,18 @@ pub(crate) fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, P
             })
             .collect();
     };
+    Ok(vec![scene_file(file, &a.ids)?])
+}
+
+/// The scene at `file` with its target, which the ids named (none, or
+/// that target's) must agree with.
+pub(crate) fn scene_file(
+    file: &Path,
+    ids: &[String],
+) -> Result<(&'static Target, PathBuf, String)> {
     let text = scene::read(file)?;
     let t = target_of(file, &text)?;
-    match a.ids.as_slice() {
+    match ids {
         [] => {}
         [id] if id == t.id => {}
         [id] => bail!(
@@ -105,7 +114,7 @@ pub(crate) fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, P
         ),
         _ => bail!("--scene reads one target's scene: name at most that target"),
     }
-    Ok(vec![(t, file.clone(), text)])
+    Ok((t, file.to_path_buf(), text))
 }
 
 /// The context of `target` on `text` (read from `file`) with `overrides`,
@@ -185,6 +194,8 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
         bail!("--sweep runs one target: name exactly one");
     }
     let mut plan = Vec::new();
+    // A sweep's directory, and whether its field is a list.
+    let mut sweep_out: Option<(PathBuf, bool)> = None;
     for (t, file, text) in &bases {
         let base = context(root, t, file, text, &sets, a.quality)?;
         match &sweep {
@@ -201,6 +212,7 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                 let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
                 let key = sw.key();
                 let top = sweep_dir(root, a, t.id, &base, sw);
+                sweep_out = Some((top.clone(), list));
                 for k in 0..sw.values.len() {
                     let mut point = sets.clone();
                     point.push(sw.point(k, list));
@@ -271,16 +283,26 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                 ctx.scene_text.as_bytes(),
             )?;
         }
-        let summary_path = out.join(format!("{}.summary.yaml", t.id));
-        if !a.force && cache::up_to_date(&out, &stamp) {
+        // The summary a sweep gathers: the one just computed, or the one a
+        // skipped run left on disk.
+        let summary = if !a.force && cache::up_to_date(&out, &stamp) {
             eprintln!(
                 "{}: up to date (hash {}), skipped; --force rebuilds",
                 t.id, stamp.key
             );
+            if sweep.is_some() {
+                let path = out.join(format!("{}.summary.yaml", t.id));
+                let text = std::fs::read_to_string(&path)
+                    .with_context(|| format!("reading {}", path.display()))?;
+                Some(serde_yaml_ng::from_str(&text)?)
+            } else {
+                None
+            }
         } else {
             let result = t.run(&ctx);
             ctx.progress.finish_and_clear();
-            cache::write(&out, &result?, &stamp)?;
+            let result = result?;
+            cache::write(&out, &result, &stamp)?;
             let time = RunTime {
                 target: t.id.into(),
                 quality: a.quality,
@@ -298,18 +320,14 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                 time.seconds,
                 outputs(&out, t.id)
             );
-        }
-        if let Some(sw) = &sweep {
-            let text = std::fs::read_to_string(&summary_path)
-                .with_context(|| format!("reading {}", summary_path.display()))?;
-            done.push((sw.values[k], serde_yaml_ng::from_str(&text)?));
+            Some(result.summary)
+        };
+        if let (Some(sw), Some(summary)) = (&sweep, summary) {
+            done.push((sw.values[k], summary));
         }
     }
-    if let (Some(sw), Some((t, _, _))) = (&sweep, bases.first()) {
+    if let (Some(sw), Some((top, list)), Some((t, _, _))) = (&sweep, sweep_out, bases.first()) {
         let key = sw.key();
-        let base = context(root, t, &bases[0].1, &bases[0].2, &sets, a.quality)?;
-        let top = sweep_dir(root, a, t.id, &base, sw);
-        let list = sw.check_numeric(&base.scene_text)?;
         let fig = sweep::figure(t.id, &key, &done, list);
         let stem = top.join(format!("{}.sweep", t.id));
         write_atomic(

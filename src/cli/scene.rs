@@ -1,12 +1,13 @@
 //! `repro scene`: the effective scene of a target, after `--scene` and
 //! `--set`, validated, with every key's meaning and allowed values.
 
-use super::run::context;
-use anyhow::{Context, Result, bail};
+use super::run::{context, scene_file};
+use anyhow::{Result, bail};
 use clap::Args;
 use repro::scene::overrides::Override;
 use repro::scene::{self, Quality, keys};
 use repro::targets;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -28,33 +29,21 @@ pub(crate) fn show(root: &Path, a: &SceneArgs) -> Result<ExitCode> {
         .iter()
         .map(|s| Override::parse(s))
         .collect::<Result<Vec<_>, _>>()?;
-    let (file, text) = match (&a.scene, &a.id) {
-        (Some(f), _) => (f.clone(), scene::read(f)?),
+    let ids: Vec<String> = a.id.iter().cloned().collect();
+    let (target, file, text) = match (&a.scene, &a.id) {
+        (Some(f), _) => scene_file(f, &ids)?,
         (None, Some(id)) => {
-            let p = scene::path(root, targets::find(id)?.id);
-            let t = scene::read(&p)?;
-            (p, t)
+            let t = targets::find(id)?;
+            let p = scene::path(root, t.id);
+            let text = scene::read(&p)?;
+            (t, p, text)
         }
         (None, None) => bail!("name a target or give --scene FILE"),
     };
-    let tree: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text)
-        .map_err(|e| scene::SceneError::Parse(file.clone(), e.to_string()))?;
-    let id = tree
-        .get("target")
-        .and_then(|t| t.as_str())
-        .with_context(|| format!("{}: no `target`", file.display()))?;
-    let target = targets::find(id)?;
-    if let Some(named) = &a.id
-        && named != id
-    {
-        bail!(
-            "--scene {}: field `target` is `{id}`, not the `{named}` named",
-            file.display()
-        );
-    }
+    let id = target.id;
     let ctx = context(root, target, &file, &text, &sets, Quality::Paper)?;
-    println!(
-        "# The effective scene of `{id}` ({}{}), validated.",
+    let mut out = format!(
+        "# The effective scene of `{id}` ({}{}), validated.\n",
         file.display(),
         if sets.is_empty() {
             String::new()
@@ -68,12 +57,19 @@ pub(crate) fn show(root: &Path, a: &SceneArgs) -> Result<ExitCode> {
             )
         }
     );
-    println!("{}", ctx.scene_text.trim_end());
-    println!("\n# Every key: value; meaning; allowed values.");
+    out.push_str(ctx.scene_text.trim_end());
+    out.push_str("\n\n# Every key: value; meaning; allowed values.\n");
     for (key, value) in keys::leaves(&ctx.scene_text)? {
         let (meaning, allowed) =
             keys::lookup(&key).unwrap_or(("(undocumented)", "see the scene's schema"));
-        println!("{key} = {value}\n    {meaning}; allowed: {allowed}");
+        out.push_str(&format!(
+            "{key} = {value}\n    {meaning}; allowed: {allowed}\n"
+        ));
+    }
+    // A reader that stops early (`| head`) is not an error.
+    match std::io::stdout().write_all(out.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return Err(e.into()),
+        _ => {}
     }
     Ok(ExitCode::SUCCESS)
 }

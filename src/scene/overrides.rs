@@ -248,9 +248,8 @@ pub fn apply(text: &str, overrides: &[Override]) -> Result<String, OverrideError
         let (last, blocks) = o.path.split_last().expect("a key path has a segment");
         let mut node = &mut tree;
         for (depth, seg) in blocks.iter().enumerate() {
-            let snapshot = node.clone();
-            node = match node.as_mapping_mut().and_then(|m| m.get_mut(seg.as_str())) {
-                Some(child) if child.is_mapping() => child,
+            match node.get(seg.as_str()) {
+                Some(child) if child.is_mapping() => {}
                 Some(child) => {
                     return Err(OverrideError(format!(
                         "--set `{}`: `{}` is {}, not a block of keys",
@@ -259,8 +258,11 @@ pub fn apply(text: &str, overrides: &[Override]) -> Result<String, OverrideError
                         describe(child)
                     )));
                 }
-                None => return Err(unknown(&o.key(), &o.path[..depth], &snapshot)),
-            };
+                None => return Err(unknown(&o.key(), &o.path[..depth], node)),
+            }
+            node = node
+                .get_mut(seg.as_str())
+                .expect("the block was found just above");
         }
         let map: &mut Mapping = node.as_mapping_mut().ok_or_else(|| {
             OverrideError(format!("--set `{}`: the scene is not a block", o.text))
