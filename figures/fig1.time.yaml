@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 12.585655438
+seconds: 11.65086336
 threads: 2

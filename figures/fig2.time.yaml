@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 26.404216888
+seconds: 26.485698262
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 6.816085735
+seconds: 5.8340207809999995
 threads: 2

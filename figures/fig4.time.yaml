@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 12.668639851
+seconds: 9.803428646
 threads: 2

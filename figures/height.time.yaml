@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 60.359848562
+seconds: 56.977783173
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 65.66576734
+seconds: 61.95267029
 threads: 2

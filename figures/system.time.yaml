@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.431856896
+seconds: 1.221858656
 threads: 2

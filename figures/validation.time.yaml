@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 19.448422174
+seconds: 18.284290922
 threads: 2
