@@ -4,7 +4,7 @@
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{bench, diff, list, merge, report, run, scene, slurm, stress};
+use cli::{bench, diff, list, merge, report, run, scene, slurm, stress, verdicts};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -41,6 +41,8 @@ enum Command {
     Diff(diff::DiffArgs),
     /// Rewrite the generated parts of paper/REPRODUCTION.md, paper/ENGINEERING.md and README.md from figures/.
     Report(report::ReportArgs),
+    /// Print the verdict table of the summaries in a directory (writes nothing).
+    Verdicts(verdicts::VerdictsArgs),
     /// Benchmark an engine or the method.
     #[command(subcommand)]
     Bench(bench::Bench),
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         Command::Slurm(a) => slurm::submit(root, a),
         Command::Diff(a) => diff::diff(root, a),
         Command::Report(a) => report::report(root, a),
+        Command::Verdicts(a) => verdicts::verdicts(root, a),
         Command::Bench(b) => bench::bench(root, b),
         Command::Stress(a) => stress::stress(root, a),
     };

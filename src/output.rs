@@ -87,6 +87,11 @@ pub struct Summary {
     /// The `--set` overrides applied to the scene, in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub overrides: Vec<String>,
+    /// What the verdict rules need to know of the scene run (box size,
+    /// bins, windows, the heating cases), so that a summary of any scene can
+    /// be judged without its scene file.
+    #[serde(default, skip_serializing_if = "Geometry::is_empty")]
+    pub geometry: Geometry,
     /// Named statistics.
     pub statistics: Vec<Statistic>,
 }
@@ -96,6 +101,40 @@ impl Summary {
     pub fn get(&self, name: &str) -> Option<&Statistic> {
         self.statistics.iter().find(|s| s.name == name)
     }
+}
+
+/// A scene's geometry as its summary records it: named numbers and lists
+/// of numbers, in name order.
+pub type Geometry = std::collections::BTreeMap<String, Param>;
+
+/// One entry of a [`Geometry`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Param {
+    /// A number (a length, a count).
+    Number(f64),
+    /// A list of numbers (heating cases, window edges).
+    List(Vec<f64>),
+}
+
+impl From<f64> for Param {
+    fn from(x: f64) -> Self {
+        Param::Number(x)
+    }
+}
+
+impl From<Vec<f64>> for Param {
+    fn from(x: Vec<f64>) -> Self {
+        Param::List(x)
+    }
+}
+
+/// Builds a [`Geometry`] from `(name, value)` pairs.
+pub fn geometry<const N: usize>(entries: [(&str, Param); N]) -> Geometry {
+    entries
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v))
+        .collect()
 }
 
 /// How long a target's last computed run took, written beside its outputs

@@ -19,7 +19,7 @@
 //! Must never know: any particular figure (the table is in
 //! [`crate::targets`]).
 
-use crate::output::{FigureData, Statistic, Summary};
+use crate::output::{FigureData, Geometry, Statistic, Summary};
 use crate::provenance;
 use crate::scene::{self, Quality, SceneError, Validate};
 use anyhow::{Context, Result, bail};
@@ -94,6 +94,11 @@ pub trait Figure: Sync + 'static {
         quality: Quality,
         records: &[Vec<Self::Outcome>],
     ) -> Result<(Vec<Statistic>, FigureData)>;
+    /// What the verdict rules need to know of the scene (recorded in the
+    /// summary): none unless a rule reads this target.
+    fn geometry(_scene: &Self::Scene) -> Geometry {
+        Geometry::new()
+    }
 }
 
 /// Runs the jobs of the replicas in `replicas` in parallel and returns one
@@ -214,6 +219,8 @@ pub trait LoadedScene: Sync {
     ) -> Result<Vec<Value>>;
     /// The statistics and figure from the records of the complete replica set.
     fn finish(&self, quality: Quality, records: &[Value]) -> Result<(Vec<Statistic>, FigureData)>;
+    /// The scene's geometry, as [`Figure::geometry`].
+    fn geometry(&self) -> Geometry;
 }
 
 /// A registered figure target: the type-erased face of a [`Figure`].
@@ -292,6 +299,7 @@ impl Target {
                 replicas: Some(set.count),
                 scene: ctx.custom.then(|| ctx.scene_file.display().to_string()),
                 overrides: ctx.overrides.clone(),
+                geometry: scene.geometry(),
                 statistics,
             },
             figure,
@@ -379,5 +387,9 @@ impl<F: Figure> LoadedScene for Loaded<F> {
             })
             .collect::<Result<_>>()?;
         F::finish(&self.0, quality, &records)
+    }
+
+    fn geometry(&self) -> Geometry {
+        F::geometry(&self.0)
     }
 }

@@ -20,6 +20,8 @@ wall: gaussian
 q:
   q_max: 60
   plateau: [20, 40]
+  # windows [0, 2), [2, 5), ... compared with the plateau to find its onset
+  onset_windows: [0, 2, 5, 10, 15, 20]
   p_l_q_bounds: [0, 3, 10, 20, 40, 100000]
   l_bin: 0.5
   l_ratio: 5

@@ -234,22 +234,74 @@ fn count_tests(dir: &Path) -> Result<usize> {
     Ok(n)
 }
 
-/// `text` with every generated block rewritten from the summaries and
-/// timings in `figures`, the scenes in `scenes` and, for the status, the
-/// project tree at `root`.
-pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Result<String> {
+/// Every target's summary found in `dir` (`<id>.summary.yaml`), in the
+/// table's order; a target without one is left out.
+pub fn load_summaries(dir: &Path) -> Result<Vec<(&'static str, Summary)>> {
     let mut loaded = Vec::new();
     for t in crate::targets::TARGETS {
-        let sp = figures.join(format!("{}.summary.yaml", t.id));
+        let sp = dir.join(format!("{}.summary.yaml", t.id));
         let Ok(st) = std::fs::read_to_string(&sp) else {
             continue;
         };
         let summary: Summary =
             serde_yaml_ng::from_str(&st).with_context(|| format!("parsing {}", sp.display()))?;
-        let scene_path = scenes.join(format!("{}.yaml", t.id));
+        loaded.push((t.id, summary));
+    }
+    Ok(loaded)
+}
+
+/// The directories of the reruns at other seeds, `<calibration>/seed_<k>`,
+/// in increasing k.
+fn seed_dirs(calibration: &Path) -> Vec<std::path::PathBuf> {
+    let mut dirs: Vec<(u64, std::path::PathBuf)> = std::fs::read_dir(calibration)
+        .into_iter()
+        .flatten()
+        .filter_map(|e| {
+            let path = e.ok()?.path();
+            let k = path
+                .file_name()?
+                .to_str()?
+                .strip_prefix("seed_")?
+                .parse()
+                .ok()?;
+            path.is_dir().then_some((k, path))
+        })
+        .collect();
+    dirs.sort();
+    dirs.into_iter().map(|(_, p)| p).collect()
+}
+
+/// The verdict table of the summaries in `dir`, with the seed column from
+/// the reruns under `calibration` where there are any.
+pub fn verdicts(dir: &Path, calibration: Option<&Path>) -> Result<String> {
+    let loaded = load_summaries(dir)?;
+    let summaries: Vec<(&str, &Summary)> = loaded.iter().map(|(i, s)| (*i, s)).collect();
+    let source = dir.display().to_string();
+    let mut seeds = Vec::new();
+    for d in calibration.map(seed_dirs).unwrap_or_default() {
+        let other = load_summaries(&d)?;
+        let refs: Vec<(&str, &Summary)> = other.iter().map(|(i, s)| (*i, s)).collect();
+        let name = d.display().to_string();
+        seeds.push(super::verdict::judge_all(&super::verdict::Results::new(
+            &refs, &name,
+        )));
+    }
+    Ok(super::verdict::table(
+        &super::verdict::Results::new(&summaries, &source),
+        &seeds,
+    ))
+}
+
+/// `text` with every generated block rewritten from the summaries and
+/// timings in `figures`, the scenes in `scenes` and, for the status, the
+/// project tree at `root`.
+pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Result<String> {
+    let mut loaded = Vec::new();
+    for (id, summary) in load_summaries(figures)? {
+        let scene_path = scenes.join(format!("{id}.yaml"));
         let scene_text = std::fs::read_to_string(&scene_path)
             .with_context(|| format!("reading {}", scene_path.display()))?;
-        loaded.push((t.id, summary, scene_text));
+        loaded.push((id, summary, scene_text));
     }
     let mut fragments: Vec<(&str, String)> = FRAGMENTS
         .iter()
@@ -259,7 +311,10 @@ pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Res
         })
         .collect();
     let summaries: Vec<(&str, &Summary)> = loaded.iter().map(|(i, s, _)| (*i, s)).collect();
-    fragments.push(("verdicts", super::verdict::table(&summaries)));
+    fragments.push((
+        "verdicts",
+        verdicts(figures, Some(&root.join("calibration")))?,
+    ));
     fragments.push(("pair_selection", super::verdict::pair_selection(&summaries)));
     fragments.push(("status", status(root, &summaries, figures)?));
     let lookup = |id: &str| {
@@ -331,6 +386,7 @@ mod tests {
             replicas: Some(4),
             scene: None,
             overrides: Vec::new(),
+            geometry: Default::default(),
             statistics: vec![
                 Statistic::new(
                     "g",

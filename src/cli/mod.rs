@@ -11,6 +11,7 @@ pub(crate) mod run;
 pub(crate) mod scene;
 pub(crate) mod slurm;
 pub(crate) mod stress;
+pub(crate) mod verdicts;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;

@@ -136,6 +136,11 @@ const KEYS: &[(&str, &str, &str)] = &[
         "a strictly increasing list of counts from 0",
     ),
     (
+        "q.onset_windows",
+        "edges of the windows of q whose gamma is compared with the plateau's (the last edge is the plateau's lower end)",
+        "an increasing list of at least two counts ending at q.plateau's lower end",
+    ),
+    (
         "q.plateau",
         "q range [from, to] averaged for the plateau gamma",
         "[from, to] with from < to <= q_max",

@@ -7,11 +7,13 @@ use super::common::{WallRecord, wall_statistics};
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{QStats, WallEmissions};
-use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::output::{
+    FigureData, Geometry, Legend, Mark, Panel, Point, Series, Statistic, geometry,
+};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_positive};
 use crate::seeds;
-use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
+use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans, jackknife};
 use crate::target::{Figure, scene_file};
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
@@ -101,6 +103,11 @@ struct QSettings {
     l_bin: f64,
     /// The heating case drawn in the P(l) panel.
     l_ratio: f64,
+    /// Edges of the windows of q compared with the plateau to find where
+    /// gamma(q) reaches it: window k is `onset_windows[k] <= q <
+    /// onset_windows[k + 1]`; the last edge is the plateau's lower end. The
+    /// window from just above the plateau to `q_max - 1` is compared too.
+    onset_windows: Vec<usize>,
 }
 
 impl Validate for Scene {
@@ -120,6 +127,16 @@ impl Validate for Scene {
             format!("{:?}", q.p_l_q_bounds),
             q.p_l_q_bounds.len() >= 2 && q.p_l_q_bounds.windows(2).all(|w| w[0] < w[1]),
             "an increasing list of at least two bounds",
+        )?;
+        check(
+            "q.onset_windows",
+            format!("{:?}", q.onset_windows),
+            q.onset_windows.len() >= 2
+                && q.onset_windows.windows(2).all(|w| w[0] < w[1])
+                && q.onset_windows.last() == Some(&q.plateau[0])
+                && q.plateau[1] + 1 < q.q_max,
+            "an increasing list of at least two edges ending at q.plateau's lower end, \
+             with q.plateau's upper end below q_max - 1",
         )?;
         check_positive("q.l_bin", q.l_bin)?;
         check(
@@ -206,6 +223,87 @@ impl Figure for Fig3 {
     ) -> Result<(Vec<Statistic>, FigureData)> {
         Ok(finish(scene, records))
     }
+
+    fn geometry(scene: &Scene) -> Geometry {
+        let q = &scene.q;
+        let list = |v: &[usize]| v.iter().map(|&x| x as f64).collect::<Vec<_>>().into();
+        geometry([
+            ("lz", scene.system.lz.into()),
+            ("q_max", (q.q_max as f64).into()),
+            ("plateau", list(&q.plateau)),
+            ("onset_windows", list(&q.onset_windows)),
+            (
+                "p_l_q_bounds",
+                q.p_l_q_bounds
+                    .iter()
+                    .map(|&x| f64::from(x))
+                    .collect::<Vec<_>>()
+                    .into(),
+            ),
+            ("l_bin", q.l_bin.into()),
+            ("l_ratio", q.l_ratio.into()),
+            ("energy_ratios", scene.physics.energy_ratios.clone().into()),
+        ])
+    }
+}
+
+/// The windows of q compared with the plateau, `(lo, hi)` inclusive: those
+/// of `q.onset_windows`, then the one above the plateau up to `q_max - 1`
+/// (`q_max` pools every larger q).
+fn onset_windows(q: &QSettings) -> Vec<(usize, usize)> {
+    let mut w: Vec<(usize, usize)> = q
+        .onset_windows
+        .windows(2)
+        .map(|e| (e[0], e[1] - 1))
+        .collect();
+    w.push((q.plateau[1] + 1, q.q_max - 1));
+    w
+}
+
+/// gamma(q) pooled over each onset window minus the plateau gamma, from the
+/// same replicas (jackknife error): where gamma(q) reaches its plateau
+/// (CONVENTIONS.md, "gamma(q) and the wall-to-wall subset").
+fn onset_statistics(runs: &[&QRecord], q: &QSettings, tag: &str) -> Vec<Statistic> {
+    let gamma = |rs: &[usize], lo: usize, hi: usize| {
+        let mean = |s: usize| -> f64 {
+            rs.iter()
+                .map(|&r| {
+                    let [count, energy] = QStats::pooled(&runs[r].all, s, lo, hi);
+                    energy / count
+                })
+                .sum()
+        };
+        mean(0) / mean(1)
+    };
+    let [plo, phi] = q.plateau;
+    onset_windows(q)
+        .into_iter()
+        .map(|(lo, hi)| {
+            Statistic::new(
+                format!("gamma_q_window_minus_plateau.{tag}.q_{lo}_{hi}"),
+                jackknife(runs.len(), |rs| gamma(rs, lo, hi) - gamma(rs, plo, phi)),
+            )
+        })
+        .collect()
+}
+
+/// The peak of P(l) and its full width at half maximum from the pooled
+/// histogram `counts` of the replicas `rs`, in units of `l_bin`: the centre
+/// of the highest bin, and the span from the first to the last bin at or
+/// above half its height.
+fn peak_and_width(hists: &[&Vec<f64>], rs: &[usize], l_bin: f64) -> (f64, f64) {
+    let nb = hists[0].len();
+    let pooled: Vec<f64> = (0..nb)
+        .map(|b| rs.iter().map(|&r| hists[r][b]).sum())
+        .collect();
+    let (mode, top) =
+        pooled.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |(m, t), (b, &c)| if c > t { (b, c) } else { (m, t) },
+        );
+    let above: Vec<usize> = (0..nb).filter(|&b| pooled[b] >= 0.5 * top).collect();
+    let width = (above.last().unwrap_or(&mode) - above.first().unwrap_or(&mode) + 1) as f64;
+    ((mode as f64 + 0.5) * l_bin, width * l_bin)
 }
 
 /// gamma pooled over `lo <= q <= hi` of the sums `pick` of every replica.
@@ -314,6 +412,7 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
         stats.push(
             Statistic::new(format!("wall_to_wall_minus_all.{tag}"), diff.estimate()).headline(),
         );
+        stats.extend(onset_statistics(runs, q, &tag));
         for (name, subset, mark) in [
             ("all", false, Mark::Solid),
             ("wall_to_wall", true, Mark::Dotted),
@@ -388,14 +487,25 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
         } else {
             (format!("{q0} ≤ q < {q1}"), format!("q_{q0}_{q1}"))
         };
+        let range_tag = format!(
+            "ratio_{}.q_{}_{}",
+            q.l_ratio,
+            q.p_l_q_bounds[k],
+            q.p_l_q_bounds[k + 1]
+        );
         stats.push(Statistic::new(
-            format!(
-                "mean_l.ratio_{}.q_{}_{}",
-                q.l_ratio,
-                q.p_l_q_bounds[k],
-                q.p_l_q_bounds[k + 1]
-            ),
+            format!("mean_l.{range_tag}"),
             mean_l.estimate(),
+        ));
+        let hists: Vec<&Vec<f64>> = case(lc).iter().map(|s| &s.l_hist[k]).collect();
+        let n = hists.len();
+        stats.push(Statistic::new(
+            format!("mode_l.{range_tag}"),
+            jackknife(n, |rs| peak_and_width(&hists, rs, q.l_bin).0),
+        ));
+        stats.push(Statistic::new(
+            format!("fwhm_l.{range_tag}"),
+            jackknife(n, |rs| peak_and_width(&hists, rs, q.l_bin).1),
         ));
         // A disc's centre is at least d/2 from either wall, so bins wholly
         // outside [d/2, Lz - d/2] are empty by construction: not drawn.

@@ -10,7 +10,9 @@ use super::ratio_profiles::{ProfileRecord, ProfileRun, case_of, count, profile_r
 use crate::models::edmd::WallKind;
 use crate::models::edmd::observers::profile;
 use crate::models::kinetic_theory::{self as theory, Mixture2d};
-use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::output::{
+    FigureData, Geometry, Legend, Mark, Panel, Point, Series, Statistic, geometry,
+};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System};
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
 use crate::seeds;
@@ -161,8 +163,9 @@ struct Point3 {
     share: Estimate,
 }
 
-/// The heavy discs' share of the discs in the central half of each
-/// replica's profile, as a ratio of replica means.
+/// The heavy discs' share of the discs found in the central half of each
+/// replica's profile, as a ratio of replica means (without segregation it
+/// is the mixture's heavy fraction).
 fn heavy_share(profiles: &[ProfileRecord], lz: f64) -> Estimate {
     let bins = profiles[0].bins();
     let ks = profile::central_half_bins(lz, bins);
@@ -242,6 +245,14 @@ impl Figure for Height {
     ) -> Result<(Vec<Statistic>, FigureData)> {
         finish(scene, records)
     }
+
+    fn geometry(scene: &Scene) -> Geometry {
+        geometry([
+            ("lx", scene.boxes.lx.into()),
+            ("heights", scene.boxes.heights.clone().into()),
+            ("energy_ratios", scene.physics.energy_ratios.clone().into()),
+        ])
+    }
 }
 
 fn finish(scene: &Scene, records: &[Vec<ProfileRun>]) -> Result<(Vec<Statistic>, FigureData)> {
@@ -254,6 +265,8 @@ fn finish(scene: &Scene, records: &[Vec<ProfileRun>]) -> Result<(Vec<Statistic>,
     // points[k][c]: whole window; halves[h][k][c]: each half.
     let mut points: Vec<Vec<Point3>> = Vec::new();
     for (k, &lz) in heights.iter().enumerate() {
+        let [na, nb] = scene.system(k).counts();
+        let heavy_fraction = nb as f64 / (na + nb) as f64;
         let mut row = Vec::new();
         for (c, &r) in ratios.iter().enumerate() {
             let pick = |f: &dyn Fn(&ProfileRun) -> ProfileRecord| {
@@ -268,13 +281,20 @@ fn finish(scene: &Scene, records: &[Vec<ProfileRun>]) -> Result<(Vec<Statistic>,
             stats.push(Statistic::new(format!("centre_gamma.{tag}"), whole.centre).headline());
             stats.push(Statistic::new(format!("bulk_gamma.{tag}"), whole.bulk).headline());
             stats.push(
-                Statistic::new(format!("heavy_share_in_central_half.{tag}"), whole.share)
+                Statistic::new(format!("heavy_share_of_central_half.{tag}"), whole.share)
                     .headline(),
             );
+            stats.push(Statistic::new(
+                format!("heavy_share_of_central_half_minus_mixture.{tag}"),
+                Estimate {
+                    value: whole.share.value - heavy_fraction,
+                    stderr: whole.share.stderr,
+                },
+            ));
             for (name, a, b) in [
                 ("centre_gamma", h1.centre, h2.centre),
                 ("bulk_gamma", h1.bulk, h2.bulk),
-                ("heavy_share_in_central_half", h1.share, h2.share),
+                ("heavy_share_of_central_half", h1.share, h2.share),
             ] {
                 stats.push(Statistic::new(
                     format!("stationarity_z.{name}.{tag}"),

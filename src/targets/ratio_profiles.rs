@@ -8,7 +8,9 @@ use super::common::{WallRecord, wall_statistics};
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{ProfileSums, WallEmissions, profile};
 use crate::models::edmd::{Config, WallKind};
-use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
+use crate::output::{
+    FigureData, Geometry, Legend, Mark, Panel, Point, Series, Statistic, geometry,
+};
 use crate::scene::event_driven::{
     NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System, warmed_up,
 };
@@ -16,7 +18,7 @@ use crate::scene::{
     ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_positive,
 };
 use crate::seeds::{self, ReplicaRng};
-use crate::stats::{Estimate, RatioOfReplicaMeans};
+use crate::stats::{Estimate, RatioOfReplicaMeans, jackknife};
 use crate::target::{Figure, scene_file};
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
@@ -217,6 +219,67 @@ pub(crate) struct CaseEstimates {
     centre_density_ratio: Estimate,
 }
 
+/// The quantities the wall and bulk verdicts judge, each a function of the
+/// same replicas' sums with a jackknife error (CONVENTIONS.md, "Bulk and
+/// centre gamma").
+struct ProfileShape {
+    /// Mean gamma(z) of the inner central-half bins minus that of the outer
+    /// ones (`profile::central_half_split`): positive for a dome.
+    bulk_dome: Estimate,
+    /// The bulk gamma minus the wall gamma: the change from the walls in.
+    wall_to_bulk_change: Estimate,
+    /// `bulk_dome / wall_to_bulk_change`.
+    dome_over_change: Estimate,
+    /// `|bulk - E_a/E_b| - |wall - E_a/E_b|`: positive where the wall gamma
+    /// lies nearer the heating ratio than the bulk gamma does.
+    wall_nearer: Estimate,
+}
+
+impl ProfileShape {
+    fn of(profiles: &[&ProfileRecord], lz: f64, heating_ratio: f64) -> Self {
+        let bins = profiles[0].bins();
+        let (inner, outer) = profile::central_half_split(lz, bins);
+        let bulk = profile::central_half_bins(lz, bins);
+        let walls = [0, bins - 1];
+        // The figures' estimators on a subset of replicas: the mean over
+        // bins of the ratio of replica-mean temperatures, and the ratio of
+        // replica-mean energies pooled over the wall bins.
+        let mean_of_gamma = |rs: &[usize], ks: &[usize]| {
+            ks.iter()
+                .map(|&k| {
+                    let t = |s: usize| -> f64 {
+                        rs.iter()
+                            .map(|&r| profiles[r].energy[s][k] / profiles[r].count[s][k])
+                            .sum()
+                    };
+                    t(0) / t(1)
+                })
+                .sum::<f64>()
+                / ks.len() as f64
+        };
+        let wall_gamma = |rs: &[usize]| {
+            let e = |s: usize| -> f64 {
+                rs.iter()
+                    .map(|&r| mean_energy(profiles[r], s, &walls))
+                    .sum()
+            };
+            e(0) / e(1)
+        };
+        let n = profiles.len();
+        let dome = |rs: &[usize]| mean_of_gamma(rs, &inner) - mean_of_gamma(rs, &outer);
+        let change = |rs: &[usize]| mean_of_gamma(rs, &bulk) - wall_gamma(rs);
+        Self {
+            bulk_dome: jackknife(n, dome),
+            wall_to_bulk_change: jackknife(n, change),
+            dome_over_change: jackknife(n, |rs| dome(rs) / change(rs)),
+            wall_nearer: jackknife(n, |rs| {
+                (mean_of_gamma(rs, &bulk) - heating_ratio).abs()
+                    - (wall_gamma(rs) - heating_ratio).abs()
+            }),
+        }
+    }
+}
+
 /// Ratio of pooled means over replicas of `(x, y) = f(replica's profile)`.
 fn ratio_over(profiles: &[&ProfileRecord], f: impl Fn(&ProfileRecord) -> (f64, f64)) -> Estimate {
     RatioOfReplicaMeans::of(profiles.iter().map(|p| f(p)))
@@ -333,6 +396,15 @@ impl<B: ProfileBox> Figure for RatioProfiles<B> {
     ) -> Result<(Vec<Statistic>, FigureData)> {
         Ok(finish(scene, records, B::ID))
     }
+
+    fn geometry(scene: &Scene) -> Geometry {
+        geometry([
+            ("lx", scene.system.lx.into()),
+            ("lz", scene.system.lz.into()),
+            ("bins", (scene.profile.bins as f64).into()),
+            ("energy_ratios", scene.physics.energy_ratios.clone().into()),
+        ])
+    }
 }
 
 fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, FigureData) {
@@ -388,6 +460,18 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                 &tag,
             ));
             stats.push(Statistic::new(format!("wall_gamma.{tag}"), k.wall_gamma).headline());
+            let runs: Vec<ProfileRecord> =
+                records.iter().map(|rec| rec[at(w, c)].whole()).collect();
+            let e = scene.physics.mixture(r).energy;
+            let shape = ProfileShape::of(&runs.iter().collect::<Vec<_>>(), lz, e[0] / e[1]);
+            for (name, e) in [
+                ("bulk_dome", shape.bulk_dome),
+                ("wall_to_bulk_change", shape.wall_to_bulk_change),
+                ("bulk_dome_over_wall_change", shape.dome_over_change),
+                ("wall_nearer_heating_ratio_than_bulk", shape.wall_nearer),
+            ] {
+                stats.push(Statistic::new(format!("{name}.{tag}"), e));
+            }
             stats.push(Statistic::new(
                 format!("wall_density_ratio.{tag}"),
                 k.wall_density_ratio,

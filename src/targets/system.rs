@@ -1,8 +1,10 @@
 //! A picture of the system itself: one configuration of each box, drawn to
 //! scale, discs coloured by species, walls marked, after the system has
 //! reached its steady state (for the report and for readers new to the
-//! paper). Its statistic is the segregation it shows: the share of heavy
-//! discs in the central half of the box, over independent replicas.
+//! paper). Its statistic is the segregation it shows: the fraction of the
+//! heavy discs found in the central half of the box, against the fraction of
+//! all discs found there (its value without segregation), over independent
+//! replicas.
 
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::{Edmd, WallKind};
@@ -25,6 +27,9 @@ pub(crate) struct SystemPicture;
 pub(crate) struct BoxRun {
     /// Heavy discs in the central half of the box.
     heavy_in_central_half: u64,
+    /// Discs of both species in the central half: what the heavy fraction
+    /// would be without segregation.
+    all_in_central_half: u64,
     /// The same at the end of the warm-up: the stationarity check compares
     /// the two.
     heavy_after_warmup: u64,
@@ -108,19 +113,22 @@ impl Figure for SystemPicture {
         let (warm, more) = scene.quality.get(quality).collisions(bx);
         let mut sim = warmed_up(&cfg, seeds::rng(scene.seed, &path), warm)?;
         let central = |z: f64| (0.25 * bx.lz..=0.75 * bx.lz).contains(&z);
-        let heavy = |sim: &Edmd| {
+        let inside = |sim: &Edmd, species: &[u8]| {
             (0..sim.discs().len())
-                .filter(|&i| sim.discs()[i].species == 1 && central(sim.position(i)[1]))
+                .filter(|&i| {
+                    species.contains(&sim.discs()[i].species) && central(sim.position(i)[1])
+                })
                 .count() as u64
         };
-        let heavy_after_warmup = heavy(&sim);
+        let heavy_after_warmup = inside(&sim, &[1]);
         sim.run(Stop::Collisions(more), &mut ())?;
         sim.synchronise();
         let discs: Vec<([f64; 2], u8)> = (0..sim.discs().len())
             .map(|i| (sim.position(i), sim.discs()[i].species))
             .collect();
         Ok(BoxRun {
-            heavy_in_central_half: heavy(&sim),
+            heavy_in_central_half: inside(&sim, &[1]),
+            all_in_central_half: inside(&sim, &[0, 1]),
             heavy_after_warmup,
             picture: (job.replica == 0).then_some(discs),
         })
@@ -148,14 +156,38 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
             share.estimate()
         };
         let share = share_of(|r| r.heavy_in_central_half);
+        let total = (bx.counts()[0] + bx.counts()[1]) as f64;
+        let fraction_of = |f: &dyn Fn(&BoxRun) -> f64| {
+            let mut m = MeanOfReplicas::new();
+            records.iter().for_each(|r| m.push(f(&r[b])));
+            m.estimate()
+        };
+        let all = fraction_of(&|r| r.all_in_central_half as f64 / total);
+        let heavy_n = bx.counts()[1] as f64;
+        let excess = fraction_of(&|r| {
+            r.heavy_in_central_half as f64 / heavy_n - r.all_in_central_half as f64 / total
+        });
         let picture = records[0][b]
             .picture
             .as_deref()
             .ok_or_else(|| anyhow::anyhow!("replica 0 of box {b} carries no picture"))?;
         let tag = format!("{}x{}", bx.lx, bx.lz);
-        stats.push(Statistic::new(format!("heavy_share_in_central_half.{tag}"), share).headline());
+        stats.push(
+            Statistic::new(format!("heavy_fraction_in_central_half.{tag}"), share).headline(),
+        );
         stats.push(Statistic::new(
-            format!("stationarity_z.heavy_share_in_central_half.{tag}"),
+            format!("all_fraction_in_central_half.{tag}"),
+            all,
+        ));
+        stats.push(
+            Statistic::new(
+                format!("heavy_fraction_minus_all_fraction_in_central_half.{tag}"),
+                excess,
+            )
+            .headline(),
+        );
+        stats.push(Statistic::new(
+            format!("stationarity_z.heavy_fraction_in_central_half.{tag}"),
             share_of(|r| r.heavy_after_warmup).stationarity_z(share),
         ));
         let mut series = Vec::new();

@@ -114,7 +114,7 @@ fn height_study_segregates_and_its_spread_falls() {
     let s = crate::common::quick_summary("height");
     let mut shares = 0;
     for st in &s.statistics {
-        if st.name.starts_with("heavy_share_in_central_half.") && !st.name.contains(".lz_16.") {
+        if st.name.starts_with("heavy_share_of_central_half.") && !st.name.contains(".lz_16.") {
             shares += 1;
             assert!(
                 st.value - 0.5 > 6.0 * st.stderr,

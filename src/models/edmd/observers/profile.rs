@@ -51,6 +51,18 @@ pub(crate) fn central_half_bins(lz: f64, bins: usize) -> Vec<usize> {
         .collect()
 }
 
+/// The central-half bins split by distance from the mid-plane: `(inner,
+/// outer)`, inner where the centre lies within Lz/8 of it, outer the rest
+/// of the central half. Their difference of mean gamma is the dome of the
+/// bulk profile that the "nearly constant" verdict judges
+/// (CONVENTIONS.md, "Bulk and centre gamma").
+pub(crate) fn central_half_split(lz: f64, bins: usize) -> (Vec<usize>, Vec<usize>) {
+    let c = centres(lz, bins);
+    central_half_bins(lz, bins)
+        .into_iter()
+        .partition(|&k| (c[k] - 0.5 * lz).abs() < 0.125 * lz)
+}
+
 /// Half width of the centre region, in diameters.
 pub(crate) const CENTRE_HALF_WIDTH: f64 = 2.0;
 
@@ -195,6 +207,17 @@ mod tests {
 
     fn total(v: &[f64]) -> f64 {
         v.iter().sum()
+    }
+
+    #[test]
+    fn the_central_half_splits_into_inner_and_outer_bins() {
+        // Lz = 32, 32 bins: centres 8.5..23.5 form the central half; the
+        // inner part is |c - 16| < 4 (12.5..19.5), the outer the rest.
+        let (inner, outer) = central_half_split(32.0, 32);
+        assert_eq!(inner, (12..20).collect::<Vec<_>>());
+        assert_eq!(outer, [8, 9, 10, 11, 20, 21, 22, 23]);
+        // Lz = 16, 8 bins of 2: centres 5, 7, 9, 11 in the half; |c - 8| < 2.
+        assert_eq!(central_half_split(16.0, 8), (vec![3, 4], vec![2, 5]));
     }
 
     #[test]
