@@ -23,7 +23,7 @@ const CLOSE: &str = " -->";
 
 /// Whether `name` starts with `pattern`, where each `*` of the pattern
 /// stands for any run of characters.
-fn selects(pattern: &str, name: &str) -> bool {
+pub(crate) fn selects(pattern: &str, name: &str) -> bool {
     let mut parts = pattern.split('*');
     let first = parts.next().unwrap_or("");
     let Some(mut rest) = name.strip_prefix(first) else {
@@ -315,6 +315,7 @@ pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Res
         "verdicts",
         verdicts(figures, Some(&root.join("calibration")))?,
     ));
+    fragments.push(("references", super::references::table(&summaries)));
     fragments.push(("pair_selection", super::verdict::pair_selection(&summaries)));
     fragments.push(("status", status(root, &summaries, figures)?));
     let lookup = |id: &str| {

@@ -377,3 +377,28 @@ fn bad_overrides_sweeps_and_scene_files() {
         assert!(!written, "{name}: something was written");
     }
 }
+
+/// `repro verdicts` refuses a missing directory and a malformed summary,
+/// naming the flag or the file, with exit code 2.
+#[test]
+fn verdicts_of_a_missing_directory_or_a_malformed_summary() {
+    let s = crate::cli::Scratch::new("bad-verdicts");
+    let missing = s.join("nowhere");
+    let o = crate::cli::repro(&[
+        "verdicts".as_ref(),
+        "--figures".as_ref(),
+        missing.as_os_str(),
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("--figures") && o.stderr.contains("not a directory"),
+        "{}",
+        o.stderr
+    );
+    let dir = s.join("d");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("fig1.summary.yaml"), "target: [").unwrap();
+    let o = crate::cli::repro(&["verdicts".as_ref(), "--figures".as_ref(), dir.as_os_str()]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(o.stderr.contains("fig1.summary.yaml"), "{}", o.stderr);
+}

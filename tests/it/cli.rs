@@ -48,6 +48,8 @@ impl Drop for Scratch {
 pub struct Outcome {
     /// Exit code.
     pub code: i32,
+    /// Standard output (tables a subcommand prints).
+    pub stdout: String,
     /// Standard error (progress, status lines and errors).
     pub stderr: String,
 }
@@ -60,6 +62,7 @@ pub fn repro<S: AsRef<OsStr>>(args: &[S]) -> Outcome {
         .unwrap();
     Outcome {
         code: o.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&o.stdout).into_owned(),
         stderr: String::from_utf8_lossy(&o.stderr).into_owned(),
     }
 }

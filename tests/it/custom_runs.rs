@@ -111,3 +111,54 @@ fn a_custom_scene_without_out_goes_to_runs_not_figures() {
     assert!(dir.join("system.summary.yaml").exists());
     assert!(!root.join("figures").exists(), "wrote into figures/");
 }
+
+/// A rerun of fig1 with other bins and another height is judged from what
+/// its summary records: every row that needs only fig1 is computed, and the
+/// rows that need another target name it.
+#[test]
+fn verdicts_judge_a_custom_run_from_its_recorded_geometry() {
+    let s = Scratch::new("custom-verdicts");
+    let root = s.root("root", "fig1", str::to_string);
+    let out = s.join("d");
+    repro_ok(&[
+        "--root".as_ref(),
+        root.as_os_str(),
+        "run".as_ref(),
+        "fig1".as_ref(),
+        "--quality".as_ref(),
+        "quick".as_ref(),
+        "--set".as_ref(),
+        "profile.bins=16".as_ref(),
+        "--set".as_ref(),
+        "system.lz=40".as_ref(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    let o = repro_ok(&["verdicts".as_ref(), "--figures".as_ref(), out.as_os_str()]);
+    let rows: Vec<&str> = o
+        .stdout
+        .lines()
+        .filter(|l| l.starts_with("| "))
+        .skip(1)
+        .collect();
+    let fig1_only = [
+        "gamma at the boundaries",
+        "nearly constant value in the bulk",
+        "the bulk gamma depends on E_b/E_a (Fig. 1)",
+    ];
+    for claim in fig1_only {
+        let row = rows.iter().find(|r| r.contains(claim)).expect(claim);
+        assert!(!row.contains("not computed"), "{row}");
+    }
+    let walls = rows
+        .iter()
+        .find(|r| r.contains("gamma at the boundaries"))
+        .unwrap();
+    assert!(walls.contains("of 16 bins, 2.5 d each"), "{walls}");
+    let taller = rows
+        .iter()
+        .find(|r| r.contains("taller box (Fig. 2)"))
+        .unwrap();
+    assert!(taller.contains("needs the fig2 summary"), "{taller}");
+    assert!(!o.stdout.contains("| |"), "a blank cell: {}", o.stdout);
+}
