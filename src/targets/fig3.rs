@@ -170,6 +170,8 @@ impl Figure for Fig3 {
 
     /// The sampling window runs in two halves, each with its own sums (the
     /// stationarity check); the walls are watched over the whole window.
+    /// One observer watches both halves, so that a flight crossing from the
+    /// first into the second keeps its first samples (`QStats::take_sums`).
     fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<Fig3Run> {
         let (warm, sample) = scene.quality.get(quality).collisions(&scene.system);
         let ratio = scene.physics.energy_ratios[job.case];
@@ -179,22 +181,22 @@ impl Figure for Fig3 {
         let q = &scene.q;
         let start = sim.time();
         let mut walls = WallEmissions::default();
-        let mut half = |n: u64| -> Result<QRecord> {
-            let mut obs = QStats::new(
-                cfg.n_total(),
-                q.q_max,
-                q.p_l_q_bounds.clone(),
-                q.l_bin,
-                cfg.lz,
-                scene.sample_interval,
-            );
-            sim.run(Stop::Collisions(n), &mut (&mut obs, &mut walls))?;
-            Ok(obs.into())
-        };
-        let first = half(sample / 2)?;
-        let second = half(sample - sample / 2)?;
+        let mut obs = QStats::new(
+            cfg.n_total(),
+            q.q_max,
+            q.p_l_q_bounds.clone(),
+            q.l_bin,
+            cfg.lz,
+            scene.sample_interval,
+        );
+        sim.run(Stop::Collisions(sample / 2), &mut (&mut obs, &mut walls))?;
+        let first = obs.take_sums().into();
+        sim.run(
+            Stop::Collisions(sample - sample / 2),
+            &mut (&mut obs, &mut walls),
+        )?;
         Ok(Fig3Run {
-            halves: [first, second],
+            halves: [first, obs.into()],
             walls: WallRecord::new(walls, sim.time() - start),
         })
     }

@@ -555,3 +555,158 @@ impl Edmd {
         self.predict_after_crossing(i, face);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::edmd::WallKind;
+    use crate::seeds;
+
+    /// What an observer was told, in order.
+    #[derive(Debug, PartialEq)]
+    enum Seen {
+        /// A pair collision, the discs in increasing order.
+        Pair(usize, usize),
+        /// A wall hit, and every disc's `(q, last_wall)` after it.
+        Wall(WallHit, Vec<(u32, i8)>),
+        /// A sample: its time and every disc's `(q, last_wall)`.
+        Sample(f64, Vec<(u32, i8)>),
+    }
+
+    #[derive(Default)]
+    struct Recorder {
+        interval: Option<f64>,
+        seen: Vec<Seen>,
+    }
+
+    fn counts(sim: &View<'_>) -> Vec<(u32, i8)> {
+        sim.discs().iter().map(|d| (d.q, d.last_wall)).collect()
+    }
+
+    impl Observer for Recorder {
+        fn sample_interval(&self) -> Option<f64> {
+            self.interval
+        }
+        fn pair_collision(&mut self, c: &PairCollision) {
+            self.seen.push(Seen::Pair(c.i.min(c.j), c.i.max(c.j)));
+        }
+        fn wall_hit(&mut self, sim: &View<'_>, w: &WallHit) {
+            self.seen
+                .push(Seen::Wall(WallHit { gain: 0.0, ..*w }, counts(sim)));
+        }
+        fn sample(&mut self, sim: &View<'_>) {
+            self.seen.push(Seen::Sample(sim.time(), counts(sim)));
+        }
+    }
+
+    fn disc(species: u8, r: [f64; 2], v: [f64; 2], q: u32, last_wall: i8) -> Disc {
+        let mut d = Disc::new(r, v, species);
+        d.q = q;
+        d.last_wall = last_wall;
+        d
+    }
+
+    /// An 8 x 8 box between walls so cold (E = 1e-6) that a disc leaves a
+    /// wall at about 1e-3: nothing the walls emit meets anything before
+    /// t = 4. Disc 0 (a, q = 2, last at wall 0) falls from z = 5 onto disc
+    /// 1 (b, q = 4, last at wall 1) rising from z = 2: they meet at t = 1
+    /// (z = 4 and 3), and both move up, disc 0 at 2.2 to wall 1 (t = 2.58),
+    /// disc 1 at 0.36. Disc 2 (b, q = 3, last at wall 1) reaches wall 0 at
+    /// t = 0.75; disc 3 (a, q = 6, last at wall 1) rests.
+    fn cold_box() -> Edmd {
+        let cfg = Config {
+            lx: 8.0,
+            lz: 8.0,
+            diameter: 1.0,
+            n: [2, 2],
+            mass: [1.0, 5.0],
+            eta: [[0.93; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: WallKind::Gaussian,
+                energy: [1e-6, 1e-6],
+            },
+            tc: None,
+            cell_size: 1.0,
+        };
+        let discs = vec![
+            disc(0, [4.0, 5.0], [0.0, -1.0], 2, 0),
+            disc(1, [4.0, 2.0], [0.0, 1.0], 4, 1),
+            disc(1, [1.0, 1.25], [0.0, -1.0], 3, 1),
+            disc(0, [1.0, 5.0], [0.0, 0.0], 6, 1),
+        ];
+        Edmd::new(cfg, discs, seeds::rng(1, &[]))
+    }
+
+    fn hit(i: usize, wall: u8, q_before: u32, previous_wall: i8) -> WallHit {
+        WallHit {
+            i,
+            wall,
+            gain: 0.0,
+            q_before,
+            previous_wall,
+        }
+    }
+
+    #[test]
+    fn a_collision_counts_for_both_discs_and_a_wall_hit_resets_only_its_disc() {
+        let mut sim = cold_box();
+        let mut obs = Recorder::default();
+        sim.run(Stop::Time(4.0), &mut obs).unwrap();
+        assert_eq!(
+            obs.seen,
+            vec![
+                // Disc 2 at wall 0: q 3 -> 0, last wall 1 -> 0; no other
+                // disc changes.
+                Seen::Wall(hit(2, 0, 3, 1), vec![(2, 0), (4, 1), (0, 0), (6, 1)]),
+                Seen::Pair(0, 1),
+                // Disc 0 at wall 1 after its collision: q 3 -> 0; disc 1
+                // keeps its 5.
+                Seen::Wall(hit(0, 1, 3, 0), vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
+            ]
+        );
+        assert_eq!(sim.counts().collisions, 1);
+        assert_eq!(sim.counts().wall_events, 2);
+    }
+
+    #[test]
+    fn a_run_samples_one_interval_after_its_start_and_before_an_event_due_at_once() {
+        let mut sim = cold_box();
+        // A warm-up to the collision, t = 1, with a sample due at each event.
+        let mut warm = Recorder {
+            interval: Some(0.25),
+            ..Recorder::default()
+        };
+        sim.run(Stop::Collisions(1), &mut warm).unwrap();
+        let start = vec![(2, 0), (4, 1), (3, 1), (6, 1)];
+        let hit_2 = vec![(2, 0), (4, 1), (0, 0), (6, 1)];
+        assert_eq!(
+            warm.seen,
+            vec![
+                Seen::Sample(0.25, start.clone()),
+                Seen::Sample(0.5, start.clone()),
+                // Due with disc 2's wall hit: taken before it.
+                Seen::Sample(0.75, start),
+                Seen::Wall(hit(2, 0, 3, 1), hit_2.clone()),
+                // Due with the collision that ends the run: taken before it.
+                Seen::Sample(1.0, hit_2),
+                Seen::Pair(0, 1),
+            ]
+        );
+        assert_eq!(sim.time(), 1.0);
+        // The sampled run after it: nothing at its start, the warm-up's
+        // last instant; one due at its end is taken.
+        let mut obs = Recorder {
+            interval: Some(1.0),
+            ..Recorder::default()
+        };
+        sim.run(Stop::Time(2.0), &mut obs).unwrap();
+        assert_eq!(
+            obs.seen,
+            vec![
+                Seen::Sample(2.0, vec![(3, 0), (5, 1), (0, 0), (6, 1)]),
+                Seen::Wall(hit(0, 1, 3, 0), vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
+                Seen::Sample(3.0, vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
+            ]
+        );
+    }
+}

@@ -78,7 +78,7 @@ pub struct PairCollision {
 }
 
 /// A wall hit, as reported to observers.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WallHit {
     /// The disc.
     pub i: usize,
