@@ -27,3 +27,30 @@ impl Observer for CollisionCount {
         self.counts[a as usize][b as usize] += 1;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pairs_are_counted_unordered_and_each_collision_is_suffered_by_both_discs() {
+        let mut c = CollisionCount::default();
+        for (i, j, species) in [
+            (0, 1, [0, 0]),
+            (0, 2, [0, 1]),
+            (3, 1, [1, 0]),
+            (2, 3, [1, 1]),
+            (3, 2, [1, 1]),
+        ] {
+            c.pair_collision(&PairCollision {
+                i,
+                j,
+                species,
+                loss: 0.0,
+            });
+        }
+        assert_eq!(c.counts, [[1, 2], [0, 2]]);
+        assert_eq!(c.suffered_by(0), 4);
+        assert_eq!(c.suffered_by(1), 6);
+    }
+}

@@ -240,4 +240,92 @@ mod tests {
         // z = 2 = Lz/4 is in the bulk (closed interval), 6.5 is not.
         assert_eq!(p.bulk[0], [1.0, 5.0]);
     }
+
+    #[test]
+    fn the_central_half_is_the_bins_whose_centres_lie_in_it_ends_included() {
+        // Centres 2, 6, ..., 22 in a 24-high box: 6 = Lz/4 and 18 = 3Lz/4.
+        assert_eq!(central_half_bins(24.0, 6), vec![1, 2, 3, 4]);
+        // The figures' 1-d bins: centres 8.5 ... 23.5, 16 of 32.
+        assert_eq!(central_half_bins(32.0, 32), (8..24).collect::<Vec<_>>());
+        assert_eq!(central_half_bins(64.0, 64), (16..48).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn the_centre_is_the_bins_within_two_diameters_of_the_mid_plane_ends_included() {
+        // Centres 10 and 14 lie exactly 2 from Lz/2 = 12.
+        assert_eq!(centre_bins(24.0, 6, CENTRE_HALF_WIDTH), vec![2, 3]);
+        // The figures' 1-d bins: centres Lz/2 +- 0.5 and +- 1.5.
+        assert_eq!(
+            centre_bins(32.0, 32, CENTRE_HALF_WIDTH),
+            vec![14, 15, 16, 17]
+        );
+        assert_eq!(
+            centre_bins(64.0, 64, CENTRE_HALF_WIDTH),
+            vec![30, 31, 32, 33]
+        );
+    }
+
+    #[test]
+    fn the_bulk_gamma_is_the_mean_of_the_local_gammas_of_the_central_half() {
+        // Two replicas, 6 bins of a 24-high box; T_a/T_b = 0.5, 0.75, 1,
+        // 0.25 in the central half and 100 in the two outer bins.
+        let gamma = [100.0, 0.5, 0.75, 1.0, 0.25, 100.0];
+        let replica = |scale: f64| -> ([Vec<f64>; 2], [Vec<f64>; 2]) {
+            let count = [vec![scale; 6], vec![2.0 * scale; 6]];
+            let energy = [
+                gamma.iter().map(|g| g * scale).collect(),
+                vec![2.0 * scale; 6],
+            ];
+            (count, energy)
+        };
+        let reps = [replica(1.0), replica(4.0)];
+        let of = |ks: &[usize]| mean_gamma(reps.iter().map(|(c, e)| (c, e)), ks);
+        let bulk = of(&central_half_bins(24.0, 6));
+        assert_eq!(bulk.value, 0.625);
+        assert_eq!(bulk.stderr, 0.0);
+        assert_eq!(of(&centre_bins(24.0, 6, CENTRE_HALF_WIDTH)).value, 0.875);
+    }
+
+    #[test]
+    fn a_snapshot_bins_each_disc_and_takes_q_in_the_bulk_only_after_a_wall() {
+        use crate::models::edmd::state::Disc;
+        use crate::models::edmd::{Boundary, Config, WallKind};
+        let cfg = Config {
+            lx: 8.0,
+            lz: 8.0,
+            diameter: 1.0,
+            n: [2, 4],
+            mass: [1.0, 4.0],
+            eta: [[0.93; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: WallKind::Gaussian,
+                energy: [1.0, 1.0],
+            },
+            tc: None,
+            cell_size: 1.0,
+        };
+        let disc = |species: u8, z: f64, v: [f64; 2], q: u32, last_wall: i8| {
+            let mut d = Disc::new([1.0, z], v, species);
+            (d.q, d.last_wall) = (q, last_wall);
+            d
+        };
+        let discs = [
+            disc(0, 2.0, [0.0, 1.0], 3, 0),  // z = Lz/4: bulk; E = 0.5
+            disc(0, 6.0, [1.0, 1.0], 5, 1),  // z = 3Lz/4: bulk; E = 1
+            disc(1, 1.75, [0.5, 0.0], 1, 0), // below the bulk; E = 0.5
+            disc(1, 6.25, [0.0, 1.0], 7, 1), // above it; E = 2
+            disc(1, 4.0, [0.0, 0.5], 0, -1), // bulk, no wall yet; E = 0.5
+            disc(1, 5.0, [0.0, 0.5], 2, 1),  // bulk; E = 0.5
+        ];
+        let mut p = SnapshotProfile::new(8.0, 8, 1.0);
+        p.sample(&View::new(&cfg, &discs, 0.0, 0.0));
+        // A disc on a bin edge is in the bin above it.
+        assert_eq!(p.sums.count[0], [0., 0., 1., 0., 0., 0., 1., 0.]);
+        assert_eq!(p.sums.energy[0], [0., 0., 0.5, 0., 0., 0., 1., 0.]);
+        assert_eq!(p.sums.count[1], [0., 1., 0., 0., 1., 1., 1., 0.]);
+        assert_eq!(p.sums.energy[1], [0., 0.5, 0., 0., 0.5, 0.5, 2., 0.]);
+        assert_eq!(p.sums.bulk, [[2.0, 1.5], [2.0, 1.0]]);
+        // q of the bulk: discs 0, 1 and 5 (disc 4 has no q yet).
+        assert_eq!(p.bulk_q, [[2.0, 8.0], [1.0, 2.0]]);
+    }
 }

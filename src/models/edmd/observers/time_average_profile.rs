@@ -61,3 +61,45 @@ impl Observer for TimeAverageProfile {
         self.duration = sim.time() - self.start;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::edmd::state::Disc;
+    use crate::models::edmd::{Boundary, Config, WallKind};
+
+    #[test]
+    fn the_integral_starts_when_the_profile_is_made_not_before() {
+        let cfg = Config {
+            lx: 8.0,
+            lz: 8.0,
+            diameter: 1.0,
+            n: [1, 1],
+            mass: [1.0, 4.0],
+            eta: [[0.93; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: WallKind::Gaussian,
+                energy: [1.0, 1.0],
+            },
+            tc: None,
+            cell_size: 1.0,
+        };
+        // Disc 0 rises at 1/4 from z = 0.5 at t = 0 (E = 1/32); disc 1
+        // rests at z = 6 = 3Lz/4.
+        let discs = [
+            Disc::new([1.0, 0.5], [0.0, 0.25], 0),
+            Disc::new([3.0, 6.0], [0.0, 0.0], 1),
+        ];
+        let at = |t: f64| View::new(&cfg, &discs, t, 0.0);
+        // Made at t = 10, the end of a warm-up (disc 0 at z = 3).
+        let mut p = TimeAverageProfile::new(&at(10.0), 8);
+        // Disc 0's velocity changes at t = 12 (z = 3.5); the run ends at 13.
+        p.before_velocity_change(&at(12.0), 0);
+        p.run_end(&at(13.0));
+        assert_eq!(p.duration, 3.0);
+        assert_eq!(p.sums.count[0], [0., 0., 0., 3., 0., 0., 0., 0.]);
+        assert_eq!(p.sums.energy[0][3], 3.0 / 32.0);
+        assert_eq!(p.sums.count[1], [0., 0., 0., 0., 0., 0., 3., 0.]);
+        assert_eq!(p.sums.bulk, [[3.0, 3.0 / 32.0], [3.0, 0.0]]);
+    }
+}

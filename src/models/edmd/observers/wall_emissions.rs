@@ -23,3 +23,48 @@ impl Observer for WallEmissions {
         self.gain[s] += w.gain;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::edmd::state::Disc;
+    use crate::models::edmd::{Boundary, Config, WallKind};
+
+    #[test]
+    fn every_hit_of_either_wall_counts_with_the_energy_the_disc_leaves_with() {
+        let cfg = Config {
+            lx: 8.0,
+            lz: 8.0,
+            diameter: 1.0,
+            n: [1, 1],
+            mass: [1.0, 4.0],
+            eta: [[0.93; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: WallKind::Gaussian,
+                energy: [1.0, 1.0],
+            },
+            tc: None,
+            cell_size: 1.0,
+        };
+        let mut w = WallEmissions::default();
+        // Each hit with the velocity the disc leaves with.
+        for (species, z, v, wall, gain) in [
+            (1, 0.5, [0.5, 1.0], 0, 1.5),    // E = 2.5
+            (0, 7.5, [1.0, 0.0], 1, 0.5),    // E = 0.5
+            (1, 7.5, [0.0, -0.5], 1, -0.25), // E = 0.5
+        ] {
+            let discs = [Disc::new([1.0, z], v, species)];
+            let hit = WallHit {
+                i: 0,
+                wall,
+                gain,
+                q_before: 0,
+                previous_wall: -1,
+            };
+            w.wall_hit(&View::new(&cfg, &discs, 0.0, 0.0), &hit);
+        }
+        assert_eq!(w.emissions, [1.0, 2.0]);
+        assert_eq!(w.emitted_energy, [0.5, 3.0]);
+        assert_eq!(w.gain, [0.5, 1.25]);
+    }
+}
