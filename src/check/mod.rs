@@ -3,6 +3,6 @@
 //! generated parts of the literate report) and its verdict table.
 
 pub mod golden;
-mod references;
+pub mod references;
 pub mod report;
 mod verdict;

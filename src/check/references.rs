@@ -1,5 +1,6 @@
 //! Every statistic that has an exact or an independently computed
-//! reference, against it, in one table: its z, its two-sided p, and Holm's
+//! reference, against it, in one table: its z, its two-sided p (Student's t
+//! with the summary's replicas less one degrees of freedom), and Holm's
 //! step-down test over the whole family at [`FAMILY_LEVEL`].
 //!
 //! Invariant: golden snapshots are not references (quick and paper runs
@@ -10,7 +11,7 @@
 
 use crate::output::{Statistic, Summary};
 use crate::stats::Estimate;
-use statrs::distribution::{ContinuousCDF, Normal};
+use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
 
 /// The family-wise error rate of Holm's test over the table.
 pub(crate) const FAMILY_LEVEL: f64 = 0.01;
@@ -226,13 +227,20 @@ fn rows<'a>(summaries: &[(&str, &Summary)]) -> Vec<Row<'a>> {
             let Some(reference) = reference else { continue };
             let d = st.estimate().minus(reference);
             let z = d.value / d.stderr;
+            // The error comes from the summary's replicas: z follows
+            // Student's t with one degree of freedom fewer.
+            let p = match s.replicas.filter(|&n| n >= 2) {
+                Some(n) => StudentsT::new(0.0, 1.0, (n - 1) as f64)
+                    .map_or(f64::NAN, |t| 2.0 * t.sf(z.abs())),
+                None => 2.0 * normal.sf(z.abs()),
+            };
             rows.push(Row {
                 entry,
                 name: st.name.clone(),
                 measured: st.estimate(),
                 reference,
                 z,
-                p: 2.0 * normal.sf(z.abs()),
+                p,
                 fails: false,
             });
         }
@@ -242,6 +250,20 @@ fn rows<'a>(summaries: &[(&str, &Summary)]) -> Vec<Row<'a>> {
         r.fails = f;
     }
     rows
+}
+
+/// How many statistics of `summaries` each family of the table compares,
+/// `(target, pattern, count)`, so that a test can catch a family that a
+/// renamed statistic left empty.
+pub fn family_sizes(summaries: &[(&str, &Summary)]) -> Vec<(&'static str, &'static str, usize)> {
+    let rows = rows(summaries);
+    ENTRIES
+        .iter()
+        .map(|e| {
+            let n = rows.iter().filter(|r| std::ptr::eq(r.entry, e)).count();
+            (e.target, e.measured, n)
+        })
+        .collect()
 }
 
 fn fmt(e: Estimate) -> String {

@@ -17,6 +17,7 @@ mod merge;
 mod model2;
 mod model3;
 mod provenance;
+mod references;
 mod sampling;
 mod stress;
 mod sweep_gamma;
