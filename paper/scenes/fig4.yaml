@@ -18,6 +18,11 @@ model2:
   # uniform (the paper's) or relative_speed (|g|-weighted, a labelled variant)
   pair_selection: uniform
   q_avg: [1, 2, 3, 5, 10, 20, 30, 50, 100, 200, 300]
+  # The paper does not give H: model 2 at 2N = n_total and this q_avg with
+  # each H listed (C = q_avg * H / 2 must be whole), every heating case.
+  heating_study:
+    q_avg: 100
+    heatings_per_step: [1, 2, 10]
 model3:
   # other_particles: partner from the other 2N-1 (p = N/(2N-1)); half: p = 1/2
   partner: other_particles

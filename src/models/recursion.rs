@@ -22,7 +22,7 @@
 
 use super::mixture::{A, B, Mixture};
 use super::random_collision::{MEAN_COS2_IMPACT, RandomCollisionModel};
-use super::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use super::stochastic::{PartnerRule, StochasticModel};
 
 /// A 2x2 matrix, row-major.
 pub(crate) type Mat2 = [[f64; 2]; 2];
@@ -159,7 +159,7 @@ impl OneStepRecursion {
         heatings: u64,
         collisions: f64,
     ) -> Self {
-        let m = StochasticModel::new(mixture, partner, UpdateRule::OneDimensional).matrix;
+        let m = StochasticModel::new(mixture, partner).matrix;
         let k = [A, B]
             .map(|r| [A, B].map(|c| MEAN_COS2_IMPACT * (f64::from(u8::from(r == c)) - m[r][c])));
         Self {
@@ -426,7 +426,7 @@ mod tests {
     fn large_n_limit_is_the_closure() {
         for ratio in [1.0, 5.0, 25.0] {
             let mix = model(2, ratio, 1).mixture;
-            let closure = StochasticModel::new(&mix, PartnerRule::Half, UpdateRule::OneDimensional)
+            let closure = StochasticModel::new(&mix, PartnerRule::Half)
                 .gamma(MEAN_COS2_IMPACT * 30.0, mix.energy);
             let deviation = |n_total: usize| {
                 let g = OneStepRecursion::new(&model(n_total, ratio, 30)).gammas();

@@ -37,37 +37,15 @@ impl PartnerRule {
     }
 }
 
-/// The collision update of one particle's mean energy,
-/// `<E_i'> = self(lambda) E_i + cross(lambda) E_j`, `lambda = m_i / m_j`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum UpdateRule {
-    /// A 1D inelastic collision with uncorrelated velocities (CONVENTIONS.md, "Model 3: stochastic model"):
-    /// `self = ((lambda - eta)/(1 + lambda))^2`,
-    /// `cross = lambda (1 + eta)^2 / (1 + lambda)^2`. Used by the figures.
-    OneDimensional,
-    /// The paper's Eq. 1 read literally. It does not reproduce the caption's
-    /// asymptotes (CONVENTIONS.md, "Model 3: stochastic model"); kept as a labelled alternative.
-    PaperEq1Literal,
-}
-
-impl UpdateRule {
-    /// `(self, cross)` coefficients for `lambda = m_i / m_j`.
-    pub(crate) fn coefficients(self, lambda: f64, eta: f64) -> (f64, f64) {
-        let l1 = (1.0 + lambda).powi(2);
-        match self {
-            Self::OneDimensional => {
-                let s = ((lambda - eta) / (1.0 + lambda)).powi(2);
-                (s, lambda * (1.0 + eta).powi(2) / l1)
-            }
-            Self::PaperEq1Literal => {
-                let cross = lambda * (1.0 + eta).powi(2) / (2.0 * l1);
-                let s = -(2.0 * (1.0 + eta) * lambda + 1.0 - eta * eta) / (2.0 * l1)
-                    + (1.0 + eta * eta) / 4.0
-                    + 0.5;
-                (s, cross)
-            }
-        }
-    }
+/// The collision update of one particle's mean energy in a 1D inelastic
+/// collision with uncorrelated velocities (CONVENTIONS.md, "Model 3:
+/// stochastic model"): `<E_i'> = A(lambda) E_i + B(lambda) E_j`, with
+/// `lambda = m_i / m_j`, `A(lambda) = ((lambda - eta)/(1 + lambda))^2` and
+/// `B(lambda) = lambda (1 + eta)^2 / (1 + lambda)^2`. Returns `(A, B)`.
+pub(crate) fn one_dimensional(lambda: f64, eta: f64) -> (f64, f64) {
+    let l1 = (1.0 + lambda).powi(2);
+    let s = ((lambda - eta) / (1.0 + lambda)).powi(2);
+    (s, lambda * (1.0 + eta).powi(2) / l1)
 }
 
 /// The stationary mean energies from the dense per-particle system.
@@ -89,22 +67,20 @@ pub struct StochasticModel {
     /// `M[s][t]`: mean energy of species `s` after a collision, per unit of
     /// the mean energy of species `t` before it.
     pub matrix: [[f64; 2]; 2],
-    /// Self/cross coefficients `[s][t]` for a collision of `s` with `t`.
+    /// `(A, B)` of [`one_dimensional`], `[s][t]` for a collision of `s`
+    /// with `t`: the per-particle process behind `matrix`, which
+    /// [`StochasticModel::monte_carlo`] and the dense system run.
     coeff: [[(f64, f64); 2]; 2],
     partner: PartnerRule,
 }
 
 impl StochasticModel {
-    /// Builds `M_ss = (1-p)(self(1) + cross(1)) + p self(m_s/m_t)`,
-    /// `M_st = p cross(m_s/m_t)`.
-    pub fn new(mixture: &Mixture, partner: PartnerRule, rule: UpdateRule) -> Self {
+    /// Builds `M_ss = (1-p)(A(1) + B(1)) + p A(m_s/m_t)`,
+    /// `M_st = p B(m_s/m_t)` from the 1D rule ([`one_dimensional`]), `p`
+    /// the probability that the partner is of the other species `t`.
+    pub fn new(mixture: &Mixture, partner: PartnerRule) -> Self {
         let p = partner.p_other();
-        let mut coeff = [[(0.0, 0.0); 2]; 2];
-        for (s, row) in coeff.iter_mut().enumerate() {
-            for (t, c) in row.iter_mut().enumerate() {
-                *c = rule.coefficients(mixture.mass[s] / mixture.mass[t], mixture.eta);
-            }
-        }
+        let coeff = Self::one_dimensional_coefficients(mixture);
         let mut matrix = [[0.0; 2]; 2];
         for s in [A, B] {
             let t = 1 - s;
@@ -117,6 +93,49 @@ impl StochasticModel {
             coeff,
             partner,
         }
+    }
+
+    /// The matrix of the paper's Eq. 1 as printed. Its second line is the
+    /// update of `E^i` by a collision, already averaged over the partner's
+    /// species, each with probability 1/2; `lambda_ij = m_i/m_j` and `E^j`
+    /// belong to the other species (the same-species half, with
+    /// `lambda = 1`, is the constant `(1 + eta^2)/4`, partner and particle
+    /// having the same mean energy):
+    ///
+    /// `E^i(t+dt) = lambda (1+eta)^2 / (2 (1+lambda)^2) E^j
+    ///   - (2 (1+eta) lambda + 1 - eta^2) / (2 (1+lambda)^2) E^i
+    ///   + ((1+eta^2)/4 + 1/2) E^i`.
+    ///
+    /// Expanded, the `E^i` coefficient is `(A(1) + B(1))/2 + A(lambda)/2`
+    /// and the `E^j` coefficient `B(lambda)/2`: this is
+    /// [`StochasticModel::new`] with [`PartnerRule::Half`] (to rounding),
+    /// and its per-particle process, run by [`StochasticModel::monte_carlo`],
+    /// is the 1D rule with a fair coin for the partner's species.
+    pub fn paper_eq1(mixture: &Mixture) -> Self {
+        let eta = mixture.eta;
+        let mut matrix = [[0.0; 2]; 2];
+        for s in [A, B] {
+            let t = 1 - s;
+            let lambda = mixture.mass[s] / mixture.mass[t];
+            let l1 = (1.0 + lambda).powi(2);
+            // The three printed terms, in the paper's order.
+            let e_j = lambda * (1.0 + eta).powi(2) / (2.0 * l1);
+            let e_i_collision = -(2.0 * (1.0 + eta) * lambda + 1.0 - eta * eta) / (2.0 * l1);
+            let e_i_constant = (1.0 + eta * eta) / 4.0 + 1.0 / 2.0;
+            matrix[s][t] = e_j;
+            matrix[s][s] = e_i_collision + e_i_constant;
+        }
+        Self {
+            matrix,
+            coeff: Self::one_dimensional_coefficients(mixture),
+            partner: PartnerRule::Half,
+        }
+    }
+
+    fn one_dimensional_coefficients(mixture: &Mixture) -> [[(f64, f64); 2]; 2] {
+        [A, B].map(|s| {
+            [A, B].map(|t| one_dimensional(mixture.mass[s] / mixture.mass[t], mixture.eta))
+        })
     }
 
     /// Mean energies up to a common positive factor, solving
@@ -283,7 +302,7 @@ mod tests {
             mass: [1.0, 1.0],
             energy: [1.0, 1.0],
         };
-        let m = StochasticModel::new(&mix, PartnerRule::Half, UpdateRule::OneDimensional);
+        let m = StochasticModel::new(&mix, PartnerRule::Half);
         // Elastic equal-mass collisions conserve the mean energy: rows sum to 1.
         for row in m.matrix {
             assert!((row[0] + row[1] - 1.0).abs() < 1e-15);
@@ -294,11 +313,7 @@ mod tests {
     #[test]
     fn steady_state_satisfies_its_equation() {
         let mix = paper_mixture(5.0);
-        let model = StochasticModel::new(
-            &mix,
-            PartnerRule::OtherParticles { n_per_species: 100 },
-            UpdateRule::OneDimensional,
-        );
+        let model = StochasticModel::new(&mix, PartnerRule::OtherParticles { n_per_species: 100 });
         let q = 7.0;
         let t = model.steady_state(q, mix.energy);
         let f = 1.0 / (1.0 + q);
@@ -313,7 +328,7 @@ mod tests {
     #[test]
     fn limit_is_the_large_q_end_of_the_curve() {
         let mix = paper_mixture(25.0);
-        let model = StochasticModel::new(&mix, PartnerRule::Half, UpdateRule::OneDimensional);
+        let model = StochasticModel::new(&mix, PartnerRule::Half);
         let g = model.gamma(1e9, mix.energy);
         assert!((g - model.gamma_limit(mix.energy)).abs() < 1e-8);
     }
@@ -325,7 +340,7 @@ mod tests {
             (PartnerRule::OtherParticles { n_per_species: 20 }, 20),
             (PartnerRule::Half, 20),
         ] {
-            let model = StochasticModel::new(&mix, rule, UpdateRule::OneDimensional);
+            let model = StochasticModel::new(&mix, rule);
             let q = 7.0;
             let dense = model
                 .stationary_dense(n, 1.0 / (1.0 + q), mix.energy)
@@ -335,6 +350,31 @@ mod tests {
                 assert!((dense.energy[s] / t[s] - 1.0).abs() < 1e-12, "{rule:?}");
             }
             assert!(dense.condition >= 1.0 && dense.growth.is_finite() && dense.growth > 0.0);
+        }
+    }
+
+    /// Eq. 1 as printed is the 1D rule averaged over a partner of either
+    /// species with probability 1/2: the same matrix, entry by entry.
+    #[test]
+    fn paper_eq1_is_the_one_dimensional_rule_with_half_partners() {
+        for mass_b in [5.0, 2.0] {
+            let mix = Mixture {
+                eta: 0.93,
+                mass: [1.0, mass_b],
+                energy: [1.0, 5.0],
+            };
+            let eq1 = StochasticModel::paper_eq1(&mix).matrix;
+            let half = StochasticModel::new(&mix, PartnerRule::Half).matrix;
+            for s in [A, B] {
+                for t in [A, B] {
+                    assert!(
+                        (eq1[s][t] - half[s][t]).abs() <= 1e-14,
+                        "m_b/m_a = {mass_b}, M[{s}][{t}]: Eq. 1 {} vs p = 1/2 {}",
+                        eq1[s][t],
+                        half[s][t]
+                    );
+                }
+            }
         }
     }
 

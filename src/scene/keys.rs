@@ -161,6 +161,21 @@ const KEYS: &[(&str, &str, &str)] = &[
         "a list of values in (0, inf)",
     ),
     (
+        "model2.heating_study",
+        "optional: model 2 at 2N = model2.n_total and one q_avg with several H, every heating case",
+        "a map with q_avg and heatings_per_step; leave out for no study",
+    ),
+    (
+        "model2.heating_study.q_avg",
+        "q_avg = 2C/H of the heating study",
+        "(0, inf), with q_avg * H / 2 whole for every H listed",
+    ),
+    (
+        "model2.heating_study.heatings_per_step",
+        "the numbers H of particles reheated a step that the study compares",
+        "a non-empty, strictly increasing list of whole numbers in [1, 2N]",
+    ),
+    (
         "model2.pair_selection",
         "how model 2 picks its colliding pairs",
         "uniform | relative_speed",

@@ -17,7 +17,7 @@
 use super::{Outcome, Row, SEED};
 use crate::models::Mixture;
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
-use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::models::stochastic::{PartnerRule, StochasticModel};
 use crate::paper;
 use crate::seeds;
 use crate::stats::RatioOfReplicaMeans;
@@ -91,7 +91,7 @@ pub fn run_case(case: &Case) -> Row {
         gamma.push(e[0], e[1]);
     }
     let g = gamma.estimate();
-    let closure = StochasticModel::new(&mixture(), PartnerRule::Half, UpdateRule::OneDimensional)
+    let closure = StochasticModel::new(&mixture(), PartnerRule::Half)
         .gamma(2.0 / 3.0 * case.q_avg as f64, mixture().energy);
     let limits = [
         mixture().energy[0] / mixture().energy[1],

@@ -24,7 +24,7 @@
 use super::{Outcome, Row};
 use crate::models::Mixture;
 use crate::models::dense_lu::Lu;
-use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::models::stochastic::{PartnerRule, StochasticModel};
 
 /// Particles a species (the paper's).
 const N_PER_SPECIES: usize = 100;
@@ -76,7 +76,6 @@ pub fn run_case(case: &Case) -> Row {
         PartnerRule::OtherParticles {
             n_per_species: N_PER_SPECIES,
         },
-        UpdateRule::OneDimensional,
     );
     let q = (1.0 - case.f) / case.f;
     let closed = model.gamma(q, mixture.energy);

@@ -8,7 +8,7 @@
 //! the step's heatings** (`model2.*`). The paper does not say where in a
 //! step it sampled. Its step is "C pairs collide, then H particles are
 //! heated", with statistics accrued step by step, so one sample at the end
-//! of each step, after the heatings, is the literal reading of its
+//! of each step, after the heatings, is the direct reading of its
 //! procedure. At 2N = 200 this phase is not neutral: the particles just
 //! heated weigh in at the full heating energy, which lowers gamma at large
 //! q_avg (by 0.06-0.08 at q_avg = 300, E_b/E_a = 5 and 25). The figure
@@ -24,7 +24,7 @@ use crate::models::random_collision::{
     EnergyAverages, MEAN_COS2_IMPACT, PairSelection, RandomCollisionModel, uncorrelated_peculiar,
 };
 use crate::models::recursion::{self, OneStepRecursion};
-use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::models::stochastic::{PartnerRule, StochasticModel};
 use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
 use crate::scene::{
     ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_non_negative,
@@ -38,13 +38,16 @@ use serde::{Deserialize, Serialize};
 use std::ops::Range;
 
 /// Fig. 4. A replica index `r` stands for every model-2 run (size, case,
-/// point, `r`) and every model-3 Monte Carlo run (case, point, `r`): shards
-/// split the replica index, so each costs the same.
+/// point, `r`), every model-3 Monte Carlo run (case, point, `r`) and every
+/// run of the heating study (case, H, `r`): shards split the replica
+/// index, so each costs the same.
 pub(crate) struct Fig4;
 
 /// One replica index's record: the outcomes of its runs, the model-2 runs
 /// first, one per (size, case, point) in that nesting order, then one per
-/// model-3 Monte Carlo (case, point).
+/// model-3 Monte Carlo (case, point), then one per heating-study run
+/// (case, H). New kinds of run go at the end, so the positions, and the
+/// seed paths, of the others do not move.
 type Record = Vec<Outcome>;
 
 /// What one run returns.
@@ -140,6 +143,20 @@ struct Model2 {
     heatings_per_step: u64,
     pair_selection: Selection,
     q_avg: Vec<f64>,
+    #[serde(default)]
+    heating_study: Option<HeatingStudy>,
+}
+
+/// Model 2 at one `q_avg` and 2N = `model2.n_total` with several numbers
+/// `H` of particles heated a step. The paper does not give H; at a fixed
+/// `q_avg = 2C/H` a larger H heats more particles at once, between the
+/// same number of collisions per particle, so the symbols' after-heating
+/// sample weighs more freshly heated particles.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HeatingStudy {
+    q_avg: f64,
+    heatings_per_step: Vec<u64>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -207,6 +224,9 @@ impl Validate for Scene {
                 "values with q_avg * heatings_per_step / 2 whole (C = q_avg H / 2 collisions a step)",
             )?;
         }
+        if let Some(study) = &m2.heating_study {
+            study.validate(m2.n_total)?;
+        }
         check_at_least("model3.curve_points", self.model3.curve_points, 2)?;
         for (k, &q) in self.model3.monte_carlo_q_avg.iter().enumerate() {
             check_positive(&format!("model3.monte_carlo_q_avg[{k}]"), q)?;
@@ -224,11 +244,53 @@ impl Validate for Scene {
     }
 }
 
+impl HeatingStudy {
+    fn validate(&self, n_total: u64) -> Result<(), FieldError> {
+        let at = "model2.heating_study";
+        let hs = &self.heatings_per_step;
+        check(
+            &format!("{at}.heatings_per_step"),
+            "[]",
+            !hs.is_empty(),
+            "a non-empty, strictly increasing list of whole numbers in [1, model2.n_total]",
+        )?;
+        for (k, &h) in hs.iter().enumerate() {
+            check(
+                &format!("{at}.heatings_per_step[{k}]"),
+                h,
+                (1..=n_total).contains(&h) && (k == 0 || hs[k - 1] < h),
+                &format!("whole numbers in [1, {n_total}] (model2.n_total), strictly increasing"),
+            )?;
+        }
+        let q = self.q_avg;
+        check_positive(&format!("{at}.q_avg"), q)?;
+        for &h in hs {
+            check(
+                &format!("{at}.q_avg"),
+                q,
+                (q * h as f64 / 2.0).fract() == 0.0,
+                &format!(
+                    "values with q_avg * H / 2 whole for every H of {at}.heatings_per_step \
+                     (C = q_avg H / 2 collisions a step; H = {h} gives {})",
+                    q * h as f64 / 2.0
+                ),
+            )?;
+        }
+        Ok(())
+    }
+}
+
 scene_file!(Scene);
 
 impl Scene {
+    /// Model 2 with the scene's `H` (`model2.heatings_per_step`).
     fn model2(&self, ratio: f64, n_total: u64, q: f64) -> RandomCollisionModel {
-        let h = self.model2.heatings_per_step;
+        self.model2_heated(ratio, n_total, q, self.model2.heatings_per_step)
+    }
+
+    /// Model 2 with `h` particles heated a step; `C = q h / 2` is whole
+    /// (validated).
+    fn model2_heated(&self, ratio: f64, n_total: u64, q: f64, h: u64) -> RandomCollisionModel {
         RandomCollisionModel {
             mixture: self.physics.mixture(ratio),
             n_per_species: (n_total / 2) as usize,
@@ -254,36 +316,79 @@ impl Scene {
         }
     }
 
-    fn model3(&self, ratio: f64, n_total: u64, rule: UpdateRule) -> StochasticModel {
-        StochasticModel::new(&self.physics.mixture(ratio), self.partner(n_total), rule)
+    fn model3(&self, ratio: f64, n_total: u64) -> StochasticModel {
+        StochasticModel::new(&self.physics.mixture(ratio), self.partner(n_total))
     }
 
     /// The large-N closure of model 2: model 3 with p = 1/2 at q_eff = (2/3) q_avg.
     fn closure(&self, ratio: f64) -> StochasticModel {
-        StochasticModel::new(
-            &self.physics.mixture(ratio),
-            PartnerRule::Half,
-            UpdateRule::OneDimensional,
-        )
+        StochasticModel::new(&self.physics.mixture(ratio), PartnerRule::Half)
+    }
+
+    /// The heating study's `H` values (none without a study).
+    fn study_heatings(&self) -> &[u64] {
+        self.model2
+            .heating_study
+            .as_ref()
+            .map_or(&[], |s| &s.heatings_per_step)
     }
 }
 
 /// One model-2 replica to run.
 #[derive(Clone, Copy)]
 pub struct Job {
-    size: usize,
+    at: Model2Point,
     case: usize,
-    point: usize,
     replica: u64,
+}
+
+/// Which model-2 run of a heating case a [`Job`] is.
+#[derive(Clone, Copy)]
+enum Model2Point {
+    /// Point `point` of `model2.q_avg` at size `size` (0: `n_total`, 1:
+    /// `n_total_large`), with `model2.heatings_per_step`.
+    Curve { size: usize, point: usize },
+    /// Entry `k` of `model2.heating_study.heatings_per_step`, at the
+    /// study's `q_avg` and 2N = `model2.n_total`.
+    Heatings { k: usize },
 }
 
 impl Job {
     fn model(&self, scene: &Scene) -> RandomCollisionModel {
-        scene.model2(
-            scene.physics.energy_ratios[self.case],
-            scene.sizes()[self.size],
-            scene.model2.q_avg[self.point],
-        )
+        let ratio = scene.physics.energy_ratios[self.case];
+        match self.at {
+            Model2Point::Curve { size, point } => {
+                scene.model2(ratio, scene.sizes()[size], scene.model2.q_avg[point])
+            }
+            Model2Point::Heatings { k } => {
+                let study = scene
+                    .model2
+                    .heating_study
+                    .as_ref()
+                    .expect("a heating study");
+                scene.model2_heated(
+                    ratio,
+                    scene.model2.n_total,
+                    study.q_avg,
+                    study.heatings_per_step[k],
+                )
+            }
+        }
+    }
+
+    /// The job's seed coordinates. A curve point's path is `[0, size,
+    /// case, point, replica]`; a heating-study run's is `[2, H, case,
+    /// replica]`, keyed by the value of `H` so that editing the list leaves
+    /// the other runs' streams alone (`[1, ...]` are the Monte Carlo runs).
+    fn seed_path(&self, scene: &Scene) -> Vec<u64> {
+        match self.at {
+            Model2Point::Curve { size, point } => {
+                vec![0, size as u64, self.case as u64, point as u64, self.replica]
+            }
+            Model2Point::Heatings { k } => {
+                vec![2, scene.study_heatings()[k], self.case as u64, self.replica]
+            }
+        }
     }
 
     fn steps(&self, scene: &Scene, s: &Fig4RunLengths) -> (u64, u64) {
@@ -301,7 +406,7 @@ impl Job {
     }
 }
 
-/// The model-2 runs of the replicas in `replicas`, replica by replica.
+/// The model-2 curve runs of the replicas in `replicas`, replica by replica.
 fn jobs(scene: &Scene, replicas: Range<u64>) -> Vec<Job> {
     let mut jobs = Vec::new();
     for replica in replicas {
@@ -309,9 +414,8 @@ fn jobs(scene: &Scene, replicas: Range<u64>) -> Vec<Job> {
             for case in 0..scene.physics.energy_ratios.len() {
                 for point in 0..scene.model2.q_avg.len() {
                     jobs.push(Job {
-                        size,
+                        at: Model2Point::Curve { size, point },
                         case,
-                        point,
                         replica,
                     });
                 }
@@ -319,6 +423,20 @@ fn jobs(scene: &Scene, replicas: Range<u64>) -> Vec<Job> {
         }
     }
     jobs
+}
+
+/// The heating-study runs of replica `replica`, in (case, H) order.
+fn study_jobs(scene: &Scene, replica: u64) -> Vec<Job> {
+    let n_h = scene.study_heatings().len();
+    (0..scene.physics.energy_ratios.len())
+        .flat_map(|case| {
+            (0..n_h).map(move |k| Job {
+                at: Model2Point::Heatings { k },
+                case,
+                replica,
+            })
+        })
+        .collect()
 }
 
 /// Model-3 Monte Carlo warm-up: the slowest relaxation takes about
@@ -354,8 +472,9 @@ fn exact_points(xs: &[f64], f: impl Fn(f64) -> f64) -> Vec<Point> {
 /// The paper's symbols for the three heating cases (Fig. 4 caption).
 const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
 
-/// One run of a replica index: a model-2 run, or a model-3 Monte Carlo
-/// run of heating case `case` at Monte Carlo point `point`.
+/// One run of a replica index: a model-2 run (of a curve point or of the
+/// heating study), or a model-3 Monte Carlo run of heating case `case` at
+/// Monte Carlo point `point`.
 pub enum Run {
     Model2(Job),
     MonteCarlo {
@@ -388,6 +507,7 @@ impl Figure for Fig4 {
             .into_iter()
             .map(Run::Model2)
             .chain(mc)
+            .chain(study_jobs(scene, replica).into_iter().map(Run::Model2))
             .collect()
     }
 
@@ -407,8 +527,7 @@ impl Figure for Fig4 {
         Ok(match *run {
             Run::Model2(j) => {
                 let (warm, samples) = j.steps(scene, set);
-                let path = [0, j.size as u64, j.case as u64, j.point as u64, j.replica];
-                let mut rng = seeds::rng(scene.seed, &path);
+                let mut rng = seeds::rng(scene.seed, &j.seed_path(scene));
                 Outcome::Model2(j.model(scene).run(warm, samples, &mut rng).into())
             }
             Run::MonteCarlo {
@@ -419,7 +538,7 @@ impl Figure for Fig4 {
                 let n_mc = scene.model2.n_total;
                 let ratio = scene.physics.energy_ratios[case];
                 let q = scene.model3.monte_carlo_q_avg[point];
-                let model = scene.model3(ratio, n_mc, UpdateRule::OneDimensional);
+                let model = scene.model3(ratio, n_mc);
                 let mut rng = seeds::rng(scene.seed, &[1, case as u64, point as u64, replica]);
                 Outcome::MonteCarlo(model.monte_carlo(
                     (n_mc / 2) as usize,
@@ -443,41 +562,45 @@ impl Figure for Fig4 {
 }
 
 /// One replica's record, checked against the scene's layout and split by
-/// kind: model 2 in (size, case, point) order, then the Monte Carlo runs
-/// in (case, point) order.
+/// kind: model 2 in (size, case, point) order, the Monte Carlo runs in
+/// (case, point) order, then the heating study in (case, H) order.
 struct Replica {
     model2: Vec<Phases>,
     monte_carlo: Vec<[f64; 2]>,
+    heatings: Vec<Phases>,
 }
 
 fn split(scene: &Scene, records: &[Record]) -> Result<Vec<Replica>> {
-    let n_model2 =
-        scene.sizes().len() * scene.physics.energy_ratios.len() * scene.model2.q_avg.len();
-    let n_mc = scene.physics.energy_ratios.len() * scene.model3.monte_carlo_q_avg.len();
+    let cases = scene.physics.energy_ratios.len();
+    let n_model2 = scene.sizes().len() * cases * scene.model2.q_avg.len();
+    let n_mc = cases * scene.model3.monte_carlo_q_avg.len();
+    let n_study = cases * scene.study_heatings().len();
     records
         .iter()
         .enumerate()
         .map(|(r, record)| {
-            let (mut model2, mut monte_carlo) = (Vec::new(), Vec::new());
+            let (mut model2, mut monte_carlo, mut heatings) = (Vec::new(), Vec::new(), Vec::new());
             for (k, o) in record.iter().enumerate() {
-                match (*o, k < n_model2) {
-                    (Outcome::Model2(p), true) => model2.push(p),
-                    (Outcome::MonteCarlo(e), false) => monte_carlo.push(e),
+                match (*o, k < n_model2, k < n_model2 + n_mc) {
+                    (Outcome::Model2(p), true, _) => model2.push(p),
+                    (Outcome::MonteCarlo(e), false, true) => monte_carlo.push(e),
+                    (Outcome::Model2(p), false, false) => heatings.push(p),
                     _ => bail!(
                         "fig4 record {r}: outcome {k} is not of the kind the scene puts there"
                     ),
                 }
             }
-            if model2.len() != n_model2 || monte_carlo.len() != n_mc {
+            if model2.len() != n_model2 || monte_carlo.len() != n_mc || heatings.len() != n_study {
                 bail!(
                     "fig4 record {r}: {} outcomes, the scene gives {}",
                     record.len(),
-                    n_model2 + n_mc
+                    n_model2 + n_mc + n_study
                 );
             }
             Ok(Replica {
                 model2,
                 monte_carlo,
+                heatings,
             })
         })
         .collect()
@@ -498,36 +621,35 @@ fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, FigureData) {
         |size: usize, case: usize, point: usize| gamma_in(size, case, point, Phase::AfterHeating);
 
     let mut stats = Vec::new();
+    // The caption's asymptotes are those of the paper's stochastic model:
+    // the figures' (partner from the other 2N - 1) and Eq. 1 as printed
+    // (p = 1/2) are each set beside them.
     let paper_limits = [(1.0, 0.926), (5.0, 0.798), (25.0, 0.755)];
+    let with_paper = |s: Statistic, r: f64| match paper_limits.iter().find(|(pr, _)| *pr == r) {
+        Some(&(_, p)) => s.paper(p),
+        None => s,
+    };
     for &r in ratios {
-        let e0 = scene.physics.mixture(r).energy;
-        let m3 = scene.model3(r, scene.model2.n_total, UpdateRule::OneDimensional);
-        let mut s = Statistic::new(
-            format!("model3.gamma_inf.{}", ratio_tag(r)),
-            Estimate::exact(m3.gamma_limit(e0)),
-        );
-        if let Some(&(_, p)) = paper_limits.iter().find(|(pr, _)| *pr == r) {
-            s = s.paper(p);
-        }
-        stats.push(s);
-        let lit = scene.model3(r, scene.model2.n_total, UpdateRule::PaperEq1Literal);
-        stats.push(
+        let mixture = scene.physics.mixture(r);
+        let m3 = scene.model3(r, scene.model2.n_total);
+        stats.push(with_paper(
             Statistic::new(
-                format!("model3_eq1_literal.gamma_inf.{}", ratio_tag(r)),
-                Estimate::exact(lit.gamma_limit(e0)),
+                format!("model3.gamma_inf.{}", ratio_tag(r)),
+                Estimate::exact(m3.gamma_limit(mixture.energy)),
+            ),
+            r,
+        ));
+        let eq1 = StochasticModel::paper_eq1(&mixture);
+        stats.push(with_paper(
+            Statistic::new(
+                format!("model3_eq1.gamma_inf.{}", ratio_tag(r)),
+                Estimate::exact(eq1.gamma_limit(mixture.energy)),
             )
             .headline(),
-        );
-        let half = StochasticModel::new(
-            &scene.physics.mixture(r),
-            PartnerRule::Half,
-            UpdateRule::OneDimensional,
-        );
-        stats.push(Statistic::new(
-            format!("model3_p_half.gamma_inf.{}", ratio_tag(r)),
-            Estimate::exact(half.gamma_limit(e0)),
+            r,
         ));
     }
+    let n_total = scene.model2.n_total;
     for (c, &r) in ratios.iter().enumerate() {
         let e0 = scene.physics.mixture(r).energy;
         for (size, &n) in scene.sizes().iter().enumerate() {
@@ -542,15 +664,24 @@ fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, FigureData) {
                 stats.push(s);
             }
         }
-        for &q in qs.iter().filter(|&&q| q == 10.0 || q == 100.0) {
-            let m3 = scene.model3(r, scene.model2.n_total, UpdateRule::OneDimensional);
+        // Model 3 beside model 2 at every q_avg: the partner drawn from the
+        // other 2N - 1 of 2N = n_total, the symbols' system; the difference
+        // carries model 2's error alone, model 3 being exact.
+        let m3 = scene.model3(r, n_total);
+        for (k, &q) in qs.iter().enumerate() {
+            let at = format!("{}.{}", ratio_tag(r), q_tag(q));
+            let exact = m3.gamma(q, e0);
             stats.push(Statistic::new(
-                format!("model3.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                Estimate::exact(m3.gamma(q, e0)),
+                format!("model3.gamma.{at}"),
+                Estimate::exact(exact),
             ));
             stats.push(Statistic::new(
-                format!("closure.gamma.{}.{}", ratio_tag(r), q_tag(q)),
+                format!("closure.gamma.{at}"),
                 Estimate::exact(scene.closure(r).gamma(MEAN_COS2_IMPACT * q, e0)),
+            ));
+            stats.push(Statistic::new(
+                format!("model2_minus_model3.{at}"),
+                gamma2(0, c, k).minus(Estimate::exact(exact)),
             ));
         }
         for (k, &q) in scene.model3.monte_carlo_q_avg.iter().enumerate() {
@@ -564,16 +695,81 @@ fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, FigureData) {
     stats.extend(phase_statistics(scene, &|size, case, point, phase| {
         energies(size, case, point, phase).collect()
     }));
+    let study = heating_study(scene, replicas);
+    stats.extend(study.iter().flat_map(|s| s.statistics(scene)));
 
-    (stats, figure(scene, &gamma2))
+    (stats, figure(scene, &gamma2, study.as_ref()))
+}
+
+/// The heating study's gamma, after heating as the symbols, by case and H.
+struct StudyGammas {
+    q_avg: f64,
+    heatings: Vec<u64>,
+    /// `gamma[case][k]` for `H = heatings[k]`.
+    gamma: Vec<Vec<Estimate>>,
+}
+
+fn heating_study(scene: &Scene, replicas: &[Replica]) -> Option<StudyGammas> {
+    let study = scene.model2.heating_study.as_ref()?;
+    let hs = &study.heatings_per_step;
+    let gamma = (0..scene.physics.energy_ratios.len())
+        .map(|c| {
+            (0..hs.len())
+                .map(|k| {
+                    let at = c * hs.len() + k;
+                    RatioOfReplicaMeans::gamma(
+                        replicas.iter().map(|rep| rep.heatings[at].after_heating),
+                    )
+                })
+                .collect()
+        })
+        .collect();
+    Some(StudyGammas {
+        q_avg: study.q_avg,
+        heatings: hs.clone(),
+        gamma,
+    })
+}
+
+impl StudyGammas {
+    /// `model2_heatings.h_<H>.ratio_<r>.q_<q>` and, for every pair `H1 <
+    /// H2` of the list, `model2_heatings_diff.h_<H1>_minus_h_<H2>.ratio_<r>`.
+    /// The runs of two H have their own seed paths, so the difference's
+    /// error is the two errors in quadrature.
+    fn statistics(&self, scene: &Scene) -> Vec<Statistic> {
+        let mut stats = Vec::new();
+        for (c, &r) in scene.physics.energy_ratios.iter().enumerate() {
+            let g = &self.gamma[c];
+            for (k, &h) in self.heatings.iter().enumerate() {
+                stats.push(Statistic::new(
+                    format!(
+                        "model2_heatings.h_{h}.{}.{}",
+                        ratio_tag(r),
+                        q_tag(self.q_avg)
+                    ),
+                    g[k],
+                ));
+            }
+            for i in 0..self.heatings.len() {
+                for j in i + 1..self.heatings.len() {
+                    let (h1, h2) = (self.heatings[i], self.heatings[j]);
+                    stats.push(Statistic::new(
+                        format!("model2_heatings_diff.h_{h1}_minus_h_{h2}.{}", ratio_tag(r)),
+                        g[i].minus(g[j]),
+                    ));
+                }
+            }
+        }
+        stats
+    }
 }
 
 /// Model 2's mean energies `[a, b]` at (size, case, point) in a phase, one
 /// entry a replica in replica order.
 type EnergiesIn<'a> = dyn Fn(usize, usize, usize, Phase) -> Vec<[f64; 2]> + 'a;
 
-/// The sampling-phase statistics: the closure at every q_avg; for each
-/// (size, case, q_avg) model 2's gamma in the other three phases and the
+/// The sampling-phase statistics: for each (size, case, q_avg) model 2's
+/// gamma in the other three phases and the
 /// recursion's fixed point in three; and at `2N = n_total` the
 /// decomposition of the deviation from the closure,
 /// `total = phase + centre_of_mass + left_over`:
@@ -614,13 +810,6 @@ fn phase_statistics(scene: &Scene, energies: &EnergiesIn) -> Vec<Statistic> {
     for (c, &r) in ratios.iter().enumerate() {
         let e0 = scene.physics.mixture(r).energy;
         let closure = |q: f64| scene.closure(r).gamma(MEAN_COS2_IMPACT * q, e0);
-        // q_avg = 10 and 100 have theirs beside model 3's.
-        for &q in qs.iter().filter(|&&q| q != 10.0 && q != 100.0) {
-            stats.push(Statistic::new(
-                format!("closure.gamma.{}.{}", ratio_tag(r), q_tag(q)),
-                Estimate::exact(closure(q)),
-            ));
-        }
         for (size, &n) in scene.sizes().iter().enumerate() {
             for (k, &q) in qs.iter().enumerate() {
                 let at = format!("n{n}.{}.{}", ratio_tag(r), q_tag(q));
@@ -697,7 +886,11 @@ fn p_text(rule: PartnerRule) -> String {
     }
 }
 
-fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> FigureData {
+fn figure(
+    scene: &Scene,
+    gamma2: &dyn Fn(usize, usize, usize) -> Estimate,
+    study: Option<&StudyGammas>,
+) -> FigureData {
     let ratios = &scene.physics.energy_ratios;
     let qs = &scene.model2.q_avg;
     let q_min = qs.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -717,7 +910,7 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
         let mut y_lo = f64::INFINITY;
         for (c, &r) in ratios.iter().enumerate() {
             let e0 = scene.physics.mixture(r).energy;
-            let m3 = scene.model3(r, n, UpdateRule::OneDimensional);
+            let m3 = scene.model3(r, n);
             let pts: Vec<Point> = (0..qs.len())
                 .map(|k| {
                     let g = gamma2(size, c, k);
@@ -788,8 +981,103 @@ fn figure(scene: &Scene, gamma2: &dyn Fn(usize, usize, usize) -> Estimate) -> Fi
             equal_aspect: false,
         });
     }
+    panels.extend(study.map(|s| study_panel(scene, s)));
     FigureData {
         target: Fig4::ID.into(),
         panels,
+    }
+}
+
+/// Panel (c): the heating study, gamma against H at the study's q_avg and
+/// 2N = n_total, with the one-step recursion of the same phase at whole H
+/// (thin) and model 3, which does not depend on H (flat lines). A linear
+/// H axis from 0: H is a small whole number.
+fn study_panel(scene: &Scene, study: &StudyGammas) -> Panel {
+    let n = scene.model2.n_total;
+    let q = study.q_avg;
+    let (h_min, h_max) = (study.heatings[0], study.heatings[study.heatings.len() - 1]);
+    let x_range = (0.0, h_max as f64 + 1.0);
+    let whole_h: Vec<f64> = (h_min..=h_max).map(|h| h as f64).collect();
+    let mut series = Vec::new();
+    let (mut y_lo, mut y_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (c, &r) in scene.physics.energy_ratios.iter().enumerate() {
+        let mixture = scene.physics.mixture(r);
+        let pts: Vec<Point> = study
+            .heatings
+            .iter()
+            .zip(&study.gamma[c])
+            .map(|(&h, g)| Point {
+                x: h as f64,
+                y: g.value,
+                y_err: g.stderr,
+            })
+            .collect();
+        let recursion_points = exact_points(&whole_h, |h| {
+            recursion::gamma_after_heating(&mixture, n, h as u64, q)
+        });
+        let m3 = scene.model3(r, n).gamma(q, mixture.energy);
+        for p in pts.iter().chain(&recursion_points) {
+            y_lo = y_lo.min(p.y - p.y_err).min(m3);
+            y_hi = y_hi.max(p.y + p.y_err).max(m3);
+        }
+        series.push(Series {
+            name: "model2_heatings".into(),
+            label: None,
+            e_ratio: r,
+            color: c,
+            mark: SYMBOLS[c % SYMBOLS.len()],
+            // Unjoined: the thin lines are the recursion.
+            join: None,
+            points: pts,
+        });
+        series.push(Series {
+            name: "recursion_heatings".into(),
+            label: None,
+            e_ratio: r,
+            color: c,
+            mark: Mark::Thin,
+            join: None,
+            points: recursion_points,
+        });
+        series.push(Series {
+            name: "model3".into(),
+            label: None,
+            e_ratio: r,
+            color: c,
+            mark: CURVES[c % CURVES.len()],
+            join: None,
+            points: exact_points(&[x_range.0, x_range.1], |_| m3),
+        });
+    }
+    // Headroom above the data for the notes, as panels (a) and (b) have.
+    let span = y_hi - y_lo;
+    let y_range = (y_lo - 0.05 * span, y_hi + 0.35 * span);
+    let line = 0.06 * (y_range.1 - y_range.0);
+    let notes = [
+        "symbols: model 2, sampled after heating".to_string(),
+        "thin: one-step recursion".to_string(),
+        format!("flat: model 3 at q_avg = {q}, which has no H"),
+    ]
+    .into_iter()
+    .enumerate()
+    .map(|(k, text)| Note {
+        x: x_range.0 + 0.03 * x_range.1,
+        y: y_range.1 - line * (0.6 + k as f64),
+        text,
+        color: 5,
+    })
+    .collect();
+    Panel {
+        id: "c".into(),
+        title: format!("(c) 2N = {n}, q_avg = {q}: H heated a step"),
+        x_label: "H, particles heated a step".into(),
+        y_label: "γ = T_a / T_b".into(),
+        x_log: false,
+        x_range,
+        y_range,
+        series,
+        notes,
+        legend: Legend::LowerRight,
+        equal_aspect: false,
     }
 }

@@ -28,7 +28,7 @@ use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{SnapshotProfile, profile};
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
-use crate::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use crate::models::stochastic::{PartnerRule, StochasticModel};
 use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{
@@ -156,7 +156,6 @@ impl Scene {
             PartnerRule::OtherParticles {
                 n_per_species: self.system.counts()[0] as usize,
             },
-            UpdateRule::OneDimensional,
         )
     }
 

@@ -111,6 +111,43 @@ fn fewer_than_two_particles_per_species() {
     );
 }
 
+/// The heating study's `C = q_avg H / 2` must be whole for every H, and
+/// its H a strictly increasing list in [1, 2N].
+#[test]
+fn heating_study_with_a_fractional_collision_count_or_a_bad_h() {
+    let text = original();
+    let root = scratch(
+        "study-odd",
+        &text.replacen("    q_avg: 100\n", "    q_avg: 101\n", 1),
+    );
+    let (code, err, written) = run(&root, "fig4");
+    assert_eq!(code, 2, "{err}");
+    for e in [
+        "fig4.yaml",
+        "model2.heating_study.q_avg",
+        "101",
+        "q_avg * H / 2 whole",
+    ] {
+        assert!(err.contains(e), "no `{e}` in `{err}`");
+    }
+    assert_eq!(written, 0);
+    std::fs::remove_dir_all(&root).unwrap();
+    expect_field_error(
+        "study-h0",
+        "heatings_per_step: [1, 2, 10]",
+        "heatings_per_step: [0, 2, 10]",
+        "model2.heating_study.heatings_per_step[0]",
+        "[1, 200]",
+    );
+    expect_field_error(
+        "study-order",
+        "heatings_per_step: [1, 2, 10]",
+        "heatings_per_step: [2, 1, 10]",
+        "model2.heating_study.heatings_per_step[1]",
+        "strictly increasing",
+    );
+}
+
 #[test]
 fn no_heating() {
     expect_field_error(

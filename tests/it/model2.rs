@@ -8,7 +8,7 @@ use repro::models::random_collision::{
     EnergyAverages, MEAN_COS2_IMPACT, PairSelection, RandomCollisionModel, uncorrelated_peculiar,
 };
 use repro::models::recursion::OneStepRecursion;
-use repro::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use repro::models::stochastic::{PartnerRule, StochasticModel};
 use repro::seeds;
 use repro::stats::{Estimate, RatioOfReplicaMeans, compare_replicas};
 
@@ -86,11 +86,7 @@ fn peculiar(e: &EnergyAverages) -> [f64; 2] {
 
 /// `E = [I + (2/3) q_avg (I - M)]^-1 E0` with p = 1/2.
 fn closure(ratio: f64, q: f64) -> f64 {
-    let m = StochasticModel::new(
-        &mixture(ratio),
-        PartnerRule::Half,
-        UpdateRule::OneDimensional,
-    );
+    let m = StochasticModel::new(&mixture(ratio), PartnerRule::Half);
     m.gamma(MEAN_COS2_IMPACT * q, mixture(ratio).energy)
 }
 

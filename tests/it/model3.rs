@@ -1,8 +1,9 @@
-//! Model 3 (stochastic model): the caption's asymptotes, the Eq. 1
-//! discrepancy, and the closed form against a Monte Carlo of the same process.
+//! Model 3 (stochastic model): the caption's asymptotes with the partner
+//! drawn from the other 2N - 1 particles and from the paper's Eq. 1 as
+//! printed, and the closed form against a Monte Carlo of the same process.
 
 use repro::models::Mixture;
-use repro::models::stochastic::{PartnerRule, StochasticModel, UpdateRule};
+use repro::models::stochastic::{PartnerRule, StochasticModel};
 use repro::seeds;
 use repro::stats::RatioOfReplicaMeans;
 
@@ -17,10 +18,12 @@ fn mixture(ratio: f64) -> Mixture {
 const PAPER: [(f64, f64); 3] = [(1.0, 0.926), (5.0, 0.798), (25.0, 0.755)];
 const PAPER_PARTNER: PartnerRule = PartnerRule::OtherParticles { n_per_species: 100 };
 
+/// The partner drawn from the other 2N - 1 discs (p = N/(2N - 1)) gives
+/// all three of the caption's digits.
 #[test]
-fn asymptotes_match_the_caption_to_half_a_unit_in_the_last_digit() {
+fn other_particles_give_the_caption_to_half_a_unit_in_the_last_digit() {
     for (r, paper) in PAPER {
-        let m = StochasticModel::new(&mixture(r), PAPER_PARTNER, UpdateRule::OneDimensional);
+        let m = StochasticModel::new(&mixture(r), PAPER_PARTNER);
         let g = m.gamma_limit(mixture(r).energy);
         assert!(
             (g - paper).abs() <= 0.0005,
@@ -29,33 +32,19 @@ fn asymptotes_match_the_caption_to_half_a_unit_in_the_last_digit() {
     }
 }
 
+/// The paper's Eq. 1 as printed (partner's species a fair coin): its
+/// limits, 0.9259, 0.7976 and 0.7542, are the caption's first two values
+/// and 0.754 for the third (CONVENTIONS.md, "Model 3: stochastic model").
 #[test]
-fn eq1_read_literally_does_not_give_the_caption() {
-    // CONVENTIONS.md: about 0.933, 0.712, 0.642.
-    let expected = [0.933, 0.712, 0.642];
-    for ((r, paper), lit) in PAPER.iter().zip(expected) {
-        let m = StochasticModel::new(&mixture(*r), PAPER_PARTNER, UpdateRule::PaperEq1Literal);
-        let g = m.gamma_limit(mixture(*r).energy);
+fn eq1_as_printed_gives_its_limits() {
+    let expected = [0.9259, 0.7976, 0.7542];
+    for ((r, _), want) in PAPER.iter().zip(expected) {
+        let g = StochasticModel::paper_eq1(&mixture(*r)).gamma_limit(mixture(*r).energy);
         assert!(
-            (g - lit).abs() < 0.001,
-            "E_b/E_a = {r}: literal Eq. 1 gives {g}"
-        );
-        assert!(
-            (g - paper).abs() > 0.005,
-            "literal Eq. 1 unexpectedly gives the caption"
+            (g - want).abs() <= 5e-5,
+            "E_b/E_a = {r}: Eq. 1 as printed gives {g}, expected {want}"
         );
     }
-}
-
-#[test]
-fn half_partner_probability_moves_the_third_asymptote_to_0_754() {
-    let m = StochasticModel::new(
-        &mixture(25.0),
-        PartnerRule::Half,
-        UpdateRule::OneDimensional,
-    );
-    let g = m.gamma_limit(mixture(25.0).energy);
-    assert!((g - 0.754).abs() <= 0.0005, "{g}");
 }
 
 /// The closed form against a Monte Carlo run of the same stochastic process,
@@ -65,7 +54,7 @@ fn closed_form_agrees_with_monte_carlo() {
     const K: f64 = 4.0;
     for (c, (r, _)) in PAPER.iter().enumerate() {
         let mix = mixture(*r);
-        let m = StochasticModel::new(&mix, PAPER_PARTNER, UpdateRule::OneDimensional);
+        let m = StochasticModel::new(&mix, PAPER_PARTNER);
         for (k, q) in [3.0, 30.0].into_iter().enumerate() {
             let mut est = RatioOfReplicaMeans::new();
             for rep in 0..8 {
