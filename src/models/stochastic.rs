@@ -42,7 +42,7 @@ impl PartnerRule {
 /// stochastic model"): `<E_i'> = A(lambda) E_i + B(lambda) E_j`, with
 /// `lambda = m_i / m_j`, `A(lambda) = ((lambda - eta)/(1 + lambda))^2` and
 /// `B(lambda) = lambda (1 + eta)^2 / (1 + lambda)^2`. Returns `(A, B)`.
-pub(crate) fn one_dimensional(lambda: f64, eta: f64) -> (f64, f64) {
+pub fn one_dimensional(lambda: f64, eta: f64) -> (f64, f64) {
     let l1 = (1.0 + lambda).powi(2);
     let s = ((lambda - eta) / (1.0 + lambda)).powi(2);
     (s, lambda * (1.0 + eta).powi(2) / l1)

@@ -2,7 +2,9 @@
 //! with the large-N closure of model 2 as a reference and a second panel at
 //! larger 2N that separates the finite-size drift (CONVENTIONS.md, "Model 2: random-collision model", "Model 3:
 //! stochastic model"), and the one-step recursion of model 2 as a thin
-//! line ("Model 2 sampling phase and the one-step recursion").
+//! line ("Model 2 sampling phase and the one-step recursion"). An optional
+//! third panel is the heating study: model 2 at one q_avg with several H,
+//! the number of particles heated a step, which the paper does not give.
 //!
 //! **Convention of the symbols: model 2 sampled once a step, right after
 //! the step's heatings** (`model2.*`). The paper does not say where in a
