@@ -27,7 +27,9 @@ use crate::models::random_collision::{
 };
 use crate::models::recursion::{self, OneStepRecursion};
 use crate::models::stochastic::{PartnerRule, StochasticModel};
-use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
+use crate::output::{
+    FigureData, Geometry, Legend, Mark, Note, Panel, Point, Series, Statistic, geometry,
+};
 use crate::scene::{
     ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_non_negative,
     check_positive,
@@ -560,6 +562,14 @@ impl Figure for Fig4 {
         records: &[Record],
     ) -> Result<(Vec<Statistic>, FigureData)> {
         Ok(finish(scene, &split(scene, records)?))
+    }
+
+    fn geometry(scene: &Scene) -> Geometry {
+        geometry([
+            ("n_total", (scene.model2.n_total as f64).into()),
+            ("q_avg", scene.model2.q_avg.clone().into()),
+            ("energy_ratios", scene.physics.energy_ratios.clone().into()),
+        ])
     }
 }
 
