@@ -143,6 +143,19 @@ pub struct RunContext {
 }
 
 impl RunContext {
+    /// The context of scene `scene_text` read from `scene_file`, with a
+    /// hidden progress bar (as the tests and the accuracy bench run).
+    pub fn quiet(scene_file: &Path, scene_text: String, quality: Quality) -> Self {
+        Self {
+            scene_file: scene_file.to_path_buf(),
+            scene_text,
+            quality,
+            progress: ProgressBar::hidden(),
+            overrides: Vec::new(),
+            custom: false,
+        }
+    }
+
     /// The context of target `id`'s committed scene below `root`.
     pub fn committed(
         root: &Path,
@@ -258,6 +271,44 @@ impl Target {
         self.finish(&*scene, ctx, set, &records)
     }
 
+    /// Every replica's record, in index order: what [`Target::aggregate`]
+    /// reduces.
+    pub fn simulate(&self, ctx: &RunContext) -> Result<Vec<Value>> {
+        let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
+        let set = scene.replica_set(ctx.quality);
+        scene.simulate(ctx.quality, 0..set.count, &ctx.progress)
+    }
+
+    /// The statistics of the replica set with replica `r` left out, for each
+    /// `r` in index order: the leave-one-out estimates of the jackknife, which
+    /// carry every statistic's replica-to-replica covariance with every
+    /// other (`check::golden`). Needs at least three records.
+    pub fn leave_one_out(
+        &self,
+        ctx: &RunContext,
+        records: &[Value],
+    ) -> Result<Vec<Vec<Statistic>>> {
+        if records.len() < 3 {
+            bail!(
+                "{}: a jackknife needs 3 replicas or more, not {}",
+                self.id,
+                records.len()
+            );
+        }
+        let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
+        (0..records.len())
+            .map(|r| {
+                let rest: Vec<Value> = records
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, _)| i != r)
+                    .map(|(_, v)| v.clone())
+                    .collect();
+                Ok(scene.finish(ctx.quality, &rest)?.0)
+            })
+            .collect()
+    }
+
     /// The output from the records of the complete replica set, in index order.
     pub fn aggregate(&self, ctx: &RunContext, records: &[Value]) -> Result<TargetOutput> {
         let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
@@ -306,14 +357,7 @@ impl Target {
         scene_text: String,
         quality: Quality,
     ) -> Result<TargetOutput> {
-        self.run(&RunContext {
-            scene_file: scene_file.to_path_buf(),
-            scene_text,
-            quality,
-            progress: ProgressBar::hidden(),
-            overrides: Vec::new(),
-            custom: false,
-        })
+        self.run(&RunContext::quiet(scene_file, scene_text, quality))
     }
 }
 

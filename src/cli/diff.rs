@@ -1,11 +1,12 @@
 //! `repro diff`: recompute targets at quick quality and compare them with
 //! their golden snapshots.
 
-use super::{Jobs, run_target, selected};
+use super::{Jobs, progress_bar, selected};
 use anyhow::Result;
 use clap::Args;
 use repro::check::golden;
 use repro::scene::Quality;
+use repro::target::{RunContext, Target};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -22,12 +23,8 @@ pub(crate) fn diff(root: &Path, a: &DiffArgs) -> Result<ExitCode> {
     let mut all_pass = true;
     for t in selected(&a.ids, true)? {
         let golden = golden::read(&golden::path(root, t.id))?;
-        let new = run_target(root, t, Quality::Quick)?;
-        let rows = golden::compare_all(
-            &golden,
-            &golden::Snapshot::from(&new.summary),
-            golden::K_SIGMA,
-        );
+        let new = run_snapshot(root, t, Quality::Quick)?;
+        let rows = golden::compare_all(&golden, &new, golden::K_SIGMA);
         all_pass &= golden::passes(&rows);
         println!("{}", golden::markdown(t.id, &rows, golden::K_SIGMA));
     }
@@ -36,4 +33,13 @@ pub(crate) fn diff(root: &Path, a: &DiffArgs) -> Result<ExitCode> {
     } else {
         ExitCode::from(1)
     })
+}
+
+/// A quick run of `t` and its snapshot with the replicas' jackknife
+/// deviations, which the joint test needs.
+fn run_snapshot(root: &Path, t: &Target, quality: Quality) -> Result<golden::Snapshot> {
+    let ctx = RunContext::committed(root, t.id, quality, progress_bar(t.id))?;
+    let out = golden::run(t, &ctx);
+    ctx.progress.finish_and_clear();
+    Ok(out?.1)
 }

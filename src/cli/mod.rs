@@ -15,8 +15,7 @@ pub(crate) mod stress;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use repro::scene::Quality;
-use repro::target::{RunContext, Target, TargetOutput};
+use repro::target::Target;
 use repro::targets::{self, TARGETS};
 use std::path::{Path, PathBuf};
 
@@ -94,14 +93,6 @@ pub(crate) fn progress_bar(id: &str) -> ProgressBar {
     );
     pb.set_prefix(id.to_string());
     pb
-}
-
-/// Runs target `t` on its committed scene with a progress bar.
-pub(crate) fn run_target(root: &Path, t: &Target, quality: Quality) -> Result<TargetOutput> {
-    let ctx = RunContext::committed(root, t.id, quality, progress_bar(t.id))?;
-    let out = t.run(&ctx);
-    ctx.progress.finish_and_clear();
-    out
 }
 
 /// The files a target writes, for messages: `<dir>/<id>.{png,svg,csv,summary.yaml}`.

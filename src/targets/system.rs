@@ -148,10 +148,13 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
             share.estimate()
         };
         let share = share_of(|r| r.heavy_in_central_half);
-        let picture = records[0][b]
-            .picture
-            .as_deref()
-            .ok_or_else(|| anyhow::anyhow!("replica 0 of box {b} carries no picture"))?;
+        // Replica 0 carries the picture; a replica set without it (the
+        // jackknife's leave-one-out of replica 0, whose figure is not drawn)
+        // has no discs to show.
+        let picture = records
+            .iter()
+            .find_map(|r| r[b].picture.as_deref())
+            .unwrap_or(&[]);
         let tag = format!("{}x{}", bx.lx, bx.lz);
         stats.push(Statistic::new(format!("heavy_share_in_central_half.{tag}"), share).headline());
         stats.push(Statistic::new(

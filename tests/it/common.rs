@@ -1,11 +1,13 @@
 //! Helpers shared by the integration tests: event-driven starts and boxes,
 //! and the quick summaries of the committed scenes.
 
+use repro::check::golden::{self, Snapshot};
 use repro::models::edmd::config::DEFAULT_CELL_SIZE;
 use repro::models::edmd::{Boundary, Config, Edmd, init};
 use repro::output::Summary;
 use repro::scene::{self, Quality};
 use repro::seeds;
+use repro::target::RunContext;
 use repro::targets::find;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -15,7 +17,17 @@ use std::sync::{Arc, Mutex, OnceLock};
 /// that assert on the same summary share one run (a second caller waits
 /// for the first). Runs are deterministic, so sharing changes no result.
 pub fn quick_summary(id: &str) -> Summary {
-    type Cells = Mutex<HashMap<String, Arc<OnceLock<Summary>>>>;
+    quick_run(id).0
+}
+
+/// The golden snapshot (with jackknife deviations) of the same run as
+/// [`quick_summary`].
+pub fn quick_snapshot(id: &str) -> Snapshot {
+    quick_run(id).1
+}
+
+fn quick_run(id: &str) -> (Summary, Snapshot) {
+    type Cells = Mutex<HashMap<String, Arc<OnceLock<(Summary, Snapshot)>>>>;
     static CELLS: OnceLock<Cells> = OnceLock::new();
     let cell = CELLS
         .get_or_init(Cells::default)
@@ -28,11 +40,9 @@ pub fn quick_summary(id: &str) -> Summary {
         let root = scene::project_root();
         let path = scene::path(&root, id);
         let text = scene::read(&path).unwrap();
-        find(id)
-            .unwrap()
-            .run_quiet(&path, text, Quality::Quick)
-            .unwrap()
-            .summary
+        let ctx = RunContext::quiet(&path, text, Quality::Quick);
+        let (out, snap) = golden::run(find(id).unwrap(), &ctx).unwrap();
+        (out.summary, snap)
     })
     .clone()
 }

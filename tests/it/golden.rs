@@ -1,14 +1,16 @@
 //! Golden tests: every registered target, recomputed at `quick` quality,
 //! must agree with `golden/<id>.snap` statistic by statistic within
 //! `golden::K_SIGMA` combined standard errors (normal scores of Welch's t;
-//! exact values to ~1e-9), and the joint chi-squared test must pass.
+//! exact values to ~1e-9), and the joint rotation test over all statistics
+//! (`golden::family`), which takes their correlations from the replicas'
+//! jackknife deviations stored in the snapshot, must not reject.
 //!
 //! Review workflow (README, "Reviewing snapshot changes"): a failing run
 //! writes `golden/<id>.snap.new` (never under CI=true); accept it with
 //! `cargo insta review`, or rerun with `INSTA_UPDATE=always cargo test`.
 
-use crate::common::quick_summary;
-use repro::check::golden::{self, K_SIGMA, Snapshot};
+use crate::common::quick_snapshot;
+use repro::check::golden::{self, K_SIGMA};
 use repro::scene;
 use repro::targets::TARGETS;
 
@@ -21,7 +23,7 @@ fn every_target_matches_its_golden_snapshot() {
     let root = scene::project_root();
     let mut failures = Vec::new();
     for t in TARGETS {
-        let new = Snapshot::from(&quick_summary(t.id));
+        let new = quick_snapshot(t.id);
         let verdict = golden::read(&golden::path(&root, t.id))
             .map(|g| golden::compare_all(&g, &new, K_SIGMA));
         let pass = match &verdict {

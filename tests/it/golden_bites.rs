@@ -10,8 +10,9 @@
 //! (chi2 547 and 532 against 510 and 478) and m_b 5 -> 3 (839 for Fig. 1).
 //! Finer changes are the paper-quality report's job, not the CI's.
 
-use repro::check::golden::{self, K_SIGMA, Snapshot};
+use repro::check::golden::{self, K_SIGMA};
 use repro::scene::{self, Quality};
+use repro::target::RunContext;
 use repro::targets::find;
 
 /// Whether the golden comparison rejects the scene mutated `from` -> `to`.
@@ -22,9 +23,10 @@ fn rejected(id: &str, from: &str, to: &str) -> bool {
     let text = scene::read(&path).unwrap();
     assert!(text.contains(from), "scene has no `{from}`");
     let mutated = text.replacen(from, to, 1);
-    let out = t.run_quiet(&path, mutated, Quality::Quick).unwrap();
+    let ctx = RunContext::quiet(&path, mutated, Quality::Quick);
+    let (_, new) = golden::run(t, &ctx).unwrap();
     let g = golden::read(&golden::path(&root, id)).unwrap();
-    let rows = golden::compare_all(&g, &Snapshot::from(&out.summary), K_SIGMA);
+    let rows = golden::compare_all(&g, &new, K_SIGMA);
     eprintln!("{id} {from} -> {to}: {:?}", golden::family(&rows));
     !golden::passes(&rows)
 }
@@ -62,10 +64,8 @@ fn fig1_golden_catches_gaussian_and_maxwell_walls_swapped() {
     let root = scene::project_root();
     let t = find("fig1").unwrap();
     let path = scene::path(&root, "fig1");
-    let out = t
-        .run_quiet(&path, scene::read(&path).unwrap(), Quality::Quick)
-        .unwrap();
-    let mut swapped = Snapshot::from(&out.summary);
+    let ctx = RunContext::quiet(&path, scene::read(&path).unwrap(), Quality::Quick);
+    let (_, mut swapped) = golden::run(t, &ctx).unwrap();
     for s in &mut swapped.statistics {
         s.name = s
             .name

@@ -13,6 +13,7 @@ mod edmd_physics;
 mod edmd_robustness;
 mod golden;
 mod golden_bites;
+mod golden_size;
 mod merge;
 mod model2;
 mod model3;
