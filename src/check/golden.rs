@@ -298,8 +298,9 @@ const ROTATION_SEED: u64 = 0x676f_6c64_656e;
 /// `T(v) = v' A v` for `A = sum_i z_i z_i'`, and the p-value is the
 /// fraction of `ROTATIONS` random unit directions `v` with `T(v) >= T`
 /// (plus one, so that the test is exact at any number of directions).
-/// `(tr A)^2 / tr(A^2)` says how many independent statistics the rows are
-/// worth. A statistical row without replica deviations on both sides (a
+/// `(tr A)^2 / tr(A^2)`, the effective dimension of the rows' contrasts,
+/// is `n_g + n_n - 1` for many independent statistics and 1 when one
+/// replica-level fluctuation drives them all. A statistical row without replica deviations on both sides (a
 /// snapshot written without them, a new replica count) fails the test: it
 /// would otherwise leave the joint test silently.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -310,7 +311,8 @@ pub struct Family {
     pub unpaired: usize,
     /// Replica contrasts: `n_g + n_n - 1`.
     pub directions: usize,
-    /// Independent statistics the rows are worth, `(tr A)^2 / tr(A^2)`.
+    /// Effective dimension of the rows' contrasts, `(tr A)^2 / tr(A^2)`:
+    /// from 1 (one fluctuation drives every statistic) to `directions`.
     pub effective: f64,
     /// `T` over the number of statistics: 1/directions on average under
     /// the null, 1 when every statistic moves only between the runs.
@@ -381,7 +383,7 @@ pub fn family(rows: &[Row]) -> Family {
 
 /// The rotation test of unit columns `z_i` whose first coordinate is the
 /// tested direction: (share `T / m`, p-value, effective statistics,
-/// directions). No column: nothing to reject (share 0, p-value 1).
+/// effective dimension, directions). No column: nothing to reject (share 0, p-value 1).
 fn rotation_test(columns: &[Vec<f64>]) -> (f64, f64, f64, usize) {
     use rand::RngExt;
     use rand_distr::StandardNormal;
@@ -486,7 +488,7 @@ pub fn markdown(id: &str, rows: &[Row], k: f64) -> String {
     let f = family(rows);
     let mut s = format!(
         "### {id}: {} statistics, {failed} outside {k} sigma; joint rotation test over {} \
-         (worth {:.1} independent, {} replica contrasts{}): share {:.3}, p = {:.2e} \
+         (effective dimension {:.1} of {} replica contrasts{}): share {:.3}, p = {:.2e} \
          (limit {FAMILY_ALPHA}): {}\n\n\
          z is the normal score of Welch's t for the replica counts.\n\n\
          | statistic | golden | new | z | result |\n|---|---|---|---|---|\n",

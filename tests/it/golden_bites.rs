@@ -1,14 +1,18 @@
 //! The golden comparison must catch physics changes: each mutation of the
 //! scene below makes the `quick` summary fail the golden comparison (a
-//! statistic outside k sigma, or the joint chi-squared test).
+//! statistic outside k sigma, or the joint rotation test).
 //!
 //! What the quick snapshots can resolve, measured with honest (Student-t)
-//! errors: Fig. 4 sees eta + 0.01 (joint chi2 468 against a limit of 119);
-//! the event-driven Figs. 1 and 3, at 4 replicas of 300 collisions per
-//! disc, do not (chi2 409 against 510: the bulk-gamma shift, about 0.005,
-//! is below one quick standard error), so their bites are eta - 0.03
-//! (chi2 547 and 532 against 510 and 478) and m_b 5 -> 3 (839 for Fig. 1).
-//! Finer changes are the paper-quality report's job, not the CI's.
+//! errors and the correlation-aware joint test (p-values of the rotation
+//! test; 1e-5 is the smallest of its 1e5 directions): Fig. 4 sees
+//! eta + 0.01 (p = 1e-5) and m_b 5 -> 4 (1e-5). The event-driven Figs. 1
+//! and 3, at 4 replicas of 300 collisions per disc, do not resolve eta +
+//! 0.01 (the bulk-gamma shift, about 0.005, is below one quick standard
+//! error), so their bites are eta - 0.03 (Fig. 1: p = 1e-5; Fig. 3:
+//! p = 1.1e-3, just above the level, and caught by statistics beyond
+//! 4 sigma), m_b 5 -> 3 (3e-5 and 1e-5) and, for Fig. 3, Maxwell walls
+//! (2.4e-4). Finer changes are the paper-quality report's job, not the
+//! CI's.
 
 use repro::check::golden::{self, K_SIGMA};
 use repro::scene::{self, Quality};

@@ -76,7 +76,7 @@ impl Tally {
         };
         let bound = FAMILY_ALPHA + self.statistics as f64 * 6.3e-5;
         let mut s = format!(
-            "\n{name}: {} draws, {} statistics (worth {:.1} independent on average)\n\n\
+            "\n{name}: {} draws, {} statistics (effective dimension {:.1} on average)\n\n\
              | test | nominal | rejection rate |\n|---|---|---|\n",
             self.draws,
             self.statistics,
@@ -215,7 +215,7 @@ fn at_level(count: usize, draws: usize, level: f64) -> bool {
 }
 
 #[test]
-#[ignore = "null experiment: about a minute"]
+#[ignore = "null experiment: a few minutes"]
 fn golden_size_synthetic_profiles() {
     let independent = synthetic(0, "synthetic, 64 independent bins", 0.0, 0.0);
     let correlated = synthetic(1, "synthetic, 64 correlated bins and 2 derived", 1.0, 0.9);
@@ -265,8 +265,10 @@ fn engine(id: &str, set: &[&str], default_draws: usize) -> Tally {
     };
     let mut tally = Tally::default();
     let start = std::time::Instant::now();
+    let mut dropped = 0;
     for d in 0..n as u64 {
-        let (g, new) = (run(2 * d), run(2 * d + 1));
+        let (mut g, mut new) = (run(2 * d), run(2 * d + 1));
+        dropped += common_rows(&mut g, &mut new);
         tally.add(&golden::compare_all(&g, &new, K_SIGMA));
         if (d + 1) % 25 == 0 {
             eprintln!(
@@ -279,18 +281,48 @@ fn engine(id: &str, set: &[&str], default_draws: usize) -> Tally {
         }
     }
     tally.report(&format!(
-        "{id} ({}), pairs of independent runs",
-        set.join(", ")
+        "{id} ({}), pairs of independent runs; {:.1} rows a pair on one side only or without deviations, left out",
+        set.join(", "),
+        dropped as f64 / n as f64
     ));
     tally
+}
+
+/// Keeps the statistics both snapshots have, with replica deviations where
+/// they carry an error; returns how many entries it dropped. Short runs
+/// leave sparse bins (Fig. 3's wall-to-wall flights at high q) empty in
+/// some replica sets, and a statistic on one side only fails whatever the
+/// test: the experiment measures the size of the test on the rest.
+fn common_rows(a: &mut Snapshot, b: &mut Snapshot) -> usize {
+    let usable = |e: &golden::Entry| e.stderr == 0.0 || !e.jackknife.is_empty();
+    let keep = |x: &Snapshot, y: &Snapshot| -> Vec<golden::Entry> {
+        x.statistics
+            .iter()
+            .filter(|e| usable(e) && y.statistics.iter().any(|f| f.name == e.name && usable(f)))
+            .cloned()
+            .collect()
+    };
+    let before = a.statistics.len() + b.statistics.len();
+    let (ka, kb) = (keep(a, b), keep(b, a));
+    a.statistics = ka;
+    b.statistics = kb;
+    before - a.statistics.len() - b.statistics.len()
+}
+
+/// Whether `count` rejections in `draws` are no more than 4 binomial
+/// errors (and one draw) above the rate `level`.
+fn at_most(count: usize, draws: usize, level: f64) -> bool {
+    let expect = level * draws as f64;
+    count as f64 <= expect + 4.0 * expect.sqrt() + 1.0
 }
 
 /// The golden rule's joint test on a real target rejects at its level,
 /// within binomial error, and the whole rule within its union bound.
 fn check_engine(t: &Tally) {
     assert!(
-        t.new_joint as f64
-            <= FAMILY_ALPHA * t.draws as f64 + 4.0 * (FAMILY_ALPHA * t.draws as f64).sqrt() + 1.0
+        at_most(t.new_joint, t.draws, FAMILY_ALPHA),
+        "{}",
+        t.new_joint
     );
     for (k, &a) in LEVELS.iter().enumerate() {
         assert!(
@@ -299,6 +331,8 @@ fn check_engine(t: &Tally) {
             t.new_at[k]
         );
     }
+    let bound = FAMILY_ALPHA + t.statistics as f64 * 6.3e-5;
+    assert!(at_most(t.new_rule, t.draws, bound), "{}", t.new_rule);
 }
 
 #[test]
@@ -320,8 +354,10 @@ fn golden_size_fig3_short_runs() {
     check_engine(&engine(
         "fig3",
         &[
-            "quality.quick.sample_collisions_per_disc=30",
+            "quality.quick.sample_collisions_per_disc=40",
             "quality.quick.warmup_collisions_per_disc_per_lz2=0.02",
+            "q.q_max=20",
+            "q.plateau=[8, 16]",
         ],
         300,
     ));
