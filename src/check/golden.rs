@@ -442,6 +442,8 @@ pub struct IndependentChi2 {
     pub dof: usize,
     /// The chi-squared quantile at `1 - FAMILY_ALPHA`.
     pub limit: f64,
+    /// Its p-value read from chi-squared with `dof` degrees of freedom.
+    pub p_value: f64,
     /// Whether it passed.
     pub pass: bool,
 }
@@ -452,17 +454,17 @@ pub fn independent_chi2(rows: &[Row]) -> IndependentChi2 {
     let scores: Vec<f64> = statistical(rows).map(|r| r.cmp.z).collect();
     let chi2: f64 = scores.iter().map(|z| z * z).sum();
     let dof = scores.len();
-    let limit = if dof == 0 {
-        0.0
+    let (limit, p_value) = if dof == 0 {
+        (0.0, 1.0)
     } else {
-        ChiSquared::new(dof as f64)
-            .expect("positive dof")
-            .inverse_cdf(1.0 - FAMILY_ALPHA)
+        let law = ChiSquared::new(dof as f64).expect("positive dof");
+        (law.inverse_cdf(1.0 - FAMILY_ALPHA), law.sf(chi2))
     };
     IndependentChi2 {
         chi2,
         dof,
         limit,
+        p_value,
         pass: chi2 <= limit,
     }
 }

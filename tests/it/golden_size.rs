@@ -44,6 +44,7 @@ struct Tally {
     old_rule: usize,
     new_rule: usize,
     new_at: [usize; 3],
+    old_at: [usize; 3],
 }
 
 impl Tally {
@@ -62,6 +63,7 @@ impl Tally {
         self.new_rule += usize::from(!(per && new.pass));
         for (k, &a) in LEVELS.iter().enumerate() {
             self.new_at[k] += usize::from(new.p_value <= a);
+            self.old_at[k] += usize::from(old.p_value <= a);
         }
     }
 
@@ -96,6 +98,7 @@ impl Tally {
             rate(self.new_joint)
         );
         for (k, &a) in LEVELS.iter().enumerate() {
+            s += &format!("| independence chi2 | {a} | {} |\n", rate(self.old_at[k]));
             s += &format!("| rotation test | {a} | {} |\n", rate(self.new_at[k]));
         }
         s += &format!(
