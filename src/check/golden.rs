@@ -300,9 +300,10 @@ const ROTATION_SEED: u64 = 0x676f_6c64_656e;
 /// (plus one, so that the test is exact at any number of directions).
 /// `(tr A)^2 / tr(A^2)`, the effective dimension of the rows' contrasts,
 /// is `n_g + n_n - 1` for many independent statistics and 1 when one
-/// replica-level fluctuation drives them all. A statistical row without replica deviations on both sides (a
-/// snapshot written without them, a new replica count) fails the test: it
-/// would otherwise leave the joint test silently.
+/// replica-level fluctuation drives them all. A statistical row without
+/// replica deviations on both sides (a snapshot written without them, a
+/// new replica count) fails the test: it would otherwise leave the joint
+/// test silently.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Family {
     /// Statistical rows in the test.
