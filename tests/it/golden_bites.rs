@@ -1,17 +1,22 @@
 //! The golden comparison must catch physics changes: each mutation of the
 //! scene below makes the `quick` summary fail the golden comparison (a
-//! statistic outside k sigma, or the joint chi-squared test).
+//! statistic outside k sigma, or the joint rotation test).
 //!
 //! What the quick snapshots can resolve, measured with honest (Student-t)
-//! errors: Fig. 4 sees eta + 0.01 (joint chi2 468 against a limit of 119);
-//! the event-driven Figs. 1 and 3, at 4 replicas of 300 collisions per
-//! disc, do not (chi2 409 against 510: the bulk-gamma shift, about 0.005,
-//! is below one quick standard error), so their bites are eta - 0.03
-//! (chi2 547 and 532 against 510 and 478) and m_b 5 -> 3 (839 for Fig. 1).
-//! Finer changes are the paper-quality report's job, not the CI's.
+//! errors and the correlation-aware joint test (p-values of the rotation
+//! test; 1e-5 is the smallest of its 1e5 directions): Fig. 4 sees
+//! eta + 0.01 (p = 1e-5) and m_b 5 -> 4 (1e-5). The event-driven Figs. 1
+//! and 3, at 4 replicas of 300 collisions per disc, do not resolve eta +
+//! 0.01 (the bulk-gamma shift, about 0.005, is below one quick standard
+//! error), so their bites are eta - 0.03 (Fig. 1: p = 1e-5; Fig. 3:
+//! p = 1.1e-3, just above the level, and caught by statistics beyond
+//! 4 sigma), m_b 5 -> 3 (3e-5 and 1e-5) and, for Fig. 3, Maxwell walls
+//! (2.4e-4). Finer changes are the paper-quality report's job, not the
+//! CI's.
 
-use repro::check::golden::{self, K_SIGMA, Snapshot};
+use repro::check::golden::{self, K_SIGMA};
 use repro::scene::{self, Quality};
+use repro::target::RunContext;
 use repro::targets::find;
 
 /// Whether the golden comparison rejects the scene mutated `from` -> `to`.
@@ -22,9 +27,10 @@ fn rejected(id: &str, from: &str, to: &str) -> bool {
     let text = scene::read(&path).unwrap();
     assert!(text.contains(from), "scene has no `{from}`");
     let mutated = text.replacen(from, to, 1);
-    let out = t.run_quiet(&path, mutated, Quality::Quick).unwrap();
+    let ctx = RunContext::quiet(&path, mutated, Quality::Quick);
+    let (_, new) = golden::run(t, &ctx).unwrap();
     let g = golden::read(&golden::path(&root, id)).unwrap();
-    let rows = golden::compare_all(&g, &Snapshot::from(&out.summary), K_SIGMA);
+    let rows = golden::compare_all(&g, &new, K_SIGMA);
     eprintln!("{id} {from} -> {to}: {:?}", golden::family(&rows));
     !golden::passes(&rows)
 }
@@ -62,10 +68,8 @@ fn fig1_golden_catches_gaussian_and_maxwell_walls_swapped() {
     let root = scene::project_root();
     let t = find("fig1").unwrap();
     let path = scene::path(&root, "fig1");
-    let out = t
-        .run_quiet(&path, scene::read(&path).unwrap(), Quality::Quick)
-        .unwrap();
-    let mut swapped = Snapshot::from(&out.summary);
+    let ctx = RunContext::quiet(&path, scene::read(&path).unwrap(), Quality::Quick);
+    let (_, mut swapped) = golden::run(t, &ctx).unwrap();
     for s in &mut swapped.statistics {
         s.name = s
             .name
