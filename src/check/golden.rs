@@ -601,6 +601,7 @@ mod tests {
             replicas: Some(4),
             scene: None,
             overrides: Vec::new(),
+            geometry: Default::default(),
             statistics: stats,
         };
         Snapshot::jackknifed(&summary, &loo)

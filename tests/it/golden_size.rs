@@ -157,6 +157,7 @@ fn means_of(x: &[Vec<f64>]) -> Snapshot {
         replicas: Some(n as u64),
         scene: None,
         overrides: Vec::new(),
+        geometry: Default::default(),
         statistics,
     };
     Snapshot::jackknifed(&summary, &loo)
