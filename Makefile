@@ -4,7 +4,7 @@ REPRO  := target/release/repro
 JOBS   ?=
 JOBSFLAG := $(if $(JOBS),--jobs $(JOBS),)
 
-.PHONY: all figures quick test test-slurm bench stress stress-long report clean
+.PHONY: all figures calibrate quick test test-slurm bench stress stress-long report clean
 
 all: figures
 
@@ -17,6 +17,13 @@ FORCE:
 figures: $(REPRO)
 	$(REPRO) run --all --quality paper $(JOBSFLAG)
 	$(REPRO) report
+
+## Error bars against the seed-to-seed scatter: every target rerun at 7
+## further seeds at paper quality into calibration/ (resumable: a seed
+## already done by the same code is skipped). Run after `make figures`,
+## whose summaries are seed 0.
+calibrate: $(REPRO)
+	$(REPRO) calibrate --all $(JOBSFLAG)
 
 ## The same at quick quality into target/quick (nothing committed changes).
 quick: $(REPRO)

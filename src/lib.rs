@@ -10,13 +10,15 @@
 //! figure, and the table), [`output`] (summaries and figure data),
 //! [`render`] (plots), [`check`] (golden snapshots and the report),
 //! [`provenance`] (the code version on every output),
-//! [`pipeline`] (cache, sharded replicas, SLURM), [`tools`]
+//! [`pipeline`] (cache, sharded replicas, SLURM), [`calibration`] (error
+//! bars checked across seeds), [`tools`]
 //! (benchmarks) and [`stress`] (every model at the edges of its
 //! parameters).
 
 #![deny(unsafe_code)]
 #![warn(unreachable_pub)]
 
+pub mod calibration;
 pub mod check;
 pub mod models;
 pub mod output;

@@ -4,7 +4,7 @@
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{bench, diff, list, merge, report, run, scene, slurm, stress};
+use cli::{bench, calibrate, diff, list, merge, report, run, scene, slurm, stress};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -37,6 +37,9 @@ enum Command {
     /// Write SLURM batch scripts (a job array of shards and a dependent merge)
     /// and submit them with sbatch when it is on the PATH.
     Slurm(slurm::SlurmArgs),
+    /// Rerun targets at further seeds and check their standard errors
+    /// against the seed-to-seed scatter (calibration/<id>.calibration.{yaml,md}).
+    Calibrate(calibrate::CalibrateArgs),
     /// Recompute targets at quick quality and compare with golden/<id>.snap (Markdown table).
     Diff(diff::DiffArgs),
     /// Rewrite the generated parts of paper/REPRODUCTION.md, paper/ENGINEERING.md and README.md from figures/.
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
         Command::Scene(a) => scene::show(root, a),
         Command::Merge(a) => merge::merge(root, a),
         Command::Slurm(a) => slurm::submit(root, a),
+        Command::Calibrate(a) => calibrate::calibrate(root, a),
         Command::Diff(a) => diff::diff(root, a),
         Command::Report(a) => report::report(root, a),
         Command::Bench(b) => bench::bench(root, b),

@@ -25,3 +25,32 @@ pub(crate) fn source_version() -> String {
         env!("REPRO_SOURCE_HASH")
     )
 }
+
+/// Whether two recorded code versions (as [`code_version`] writes them)
+/// name the same code: the same crate version and the same hash of the
+/// build inputs. The commit may differ (a commit that touches no build
+/// input changes no number), and so may `-dirty`, which the hash already
+/// accounts for.
+pub fn same_code(a: &str, b: &str) -> bool {
+    let parts = |v: &str| {
+        let (crate_version, rest) = v.split_once('+')?;
+        let (_, hash) = rest.rsplit_once(".src-")?;
+        Some((crate_version.to_string(), hash.to_string()))
+    };
+    matches!((parts(a), parts(b)), (Some(x), Some(y)) if x == y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn same_code_reads_the_crate_version_and_the_source_hash() {
+        let here = "0.1.0+abc.src-00ff";
+        assert!(same_code(here, "0.1.0+def-dirty.src-00ff"));
+        assert!(!same_code(here, "0.1.0+abc.src-00fe"));
+        assert!(!same_code(here, "0.2.0+abc.src-00ff"));
+        assert!(!same_code(here, "garbage"));
+        assert!(same_code(&code_version(), &code_version()));
+    }
+}

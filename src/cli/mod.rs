@@ -3,6 +3,7 @@
 //! of it.
 
 pub(crate) mod bench;
+pub(crate) mod calibrate;
 pub(crate) mod diff;
 pub(crate) mod list;
 pub(crate) mod merge;

@@ -7,7 +7,9 @@
 //! different threads or machines merge by concatenation.
 
 pub mod estimate;
+pub mod scatter;
 pub mod tolerance;
 
 pub use estimate::{Estimate, MeanOfRatios, MeanOfReplicas, RatioOfReplicaMeans};
+pub use scatter::Scatter;
 pub use tolerance::{Comparison, compare, compare_replicas};

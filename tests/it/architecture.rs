@@ -191,6 +191,7 @@ const LAYERS: &[(&str, u8)] = &[
     ("render", 5),
     ("check", 5),
     ("pipeline", 5),
+    ("calibration", 5),
     ("tools", 5),
     ("stress", 5),
     ("cli", 6),

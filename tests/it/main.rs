@@ -5,6 +5,7 @@
 mod architecture;
 mod bad_input;
 mod cache;
+mod calibrate;
 mod cli;
 mod common;
 mod custom_runs;

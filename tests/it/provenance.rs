@@ -1,7 +1,9 @@
 //! Every committed figure comes from a committed tree: each summary under
 //! `figures/` records a code version without `-dirty`, whose source hash is
-//! the hash of the sources this test was built from. The flow (README,
-//! "Two commands"): commit the code, run `make figures`, commit the figures.
+//! the hash of the sources this test was built from, and so does every
+//! calibration under `calibration/`. The flow (README, "Two commands"):
+//! commit the code, run `make figures` (and `make calibrate`), commit the
+//! results.
 
 use repro::output::Summary;
 use repro::scene;
@@ -43,6 +45,65 @@ fn committed_summaries_come_from_these_committed_sources() {
         "{seen} summaries in {}",
         dir.display()
     );
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+/// The committed calibrations (`calibration/`, written by `make
+/// calibrate`) come from the committed sources like the figures: every
+/// rerun's summary and every table, and each table is what its summaries
+/// give now (so that it cannot go stale against `figures/`, its seed 0).
+#[test]
+fn committed_calibrations_come_from_these_committed_sources() {
+    let root = scene::project_root();
+    let dir = root.join("calibration");
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        return;
+    };
+    let here = repro::provenance::code_version();
+    let mut bad = Vec::new();
+    let mut paths: Vec<_> = entries.map(|e| e.unwrap().path()).collect();
+    for seed_dir in paths.clone().iter().filter(|p| p.is_dir()) {
+        paths.extend(
+            std::fs::read_dir(seed_dir)
+                .unwrap()
+                .map(|e| e.unwrap().path()),
+        );
+    }
+    for path in paths {
+        let name = path.to_string_lossy().into_owned();
+        let read = || std::fs::read_to_string(&path).unwrap();
+        let code = if name.ends_with(".summary.yaml") {
+            serde_yaml_ng::from_str::<Summary>(&read())
+                .unwrap()
+                .code_version
+        } else if let Some(id) = name
+            .strip_suffix(".calibration.yaml")
+            .and_then(|stem| stem.rsplit('/').next())
+        {
+            let table = repro::calibration::load(&dir, id).unwrap();
+            let summaries: Vec<(String, Summary)> = table
+                .files
+                .iter()
+                .map(|f| {
+                    let text = std::fs::read_to_string(root.join(f)).unwrap();
+                    (f.clone(), serde_yaml_ng::from_str(&text).unwrap())
+                })
+                .collect();
+            match repro::calibration::Calibration::of(&summaries) {
+                Ok(now) if now == table => {}
+                Ok(_) => bad.push(format!(
+                    "{name}: not what its summaries give (run `make calibrate`)"
+                )),
+                Err(e) => bad.push(format!("{name}: {e:#}")),
+            }
+            table.code_version
+        } else {
+            continue;
+        };
+        if let Some(why) = stale(&code, &here) {
+            bad.push(format!("{name}: {why} (run `make calibrate`)"));
+        }
+    }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
 
