@@ -9,6 +9,9 @@
 //! `k = 1..=K`, set through the scene override path of `--set seed=...`,
 //! so that each rerun is an ordinary run of the target on the committed
 //! scene with another seed (CONVENTIONS.md, "Seeds and determinism").
+//! Its summary names the committed scene (`paper/scenes/<id>.yaml`, relative
+//! to the root) and the override `seed=...`, which together are its
+//! effective scene, so no `<id>.scene.yaml` is written beside it.
 //!
 //! Layout below the output directory (`calibration/` by default):
 //! `seed_<k>/<id>.summary.yaml` for `k = 1..=K` (and `seed_0/` only when
