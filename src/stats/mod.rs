@@ -8,8 +8,10 @@
 
 pub mod estimate;
 pub mod jackknife;
+pub mod scatter;
 pub mod tolerance;
 
 pub use estimate::{Estimate, MeanOfRatios, MeanOfReplicas, RatioOfReplicaMeans};
 pub use jackknife::jackknife;
+pub use scatter::Scatter;
 pub use tolerance::{Comparison, compare, compare_replicas};
