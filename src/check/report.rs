@@ -292,6 +292,66 @@ pub fn verdicts(dir: &Path, calibration: Option<&Path>) -> Result<String> {
     ))
 }
 
+/// How the statistics the verdicts read scatter across the calibration
+/// seeds: for each, the ratio of the seed-to-seed scatter to its quoted
+/// error and the chi-squared p (`calibration/<id>.calibration.yaml`), with
+/// the root mean square of the ratios and the count of small p against
+/// the count chance gives.
+pub fn verdict_inputs(dir: &Path, calibration: &Path) -> Result<String> {
+    let loaded = load_summaries(dir)?;
+    let summaries: Vec<(&str, &Summary)> = loaded.iter().map(|(i, s)| (*i, s)).collect();
+    let results = super::verdict::Results::new(&summaries, "");
+    super::verdict::judge_all(&results);
+    let mut tables = std::collections::BTreeMap::new();
+    let mut rows = Vec::new();
+    let mut missing = 0;
+    for (id, name) in results.inputs() {
+        if !tables.contains_key(&id) {
+            let table = crate::calibration::load(calibration, &id).ok();
+            tables.insert(id.clone(), table);
+        }
+        let Some(row) = tables[&id].as_ref().and_then(|t| t.get(&name)) else {
+            missing += 1;
+            continue;
+        };
+        rows.push((id, row.clone()));
+    }
+    if rows.is_empty() {
+        return Ok(format!(
+            "No calibration of the verdicts' inputs under {} ({missing} inputs).\n",
+            calibration.display()
+        ));
+    }
+    let n = rows.len() as f64;
+    let rms = (rows
+        .iter()
+        .map(|(_, r)| r.scatter.ratio.powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    let small = rows.iter().filter(|(_, r)| r.scatter.p < 0.05).count();
+    let mut s = format!(
+        "{} statistics read by the verdicts with a quoted error, calibrated at {} seeds: \
+         root mean square ratio {rms:.2}; {small} with p < 0.05 where chance gives {:.1}{}.\n\n\
+         | target | statistic | ratio | p |\n|---|---|---|---|\n",
+        rows.len(),
+        rows[0].1.values.len(),
+        0.05 * n,
+        if missing > 0 {
+            format!(" ({missing} exact or not calibrated)")
+        } else {
+            String::new()
+        }
+    );
+    for (id, r) in &rows {
+        s.push_str(&format!(
+            "| {id} | `{}` | {:.2} | {:.3} |\n",
+            r.name, r.scatter.ratio, r.scatter.p
+        ));
+    }
+    Ok(s)
+}
+
 /// `text` with every generated block rewritten from the summaries and
 /// timings in `figures`, the scenes in `scenes` and, for the status, the
 /// project tree at `root`.
@@ -316,6 +376,10 @@ pub fn regenerate(text: &str, root: &Path, figures: &Path, scenes: &Path) -> Res
         verdicts(figures, Some(&root.join("calibration")))?,
     ));
     fragments.push(("references", super::references::table(&summaries)));
+    fragments.push((
+        "verdict_inputs",
+        verdict_inputs(figures, &root.join("calibration"))?,
+    ));
     fragments.push(("pair_selection", super::verdict::pair_selection(&summaries)));
     fragments.push(("status", status(root, &summaries, figures)?));
     let lookup = |id: &str| {

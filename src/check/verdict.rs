@@ -110,11 +110,23 @@ pub(crate) struct Claim {
 pub(crate) struct Results<'a> {
     summaries: &'a [(&'a str, &'a Summary)],
     source: &'a str,
+    /// Every `(target, statistic)` a rule has read, for the calibration of
+    /// the verdicts' inputs.
+    read: std::cell::RefCell<std::collections::BTreeSet<(String, String)>>,
 }
 
 impl<'a> Results<'a> {
     pub(crate) fn new(summaries: &'a [(&'a str, &'a Summary)], source: &'a str) -> Self {
-        Self { summaries, source }
+        Self {
+            summaries,
+            source,
+            read: Default::default(),
+        }
+    }
+
+    /// The statistics the rules have read so far, by target, in name order.
+    pub(crate) fn inputs(&self) -> Vec<(String, String)> {
+        self.read.borrow().iter().cloned().collect()
     }
 
     fn summary(&self, id: &str) -> Result<&'a Summary, String> {
@@ -126,10 +138,15 @@ impl<'a> Results<'a> {
     }
 
     fn get(&self, id: &str, name: &str) -> Result<Estimate, String> {
-        self.summary(id)?
+        let e = self
+            .summary(id)?
             .get(name)
             .map(Statistic::estimate)
-            .ok_or_else(|| format!("the {id} summary has no statistic `{name}`"))
+            .ok_or_else(|| format!("the {id} summary has no statistic `{name}`"))?;
+        self.read
+            .borrow_mut()
+            .insert((id.to_string(), name.to_string()));
+        Ok(e)
     }
 
     fn geometry(&self, id: &str, key: &str) -> Result<&'a Param, String> {
@@ -707,6 +724,9 @@ fn heatings_per_step(r: &Results) -> Result<Judged, String> {
         .iter()
         .filter(|st| st.name.starts_with("model2_heatings_diff."))
         .collect();
+    for st in &diffs {
+        r.get("fig4", &st.name)?;
+    }
     if diffs.is_empty() {
         return Err("the fig4 summary has no `model2_heatings_diff.*` statistic".into());
     }
