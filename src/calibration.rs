@@ -707,6 +707,7 @@ mod tests {
             replicas: Some(4),
             scene: None,
             overrides: Vec::new(),
+            geometry: Default::default(),
             statistics: vec![
                 Statistic::new(
                     "x",

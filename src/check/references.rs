@@ -1,7 +1,7 @@
 //! Every statistic that has an exact or an independently computed
 //! reference, against it, in one table: its z, its two-sided p (Student's t
 //! with the summary's replicas less one degrees of freedom), and Holm's
-//! step-down test over the whole family at [`FAMILY_LEVEL`].
+//! step-down test over the whole family at a stated family-wise level.
 //!
 //! Invariant: golden snapshots are not references (quick and paper runs
 //! share seed streams), so none is read here; a reference is a closed form,
@@ -9,7 +9,7 @@
 //! DSMC, a mean-field recursion). Each entry says which, and an approximate
 //! reference says what it neglects: a failure of an exact one is a bug.
 
-use crate::output::{Statistic, Summary};
+use crate::output::{Statistic, Summary, selects};
 use crate::stats::Estimate;
 use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
 
@@ -197,10 +197,6 @@ pub(crate) fn holm(p: &[f64], alpha: f64) -> Vec<bool> {
         }
     }
     rejected
-}
-
-fn selects(pattern: &str, name: &str) -> bool {
-    super::report::selects(pattern, name)
 }
 
 fn rows<'a>(summaries: &[(&str, &Summary)]) -> Vec<Row<'a>> {

@@ -13,30 +13,13 @@
 //! the sentences on model 2's pair selection (`pair_selection`) and the
 //! project's status for the README (`status`).
 
-use crate::output::{RunTime, Statistic, Summary, format_estimate};
+use crate::output::{RunTime, Statistic, Summary, format_estimate, selects};
 use anyhow::{Context, Result, anyhow, bail};
 use std::path::Path;
 
 const BEGIN: &str = "<!-- BEGIN generated:";
 const END: &str = "<!-- END generated:";
 const CLOSE: &str = " -->";
-
-/// Whether `name` starts with `pattern`, where each `*` of the pattern
-/// stands for any run of characters.
-pub(crate) fn selects(pattern: &str, name: &str) -> bool {
-    let mut parts = pattern.split('*');
-    let first = parts.next().unwrap_or("");
-    let Some(mut rest) = name.strip_prefix(first) else {
-        return false;
-    };
-    for part in parts {
-        match rest.find(part) {
-            Some(i) => rest = &rest[i + part.len()..],
-            None => return false,
-        }
-    }
-    true
-}
 
 fn table(stats: &[&Statistic]) -> String {
     let mut s = String::from("| statistic | paper | reproduced |\n|---|---|---|\n");
