@@ -2,8 +2,16 @@ target: fig1
 quality: paper
 seed: 2007103201
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+a1293d0dccc4.src-16a8adc5fa43871e
+code_version: 0.1.0+94f204288b2b.src-8250df1914017355
 replicas: 16
+geometry:
+  bins: 32.0
+  energy_ratios:
+  - 1.0
+  - 5.0
+  - 25.0
+  lx: 48.0
+  lz: 32.0
 statistics:
 - name: bulk_gamma.gaussian.ratio_1
   value: 0.90772115389679
@@ -47,6 +55,18 @@ statistics:
   value: 0.9330808546915241
   stderr: 0.0043009374008846
   headline: true
+- name: bulk_dome.gaussian.ratio_1
+  value: -0.012926986680025676
+  stderr: 0.0027031712905351414
+- name: wall_to_bulk_change.gaussian.ratio_1
+  value: -0.025359700794734152
+  stderr: 0.004152138515845768
+- name: bulk_dome_over_wall_change.gaussian.ratio_1
+  value: 0.5097452365333078
+  stderr: 0.14639948974968084
+- name: wall_nearer_heating_ratio_than_bulk.gaussian.ratio_1
+  value: 0.025359700794734152
+  stderr: 0.004152138515845768
 - name: wall_density_ratio.gaussian.ratio_1
   value: 1.3334318103894274
   stderr: 0.008549048866826232
@@ -96,6 +116,18 @@ statistics:
   value: 0.3377326363516184
   stderr: 0.0010246720532809794
   headline: true
+- name: bulk_dome.gaussian.ratio_5
+  value: 0.025215695270978555
+  stderr: 0.0019582693786812885
+- name: wall_to_bulk_change.gaussian.ratio_5
+  value: 0.48235653659276984
+  stderr: 0.0018975223191996066
+- name: bulk_dome_over_wall_change.gaussian.ratio_5
+  value: 0.05227605175436223
+  stderr: 0.004001840614750601
+- name: wall_nearer_heating_ratio_than_bulk.gaussian.ratio_5
+  value: 0.4823565365927699
+  stderr: 0.001897522319199611
 - name: wall_density_ratio.gaussian.ratio_5
   value: 2.1964647482195425
   stderr: 0.008418844318509597
@@ -145,6 +177,18 @@ statistics:
   value: 0.13579647762341657
   stderr: 0.0005084178084867758
   headline: true
+- name: bulk_dome.gaussian.ratio_25
+  value: 0.04509196822192274
+  stderr: 0.0017306648304538596
+- name: wall_to_bulk_change.gaussian.ratio_25
+  value: 0.6235271735193813
+  stderr: 0.001474920618240807
+- name: bulk_dome_over_wall_change.gaussian.ratio_25
+  value: 0.0723175671196648
+  stderr: 0.0026997485473057884
+- name: wall_nearer_heating_ratio_than_bulk.gaussian.ratio_25
+  value: 0.6235271735193813
+  stderr: 0.0014749206182407993
 - name: wall_density_ratio.gaussian.ratio_25
   value: 3.41592601971764
   stderr: 0.01843497427649973
@@ -776,6 +820,18 @@ statistics:
   value: 0.9903640860717995
   stderr: 0.003674382744019193
   headline: true
+- name: bulk_dome.maxwell.ratio_1
+  value: -0.01923967832477891
+  stderr: 0.0017933003619677035
+- name: wall_to_bulk_change.maxwell.ratio_1
+  value: -0.07015515689397989
+  stderr: 0.003991982334988879
+- name: bulk_dome_over_wall_change.maxwell.ratio_1
+  value: 0.2742446767506252
+  stderr: 0.021596225482449792
+- name: wall_nearer_heating_ratio_than_bulk.maxwell.ratio_1
+  value: 0.07015515689397989
+  stderr: 0.003991982334988879
 - name: wall_density_ratio.maxwell.ratio_1
   value: 1.3243270402698017
   stderr: 0.00618472760616122
@@ -829,6 +885,18 @@ statistics:
   value: 0.38666867125132665
   stderr: 0.0010779214835038686
   headline: true
+- name: bulk_dome.maxwell.ratio_5
+  value: 0.02658728745309158
+  stderr: 0.00209629137313175
+- name: wall_to_bulk_change.maxwell.ratio_5
+  value: 0.4333663101784545
+  stderr: 0.0018072899536828735
+- name: bulk_dome_over_wall_change.maxwell.ratio_5
+  value: 0.061350609931222586
+  stderr: 0.004792509465909504
+- name: wall_nearer_heating_ratio_than_bulk.maxwell.ratio_5
+  value: 0.43336631017845456
+  stderr: 0.0018072899536828524
 - name: wall_density_ratio.maxwell.ratio_5
   value: 2.176681941558208
   stderr: 0.00989674816079459
@@ -882,6 +950,18 @@ statistics:
   value: 0.16089043811281875
   stderr: 0.0003682062484369987
   headline: true
+- name: bulk_dome.maxwell.ratio_25
+  value: 0.05548616977397536
+  stderr: 0.0019323549423625058
+- name: wall_to_bulk_change.maxwell.ratio_25
+  value: 0.5954679219978046
+  stderr: 0.0016166961232683377
+- name: bulk_dome_over_wall_change.maxwell.ratio_25
+  value: 0.09318078728375216
+  stderr: 0.0031670475634018934
+- name: wall_nearer_heating_ratio_than_bulk.maxwell.ratio_25
+  value: 0.5954679219978046
+  stderr: 0.0016166961232683273
 - name: wall_density_ratio.maxwell.ratio_25
   value: 3.438943124244739
   stderr: 0.011469437428697547

@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 11.65086336
+seconds: 27.312497453
 threads: 2

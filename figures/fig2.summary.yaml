@@ -2,8 +2,16 @@ target: fig2
 quality: paper
 seed: 2007103202
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+a1293d0dccc4.src-16a8adc5fa43871e
+code_version: 0.1.0+94f204288b2b.src-8250df1914017355
 replicas: 16
+geometry:
+  bins: 64.0
+  energy_ratios:
+  - 1.0
+  - 5.0
+  - 25.0
+  lx: 48.0
+  lz: 64.0
 statistics:
 - name: bulk_gamma.gaussian.ratio_1
   value: 0.9179086709998823
@@ -47,6 +55,18 @@ statistics:
   value: 0.9339568802439849
   stderr: 0.008039879429611402
   headline: true
+- name: bulk_dome.gaussian.ratio_1
+  value: -0.050835442535012154
+  stderr: 0.002875138027120388
+- name: wall_to_bulk_change.gaussian.ratio_1
+  value: -0.016048209244102662
+  stderr: 0.008194474773395575
+- name: bulk_dome_over_wall_change.gaussian.ratio_1
+  value: 3.1676707202514187
+  stderr: 1.7141727350460458
+- name: wall_nearer_heating_ratio_than_bulk.gaussian.ratio_1
+  value: 0.016048209244102662
+  stderr: 0.008194474773395575
 - name: wall_density_ratio.gaussian.ratio_1
   value: 2.3113221597234253
   stderr: 0.015087760480099358
@@ -96,6 +116,18 @@ statistics:
   value: 0.32687578811803397
   stderr: 0.002143257253189613
   headline: true
+- name: bulk_dome.gaussian.ratio_5
+  value: -0.012892767902803803
+  stderr: 0.002354441891521008
+- name: wall_to_bulk_change.gaussian.ratio_5
+  value: 0.5455012538049883
+  stderr: 0.002992752061007419
+- name: bulk_dome_over_wall_change.gaussian.ratio_5
+  value: -0.02363471726760293
+  stderr: 0.004265571093479572
+- name: wall_nearer_heating_ratio_than_bulk.gaussian.ratio_5
+  value: 0.5455012538049882
+  stderr: 0.0029927520610072795
 - name: wall_density_ratio.gaussian.ratio_5
   value: 3.8745246579222035
   stderr: 0.028966562693728357
@@ -145,6 +177,18 @@ statistics:
   value: 0.12284311511205394
   stderr: 0.0005920120295486935
   headline: true
+- name: bulk_dome.gaussian.ratio_25
+  value: 0.012685157591646679
+  stderr: 0.0016566178285393944
+- name: wall_to_bulk_change.gaussian.ratio_25
+  value: 0.6971655663288218
+  stderr: 0.001500554972501752
+- name: bulk_dome_over_wall_change.gaussian.ratio_25
+  value: 0.018195330068358048
+  stderr: 0.002387797428581013
+- name: wall_nearer_heating_ratio_than_bulk.gaussian.ratio_25
+  value: 0.6971655663288217
+  stderr: 0.0015005549725017782
 - name: wall_density_ratio.gaussian.ratio_25
   value: 5.503781218443865
   stderr: 0.043945211935898655
@@ -1352,6 +1396,18 @@ statistics:
   value: 0.9677334441239377
   stderr: 0.004041791962273335
   headline: true
+- name: bulk_dome.maxwell.ratio_1
+  value: -0.05971947549031564
+  stderr: 0.002355618233145392
+- name: wall_to_bulk_change.maxwell.ratio_1
+  value: -0.03955893945210709
+  stderr: 0.003971406196215425
+- name: bulk_dome_over_wall_change.maxwell.ratio_1
+  value: 1.5096328748301344
+  stderr: 0.16154255021910421
+- name: wall_nearer_heating_ratio_than_bulk.maxwell.ratio_1
+  value: 0.03955893945210709
+  stderr: 0.003971406196215425
 - name: wall_density_ratio.maxwell.ratio_1
   value: 2.416129738303557
   stderr: 0.020728723521543178
@@ -1405,6 +1461,18 @@ statistics:
   value: 0.3849244924979949
   stderr: 0.0017806288335290902
   headline: true
+- name: bulk_dome.maxwell.ratio_5
+  value: -0.014662811110938478
+  stderr: 0.0025470540302417106
+- name: wall_to_bulk_change.maxwell.ratio_5
+  value: 0.48817236070333125
+  stderr: 0.002474920540786815
+- name: bulk_dome_over_wall_change.maxwell.ratio_5
+  value: -0.03003613537196806
+  stderr: 0.005217732033415793
+- name: wall_nearer_heating_ratio_than_bulk.maxwell.ratio_5
+  value: 0.4881723607033313
+  stderr: 0.0024749205407867876
 - name: wall_density_ratio.maxwell.ratio_5
   value: 3.7376341082732836
   stderr: 0.0339401007982619
@@ -1458,6 +1526,18 @@ statistics:
   value: 0.15646597616095284
   stderr: 0.0007198297820625235
   headline: true
+- name: bulk_dome.maxwell.ratio_25
+  value: 0.018590349323397315
+  stderr: 0.0023835780518425835
+- name: wall_to_bulk_change.maxwell.ratio_25
+  value: 0.6622065053375016
+  stderr: 0.0020813914843594897
+- name: bulk_dome_over_wall_change.maxwell.ratio_25
+  value: 0.02807334143285487
+  stderr: 0.003589457893432892
+- name: wall_nearer_heating_ratio_than_bulk.maxwell.ratio_25
+  value: 0.6622065053375015
+  stderr: 0.0020813914843594785
 - name: wall_density_ratio.maxwell.ratio_25
   value: 5.200326498870938
   stderr: 0.03450962762438013

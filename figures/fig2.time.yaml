@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 26.485698262
+seconds: 53.730489482
 threads: 2

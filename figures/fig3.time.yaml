@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 5.8340207809999995
+seconds: 11.810171535
 threads: 2

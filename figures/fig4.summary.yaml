@@ -2,45 +2,57 @@ target: fig4
 quality: paper
 seed: 20071023
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+a1293d0dccc4.src-16a8adc5fa43871e
+code_version: 0.1.0+94f204288b2b.src-8250df1914017355
 replicas: 16
+geometry:
+  energy_ratios:
+  - 1.0
+  - 5.0
+  - 25.0
+  n_total: 200.0
+  q_avg:
+  - 1.0
+  - 2.0
+  - 3.0
+  - 5.0
+  - 10.0
+  - 20.0
+  - 30.0
+  - 50.0
+  - 100.0
+  - 200.0
+  - 300.0
 statistics:
 - name: model3.gamma_inf.ratio_1
   value: 0.9258192993456205
   stderr: 0.0
   paper: 0.926
   headline: true
-- name: model3_eq1_literal.gamma_inf.ratio_1
-  value: 0.9332135417494873
+- name: model3_eq1.gamma_inf.ratio_1
+  value: 0.9258605472197705
   stderr: 0.0
+  paper: 0.926
   headline: true
-- name: model3_p_half.gamma_inf.ratio_1
-  value: 0.9258605472197706
-  stderr: 0.0
 - name: model3.gamma_inf.ratio_5
   value: 0.7980947787290491
   stderr: 0.0
   paper: 0.798
   headline: true
-- name: model3_eq1_literal.gamma_inf.ratio_5
-  value: 0.7120792896964694
+- name: model3_eq1.gamma_inf.ratio_5
+  value: 0.7975903614457831
   stderr: 0.0
+  paper: 0.798
   headline: true
-- name: model3_p_half.gamma_inf.ratio_5
-  value: 0.7975903614457837
-  stderr: 0.0
 - name: model3.gamma_inf.ratio_25
   value: 0.7548676718920458
   stderr: 0.0
   paper: 0.755
   headline: true
-- name: model3_eq1_literal.gamma_inf.ratio_25
-  value: 0.6420691217559849
+- name: model3_eq1.gamma_inf.ratio_25
+  value: 0.7541952821737833
   stderr: 0.0
+  paper: 0.755
   headline: true
-- name: model3_p_half.gamma_inf.ratio_25
-  value: 0.7541952821737837
-  stderr: 0.0
 - name: model2.n200.ratio_1.q_1
   value: 0.9792806177131709
   stderr: 0.0005520392566035352
@@ -111,18 +123,105 @@ statistics:
 - name: model2.n2000.ratio_1.q_300
   value: 0.9239760513429465
   stderr: 0.0006827893942818918
+- name: model3.gamma.ratio_1.q_1
+  value: 0.9718906410000178
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_1
+  value: 0.9786309971805885
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_1
+  value: 0.0073899767131531124
+  stderr: 0.0005520392566035352
+- name: model3.gamma.ratio_1.q_2
+  value: 0.959230213520063
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_2
+  value: 0.966824169325249
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_2
+  value: 0.008139392273929125
+  stderr: 0.0005578170508391027
+- name: model3.gamma.ratio_1.q_3
+  value: 0.9520280389188366
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_3
+  value: 0.9593346861682246
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_3
+  value: 0.008381646324796654
+  stderr: 0.0008061656806894672
+- name: model3.gamma.ratio_1.q_5
+  value: 0.9441326555138971
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_5
+  value: 0.9503717830586925
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_5
+  value: 0.005444387670867745
+  stderr: 0.000709849161634976
 - name: model3.gamma.ratio_1.q_10
   value: 0.9362654201652643
   stderr: 0.0
 - name: closure.gamma.ratio_1.q_10
   value: 0.9405432960842635
   stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_10
+  value: 0.004931962152183167
+  stderr: 0.0007093716973318471
+- name: model3.gamma.ratio_1.q_20
+  value: 0.9314379701613075
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_20
+  value: 0.9340087678950133
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_20
+  value: 0.0016352289743926107
+  stderr: 0.0010920253783345266
+- name: model3.gamma.ratio_1.q_30
+  value: 0.9296621017173998
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_30
+  value: 0.9314992669086363
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_30
+  value: 0.00004717147539168298
+  stderr: 0.001074808160730658
+- name: model3.gamma.ratio_1.q_50
+  value: 0.9281737684417461
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_50
+  value: 0.9293499339780102
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_50
+  value: -0.0038870126342062106
+  stderr: 0.0013573718068596898
 - name: model3.gamma.ratio_1.q_100
   value: 0.927015517666031
   stderr: 0.0
 - name: closure.gamma.ratio_1.q_100
   value: 0.9276472872195619
   stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_100
+  value: -0.010457574418570093
+  stderr: 0.0013867179617992808
+- name: model3.gamma.ratio_1.q_200
+  value: 0.9264222701797659
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_200
+  value: 0.9267648135014389
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_200
+  value: -0.019587514350214885
+  stderr: 0.0009643668389490506
+- name: model3.gamma.ratio_1.q_300
+  value: 0.9262223720144511
+  stderr: 0.0
+- name: closure.gamma.ratio_1.q_300
+  value: 0.9264658523420527
+  stderr: 0.0
+- name: model2_minus_model3.ratio_1.q_300
+  value: -0.03046061975924441
+  stderr: 0.0013757205526204275
 - name: model3_monte_carlo.gamma.ratio_1.q_1
   value: 0.9719095940564366
   stderr: 0.00006527054832882964
@@ -202,18 +301,105 @@ statistics:
 - name: model2.n2000.ratio_5.q_300
   value: 0.7802725177388224
   stderr: 0.0006859780106580552
+- name: model3.gamma.ratio_5.q_1
+  value: 0.37153867836300714
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_1
+  value: 0.3259264131335588
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_1
+  value: -0.04625145305138756
+  stderr: 0.0001413813612119819
+- name: model3.gamma.ratio_5.q_2
+  value: 0.46661103914749547
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_2
+  value: 0.4080184271713859
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_2
+  value: -0.05893240898549518
+  stderr: 0.0003197859688236278
+- name: model3.gamma.ratio_5.q_3
+  value: 0.5270274926787654
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_3
+  value: 0.46577084316610695
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_3
+  value: -0.06274387508431029
+  stderr: 0.0004083855705340443
+- name: model3.gamma.ratio_5.q_5
+  value: 0.5994410295804512
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_5
+  value: 0.5416538777258291
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_5
+  value: -0.05998519931502466
+  stderr: 0.000493966573035205
 - name: model3.gamma.ratio_5.q_10
   value: 0.6789875054351935
   stderr: 0.0
 - name: closure.gamma.ratio_5.q_10
   value: 0.6347518052590947
   stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_10
+  value: -0.04951980839818426
+  stderr: 0.000616506322481142
+- name: model3.gamma.ratio_5.q_20
+  value: 0.731955506629717
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_20
+  value: 0.7033282506966723
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_20
+  value: -0.03883244225041116
+  stderr: 0.0007945721631068091
+- name: model3.gamma.ratio_5.q_30
+  value: 0.7523144167286744
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_30
+  value: 0.7312614462511796
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_30
+  value: -0.03457398204008855
+  stderr: 0.0006362529450482069
+- name: model3.gamma.ratio_5.q_50
+  value: 0.7697589916132442
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_50
+  value: 0.7559440153319013
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_50
+  value: -0.03355170717306799
+  stderr: 0.0010854064786181253
 - name: model3.gamma.ratio_5.q_100
   value: 0.7835831277368418
   stderr: 0.0
 - name: closure.gamma.ratio_5.q_100
   value: 0.7760154040555995
   stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_100
+  value: -0.04242733113574948
+  stderr: 0.0010228229531750413
+- name: model3.gamma.ratio_5.q_200
+  value: 0.7907498477273898
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_200
+  value: 0.7866045713585396
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_200
+  value: -0.07098295789050746
+  stderr: 0.0007127422464701219
+- name: model3.gamma.ratio_5.q_300
+  value: 0.7931780312786656
+  stderr: 0.0
+- name: closure.gamma.ratio_5.q_300
+  value: 0.7902213453357181
+  stderr: 0.0
+- name: model2_minus_model3.ratio_5.q_300
+  value: -0.10340468275325065
+  stderr: 0.0008352429836065337
 - name: model3_monte_carlo.gamma.ratio_5.q_1
   value: 0.371500974347546
   stderr: 0.00020325431438297028
@@ -293,18 +479,105 @@ statistics:
 - name: model2.n2000.ratio_25.q_300
   value: 0.733414511408407
   stderr: 0.0006245897541245127
+- name: model3.gamma.ratio_25.q_1
+  value: 0.22944302861224067
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_1
+  value: 0.17794855719219443
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_1
+  value: -0.05192536618129209
+  stderr: 0.00014145634226184984
+- name: model3.gamma.ratio_25.q_2
+  value: 0.33951364446907545
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_2
+  value: 0.27123375227977775
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_2
+  value: -0.06949370949251649
+  stderr: 0.000261260089406367
+- name: model3.gamma.ratio_25.q_3
+  value: 0.41145481623985175
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_3
+  value: 0.33852428643579735
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_3
+  value: -0.07500793087218827
+  stderr: 0.0002885717701253794
+- name: model3.gamma.ratio_25.q_5
+  value: 0.49980931004417034
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_5
+  value: 0.4291114731906165
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_5
+  value: -0.07346446527465578
+  stderr: 0.00046205298710317113
 - name: model3.gamma.ratio_25.q_10
   value: 0.5996479986247183
   stderr: 0.0
 - name: closure.gamma.ratio_25.q_10
   value: 0.5437612196993097
   stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_10
+  value: -0.06157193599123567
+  stderr: 0.0006324286437636048
+- name: model3.gamma.ratio_25.q_20
+  value: 0.6678059518776752
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_20
+  value: 0.6307992377364001
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_20
+  value: -0.047441802099621566
+  stderr: 0.0009140213191492468
+- name: model3.gamma.ratio_25.q_30
+  value: 0.6943706026679037
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_30
+  value: 0.6669039609863154
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_30
+  value: -0.04262624584461183
+  stderr: 0.0009898540176567017
+- name: model3.gamma.ratio_25.q_50
+  value: 0.7172976560482027
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_50
+  value: 0.699128301708986
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_50
+  value: -0.04153382261651306
+  stderr: 0.0006993839704086334
 - name: model3.gamma.ratio_25.q_100
   value: 0.7355757176821446
   stderr: 0.0
 - name: closure.gamma.ratio_25.q_100
   value: 0.7255577650488529
   stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_100
+  value: -0.05334622638333142
+  stderr: 0.0008516533387356115
+- name: model3.gamma.ratio_25.q_200
+  value: 0.7450897577309938
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_200
+  value: 0.7395835764415627
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_200
+  value: -0.08516802878315921
+  stderr: 0.0007002425471061807
+- name: model3.gamma.ratio_25.q_300
+  value: 0.7483192059523197
+  stderr: 0.0
+- name: closure.gamma.ratio_25.q_300
+  value: 0.7443872576321006
+  stderr: 0.0
+- name: model2_minus_model3.ratio_25.q_300
+  value: -0.12087928998344466
+  stderr: 0.0008574295127149577
 - name: model3_monte_carlo.gamma.ratio_25.q_1
   value: 0.22904510913554835
   stderr: 0.0001643776139612613
@@ -314,33 +587,6 @@ statistics:
 - name: model3_monte_carlo.gamma.ratio_25.q_100
   value: 0.7357955183230128
   stderr: 0.0015848445404542937
-- name: closure.gamma.ratio_1.q_1
-  value: 0.9786309971805885
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_2
-  value: 0.966824169325249
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_3
-  value: 0.9593346861682246
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_5
-  value: 0.9503717830586925
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_20
-  value: 0.9340087678950133
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_30
-  value: 0.9314992669086363
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_50
-  value: 0.9293499339780102
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_200
-  value: 0.9267648135014389
-  stderr: 0.0
-- name: closure.gamma.ratio_1.q_300
-  value: 0.9264658523420527
-  stderr: 0.0
 - name: model2_before_heating.n200.ratio_1.q_1
   value: 0.9790617029021991
   stderr: 0.0005513259484117951
@@ -907,33 +1153,6 @@ statistics:
 - name: deviation.centre_of_mass_floor.n200.ratio_1.q_300
   value: -0.006268973857121218
   stderr: 5.331996272170051e-6
-- name: closure.gamma.ratio_5.q_1
-  value: 0.3259264131335588
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_2
-  value: 0.4080184271713859
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_3
-  value: 0.46577084316610695
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_5
-  value: 0.5416538777258291
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_20
-  value: 0.7033282506966723
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_30
-  value: 0.7312614462511796
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_50
-  value: 0.7559440153319013
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_200
-  value: 0.7866045713585396
-  stderr: 0.0
-- name: closure.gamma.ratio_5.q_300
-  value: 0.7902213453357181
-  stderr: 0.0
 - name: model2_before_heating.n200.ratio_5.q_1
   value: 0.3267344606057185
   stderr: 0.00014156067298443808
@@ -1500,33 +1719,6 @@ statistics:
 - name: deviation.centre_of_mass_floor.n200.ratio_5.q_300
   value: -0.005654867625327298
   stderr: 5.269734866493688e-6
-- name: closure.gamma.ratio_25.q_1
-  value: 0.17794855719219443
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_2
-  value: 0.27123375227977775
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_3
-  value: 0.33852428643579735
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_5
-  value: 0.4291114731906165
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_20
-  value: 0.6307992377364001
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_30
-  value: 0.6669039609863154
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_50
-  value: 0.699128301708986
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_200
-  value: 0.7395835764415627
-  stderr: 0.0
-- name: closure.gamma.ratio_25.q_300
-  value: 0.7443872576321006
-  stderr: 0.0
 - name: model2_before_heating.n200.ratio_25.q_1
   value: 0.1791417963074401
   stderr: 0.0001424293992138226
@@ -2093,3 +2285,57 @@ statistics:
 - name: deviation.centre_of_mass_floor.n200.ratio_25.q_300
   value: -0.0054529794078082006
   stderr: 5.377386428101808e-6
+- name: model2_heatings.h_1.ratio_1.q_100
+  value: 0.9181206446209128
+  stderr: 0.0005611699038711142
+- name: model2_heatings.h_2.ratio_1.q_100
+  value: 0.9176260687764362
+  stderr: 0.0009253974736341201
+- name: model2_heatings.h_10.ratio_1.q_100
+  value: 0.9300060876785199
+  stderr: 0.0012730069776411264
+- name: model2_heatings_diff.h_1_minus_h_2.ratio_1
+  value: 0.0004945758444766524
+  stderr: 0.0010822532722145623
+- name: model2_heatings_diff.h_1_minus_h_10.ratio_1
+  value: -0.011885443057607081
+  stderr: 0.0013912075424370408
+- name: model2_heatings_diff.h_2_minus_h_10.ratio_1
+  value: -0.012380018902083734
+  stderr: 0.0015738193191505202
+- name: model2_heatings.h_1.ratio_5.q_100
+  value: 0.7523346729030135
+  stderr: 0.0009518725434424833
+- name: model2_heatings.h_2.ratio_5.q_100
+  value: 0.7400768431172347
+  stderr: 0.0010109647476186385
+- name: model2_heatings.h_10.ratio_5.q_100
+  value: 0.6405020615196604
+  stderr: 0.0006843344184330892
+- name: model2_heatings_diff.h_1_minus_h_2.ratio_5
+  value: 0.012257829785778829
+  stderr: 0.0013885643880955899
+- name: model2_heatings_diff.h_1_minus_h_10.ratio_5
+  value: 0.1118326113833531
+  stderr: 0.0011723373811372802
+- name: model2_heatings_diff.h_2_minus_h_10.ratio_5
+  value: 0.09957478159757427
+  stderr: 0.001220804373017959
+- name: model2_heatings.h_1.ratio_25.q_100
+  value: 0.6973646007710769
+  stderr: 0.0007458853550038123
+- name: model2_heatings.h_2.ratio_25.q_100
+  value: 0.6824673454440657
+  stderr: 0.0007491790529346187
+- name: model2_heatings.h_10.ratio_25.q_100
+  value: 0.5566678602298919
+  stderr: 0.0006154278249338535
+- name: model2_heatings_diff.h_1_minus_h_2.ratio_25
+  value: 0.014897255327011139
+  stderr: 0.001057172746605386
+- name: model2_heatings_diff.h_1_minus_h_10.ratio_25
+  value: 0.14069674054118497
+  stderr: 0.0009670038110121267
+- name: model2_heatings_diff.h_2_minus_h_10.ratio_25
+  value: 0.12579948521417383
+  stderr: 0.0009695466265522386

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 9.803428646
+seconds: 28.219491161
 threads: 2

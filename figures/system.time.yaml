@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.221858656
+seconds: 3.230889263
 threads: 2

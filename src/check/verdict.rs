@@ -832,6 +832,14 @@ fn height(r: &Results) -> Result<Judged, String> {
     ))
 }
 
+/// The rule of [`distinct`].
+fn distinct_rule() -> String {
+    format!(
+        "holds if every pairwise difference exceeds {DISTINCT_SIGMA} combined standard errors, \
+         fails if one is within {COINCIDE_SIGMA}"
+    )
+}
+
 /// The claims, in the paper's order, then those beyond it.
 pub(crate) fn claims() -> Vec<Claim> {
     vec![
@@ -863,19 +871,13 @@ pub(crate) fn claims() -> Vec<Claim> {
         Claim {
             claim: "the bulk gamma depends on E_b/E_a (Fig. 1)",
             paper: "stated",
-            rule: format!(
-                "holds if every pairwise difference exceeds {DISTINCT_SIGMA} combined standard \
-                 errors, fails if one is within {COINCIDE_SIGMA}"
-            ),
+            rule: distinct_rule(),
             judge: |r| bulk_depends(r, "fig1"),
         },
         Claim {
             claim: "the same holds in the taller box (Fig. 2)",
             paper: "stated",
-            rule: format!(
-                "holds if every pairwise difference exceeds {DISTINCT_SIGMA} combined standard \
-                 errors, fails if one is within {COINCIDE_SIGMA}"
-            ),
+            rule: distinct_rule(),
             judge: |r| bulk_depends(r, "fig2"),
         },
         Claim {
@@ -913,10 +915,7 @@ pub(crate) fn claims() -> Vec<Claim> {
         Claim {
             claim: "the plateau of gamma(q) remains a function of E_b/E_a (Fig. 3)",
             paper: "stated",
-            rule: format!(
-                "holds if every pairwise difference exceeds {DISTINCT_SIGMA} combined standard \
-                 errors, fails if one is within {COINCIDE_SIGMA}"
-            ),
+            rule: distinct_rule(),
             judge: plateau_depends,
         },
         Claim {

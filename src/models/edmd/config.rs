@@ -59,3 +59,26 @@ impl Config {
 /// Default minimum cell width, in diameters (chosen by `repro bench edmd
 /// --cell-size`: wider cells mean fewer crossings but more pair tests).
 pub const DEFAULT_CELL_SIZE: f64 = 1.0;
+
+#[cfg(test)]
+impl Config {
+    /// The box of the observers' hand-built event tests: 8 x 8, gaussian
+    /// walls at unit energy, masses 1 and 4 (so that hand-set velocities
+    /// give dyadic energies), `n` discs of each species.
+    pub(crate) fn test_box(n: [usize; 2]) -> Self {
+        Config {
+            lx: 8.0,
+            lz: 8.0,
+            diameter: 1.0,
+            n,
+            mass: [1.0, 4.0],
+            eta: [[0.93; 2]; 2],
+            boundary: Boundary::Walls {
+                kind: WallKind::Gaussian,
+                energy: [1.0, 1.0],
+            },
+            tc: None,
+            cell_size: 1.0,
+        }
+    }
+}

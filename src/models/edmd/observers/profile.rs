@@ -311,22 +311,9 @@ mod tests {
 
     #[test]
     fn a_snapshot_bins_each_disc_and_takes_q_in_the_bulk_only_after_a_wall() {
+        use crate::models::edmd::Config;
         use crate::models::edmd::state::Disc;
-        use crate::models::edmd::{Boundary, Config, WallKind};
-        let cfg = Config {
-            lx: 8.0,
-            lz: 8.0,
-            diameter: 1.0,
-            n: [2, 4],
-            mass: [1.0, 4.0],
-            eta: [[0.93; 2]; 2],
-            boundary: Boundary::Walls {
-                kind: WallKind::Gaussian,
-                energy: [1.0, 1.0],
-            },
-            tc: None,
-            cell_size: 1.0,
-        };
+        let cfg = Config::test_box([2, 4]);
         let disc = |species: u8, z: f64, v: [f64; 2], q: u32, last_wall: i8| {
             let mut d = Disc::new([1.0, z], v, species);
             (d.q, d.last_wall) = (q, last_wall);

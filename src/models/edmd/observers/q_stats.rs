@@ -131,26 +131,13 @@ impl Observer for QStats {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
-    use crate::models::edmd::{Boundary, Config, WallKind};
 
     /// An 8 x 8 box, masses [1, 4], so that the hand-set velocities below
     /// give dyadic energies.
     fn config() -> Config {
-        Config {
-            lx: 8.0,
-            lz: 8.0,
-            diameter: 1.0,
-            n: [2, 2],
-            mass: [1.0, 4.0],
-            eta: [[0.93; 2]; 2],
-            boundary: Boundary::Walls {
-                kind: WallKind::Gaussian,
-                energy: [1.0, 1.0],
-            },
-            tc: None,
-            cell_size: 1.0,
-        }
+        Config::test_box([2, 2])
     }
 
     /// A disc at height `z` with velocity `v`, its count `q` and the wall it

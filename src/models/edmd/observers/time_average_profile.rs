@@ -65,25 +65,12 @@ impl Observer for TimeAverageProfile {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
-    use crate::models::edmd::{Boundary, Config, WallKind};
 
     #[test]
     fn the_integral_starts_when_the_profile_is_made_not_before() {
-        let cfg = Config {
-            lx: 8.0,
-            lz: 8.0,
-            diameter: 1.0,
-            n: [1, 1],
-            mass: [1.0, 4.0],
-            eta: [[0.93; 2]; 2],
-            boundary: Boundary::Walls {
-                kind: WallKind::Gaussian,
-                energy: [1.0, 1.0],
-            },
-            tc: None,
-            cell_size: 1.0,
-        };
+        let cfg = Config::test_box([1, 1]);
         // Disc 0 rises at 1/4 from z = 0.5 at t = 0 (E = 1/32); disc 1
         // rests at z = 6 = 3Lz/4.
         let discs = [

@@ -27,25 +27,12 @@ impl Observer for WallEmissions {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
-    use crate::models::edmd::{Boundary, Config, WallKind};
 
     #[test]
     fn every_hit_of_either_wall_counts_with_the_energy_the_disc_leaves_with() {
-        let cfg = Config {
-            lx: 8.0,
-            lz: 8.0,
-            diameter: 1.0,
-            n: [1, 1],
-            mass: [1.0, 4.0],
-            eta: [[0.93; 2]; 2],
-            boundary: Boundary::Walls {
-                kind: WallKind::Gaussian,
-                energy: [1.0, 1.0],
-            },
-            tc: None,
-            cell_size: 1.0,
-        };
+        let cfg = Config::test_box([1, 1]);
         let mut w = WallEmissions::default();
         // Each hit with the velocity the disc leaves with.
         for (species, z, v, wall, gain) in [
