@@ -21,9 +21,10 @@ figures: $(REPRO)
 ## Error bars against the seed-to-seed scatter: every target rerun at 7
 ## further seeds at paper quality into calibration/ (resumable: a seed
 ## already done by the same code is skipped). Run after `make figures`,
-## whose summaries are seed 0.
+## whose summaries are seed 0; then the report's seed column.
 calibrate: $(REPRO)
 	$(REPRO) calibrate --all $(JOBSFLAG)
+	$(REPRO) report
 
 ## The same at quick quality into target/quick (nothing committed changes).
 quick: $(REPRO)

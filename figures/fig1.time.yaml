@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 27.312497453
+seconds: 31.189304045
 threads: 2

@@ -2,7 +2,7 @@ target: fig2
 quality: paper
 seed: 2007103202
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+94f204288b2b.src-8250df1914017355
+code_version: 0.1.0+f4af45107265.src-e950daf99cd5ea3d
 replicas: 16
 geometry:
   bins: 64.0

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 53.730489482
+seconds: 33.471541435
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 11.810171535
+seconds: 7.094828511
 threads: 2

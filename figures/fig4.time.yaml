@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 28.219491161
+seconds: 15.3092016
 threads: 2

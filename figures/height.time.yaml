@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 56.977783173
+seconds: 76.672331172
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 61.95267029
+seconds: 88.429826068
 threads: 2

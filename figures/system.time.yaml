@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 3.230889263
+seconds: 1.772983466
 threads: 2

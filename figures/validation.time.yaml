@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 18.284290922
+seconds: 26.427886329
 threads: 2
