@@ -4,7 +4,7 @@ REPRO  := target/release/repro
 JOBS   ?=
 JOBSFLAG := $(if $(JOBS),--jobs $(JOBS),)
 
-.PHONY: all figures calibrate quick test test-slurm bench stress stress-long report clean
+.PHONY: all figures calibrate height-long quick test test-slurm bench stress stress-long report clean
 
 all: figures
 
@@ -24,6 +24,23 @@ figures: $(REPRO)
 ## whose summaries are seed 0; then the report's seed column.
 calibrate: $(REPRO)
 	$(REPRO) calibrate --all $(JOBSFLAG)
+	$(REPRO) report
+
+## The height study run to decide whether the boundary is forgotten
+## (about 30 min on 2 cores): the scene's 32 paper replicas in shards of
+## 4, each written to figures/height_long.parts/ as it finishes (a cut-off
+## session loses one shard; a shard already there is skipped), then merged
+## into figures/height_long.*, then the report.
+LONG_REPLICAS := 32
+LONG_SHARD := 4
+height-long: $(REPRO)
+	mkdir -p figures/height_long.parts
+	for a in $$(seq 0 $(LONG_SHARD) $$(($(LONG_REPLICAS) - 1))); do \
+	  b=$$((a + $(LONG_SHARD))); \
+	  test -f figures/height_long.parts/height_long.partial-$$a-$$b.json && continue; \
+	  $(REPRO) run height_long --replicas $$a..$$b --out figures/height_long.parts $(JOBSFLAG) || exit 1; \
+	done
+	$(REPRO) merge --out figures figures/height_long.parts
 	$(REPRO) report
 
 ## The same at quick quality into target/quick (nothing committed changes).

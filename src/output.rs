@@ -270,6 +270,8 @@ pub struct Panel {
     pub y_label: String,
     /// Logarithmic x axis.
     pub x_log: bool,
+    /// Logarithmic y axis (points at y <= 0 are not drawn).
+    pub y_log: bool,
     /// x range.
     pub x_range: (f64, f64),
     /// y range.

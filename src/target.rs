@@ -71,6 +71,9 @@ pub trait Figure: Sync + 'static {
     /// Work units (see [`Figure::work`]) a core does in a second, for the
     /// cost estimate of `repro list`.
     const WORK_PER_SECOND: f64;
+    /// Whether `--all` (`make figures`, `make calibrate`, the golden tests)
+    /// runs it; a study too long for a figure is run by name.
+    const IN_ALL: bool = true;
     /// The scene schema.
     type Scene: SceneFile;
     /// One independent run of a replica index.
@@ -242,6 +245,8 @@ pub struct Target {
     pub id: &'static str,
     /// One-line description.
     pub description: &'static str,
+    /// Whether `--all` runs it ([`Figure::IN_ALL`]).
+    pub in_all: bool,
     load: Loader,
 }
 
@@ -254,6 +259,7 @@ impl Target {
         Self {
             id: F::ID,
             description: F::DESCRIPTION,
+            in_all: F::IN_ALL,
             load: load::<F>,
         }
     }

@@ -1,8 +1,8 @@
-# The box-height study the paper leaves open: centre and bulk gamma, and the
-# heavy discs' share of the central half, in boxes 48 d wide and 16 to 128 d
-# tall at the area fraction of Figs. 1-2 (paper/CONVENTIONS.md, "The
-# box-height study"). Lz = 256 runs from this scene with one override:
-#   repro run height --set 'boxes.heights=[256]'
+# The box-height study the paper leaves open, at the cost of a figure:
+# centre gamma in boxes 48 d wide and 16 to 128 d tall at the area fraction
+# of Figs. 1-2, each heating case, with elastic controls (paper/CONVENTIONS.md,
+# "The box-height study"). The run that decides the question is
+# height_long (paper/scenes/height_long.yaml, `make height-long`).
 target: height
 seed: 2007103205
 physics:
@@ -20,6 +20,22 @@ boxes:
 wall: gaussian
 profile:
   bins_per_diameter: 1.0
+  # About one mean free time of the dilute gas; the snapshots only sample
+  # the transverse structure, whose means do not need them independent.
+  snapshot_interval: 1.0
+  x_bins_per_diameter: 0.5
+controls:
+  # Pure mixing by collisions: how fast elastic discs forget the walls.
+  - name: elastic
+    eta: 1.0
+    heights: [16, 32, 64]
+  # The exact check: elastic discs between flux-weighted walls at one
+  # heating energy are in equilibrium, gamma(z) = 1 in every bin.
+  - name: elastic_maxwell
+    eta: 1.0
+    wall: maxwell
+    energy_ratios: [1]
+    heights: [16, 64]
 quality:
   quick:
     replicas: 4

@@ -15,6 +15,8 @@ use crate::stats::Estimate;
 const DISTINCT_SIGMA: f64 = 5.0;
 /// Standard errors within which two values coincide.
 const COINCIDE_SIGMA: f64 = 3.0;
+/// A height-study point is stationary when its half-windows agree within this.
+const STATIONARY_SIGMA: f64 = 3.0;
 /// Largest |dome / wall-to-bulk change| that is "nearly constant".
 const FLAT_FRACTION: f64 = 0.1;
 /// The collision count by which gamma(q) should have reached its plateau
@@ -764,72 +766,177 @@ fn heatings_per_step(r: &Results) -> Result<Judged, String> {
     ))
 }
 
-fn height(r: &Results) -> Result<Judged, String> {
-    let heights = r.list("height", "heights")?;
-    let cs = cases(r, "height")?;
-    if heights.len() < 2 || cs.len() < 2 {
-        return Err("the height summary has fewer than two heights or cases".into());
+/// Acceptable fit: chi-square p-value above this.
+const FIT_P: f64 = 0.01;
+/// Observables whose half-windows must agree for a point to count.
+const HEIGHT_STATIONARITY: [&str; 6] = [
+    "centre_gamma",
+    "bulk_gamma",
+    "heavy_share_of_central_half",
+    "peak_area_fraction",
+    "transverse_mode_power_per_disc",
+    "recollision_fraction",
+];
+
+fn regime_word(code: f64) -> &'static str {
+    match code as i64 {
+        0 => "gas",
+        1 => "band",
+        _ => "cluster",
+    }
+}
+
+/// The central claim on target `id`'s height study: the spread of centre
+/// gamma between the last and the first heating case, fitted against the
+/// height with a free limit by the target (from its stationary points).
+fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
+    let heights = r.list(id, "heights")?;
+    let cs = cases(r, id)?;
+    if cs.len() < 2 {
+        return Err(format!("the {id} summary has fewer than two heating cases"));
     }
     let (lo_c, hi_c) = (cs[0], cs[cs.len() - 1]);
-    let spread = |lz: f64| {
-        r.get(
-            "height",
-            &format!("centre_gamma_spread.lz_{lz}.ratio_{hi_c}_minus_ratio_{lo_c}"),
+    let mut points = Vec::new();
+    let mut unsettled = Vec::new();
+    for &lz in &heights {
+        let spread = r.get(
+            id,
+            &format!("centre_gamma_spread.main.lz_{lz}.ratio_{hi_c}_minus_ratio_{lo_c}"),
+        )?;
+        let mut worst: Option<(String, f64)> = None;
+        for c in [lo_c, hi_c] {
+            for obs in HEIGHT_STATIONARITY {
+                let zv = r
+                    .get(id, &format!("stationarity_z.{obs}.main.lz_{lz}.ratio_{c}"))?
+                    .value;
+                if zv.abs() >= STATIONARY_SIGMA
+                    && worst.as_ref().is_none_or(|w| zv.abs() > w.1.abs())
+                {
+                    worst = Some((format!("{obs} at E_b/E_a = {c}"), zv));
+                }
+            }
+        }
+        let regimes: Vec<&str> = cs
+            .iter()
+            .map(|c| {
+                Ok(regime_word(
+                    r.get(id, &format!("regime.main.lz_{lz}.ratio_{c}"))?.value,
+                ))
+            })
+            .collect::<Result<_, String>>()?;
+        if let Some((what, zv)) = worst {
+            unsettled.push(format!("Lz = {lz} ({what}, z = {zv:.1})"));
+        }
+        points.push(format!(
+            "Lz = {lz}: {} ({})",
+            fmt(spread),
+            regimes.join("/")
+        ));
+    }
+    let fit = |name: &str| r.get(id, &format!("spread_fit.main.{name}"));
+    let limits: Vec<String> = cs
+        .iter()
+        .filter_map(|c| {
+            r.get(id, &format!("centre_gamma_fit.main.ratio_{c}.limit"))
+                .ok()
+                .map(|e| format!("{}: {}", case_label(*c), fmt(e)))
+        })
+        .collect();
+    let elastic = r
+        .get(id, "spread_fit.elastic.limit")
+        .map(|e| format!("; elastic control's limit {}", fmt(e)))
+        .unwrap_or_default();
+    let reproduced = format!(
+        "centre gamma, E_b/E_a = {hi_c} minus {lo_c} (regimes per case): {}; fitted limits of \
+         centre gamma {}{elastic}",
+        points.join(", "),
+        if limits.is_empty() {
+            "none".to_string()
+        } else {
+            limits.join(", ")
+        },
+    );
+    let (outcome, detail) = match (fit("limit"), fit("dof")) {
+        (Ok(s_inf), Ok(dof)) => {
+            let p = fit("p_value").ok().map(|e| e.value);
+            let zs = z(s_inf);
+            match p {
+                Some(p) if p > FIT_P && zs.abs() > COINCIDE_SIGMA => (
+                    Outcome::Holds,
+                    format!(
+                        "s_inf = {}, {zs:.1} sigma from 0; fit p = {p:.3}",
+                        fmt(s_inf)
+                    ),
+                ),
+                Some(p) if p > FIT_P => (
+                    Outcome::Fails,
+                    format!(
+                        "s_inf = {}, {zs:.1} sigma from 0; fit p = {p:.3}: any spread the bulk \
+                         keeps is below {:.4} ({COINCIDE_SIGMA} standard errors)",
+                        fmt(s_inf),
+                        COINCIDE_SIGMA * s_inf.stderr
+                    ),
+                ),
+                Some(p) => (
+                    Outcome::Undecided,
+                    format!(
+                        "the fit is not acceptable (p = {p:.2e} <= {FIT_P}): the spreads do not \
+                         follow s_inf + c Lz^-p; a height of {} would show whether the curve turns",
+                        2.0 * heights[heights.len() - 1]
+                    ),
+                ),
+                None => (
+                    Outcome::Undecided,
+                    format!(
+                        "{} stationary heights fit three parameters exactly (no test of the fit); \
+                         one more stationary height decides",
+                        dof.value as i64 + 3
+                    ),
+                ),
+            }
+        }
+        _ => (
+            Outcome::Undecided,
+            match fit("points") {
+                Ok(n) if n.value < 3.0 => format!(
+                    "{} stationary heights, fewer than the three parameters: no fit",
+                    n.value
+                ),
+                _ => "no fit: the best exponent lies at its bound (the spreads do not decay \
+                      as a power of the height)"
+                    .to_string(),
+            },
+        ),
+    };
+    let detail = if unsettled.is_empty() {
+        detail
+    } else {
+        format!(
+            "{detail}; left out as not stationary, to rerun longer: {}",
+            unsettled.join(", ")
         )
     };
-    let spreads: Vec<(f64, Estimate)> = heights
-        .iter()
-        .map(|&lz| Ok((lz, spread(lz)?)))
-        .collect::<Result<_, String>>()?;
-    let (lo, a) = spreads[0];
-    let (hi, b) = spreads[spreads.len() - 1];
-    let d = Estimate {
-        value: b.value.abs() - a.value.abs(),
-        stderr: a.stderr.hypot(b.stderr),
-    };
-    let shrinks = Outcome::above(
-        Estimate {
-            value: -z(d),
-            stderr: 1.0,
-        },
-        DISTINCT_SIGMA,
-        0.0,
-    );
-    let cooling = r.get("height", "cooling_gamma_garzo_dufty")?;
-    let tallest: Vec<String> = cs
-        .iter()
-        .map(|c| {
-            Ok(format!(
-                "{}: {}",
-                case_label(*c),
-                fmt(r.get("height", &format!("centre_gamma.lz_{hi}.ratio_{c}"))?)
-            ))
-        })
-        .collect::<Result<_, String>>()?;
     Ok(Judged::of(
-        format!(
-            "centre gamma, E_b/E_a = {hi_c} minus {lo_c}: {}; at Lz = {hi}: {}; the homogeneous \
-             cooling state of the mixture (Garzó-Dufty, a reference, not a predicted limit) {}",
-            spreads
-                .iter()
-                .map(|(lz, e)| format!("Lz = {lz}: {}", fmt(*e)))
-                .collect::<Vec<_>>()
-                .join(", "),
-            tallest.join(", "),
-            fmt(cooling)
-        ),
-        vec![(
-            format!("|spread| shrinks from Lz = {lo} to {hi}"),
-            if shrinks == Outcome::Holds {
-                Outcome::Holds
-            } else if z(d) > DISTINCT_SIGMA {
-                Outcome::Fails
-            } else {
-                Outcome::Undecided
-            },
-            format!("{:.1} sigma", z(d)),
-        )],
+        reproduced,
+        vec![("remembered as Lz grows".to_string(), outcome, detail)],
     ))
+}
+
+fn height(r: &Results) -> Result<Judged, String> {
+    boundary_remembered(r, "height")
+}
+
+fn height_long(r: &Results) -> Result<Judged, String> {
+    boundary_remembered(r, "height_long")
+}
+
+fn height_rule() -> String {
+    format!(
+        "fit spread(Lz) = s_inf + c Lz^-p to the stationary heights (every observable's \
+         half-windows within {STATIONARY_SIGMA} sigma); holds (remembered) if the fit is \
+         acceptable (chi-square p > {FIT_P}) and |s_inf| exceeds {COINCIDE_SIGMA} standard \
+         errors, does not hold (forgotten) if acceptable and within them, else undecided"
+    )
 }
 
 /// The rule of [`distinct`].
@@ -965,14 +1072,16 @@ pub(crate) fn claims() -> Vec<Claim> {
             judge: heatings_per_step,
         },
         Claim {
-            claim: "beyond the paper: the heating's effect on the centre gamma in taller boxes",
-            paper: "open: \"straightforward to simulate substantially taller systems\"",
-            rule: format!(
-                "shrinks if |spread| at the tallest box is below its value in the lowest by more \
-                 than {DISTINCT_SIGMA} combined standard errors, grows if above by more, else \
-                 undecided"
-            ),
+            claim: "the effect of the boundary is never forgotten, at the cost of a figure (height)",
+            paper: "stated (conclusion); the taller boxes are left open",
+            rule: height_rule(),
             judge: height,
+        },
+        Claim {
+            claim: "the effect of the boundary is never forgotten, decided (height_long)",
+            paper: "stated (conclusion); the taller boxes are left open",
+            rule: height_rule(),
+            judge: height_long,
         },
     ]
 }

@@ -71,12 +71,12 @@ pub(crate) fn set_threads(jobs: Option<usize>) -> Result<()> {
     Ok(())
 }
 
-/// The targets named by `ids`, or all of them when `ids` is empty and
-/// `all_if_empty`.
+/// The targets named by `ids`, or every target `--all` runs when `ids` is
+/// empty and `all_if_empty`.
 pub(crate) fn selected(ids: &[String], all_if_empty: bool) -> Result<Vec<&'static Target>> {
     if ids.is_empty() {
         if all_if_empty {
-            return Ok(TARGETS.iter().collect());
+            return Ok(TARGETS.iter().filter(|t| t.in_all).collect());
         }
         bail!("name at least one target or pass --all (see `repro list`)");
     }

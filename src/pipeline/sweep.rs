@@ -144,6 +144,7 @@ pub fn figure(id: &str, key: &str, points: &[(f64, Summary)], list: bool) -> Fig
                 x_label: key.to_string(),
                 y_label: head.to_string(),
                 x_log,
+                y_log: false,
                 x_range,
                 y_range: if y.0.is_finite() {
                     (y.0 - pad, y.1 + pad)

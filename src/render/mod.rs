@@ -6,7 +6,6 @@ use crate::output::{COLOURS, FigureData, Legend, Mark, Panel, write_atomic};
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{BoldPoints, Ranged, ValueFormatter};
-use plotters::coord::types::RangedCoordf64;
 use plotters::element::{Drawable, ErrorBar, PointCollection};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -231,24 +230,41 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
         (x0, x1) = (cx - 0.5 * scale * pw, cx + 0.5 * scale * pw);
         (y0, y1) = (cy - 0.5 * scale * ph, cy + 0.5 * scale * ph);
     }
-    if panel.x_log {
-        let chart = builder
-            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
-            .map_err(err)?;
-        draw_series(chart, panel)
-    } else {
-        let chart = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
-        draw_series(chart, panel)
+    // One branch per axis pair: plotters types a log axis apart.
+    match (panel.x_log, panel.y_log) {
+        (false, false) => draw_series(
+            builder.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?,
+            panel,
+        ),
+        (true, false) => draw_series(
+            builder
+                .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+                .map_err(err)?,
+            panel,
+        ),
+        (false, true) => draw_series(
+            builder
+                .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+                .map_err(err)?,
+            panel,
+        ),
+        (true, true) => draw_series(
+            builder
+                .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+                .map_err(err)?,
+            panel,
+        ),
     }
 }
 
-fn draw_series<'a, DB, X>(
-    mut chart: ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
+fn draw_series<'a, DB, X, Y>(
+    mut chart: ChartContext<'a, DB, Cartesian2d<X, Y>>,
     panel: &Panel,
 ) -> Result<()>
 where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let spec = chart.as_coord_spec();
     let dx = tick_decimals(&spec.x_spec().key_points(BoldPoints(N_LABELS)));
@@ -350,8 +366,8 @@ where
 }
 
 /// Draws `pts` as a line in one of the line styles.
-fn draw_line<'a, 'b, DB, X>(
-    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
+fn draw_line<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     pts: Vec<(f64, f64)>,
     mark: Mark,
     color: RGBColor,
@@ -359,6 +375,7 @@ fn draw_line<'a, 'b, DB, X>(
 where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let line = color.stroke_width(3);
     match mark {

@@ -104,6 +104,21 @@ const KEYS: &[(&str, &str, &str)] = &[
         "(0, inf), 8 to 1e5 bins a box",
     ),
     (
+        "profile.snapshot_interval",
+        "time between the snapshots of the transverse structure (height study)",
+        "(0, inf)",
+    ),
+    (
+        "profile.x_bins_per_diameter",
+        "bins of the aligned transverse density per diameter of width",
+        "[0.01, 10]",
+    ),
+    (
+        "controls",
+        "runs beside the height study, each with a name and some of eta, wall, lx, heights, energy_ratios replaced",
+        "a list; names of lower-case letters, digits and _, not main, each once",
+    ),
+    (
         "profile.sampling",
         "how profiles are sampled: exact time averages or snapshots",
         "time_average | snapshots",

@@ -29,6 +29,14 @@ impl Estimate {
         }
     }
 
+    /// The estimate of `factor` times the quantity.
+    pub fn scaled(self, factor: f64) -> Estimate {
+        Estimate {
+            value: self.value * factor,
+            stderr: self.stderr * factor.abs(),
+        }
+    }
+
     /// `self - other` for independent estimates (errors add in quadrature).
     pub fn minus(self, other: Estimate) -> Estimate {
         Estimate {

@@ -7,6 +7,7 @@
 //! different threads or machines merge by concatenation.
 
 pub mod estimate;
+pub mod fit;
 pub mod jackknife;
 pub mod scatter;
 pub mod tolerance;

@@ -29,7 +29,8 @@ pub static TARGETS: &[Target] = &[
     Target::of::<system::SystemPicture>(),
     Target::of::<sweep_gamma::SweepGamma>(),
     Target::of::<validation::Validation>(),
-    Target::of::<height::Height>(),
+    Target::of::<height::Height<false>>(),
+    Target::of::<height::Height<true>>(),
 ];
 
 /// An id that is not registered.

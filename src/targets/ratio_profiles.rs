@@ -635,6 +635,7 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                 x_label: "z / d".into(),
                 y_label: ylabel.into(),
                 x_log: false,
+                y_log: false,
                 x_range: (0.0, scene.system.lz),
                 y_range: (lo - pad, hi + 3.0 * pad),
                 series,

@@ -644,6 +644,7 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
         x_label: sweep.parameter.label().into(),
         y_label: y_label.into(),
         x_log,
+        y_log: false,
         x_range,
         y_range: y,
         series,

@@ -246,6 +246,7 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
             x_label: "x / d (periodic)".into(),
             y_label: "z / d".into(),
             x_log: false,
+            y_log: false,
             x_range: (0.0, bx.lx),
             y_range: (-0.5, bx.lz + 0.5),
             series,

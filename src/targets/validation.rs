@@ -1105,6 +1105,7 @@ fn equilibrium(
         x_label: "z / d".into(),
         y_label: "ratio".into(),
         x_log: false,
+        y_log: false,
         x_range: (0.0, lz),
         y_range: (0.94, 1.06),
         series: vec![
@@ -1271,6 +1272,7 @@ fn haff(scene: &Scene, runs: &[&HaffRun], stats: &mut Vec<Statistic>) -> Panel {
         x_label: "ζ0 t".into(),
         y_label: "T(t) / T0".into(),
         x_log: false,
+        y_log: false,
         x_range: (0.0, h.fit[1]),
         y_range: (0.0, 1.05),
         notes: vec![Note {
@@ -1410,6 +1412,7 @@ fn cooling(
         x_label: "collisions per disc".into(),
         y_label: "γ = T_a / T_b".into(),
         x_log: false,
+        y_log: false,
         x_range: (0.0, c.window[1] as f64),
         y_range: (low, 1.0 + 0.5 * (1.0 - low)),
         series: vec![
@@ -1488,6 +1491,7 @@ fn cooling(
         x_label: "η".into(),
         y_label: "γ = T_a / T_b".into(),
         x_log: false,
+        y_log: false,
         x_range: (eta0, 1.0),
         y_range: (bottom, 1.01),
         series: vec![

@@ -249,6 +249,7 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
             x_label: "log10 core seconds".into(),
             y_label: "log10 standard error".into(),
             x_log: false,
+            y_log: false,
             x_range: pad(t_lo, t_hi),
             y_range: pad(s_lo, s_hi),
             series,

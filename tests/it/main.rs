@@ -15,6 +15,7 @@ mod edmd_robustness;
 mod golden;
 mod golden_bites;
 mod golden_size;
+mod height;
 mod merge;
 mod model2;
 mod model3;

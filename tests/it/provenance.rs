@@ -41,7 +41,9 @@ fn committed_summaries_come_from_these_committed_sources() {
         }
     }
     assert!(
-        seen >= repro::targets::TARGETS.len(),
+        // Every target `--all` runs; a study run by name (height_long) may
+        // not have been run yet.
+        seen >= repro::targets::TARGETS.iter().filter(|t| t.in_all).count(),
         "{seen} summaries in {}",
         dir.display()
     );

@@ -114,7 +114,8 @@ fn height_study_segregates_and_its_spread_falls() {
     let s = crate::common::quick_summary("height");
     let mut shares = 0;
     for st in &s.statistics {
-        if st.name.starts_with("heavy_share_of_central_half.") && !st.name.contains(".lz_16.") {
+        if st.name.starts_with("heavy_share_of_central_half.main.") && !st.name.contains(".lz_16.")
+        {
             shares += 1;
             assert!(
                 st.value - 0.5 > 6.0 * st.stderr,
@@ -128,7 +129,7 @@ fn height_study_segregates_and_its_spread_falls() {
     assert_eq!(shares, 9, "3 heights x 3 heating cases");
     let spread = |lz: u32| {
         s.get(&format!(
-            "centre_gamma_spread.lz_{lz}.ratio_25_minus_ratio_1"
+            "centre_gamma_spread.main.lz_{lz}.ratio_25_minus_ratio_1"
         ))
         .unwrap()
         .estimate()

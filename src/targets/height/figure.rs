@@ -1,0 +1,459 @@
+//! The height study's panels: centre gamma against 1/Lz with the fitted
+//! limits, the spread against Lz on log axes with its fit, gamma(z) against
+//! z/Lz, and the band's diagnostics (peak area fraction, transverse mode
+//! power, aligned transverse density, heavy share, recollisions).
+
+use super::estimates::{
+    CLUSTER_MODE_POWER, CLUSTER_PEAK, Family, GAS_MODE_POWER, GAS_PEAK, Observables, StudyResult,
+};
+use super::{MAIN, Scene};
+use crate::models::edmd::observers::profile;
+use crate::output::{FigureData, Legend, Mark, Panel, Point, Series};
+use crate::stats::Estimate;
+
+const LINES: [Mark; 3] = [Mark::Dotted, Mark::Solid, Mark::Dashed];
+const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
+
+fn point(x: f64, e: Estimate) -> Point {
+    Point {
+        x,
+        y: e.value,
+        y_err: e.stderr,
+    }
+}
+
+fn series(
+    name: String,
+    label: Option<String>,
+    color: usize,
+    mark: Mark,
+    join: Option<Mark>,
+    points: Vec<Point>,
+) -> Series {
+    Series {
+        name,
+        label,
+        e_ratio: f64::NAN,
+        color,
+        mark,
+        join,
+        points,
+    }
+}
+
+fn line(name: &str, label: &str, color: usize, mark: Mark, points: Vec<(f64, f64)>) -> Series {
+    series(
+        name.into(),
+        Some(label.into()),
+        color,
+        mark,
+        None,
+        points
+            .into_iter()
+            .map(|(x, y)| Point { x, y, y_err: 0.0 })
+            .collect(),
+    )
+}
+
+/// A panel whose y range covers its series' points and error bars.
+fn panel(
+    id: &str,
+    title: String,
+    x: (&str, (f64, f64), bool),
+    y_label: &str,
+    y_log: bool,
+    series: Vec<Series>,
+) -> Panel {
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|p| p.y.is_finite() && (!y_log || p.y > 0.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            let low = if y_log && p.y - p.y_err <= 0.0 {
+                p.y
+            } else {
+                p.y - p.y_err
+            };
+            (a.min(low), b.max(p.y + p.y_err))
+        });
+    let y_range = if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if y_log {
+        (lo / 1.5, hi * 1.5)
+    } else {
+        let pad = 0.08 * (hi - lo).max(0.01);
+        (lo - pad, hi + pad)
+    };
+    Panel {
+        id: id.into(),
+        title,
+        x_label: x.0.into(),
+        y_label: y_label.into(),
+        x_log: x.2,
+        y_log,
+        x_range: x.1,
+        y_range,
+        series,
+        notes: Vec::new(),
+        legend: Legend::Right,
+        equal_aspect: false,
+    }
+}
+
+/// Per case of study `s`, the series of `pick` against `x(lz)`.
+fn by_case(
+    s: &StudyResult,
+    id: &str,
+    x: &dyn Fn(f64) -> f64,
+    pick: &dyn Fn(&Observables) -> Estimate,
+    symbols_only: bool,
+) -> Vec<Series> {
+    s.study
+        .ratios()
+        .iter()
+        .enumerate()
+        .map(|(c, &r)| {
+            let label = if s.study.name == MAIN {
+                format!("E_b/E_a = {r}")
+            } else {
+                format!("{}, E_b/E_a = {r}", s.study.name)
+            };
+            let mut out = series(
+                format!("{id}_{}_ratio_{r}", s.study.name),
+                Some(label),
+                c,
+                if symbols_only {
+                    Mark::Square
+                } else {
+                    SYMBOLS[c % 3]
+                },
+                (!symbols_only).then_some(LINES[c % 3]),
+                s.points
+                    .iter()
+                    .map(|row| point(x(row[c].lz), pick(&row[c].whole)))
+                    .collect(),
+            );
+            out.e_ratio = r;
+            out
+        })
+        .collect()
+}
+
+pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
+    let main = &family.studies[0];
+    let controls = &family.studies[1..];
+    let heights = &main.study.heights;
+    let (h_lo, h_hi) = (
+        family
+            .studies
+            .iter()
+            .flat_map(|s| s.study.heights.iter().copied())
+            .fold(f64::INFINITY, f64::min),
+        family
+            .studies
+            .iter()
+            .flat_map(|s| s.study.heights.iter().copied())
+            .fold(0.0, f64::max),
+    );
+    let lz_log = ("box height Lz / d", (h_lo / 1.3, h_hi * 1.3), true);
+    let lz_lin = ("box height Lz / d", (0.0, h_hi * 1.08), false);
+    let inv = ("d / Lz", (0.0, 1.08 / h_lo), false);
+    let ratios = main.study.ratios();
+    let last = ratios.len() - 1;
+
+    // (a) centre gamma against 1/Lz, the fitted limits at 1/Lz = 0.
+    let mut a = by_case(
+        main,
+        "centre_gamma",
+        &|lz| 1.0 / lz,
+        &|o| o.centre_gamma,
+        false,
+    );
+    for (c, f) in main.limit_fits.iter().enumerate() {
+        if let Some(f) = f {
+            let pts = (0..=40)
+                .map(|k| h_lo * 2f64.powf(k as f64 * (h_hi.log2() + 4.0 - h_lo.log2()) / 40.0))
+                .map(|lz| (1.0 / lz, f.at(lz)))
+                .chain(std::iter::once((0.0, f.s_inf.value)))
+                .collect();
+            a.push(line(
+                &format!("centre_gamma_fit_ratio_{}", ratios[c]),
+                &format!("fit, limit {:.4} ± {:.4}", f.s_inf.value, f.s_inf.stderr),
+                c,
+                Mark::Thin,
+                pts,
+            ));
+        }
+    }
+    for s in controls
+        .iter()
+        .filter(|s| s.study.physics.eta == 1.0 && s.study.wall == main.study.wall)
+    {
+        a.extend(by_case(
+            s,
+            "centre_gamma",
+            &|lz| 1.0 / lz,
+            &|o| o.centre_gamma,
+            true,
+        ));
+    }
+    a.push(line(
+        "cooling_gamma",
+        "homogeneous cooling (Garzó-Dufty), a reference",
+        5,
+        Mark::Thin,
+        vec![
+            (inv.1.0, family.cooling_gamma),
+            (inv.1.1, family.cooling_gamma),
+        ],
+    ));
+
+    // (b) |spread| against Lz on log axes, with the fit and the controls.
+    let spread_series = |s: &StudyResult, color: usize, mark: Mark| {
+        series(
+            format!("abs_spread_{}", s.study.name),
+            Some(format!(
+                "{} (stationary points filled in the CSV)",
+                s.study.name
+            )),
+            color,
+            mark,
+            (s.study.name == MAIN).then_some(Mark::Thin),
+            s.spread
+                .iter()
+                .map(|&(lz, e, _)| {
+                    point(
+                        lz,
+                        Estimate {
+                            value: e.value.abs(),
+                            stderr: e.stderr,
+                        },
+                    )
+                })
+                .collect(),
+        )
+    };
+    let mut b = vec![spread_series(main, 0, Mark::Circle)];
+    if let Some(f) = &main.spread_fit {
+        let pts = (0..=40)
+            .map(|k| lz_log.1.0 * (lz_log.1.1 / lz_log.1.0).powf(k as f64 / 40.0))
+            .map(|lz| (lz, f.at(lz).abs()))
+            .collect();
+        b.push(line(
+            "abs_spread_fit",
+            &format!(
+                "|s_inf + c Lz^-p|, s_inf = {:.4} ± {:.4}, p = {:.2}",
+                f.s_inf.value, f.s_inf.stderr, f.p.value
+            ),
+            0,
+            Mark::Dashed,
+            pts,
+        ));
+    }
+    for (k, s) in controls
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !s.spread.is_empty())
+    {
+        b.push(spread_series(s, k + 1, SYMBOLS[(k + 1) % 3]));
+    }
+
+    // (c), (d) gamma(z) against z/Lz, one line a height.
+    let profiles = |c: usize| -> Vec<Series> {
+        main.points
+            .iter()
+            .enumerate()
+            .map(|(k, row)| {
+                let p = &row[c];
+                let z = profile::centres(p.lz, p.whole.gamma_z.len());
+                series(
+                    format!("gamma_z_lz_{}_ratio_{}", p.lz, p.ratio),
+                    Some(format!("Lz = {}", p.lz)),
+                    k,
+                    Mark::Solid,
+                    None,
+                    z.iter()
+                        .zip(&p.whole.gamma_z)
+                        .map(|(&z, &g)| point(z / p.lz, g))
+                        .collect(),
+                )
+            })
+            .collect()
+    };
+    let zx = ("z / Lz", (0.0, 1.0), false);
+
+    // (e), (f) the band's diagnostics with the regime thresholds.
+    let mut e = by_case(
+        main,
+        "peak_area_fraction",
+        &|lz| lz,
+        &|o| o.peak_area_fraction,
+        false,
+    );
+    e.push(line(
+        "gas_below",
+        &format!("gas below {GAS_PEAK}"),
+        5,
+        Mark::Thin,
+        vec![(lz_log.1.0, GAS_PEAK), (lz_log.1.1, GAS_PEAK)],
+    ));
+    e.push(line(
+        "cluster_above",
+        &format!("cluster from {CLUSTER_PEAK}"),
+        4,
+        Mark::Thin,
+        vec![(lz_log.1.0, CLUSTER_PEAK), (lz_log.1.1, CLUSTER_PEAK)],
+    ));
+    let mut f = by_case(
+        main,
+        "mode_power",
+        &|lz| lz,
+        &|o| o.mode_power_per_disc,
+        false,
+    );
+    f.push(line(
+        "gas_below",
+        &format!("gas below {GAS_MODE_POWER}"),
+        5,
+        Mark::Thin,
+        vec![(lz_log.1.0, GAS_MODE_POWER), (lz_log.1.1, GAS_MODE_POWER)],
+    ));
+    f.push(line(
+        "cluster_above",
+        &format!("cluster from {CLUSTER_MODE_POWER}"),
+        4,
+        Mark::Thin,
+        vec![
+            (lz_log.1.0, CLUSTER_MODE_POWER),
+            (lz_log.1.1, CLUSTER_MODE_POWER),
+        ],
+    ));
+
+    // (g) the aligned transverse density of the central half, tallest box.
+    let tallest = &main.points[heights.len() - 1];
+    let g: Vec<Series> = tallest
+        .iter()
+        .enumerate()
+        .map(|(c, p)| {
+            let n = p.whole.aligned_density.len();
+            series(
+                format!("aligned_density_lz_{}_ratio_{}", p.lz, p.ratio),
+                Some(format!("E_b/E_a = {}", p.ratio)),
+                c,
+                LINES[c % 3],
+                None,
+                p.whole
+                    .aligned_density
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &d)| point((k as f64 + 0.5) / n as f64, d))
+                    .collect(),
+            )
+        })
+        .collect();
+
+    let mut h = by_case(main, "heavy_share", &|lz| lz, &|o| o.heavy_share, false);
+    let [na, nb] = scene.system(&main.study, heights[0]).counts();
+    let mix = nb as f64 / (na + nb) as f64;
+    h.push(line(
+        "no_segregation",
+        "without segregation",
+        5,
+        Mark::Thin,
+        vec![(lz_lin.1.0, mix), (lz_lin.1.1, mix)],
+    ));
+    let i = by_case(
+        main,
+        "recollision_fraction",
+        &|lz| lz,
+        &|o| o.recollision_fraction,
+        false,
+    );
+
+    FigureData {
+        target: id.into(),
+        panels: vec![
+            panel(
+                "a",
+                format!(
+                    "(a) centre gamma (|z - Lz/2| ≤ 2 d), area fraction {}",
+                    scene.boxes.area_fraction
+                ),
+                inv,
+                "γ = T_a / T_b",
+                false,
+                a,
+            ),
+            panel(
+                "b",
+                format!(
+                    "(b) |centre γ, E_b/E_a = {} minus {}|",
+                    ratios[last], ratios[0]
+                ),
+                lz_log,
+                "|difference of γ|",
+                true,
+                b,
+            ),
+            panel(
+                "c",
+                format!("(c) γ(z), E_b/E_a = {}", ratios[0]),
+                zx,
+                "γ = T_a / T_b",
+                false,
+                profiles(0),
+            ),
+            panel(
+                "d",
+                format!("(d) γ(z), E_b/E_a = {}", ratios[last]),
+                zx,
+                "γ = T_a / T_b",
+                false,
+                profiles(last),
+            ),
+            panel(
+                "e",
+                "(e) peak area fraction".into(),
+                lz_log,
+                "area fraction",
+                false,
+                e,
+            ),
+            panel(
+                "f",
+                "(f) first transverse mode power per disc, central half".into(),
+                lz_log,
+                "|Σ exp(2πi x/Lx)|² / N",
+                true,
+                f,
+            ),
+            panel(
+                "g",
+                format!(
+                    "(g) central-half density along x, aligned, Lz = {}",
+                    heights[heights.len() - 1]
+                ),
+                ("x / Lx (density maximum at 1/2)", (0.0, 1.0), false),
+                "n(x) / mean",
+                false,
+                g,
+            ),
+            panel(
+                "h",
+                "(h) heavy discs' share of the central half".into(),
+                lz_lin,
+                "N_b / N",
+                false,
+                h,
+            ),
+            panel(
+                "i",
+                "(i) recollisions: a pair meets again before either meets another".into(),
+                lz_log,
+                "fraction of collisions",
+                false,
+                i,
+            ),
+        ],
+    }
+}
