@@ -1,14 +1,16 @@
 //! `repro run`: targets to their outputs, or some replicas to partial
-//! results; a scene from any file, fields overridden, or a sweep over one.
+//! results; a scene from any file, fields overridden, a sweep over one, or
+//! replicas added until a standard error is reached.
 
 use super::{Jobs, OutDir, outputs, progress_bar, selected};
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use repro::output::{RunTime, Summary, write_atomic};
+use repro::output::{RunTime, Statistic, Summary, write_atomic};
+use repro::pipeline::until_se::{self, Step};
 use repro::pipeline::{cache, partial, sweep};
 use repro::scene::overrides::{self, Override, Sweep};
 use repro::scene::{self, Quality};
-use repro::target::{RunContext, Target};
+use repro::target::{RunContext, Target, TargetOutput};
 use repro::targets;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -54,6 +56,34 @@ pub(crate) struct RunArgs {
     /// point's outputs and <id>.sweep.{csv,png,svg}.
     #[arg(long, value_name = "KEY=V1,V2,...", conflicts_with_all = ["replicas", "shard", "all"])]
     sweep: Option<String>,
+    /// Add replicas, round after round, until the largest standard error of
+    /// the --statistic statistics is at most SE; writes the run of the scene
+    /// with quality.<q>.replicas set to the count reached (a custom run).
+    #[arg(
+        long,
+        value_name = "SE",
+        value_parser = parse_until_se,
+        conflicts_with_all = ["replicas", "shard", "sweep", "all"]
+    )]
+    until_se: Option<f64>,
+    /// With --until-se: the statistics whose errors count, a name prefix
+    /// with `*` wildcards, e.g. 'gamma.*' [default: the headline statistics].
+    #[arg(long, value_name = "PATTERN", requires = "until_se")]
+    statistic: Option<String>,
+    /// With --until-se: at most this many replicas [default: 16 times the
+    /// scene's replicas].
+    #[arg(long, value_name = "N", requires = "until_se")]
+    max_replicas: Option<u64>,
+}
+
+/// `--until-se`: a finite standard error > 0.
+fn parse_until_se(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
+        _ => Err(format!(
+            "`{text}` is not an allowed standard error: allowed are finite numbers in (0, inf)"
+        )),
+    }
 }
 
 /// One run to make: a target, its effective scene, and where it goes.
@@ -181,6 +211,171 @@ fn sweep_dir(root: &Path, a: &RunArgs, id: &str, base: &RunContext, sw: &Sweep) 
     }
 }
 
+/// Writes the effective scene beside the outputs of a custom run.
+fn write_scene(out: &Path, id: &str, ctx: &RunContext) -> Result<()> {
+    if ctx.custom {
+        write_atomic(
+            &out.join(format!("{id}.scene.yaml")),
+            ctx.scene_text.as_bytes(),
+        )?;
+    }
+    Ok(())
+}
+
+/// Writes a run's outputs with their cache key, and its run time.
+fn write_result(
+    out: &Path,
+    id: &str,
+    result: &TargetOutput,
+    stamp: &cache::Stamp,
+    quality: Quality,
+    seconds: f64,
+) -> Result<()> {
+    cache::write(out, result, stamp)?;
+    let time = RunTime {
+        target: id.into(),
+        quality,
+        seconds,
+        threads: rayon::current_num_threads(),
+    };
+    write_atomic(
+        &RunTime::path(out, id),
+        serde_yaml_ng::to_string(&time)?.as_bytes(),
+    )?;
+    Ok(())
+}
+
+/// `--until-se`: rounds of replicas until the largest standard error of the
+/// chosen statistics is at most `se` or `--max-replicas` stops them. Round
+/// `k` is a run of the scene with `quality.<q>.replicas` overridden to its
+/// count, so the last round's outputs are those of a whole run of that
+/// scene (a custom run, its override recorded). A replica's record depends
+/// on the scene and its index, never on the replica count, so a round
+/// simulates only the replicas the one before did not.
+fn until_se(
+    root: &Path,
+    a: &RunArgs,
+    se: f64,
+    sets: &[Override],
+    bases: &[(&'static Target, PathBuf, String)],
+) -> Result<ExitCode> {
+    let [(t, file, text)] = bases else {
+        bail!("--until-se runs one target: name exactly one");
+    };
+    let key = format!("quality.{}.replicas", a.quality);
+    let at = |count: u64| -> Result<RunContext> {
+        let mut list = sets.to_vec();
+        list.push(Override::parse(&format!("{key}={count}"))?);
+        context(root, t, file, text, &list, a.quality)
+    };
+    let first = t
+        .replicas(&context(root, t, file, text, sets, a.quality)?)?
+        .count;
+    let max = a.max_replicas.unwrap_or(first.saturating_mul(16));
+    if max < first {
+        bail!(
+            "--max-replicas {max}: {} at {} quality starts from its {first} replicas ({key}); \
+             allowed: whole numbers >= {first}",
+            t.id,
+            a.quality
+        );
+    }
+    // Counts run from `first` to `max`: both in the scene's range, so is
+    // every round's.
+    at(max).with_context(|| format!("--max-replicas {max}"))?;
+    let start = Instant::now();
+    let mut records = Vec::new();
+    let mut count = first;
+    let (ctx, result, largest, step) = loop {
+        let ctx = at(count)?;
+        let scene = t.load(&ctx.scene_text, &ctx.scene_file)?;
+        let fresh = scene.simulate(a.quality, records.len() as u64..count, &ctx.progress);
+        ctx.progress.finish_and_clear();
+        records.extend(fresh?);
+        let result = t.aggregate(&ctx, &records)?;
+        let statistics = &result.summary.statistics;
+        let Some(largest) = until_se::largest(statistics, a.statistic.as_deref()) else {
+            bail!("{}", no_statistic(t.id, a.statistic.as_deref(), statistics));
+        };
+        match until_se::next(count, largest.stderr, se, max) {
+            Step::Grow(n) => {
+                eprintln!(
+                    "{}: {count} replicas, largest SE {} ({}) > {se}: running {n} replicas",
+                    t.id,
+                    until_se::shown(largest.stderr, se),
+                    largest.name
+                );
+                count = n;
+            }
+            step => break (ctx, result, largest, step),
+        }
+    };
+    let out = out_dir(root, a, t.id, &ctx, "");
+    if ctx.custom {
+        eprintln!(
+            "{}: the scene with {key}={count} differs from the committed one; writing to {}",
+            t.id,
+            out.display()
+        );
+    }
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let seed = t.replicas(&ctx)?.seed;
+    let stamp = cache::Stamp::new(t.id, a.quality, seed, &ctx.scene_text);
+    write_scene(&out, t.id, &ctx)?;
+    let seconds = start.elapsed().as_secs_f64();
+    write_result(&out, t.id, &result, &stamp, a.quality, seconds)?;
+    let shown = until_se::shown(largest.stderr, se);
+    let threads = rayon::current_num_threads();
+    match step {
+        Step::Capped { needed } => eprintln!(
+            "{}: stopped at --max-replicas {max}: largest SE {shown} ({}) > {se} \
+             (would need about {needed} replicas); the SE was not reached. \
+             {count} replicas in {seconds:.1} s on {threads} threads -> {}",
+            t.id,
+            largest.name,
+            outputs(&out, t.id)
+        ),
+        _ => eprintln!(
+            "{}: reached SE {shown} ({}) <= {se} with {count} replicas in {seconds:.1} s \
+             on {threads} threads -> {}",
+            t.id,
+            largest.name,
+            outputs(&out, t.id)
+        ),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Why `--until-se` has no statistic to follow in `statistics` of `id`.
+fn no_statistic(id: &str, pattern: Option<&str>, statistics: &[Statistic]) -> String {
+    let with_error: Vec<&str> = statistics
+        .iter()
+        .filter(|s| s.stderr.is_finite() && s.stderr > 0.0)
+        .map(|s| s.name.as_str())
+        .collect();
+    let shown = with_error.len().min(5);
+    let examples = format!(
+        "{}{} ({} in all)",
+        with_error[..shown].join(", "),
+        if with_error.len() > shown {
+            ", ..."
+        } else {
+            ""
+        },
+        with_error.len()
+    );
+    match pattern {
+        Some(p) => format!(
+            "--statistic `{p}`: matches no statistic of {id} with a standard error \
+             (a name prefix, `*` for any characters; those with one: {examples})"
+        ),
+        None => format!(
+            "--until-se: {id} has no headline statistic with a standard error; \
+             choose some with --statistic PATTERN (those with one: {examples})"
+        ),
+    }
+}
+
 pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     a.jobs.apply()?;
     let sets = a
@@ -190,6 +385,9 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
         .collect::<Result<Vec<_>, _>>()?;
     let sweep = a.sweep.as_deref().map(Sweep::parse).transpose()?;
     let bases = scenes(root, a)?;
+    if let Some(se) = a.until_se {
+        return until_se(root, a, se, &sets, &bases);
+    }
     if sweep.is_some() && bases.len() != 1 {
         bail!("--sweep runs one target: name exactly one");
     }
@@ -277,12 +475,7 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
             continue;
         }
         let stamp = cache::Stamp::new(t.id, a.quality, set.seed, &ctx.scene_text);
-        if ctx.custom {
-            write_atomic(
-                &out.join(format!("{}.scene.yaml", t.id)),
-                ctx.scene_text.as_bytes(),
-            )?;
-        }
+        write_scene(&out, t.id, &ctx)?;
         // The summary a sweep gathers: the one just computed, or the one a
         // skipped run left on disk.
         let summary = if !a.force && cache::up_to_date(&out, &stamp) {
@@ -302,22 +495,12 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
             let result = t.run(&ctx);
             ctx.progress.finish_and_clear();
             let result = result?;
-            cache::write(&out, &result, &stamp)?;
-            let time = RunTime {
-                target: t.id.into(),
-                quality: a.quality,
-                seconds: start.elapsed().as_secs_f64(),
-                threads,
-            };
-            write_atomic(
-                &RunTime::path(&out, t.id),
-                serde_yaml_ng::to_string(&time)?.as_bytes(),
-            )?;
+            let seconds = start.elapsed().as_secs_f64();
+            write_result(&out, t.id, &result, &stamp, a.quality, seconds)?;
             eprintln!(
-                "{}: {} quality in {:.1} s on {threads} threads -> {}",
+                "{}: {} quality in {seconds:.1} s on {threads} threads -> {}",
                 t.id,
                 a.quality,
-                time.seconds,
                 outputs(&out, t.id)
             );
             Some(result.summary)

@@ -23,4 +23,5 @@ mod references;
 mod sampling;
 mod stress;
 mod sweep_gamma;
+mod until_se;
 mod walls_and_bulk;
