@@ -57,4 +57,4 @@ quality:
   paper:
     replicas: 32
     warmup_collisions_per_disc_per_lz2: 0.1
-    sample_collisions_per_disc: 24000
+    sample_collisions_per_disc: 12000

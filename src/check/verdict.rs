@@ -1346,4 +1346,90 @@ mod tests {
         assert!(j.verdict.contains("from q = 5"), "{}", j.verdict);
         assert!(j.verdict.contains("from q = 20"), "{}", j.verdict);
     }
+
+    /// A height summary of three stationary heights and the target's fit.
+    fn height_summary(fit: &[(&str, Estimate)], drift_at_64: f64) -> Summary {
+        let mut stats: Vec<(String, Estimate)> = Vec::new();
+        for lz in [16.0, 32.0, 64.0, 128.0] {
+            stats.push((
+                format!("centre_gamma_spread.main.lz_{lz}.ratio_25_minus_ratio_1"),
+                e(-4.0 / lz, 0.003),
+            ));
+            for c in [1.0, 25.0] {
+                stats.push((format!("regime.main.lz_{lz}.ratio_{c}"), e(0.0, 0.0)));
+                for obs in HEIGHT_STATIONARITY {
+                    let zv = if lz == 64.0 && obs == "peak_area_fraction" {
+                        drift_at_64
+                    } else {
+                        0.5
+                    };
+                    stats.push((
+                        format!("stationarity_z.{obs}.main.lz_{lz}.ratio_{c}"),
+                        e(zv, 1.0),
+                    ));
+                }
+            }
+        }
+        for (n, v) in fit {
+            stats.push((format!("spread_fit.main.{n}"), *v));
+        }
+        let refs: Vec<(&str, Estimate)> = stats.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        summary(
+            "height",
+            geometry([
+                ("heights", vec![16.0, 32.0, 64.0, 128.0].into()),
+                ("energy_ratios", vec![1.0, 25.0].into()),
+            ]),
+            &refs,
+        )
+    }
+
+    fn height_outcome(s: &Summary) -> (Outcome, String) {
+        let j = height(&Results::new(&[("height", s)], "test")).unwrap();
+        (j.parts[0].1, j.verdict.clone())
+    }
+
+    #[test]
+    fn the_boundary_rule_reads_the_fitted_limit_and_the_fit_quality() {
+        let fit = |limit: Estimate, p: f64| {
+            vec![
+                ("points", e(4.0, 0.0)),
+                ("limit", limit),
+                ("dof", e(1.0, 0.0)),
+                ("p_value", e(p, 0.0)),
+            ]
+        };
+        // A limit 5 sigma from 0 with a good fit: remembered.
+        assert_eq!(
+            height_outcome(&height_summary(&fit(e(0.05, 0.01), 0.5), 0.5)).0,
+            Outcome::Holds
+        );
+        // Within 3 sigma of 0: forgotten.
+        assert_eq!(
+            height_outcome(&height_summary(&fit(e(0.02, 0.01), 0.5), 0.5)).0,
+            Outcome::Fails
+        );
+        // A bad fit decides nothing, whatever the limit.
+        assert_eq!(
+            height_outcome(&height_summary(&fit(e(0.05, 0.01), 0.001), 0.5)).0,
+            Outcome::Undecided
+        );
+        // An exact fit (no p-value) decides nothing either.
+        let exact = vec![
+            ("points", e(3.0, 0.0)),
+            ("limit", e(0.05, 0.01)),
+            ("dof", e(0.0, 0.0)),
+        ];
+        assert_eq!(
+            height_outcome(&height_summary(&exact, 0.5)).0,
+            Outcome::Undecided
+        );
+        // No fit: the count of stationary heights says why.
+        let (o, v) = height_outcome(&height_summary(&[("points", e(2.0, 0.0))], 0.5));
+        assert_eq!(o, Outcome::Undecided);
+        assert!(v.contains("2 stationary heights"), "{v}");
+        // A drifting band at Lz = 64 is named, to be rerun longer.
+        let (_, v) = height_outcome(&height_summary(&fit(e(0.02, 0.01), 0.5), 3.2));
+        assert!(v.contains("Lz = 64 (peak_area_fraction"), "{v}");
+    }
 }

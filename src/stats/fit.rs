@@ -10,7 +10,7 @@
 //! Invariant: a returned fit has its exponent strictly inside `(P_MIN,
 //! P_MAX)`, finite errors and a covariance from a nonsingular normal
 //! matrix. A fit whose best exponent lies on either limit is refused
-//! ([`FitError::ExponentAtLimit`]): there the data do not determine a power
+//! (`FitError::ExponentAtLimit`): there the data do not determine a power
 //! law, and the curvature at a constraint would not be its error.
 //!
 //! The method: for fixed `p` the model is linear in `(s_inf, c)`, solved

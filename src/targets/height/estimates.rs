@@ -99,6 +99,8 @@ pub(crate) struct Point {
     pub(crate) whole: Observables,
     /// Second half against first, per checked observable.
     pub(crate) stationarity: Vec<(&'static str, Estimate)>,
+    /// Pair collisions of the sampling windows, summed over replicas.
+    pub(crate) sampled_collisions: u64,
 }
 
 impl Point {
@@ -239,6 +241,7 @@ pub(crate) fn family(scene: &Scene, records: &[Vec<HeightRun>]) -> Result<Family
                     ratio,
                     whole,
                     stationarity,
+                    sampled_collisions: window.iter().map(|h| h.collisions).sum(),
                 });
             }
             points.push(row);
@@ -383,6 +386,10 @@ pub(crate) fn statistics(scene: &Scene, family: &Family) -> Result<Vec<Statistic
                 stats.push(Statistic::new(
                     format!("recollision_fraction.{tag}"),
                     w.recollision_fraction,
+                ));
+                stats.push(Statistic::new(
+                    format!("sampled_collisions.{tag}"),
+                    Estimate::exact(p.sampled_collisions as f64),
                 ));
                 stats.push(Statistic::new(
                     format!("regime.{tag}"),
