@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 31.189304045
+seconds: 14.704784672
 threads: 2

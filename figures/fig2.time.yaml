@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 33.471541435
+seconds: 32.435792004
 threads: 2

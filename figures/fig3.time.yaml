@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 7.094828511
+seconds: 7.473272738
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 15.3092016
+seconds: 17.214946707
 threads: 2

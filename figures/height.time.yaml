@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 76.672331172
+seconds: 137.447450835
 threads: 2

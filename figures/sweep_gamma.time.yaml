@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 88.429826068
+seconds: 80.297586585
 threads: 2

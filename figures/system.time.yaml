@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.772983466
+seconds: 1.5530642540000001
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 26.427886329
+seconds: 24.741211536
 threads: 2
