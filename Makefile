@@ -22,8 +22,14 @@ figures: $(REPRO)
 ## further seeds at paper quality into calibration/ (resumable: a seed
 ## already done by the same code is skipped). Run after `make figures`,
 ## whose summaries are seed 0; then the report's seed column.
+## The height study is left out: its fits and its stationary points depend
+## on the seed, so its seeds' statistic sets differ and `repro calibrate
+## height` stops on that after writing the reruns (an open defect, in the
+## report). Its committed reruns, calibration/seed_*/height.summary.yaml,
+## feed the report's seed column.
+CALIBRATED := fig1 fig2 fig3 fig4 system sweep_gamma validation
 calibrate: $(REPRO)
-	$(REPRO) calibrate --all $(JOBSFLAG)
+	$(REPRO) calibrate $(CALIBRATED) $(JOBSFLAG)
 	$(REPRO) report
 
 ## The height study run to decide whether the boundary is forgotten

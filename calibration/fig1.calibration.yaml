@@ -1,6 +1,6 @@
 target: fig1
 quality: paper
-code_version: 0.1.0+f4af45107265.src-e950daf99cd5ea3d
+code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
 replicas: 16
 seeds:
 - 2007103201
