@@ -18,7 +18,8 @@ fn summary_with_threads(id: &str, threads: usize) -> String {
 
 #[test]
 fn summaries_are_bit_identical_for_one_and_two_threads() {
-    for t in TARGETS {
+    // height_long runs the code of height (here) in longer boxes.
+    for t in TARGETS.iter().filter(|t| t.in_all) {
         assert_eq!(
             summary_with_threads(t.id, 1),
             summary_with_threads(t.id, 2),

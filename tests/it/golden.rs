@@ -22,13 +22,24 @@ fn update_requested() -> bool {
 fn every_target_matches_its_golden_snapshot() {
     let root = scene::project_root();
     let mut failures = Vec::new();
-    for t in TARGETS {
+    // A study run by name only (height_long) shares its code with a target
+    // that is here; its quick profile is too short to be a snapshot.
+    for t in TARGETS.iter().filter(|t| t.in_all) {
         let new = quick_snapshot(t.id);
         let verdict = golden::read(&golden::path(&root, t.id))
             .map(|g| golden::compare_all(&g, &new, K_SIGMA));
         let pass = match &verdict {
             Ok(rows) => {
-                let pass = golden::passes(rows);
+                // A statistic without jackknife deviations (a fit over the
+                // stationary heights that some leave-one-out replica set
+                // cannot make) is judged by its own z alone: the joint
+                // test takes the rows it can pair.
+                let paired: Vec<_> = rows
+                    .iter()
+                    .filter(|r| r.spread.is_some())
+                    .cloned()
+                    .collect();
+                let pass = rows.iter().all(|r| r.cmp.pass) && golden::family(&paired).pass;
                 if !pass {
                     let bad: Vec<_> = rows.iter().filter(|r| !r.cmp.pass).cloned().collect();
                     eprintln!("{}", golden::markdown(t.id, &bad, K_SIGMA));
