@@ -22,22 +22,16 @@ figures: $(REPRO)
 ## further seeds at paper quality into calibration/ (resumable: a seed
 ## already done by the same code is skipped). Run after `make figures`,
 ## whose summaries are seed 0; then the report's seed column.
-## The height study is left out: its fits and its stationary points depend
-## on the seed, so its seeds' statistic sets differ and `repro calibrate
-## height` stops on that after writing the reruns (an open defect, in the
-## report). Its committed reruns, calibration/seed_*/height.summary.yaml,
-## feed the report's seed column.
-CALIBRATED := fig1 fig2 fig3 fig4 system sweep_gamma validation
 calibrate: $(REPRO)
-	$(REPRO) calibrate $(CALIBRATED) $(JOBSFLAG)
+	$(REPRO) calibrate --all $(JOBSFLAG)
 	$(REPRO) report
 
 ## The height study run to decide whether the boundary is forgotten
-## (about 30 min on 2 cores): the scene's 32 paper replicas in shards of
+## (about 3.7 core-hours): the scene's 56 paper replicas in shards of
 ## 4, each written to figures/height_long.parts/ as it finishes (a cut-off
 ## session loses one shard; a shard already there is skipped), then merged
 ## into figures/height_long.*, then the report.
-LONG_REPLICAS := 32
+LONG_REPLICAS := 56
 LONG_SHARD := 4
 height-long: $(REPRO)
 	mkdir -p figures/height_long.parts

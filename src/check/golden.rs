@@ -28,9 +28,11 @@ pub const K_SIGMA: f64 = 4.0;
 pub struct Entry {
     /// Dotted name, the key of the comparison.
     pub name: String,
-    /// Estimate.
+    /// Estimate (NaN where the target could not make it, a fit say).
+    #[serde(deserialize_with = "read_number")]
     pub value: f64,
     /// Standard error; 0 for an exact (closed-form) value.
+    #[serde(deserialize_with = "read_number")]
     pub stderr: f64,
     /// The value the paper quotes, where it quotes one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -69,6 +71,26 @@ impl From<&Statistic> for Entry {
 fn write_spread<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
     let words: Vec<String> = v.iter().map(|x| format!("{x:.2}")).collect();
     s.serialize_str(&words.join(" "))
+}
+
+/// A number, or the word insta's YAML writes for a non-finite one (`NaN`,
+/// `inf`, `-inf`), which a YAML reader takes for a string.
+fn read_number<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Number {
+        Float(f64),
+        Word(String),
+    }
+    match Number::deserialize(d)? {
+        Number::Float(x) => Ok(x),
+        Number::Word(w) => match w.as_str() {
+            "NaN" | ".nan" => Ok(f64::NAN),
+            "inf" | ".inf" => Ok(f64::INFINITY),
+            "-inf" | "-.inf" => Ok(f64::NEG_INFINITY),
+            _ => Err(serde::de::Error::custom(format!("`{w}` is not a number"))),
+        },
+    }
 }
 
 fn read_spread<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
@@ -693,6 +715,14 @@ mod tests {
         assert!(body.contains("jackknife: -1.50 0.25 1.25 0.00"), "{body}");
         std::fs::write(&p, format!("---\nsource: tests/golden.rs\n---\n{body}")).unwrap();
         assert_eq!(read(&p).unwrap(), s);
+        // insta writes a non-finite number as a word, which reads back.
+        let nan = "---\nsource: x\n---\ntarget: t\nquality: quick\nseed: 1\nstatistics:\n  \
+                   - name: f\n    value: NaN\n    stderr: NaN\n";
+        std::fs::write(&p, nan).unwrap();
+        let back = read(&p).unwrap();
+        assert!(back.statistics[0].value.is_nan() && back.statistics[0].stderr.is_nan());
+        std::fs::write(&p, nan.replace("value: NaN", "value: many")).unwrap();
+        assert!(read(&p).is_err());
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

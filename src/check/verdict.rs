@@ -15,8 +15,9 @@ use crate::stats::Estimate;
 const DISTINCT_SIGMA: f64 = 5.0;
 /// Standard errors within which two values coincide.
 const COINCIDE_SIGMA: f64 = 3.0;
-/// A height-study point is stationary when its half-windows agree within this.
-const STATIONARY_SIGMA: f64 = 3.0;
+/// The height study's stationarity rule, for the rule's text (the target
+/// applies it and records `stationary.<point>`).
+const STATIONARY_SIGMA: f64 = crate::targets::height::STATIONARY_Z;
 /// Largest |dome / wall-to-bulk change| that is "nearly constant".
 const FLAT_FRACTION: f64 = 0.1;
 /// The collision count by which gamma(q) should have reached its plateau
@@ -803,15 +804,21 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
             id,
             &format!("centre_gamma_spread.main.lz_{lz}.ratio_{hi_c}_minus_ratio_{lo_c}"),
         )?;
+        // The target decides which points are stationary; the worst
+        // score of an unsettled point names it.
         let mut worst: Option<(String, f64)> = None;
         for c in [lo_c, hi_c] {
+            if r.get(id, &format!("stationary.main.lz_{lz}.ratio_{c}"))?
+                .value
+                == 1.0
+            {
+                continue;
+            }
             for obs in HEIGHT_STATIONARITY {
                 let zv = r
                     .get(id, &format!("stationarity_z.{obs}.main.lz_{lz}.ratio_{c}"))?
                     .value;
-                if zv.abs() >= STATIONARY_SIGMA
-                    && worst.as_ref().is_none_or(|w| zv.abs() > w.1.abs())
-                {
+                if worst.as_ref().is_none_or(|w| zv.abs() > w.1.abs()) {
                     worst = Some((format!("{obs} at E_b/E_a = {c}"), zv));
                 }
             }
@@ -839,11 +846,14 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
         .filter_map(|c| {
             r.get(id, &format!("centre_gamma_fit.main.ratio_{c}.limit"))
                 .ok()
+                .filter(|e| e.value.is_finite())
                 .map(|e| format!("{}: {}", case_label(*c), fmt(e)))
         })
         .collect();
     let elastic = r
         .get(id, "spread_fit.elastic.limit")
+        .ok()
+        .filter(|e| e.value.is_finite())
         .map(|e| format!("; elastic control's limit {}", fmt(e)))
         .unwrap_or_default();
     let reproduced = format!(
@@ -856,9 +866,13 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
             limits.join(", ")
         },
     );
+    let fitted = fit("fitted").is_ok_and(|f| f.value == 1.0);
     let (outcome, detail) = match (fit("limit"), fit("dof")) {
-        (Ok(s_inf), Ok(dof)) => {
-            let p = fit("p_value").ok().map(|e| e.value);
+        (Ok(s_inf), Ok(dof)) if fitted => {
+            let p = fit("p_value")
+                .ok()
+                .map(|e| e.value)
+                .filter(|p| p.is_finite());
             let zs = z(s_inf);
             match p {
                 Some(p) if p > FIT_P && zs.abs() > COINCIDE_SIGMA => (
@@ -1357,6 +1371,11 @@ mod tests {
             ));
             for c in [1.0, 25.0] {
                 stats.push((format!("regime.main.lz_{lz}.ratio_{c}"), e(0.0, 0.0)));
+                let settled = lz != 64.0 || drift_at_64.abs() < 3.0;
+                stats.push((
+                    format!("stationary.main.lz_{lz}.ratio_{c}"),
+                    e(if settled { 1.0 } else { 0.0 }, 0.0),
+                ));
                 for obs in HEIGHT_STATIONARITY {
                     let zv = if lz == 64.0 && obs == "peak_area_fraction" {
                         drift_at_64
@@ -1393,6 +1412,7 @@ mod tests {
     fn the_boundary_rule_reads_the_fitted_limit_and_the_fit_quality() {
         let fit = |limit: Estimate, p: f64| {
             vec![
+                ("fitted", e(1.0, 0.0)),
                 ("points", e(4.0, 0.0)),
                 ("limit", limit),
                 ("dof", e(1.0, 0.0)),
@@ -1416,16 +1436,26 @@ mod tests {
         );
         // An exact fit (no p-value) decides nothing either.
         let exact = vec![
+            ("fitted", e(1.0, 0.0)),
             ("points", e(3.0, 0.0)),
             ("limit", e(0.05, 0.01)),
             ("dof", e(0.0, 0.0)),
+            ("p_value", e(f64::NAN, 0.0)),
         ];
         assert_eq!(
             height_outcome(&height_summary(&exact, 0.5)).0,
             Outcome::Undecided
         );
         // No fit: the count of stationary heights says why.
-        let (o, v) = height_outcome(&height_summary(&[("points", e(2.0, 0.0))], 0.5));
+        let nan = e(f64::NAN, f64::NAN);
+        let none = [
+            ("fitted", e(0.0, 0.0)),
+            ("points", e(2.0, 0.0)),
+            ("limit", nan),
+            ("dof", e(f64::NAN, 0.0)),
+            ("p_value", e(f64::NAN, 0.0)),
+        ];
+        let (o, v) = height_outcome(&height_summary(&none, 0.5));
         assert_eq!(o, Outcome::Undecided);
         assert!(v.contains("2 stationary heights"), "{v}");
         // A drifting band at Lz = 64 is named, to be rerun longer.

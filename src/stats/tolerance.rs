@@ -18,8 +18,13 @@ pub(crate) const EXACT_RELATIVE_TOLERANCE: f64 = 1e-9;
 /// of their difference and the number of standard errors `k` allowed.
 /// With `sigma == 0` the values are exact and must agree to
 /// `EXACT_RELATIVE_TOLERANCE`; a NaN sigma (an error from one replica) fails.
+/// A value undefined on both sides (NaN, a fit that neither run could make)
+/// agrees; undefined on one side only, it fails.
 pub fn compare(x: f64, reference: f64, sigma: f64, k: f64) -> Comparison {
     let d = x - reference;
+    if x.is_nan() && reference.is_nan() {
+        return Comparison { z: 0.0, pass: true };
+    }
     if !x.is_finite() || !reference.is_finite() || sigma.is_nan() {
         return Comparison {
             z: f64::NAN,
@@ -144,5 +149,13 @@ mod tests {
         assert!(!compare(0.5, 0.5 + 1e-6, 0.0, 4.0).pass);
         assert!(!compare(f64::NAN, 0.5, 1.0, 4.0).pass);
         assert!(!compare(0.5, 0.5, f64::NAN, 4.0).pass);
+    }
+
+    #[test]
+    fn a_value_undefined_on_both_sides_agrees_and_on_one_side_fails() {
+        assert!(compare(f64::NAN, f64::NAN, f64::NAN, 4.0).pass);
+        assert!(compare(f64::NAN, f64::NAN, 0.0, 4.0).pass);
+        assert!(!compare(0.5, f64::NAN, f64::NAN, 4.0).pass);
+        assert!(!compare(f64::NAN, 0.5, 0.0, 4.0).pass);
     }
 }

@@ -23,9 +23,33 @@ fn stale(recorded: &str, here: &str) -> Option<String> {
     }
 }
 
+/// Why a study run by name (`Target::in_all` false, hours of compute)
+/// does not come from committed code, if it does not: it may come from an
+/// earlier commit than these sources, which its summary names and the
+/// report prints, if that commit is clean and in this history (`git
+/// checkout <commit> && make <study>` rebuilds it bit for bit).
+fn stale_study(recorded: &str, here: &str, root: &std::path::Path) -> Option<String> {
+    let why = stale(recorded, here)?;
+    if recorded.contains("-dirty") {
+        return Some(why);
+    }
+    let commit = recorded
+        .split_once('+')
+        .and_then(|(_, rest)| rest.split_once(".src-"))
+        .map(|(c, _)| c)
+        .filter(|c| !c.is_empty() && c.chars().all(|x| x.is_ascii_hexdigit()))?;
+    let ancestor = std::process::Command::new("git")
+        .args(["merge-base", "--is-ancestor", commit, "HEAD"])
+        .current_dir(root)
+        .status()
+        .is_ok_and(|s| s.success());
+    (!ancestor).then(|| format!("{why}, and its commit {commit} is not in this history"))
+}
+
 #[test]
 fn committed_summaries_come_from_these_committed_sources() {
-    let dir = scene::project_root().join("figures");
+    let root = scene::project_root();
+    let dir = root.join("figures");
     let here = repro::provenance::code_version();
     let mut bad = Vec::new();
     let mut seen = 0;
@@ -36,7 +60,16 @@ fn committed_summaries_come_from_these_committed_sources() {
         }
         let s: Summary = serde_yaml_ng::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         seen += 1;
-        if let Some(why) = stale(&s.code_version, &here) {
+        let in_all = repro::targets::TARGETS
+            .iter()
+            .find(|t| t.id == s.target)
+            .is_none_or(|t| t.in_all);
+        let why = if in_all {
+            stale(&s.code_version, &here)
+        } else {
+            stale_study(&s.code_version, &here, &root)
+        };
+        if let Some(why) = why {
             bad.push(format!("{}: {why}", path.display()));
         }
     }
@@ -128,6 +161,12 @@ fn a_dirty_or_stale_code_version_is_refused() {
             .contains("make figures")
     );
     assert!(stale("garbage", here).is_some());
+    let root = scene::project_root();
+    assert!(
+        stale_study("0.1.0+0000000000aa.src-1234", here, &root).is_some(),
+        "a commit outside the history"
+    );
+    assert!(stale_study("0.1.0+abc123-dirty.src-1234", here, &root).is_some());
 }
 
 /// The README's status and every generated block of the report are what

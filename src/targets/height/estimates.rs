@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 
 /// A point is stationary when every observable's two half-windows agree
 /// within this many combined standard errors.
-pub(crate) const STATIONARY_Z: f64 = 3.0;
+pub const STATIONARY_Z: f64 = 3.0;
 
 /// The regime of a point (CONVENTIONS.md, "The box-height study").
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -324,25 +324,44 @@ pub(crate) fn equipartition_max_abs_z(gamma_z: &[Estimate]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn fit_statistics(stats: &mut Vec<Statistic>, prefix: &str, fit: &PowerLawFit, headline: bool) {
-    let limit = Statistic::new(format!("{prefix}.limit"), fit.s_inf);
-    stats.push(if headline { limit.headline() } else { limit });
-    stats.push(Statistic::new(format!("{prefix}.amplitude"), fit.c));
-    stats.push(Statistic::new(format!("{prefix}.exponent"), fit.p));
+/// A fit's statistics under `prefix`, the same set whether or not the fit
+/// could be made (`prefix.fitted` 1 or 0, the others NaN without a fit), so
+/// that every seed's summary has the same statistics.
+fn fit_statistics(
+    stats: &mut Vec<Statistic>,
+    prefix: &str,
+    fit: Option<&PowerLawFit>,
+    headline: bool,
+) {
+    let missing = Estimate {
+        value: f64::NAN,
+        stderr: f64::NAN,
+    };
+    let exact = |f: fn(&PowerLawFit) -> f64| Estimate::exact(fit.map_or(f64::NAN, f));
     stats.push(Statistic::new(
-        format!("{prefix}.chi2"),
-        Estimate::exact(fit.chi2),
+        format!("{prefix}.fitted"),
+        Estimate::exact(if fit.is_some() { 1.0 } else { 0.0 }),
     ));
+    let limit = Statistic::new(format!("{prefix}.limit"), fit.map_or(missing, |f| f.s_inf));
+    stats.push(if headline { limit.headline() } else { limit });
+    stats.push(Statistic::new(
+        format!("{prefix}.amplitude"),
+        fit.map_or(missing, |f| f.c),
+    ));
+    stats.push(Statistic::new(
+        format!("{prefix}.exponent"),
+        fit.map_or(missing, |f| f.p),
+    ));
+    stats.push(Statistic::new(format!("{prefix}.chi2"), exact(|f| f.chi2)));
     stats.push(Statistic::new(
         format!("{prefix}.dof"),
-        Estimate::exact(fit.dof as f64),
+        exact(|f| f.dof as f64),
     ));
-    if fit.p_value.is_finite() {
-        stats.push(Statistic::new(
-            format!("{prefix}.p_value"),
-            Estimate::exact(fit.p_value),
-        ));
-    }
+    // NaN also for an exact fit (no degrees of freedom left).
+    stats.push(Statistic::new(
+        format!("{prefix}.p_value"),
+        exact(|f| f.p_value),
+    ));
 }
 
 /// The summary statistics of the family.
@@ -395,6 +414,10 @@ pub(crate) fn statistics(scene: &Scene, family: &Family) -> Result<Vec<Statistic
                     format!("regime.{tag}"),
                     Estimate::exact(p.regime().code()),
                 ));
+                stats.push(Statistic::new(
+                    format!("stationary.{tag}"),
+                    Estimate::exact(if p.stationary() { 1.0 } else { 0.0 }),
+                ));
                 for (obs, z) in &p.stationarity {
                     stats.push(Statistic::new(format!("stationarity_z.{obs}.{tag}"), *z));
                 }
@@ -423,18 +446,21 @@ pub(crate) fn statistics(scene: &Scene, family: &Family) -> Result<Vec<Statistic
                 Estimate::exact(s.spread.iter().filter(|x| x.2).count() as f64),
             ));
         }
-        if let Some(f) = &s.spread_fit {
-            fit_statistics(&mut stats, &format!("spread_fit.{name}"), f, main);
+        if !s.spread.is_empty() {
+            fit_statistics(
+                &mut stats,
+                &format!("spread_fit.{name}"),
+                s.spread_fit.as_ref(),
+                main,
+            );
         }
         for (c, f) in s.limit_fits.iter().enumerate() {
-            if let Some(f) = f {
-                fit_statistics(
-                    &mut stats,
-                    &format!("centre_gamma_fit.{name}.ratio_{}", ratios[c]),
-                    f,
-                    false,
-                );
-            }
+            fit_statistics(
+                &mut stats,
+                &format!("centre_gamma_fit.{name}.ratio_{}", ratios[c]),
+                f.as_ref(),
+                false,
+            );
         }
     }
     Ok(stats)

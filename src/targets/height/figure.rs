@@ -209,18 +209,12 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
     ));
 
     // (b) |spread| against Lz on log axes, with the fit and the controls.
+    // A study's stationary heights, then (crosses) those left out of its fit.
     let spread_series = |s: &StudyResult, color: usize, mark: Mark| {
-        series(
-            format!("abs_spread_{}", s.study.name),
-            Some(format!(
-                "{} (stationary points filled in the CSV)",
-                s.study.name
-            )),
-            color,
-            mark,
-            (s.study.name == MAIN).then_some(Mark::Thin),
+        let part = |settled: bool| {
             s.spread
                 .iter()
+                .filter(|x| x.2 == settled)
                 .map(|&(lz, e, _)| {
                     point(
                         lz,
@@ -230,10 +224,30 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                         },
                     )
                 })
-                .collect(),
-        )
+                .collect::<Vec<_>>()
+        };
+        let mut out = vec![series(
+            format!("abs_spread_{}", s.study.name),
+            Some(s.study.name.clone()),
+            color,
+            mark,
+            (s.study.name == MAIN).then_some(Mark::Thin),
+            part(true),
+        )];
+        let unsettled = part(false);
+        if !unsettled.is_empty() {
+            out.push(series(
+                format!("abs_spread_{}_not_stationary", s.study.name),
+                Some(format!("{}, not stationary (not fitted)", s.study.name)),
+                color,
+                Mark::Cross,
+                None,
+                unsettled,
+            ));
+        }
+        out
     };
-    let mut b = vec![spread_series(main, 0, Mark::Circle)];
+    let mut b = spread_series(main, 0, Mark::Circle);
     if let Some(f) = &main.spread_fit {
         let pts = (0..=40)
             .map(|k| lz_log.1.0 * (lz_log.1.1 / lz_log.1.0).powf(k as f64 / 40.0))
@@ -255,7 +269,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         .enumerate()
         .filter(|(_, s)| !s.spread.is_empty())
     {
-        b.push(spread_series(s, k + 1, SYMBOLS[(k + 1) % 3]));
+        b.extend(spread_series(s, k + 1, SYMBOLS[(k + 1) % 3]));
     }
 
     // (c), (d) gamma(z) against z/Lz, one line a height.

@@ -19,6 +19,8 @@ mod estimates;
 mod figure;
 mod run;
 
+pub use estimates::STATIONARY_Z;
+
 use crate::models::edmd::WallKind;
 use crate::models::kinetic_theory::{self as theory, Mixture2d};
 use crate::output::{FigureData, Geometry, Statistic, geometry};
