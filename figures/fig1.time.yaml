@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 14.704784672
+seconds: 15.60119553
 threads: 2

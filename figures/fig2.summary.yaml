@@ -2,7 +2,7 @@ target: fig2
 quality: paper
 seed: 2007103202
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+d55532ec08bd.src-83bbb8e2e9998111
 replicas: 16
 geometry:
   bins: 64.0

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 32.435792004
+seconds: 35.95647539
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 7.473272738
+seconds: 7.153275371
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 17.214946707
+seconds: 16.409429292
 threads: 2

@@ -2,7 +2,7 @@ target: height
 quality: paper
 seed: 2007103205
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+d55532ec08bd.src-83bbb8e2e9998111
 replicas: 16
 geometry:
   energy_ratios:
@@ -47,6 +47,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
   value: 1.6898038882722528
@@ -97,6 +100,9 @@ statistics:
 - name: regime.main.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
   value: -1.2093721250563192
   stderr: 1.0
@@ -143,6 +149,9 @@ statistics:
 - name: regime.main.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
   value: 1.6128829126148163
   stderr: 1.0
@@ -188,6 +197,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
   value: -0.19790430359326194
@@ -238,6 +250,9 @@ statistics:
 - name: regime.main.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
   value: -0.3098209519297526
   stderr: 1.0
@@ -284,6 +299,9 @@ statistics:
 - name: regime.main.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
   value: 0.8096638807604941
   stderr: 1.0
@@ -329,6 +347,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
   value: 1.1670698483423405
@@ -379,6 +400,9 @@ statistics:
 - name: regime.main.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
   value: -0.07291160495221109
   stderr: 1.0
@@ -425,6 +449,9 @@ statistics:
 - name: regime.main.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
   value: 0.9362108359747469
   stderr: 1.0
@@ -469,6 +496,9 @@ statistics:
   value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
+  value: 1.0
+  stderr: 0.0
+- name: stationary.main.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
@@ -520,6 +550,9 @@ statistics:
 - name: regime.main.lz_128.ratio_5
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
   value: 0.7385914335742626
   stderr: 1.0
@@ -566,6 +599,9 @@ statistics:
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
   value: 2.1534222016398905
   stderr: 1.0
@@ -599,6 +635,9 @@ statistics:
 - name: spread_fit.main.points
   value: 4.0
   stderr: 0.0
+- name: spread_fit.main.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.main.limit
   value: -0.003230982295458984
   stderr: 0.012461234316424395
@@ -618,6 +657,9 @@ statistics:
 - name: spread_fit.main.p_value
   value: 0.44955328866901634
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
   value: 0.8667621124395805
   stderr: 0.01695562780882741
@@ -636,6 +678,9 @@ statistics:
 - name: centre_gamma_fit.main.ratio_1.p_value
   value: 3.042790330999779e-16
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
   value: 0.8674030935333513
   stderr: 0.004903605965200049
@@ -653,6 +698,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
   value: 1.7594468981432247e-30
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_25.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
   value: 0.8722689359367963
@@ -698,6 +746,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
   value: 0.8531293845080323
@@ -747,6 +798,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_5
   value: 0.048068688792023896
   stderr: 1.0
@@ -792,6 +846,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
   value: 0.9895213763858556
   stderr: 1.0
@@ -836,6 +893,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
   value: -0.01127932677849939
@@ -885,6 +945,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_5
   value: -0.7718910616716418
   stderr: 1.0
@@ -930,6 +993,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
   value: -2.0171893217265975
   stderr: 1.0
@@ -974,6 +1040,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
   value: 1.1230420559066165
@@ -1023,6 +1092,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_5
   value: 0.3635462983732971
   stderr: 1.0
@@ -1068,6 +1140,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
   value: 0.6954935521272443
   stderr: 1.0
@@ -1098,6 +1173,9 @@ statistics:
 - name: spread_fit.elastic.points
   value: 3.0
   stderr: 0.0
+- name: spread_fit.elastic.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.elastic.limit
   value: 0.021164372653005623
   stderr: 0.009612665608323417
@@ -1112,6 +1190,12 @@ statistics:
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 0.0
+  stderr: 0.0
+- name: spread_fit.elastic.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
   value: 0.9999161043116858
@@ -1128,6 +1212,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_5.limit
   value: 1.009891789003417
   stderr: 0.006248815738818151
@@ -1143,6 +1233,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_5.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
   value: 1.0209760235499947
   stderr: 0.006591762317181235
@@ -1157,6 +1253,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.p_value
+  value: .nan
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: 0.9984880630837707
@@ -1184,6 +1283,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic_maxwell.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: 0.8247642343533214
@@ -1233,6 +1335,9 @@ statistics:
 - name: regime.elastic_maxwell.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic_maxwell.lz_64.ratio_1
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_64.ratio_1
   value: 2.073174689482574
   stderr: 1.0
@@ -1253,4 +1358,25 @@ statistics:
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_64.ratio_1
   value: 3.8362837587073937
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.p_value
+  value: .nan
   stderr: 0.0

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 137.447450835
+seconds: 114.481675387
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 80.297586585
+seconds: 75.943402273
 threads: 2

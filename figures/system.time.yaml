@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.5530642540000001
+seconds: 1.522079618
 threads: 2

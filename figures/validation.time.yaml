@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 24.741211536
+seconds: 21.065669847
 threads: 2
