@@ -40,47 +40,80 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
     let mut points = Vec::new();
     let mut unsettled = Vec::new();
     for &lz in &heights {
-        let spread = r.get(
-            id,
-            &format!("centre_gamma_spread.main.lz_{lz}.ratio_{hi_c}_minus_ratio_{lo_c}"),
-        )?;
-        // The target decides which points are stationary; the worst
-        // score of an unsettled point names it.
-        let mut worst: Option<(String, f64)> = None;
-        for c in [lo_c, hi_c] {
-            if r.get(id, &format!("stationary.main.lz_{lz}.ratio_{c}"))?
-                .value
-                == 1.0
-            {
-                continue;
-            }
-            for obs in HEIGHT_STATIONARITY {
-                let zv = r
-                    .get(id, &format!("stationarity_z.{obs}.main.lz_{lz}.ratio_{c}"))?
-                    .value;
-                if worst.as_ref().is_none_or(|w| zv.abs() > w.1.abs()) {
-                    worst = Some((format!("{obs} at E_b/E_a = {c}"), zv));
-                }
-            }
-        }
-        let regimes: Vec<&str> = cs
-            .iter()
-            .map(|c| {
-                Ok(regime_word(
-                    r.get(id, &format!("regime.main.lz_{lz}.ratio_{c}"))?.value,
-                ))
-            })
-            .collect::<Result<_, String>>()?;
+        let (point, worst) = height_point(r, id, lz, &cs)?;
         if let Some((what, zv)) = worst {
             unsettled.push(format!("Lz = {lz} ({what}, z = {zv:.1})"));
         }
-        points.push(format!(
-            "Lz = {lz}: {} ({})",
-            fmt(spread),
-            regimes.join("/")
-        ));
+        points.push(point);
     }
-    let fit = |name: &str| r.get(id, &format!("spread_fit.main.{name}"));
+    let reproduced = format!(
+        "centre gamma, E_b/E_a = {hi_c} minus {lo_c} (regimes per case): {}; fitted limits of \
+         centre gamma {}",
+        points.join(", "),
+        fitted_limits(r, id, &cs),
+    );
+    let (outcome, detail) = fit_verdict(r, id, &heights);
+    let detail = if unsettled.is_empty() {
+        detail
+    } else {
+        format!(
+            "{detail}; left out as not stationary, to rerun longer: {}",
+            unsettled.join(", ")
+        )
+    };
+    Ok(Judged::of(
+        reproduced,
+        vec![("remembered as Lz grows".to_string(), outcome, detail)],
+    ))
+}
+
+/// One height's spread with the regime of each case, and, if the target
+/// found a case there not stationary, its worst score by observable.
+fn height_point(
+    r: &Results,
+    id: &str,
+    lz: f64,
+    cs: &[f64],
+) -> Result<(String, Option<(String, f64)>), String> {
+    let (lo_c, hi_c) = (cs[0], cs[cs.len() - 1]);
+    let spread = r.get(
+        id,
+        &format!("centre_gamma_spread.main.lz_{lz}.ratio_{hi_c}_minus_ratio_{lo_c}"),
+    )?;
+    // The target decides which points are stationary; the worst
+    // score of an unsettled point names it.
+    let mut worst: Option<(String, f64)> = None;
+    for c in [lo_c, hi_c] {
+        if r.get(id, &format!("stationary.main.lz_{lz}.ratio_{c}"))?
+            .value
+            == 1.0
+        {
+            continue;
+        }
+        for obs in HEIGHT_STATIONARITY {
+            let zv = r
+                .get(id, &format!("stationarity_z.{obs}.main.lz_{lz}.ratio_{c}"))?
+                .value;
+            if worst.as_ref().is_none_or(|w| zv.abs() > w.1.abs()) {
+                worst = Some((format!("{obs} at E_b/E_a = {c}"), zv));
+            }
+        }
+    }
+    let regimes: Vec<&str> = cs
+        .iter()
+        .map(|c| {
+            Ok(regime_word(
+                r.get(id, &format!("regime.main.lz_{lz}.ratio_{c}"))?.value,
+            ))
+        })
+        .collect::<Result<_, String>>()?;
+    let point = format!("Lz = {lz}: {} ({})", fmt(spread), regimes.join("/"));
+    Ok((point, worst))
+}
+
+/// The limits the target fitted to each case's centre gamma and to the
+/// elastic control's spread, those it could fit.
+fn fitted_limits(r: &Results, id: &str, cs: &[f64]) -> String {
     let limits: Vec<String> = cs
         .iter()
         .filter_map(|c| {
@@ -96,18 +129,18 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
         .filter(|e| e.value.is_finite())
         .map(|e| format!("; elastic control's limit {}", fmt(e)))
         .unwrap_or_default();
-    let reproduced = format!(
-        "centre gamma, E_b/E_a = {hi_c} minus {lo_c} (regimes per case): {}; fitted limits of \
-         centre gamma {}{elastic}",
-        points.join(", "),
-        if limits.is_empty() {
-            "none".to_string()
-        } else {
-            limits.join(", ")
-        },
-    );
+    if limits.is_empty() {
+        format!("none{elastic}")
+    } else {
+        format!("{}{elastic}", limits.join(", "))
+    }
+}
+
+/// The outcome of the spread's fit with a free limit, and why.
+fn fit_verdict(r: &Results, id: &str, heights: &[f64]) -> (Outcome, String) {
+    let fit = |name: &str| r.get(id, &format!("spread_fit.main.{name}"));
     let fitted = fit("fitted").is_ok_and(|f| f.value == 1.0);
-    let (outcome, detail) = match (fit("limit"), fit("dof")) {
+    match (fit("limit"), fit("dof")) {
         (Ok(s_inf), Ok(dof)) if fitted => {
             let p = fit("p_value")
                 .ok()
@@ -161,19 +194,7 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
                     .to_string(),
             },
         ),
-    };
-    let detail = if unsettled.is_empty() {
-        detail
-    } else {
-        format!(
-            "{detail}; left out as not stationary, to rerun longer: {}",
-            unsettled.join(", ")
-        )
-    };
-    Ok(Judged::of(
-        reproduced,
-        vec![("remembered as Lz grows".to_string(), outcome, detail)],
-    ))
+    }
 }
 
 pub(super) fn height(r: &Results) -> Result<Judged, String> {
