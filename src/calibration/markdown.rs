@@ -10,14 +10,21 @@ impl Calibration {
     /// then the exceptions, and the rms ratios.
     pub fn markdown(&self) -> String {
         let mut md = String::new();
-        let n = self.statistics.len();
         let head: Vec<&Row> = self.headline().collect();
         let exceptions: Vec<&Row> = self.exceptions().collect();
-        let below = self
-            .statistics
-            .iter()
-            .filter(|r| r.scatter.p < EXCEPTION_P)
-            .count();
+        self.preamble(&mut md);
+        self.overview(&mut md, &head, &exceptions);
+        for (title, rows) in [
+            ("Headline statistics", head),
+            ("Exceptions (p < 0.05 or ratio > 1.3)", exceptions),
+        ] {
+            rows_table(&mut md, title, &rows);
+        }
+        md
+    }
+
+    /// The title and what the table is of.
+    fn preamble(&self, md: &mut String) {
         let _ = writeln!(md, "# Error bars of `{}` across seeds\n", self.target);
         let _ = writeln!(
             md,
@@ -39,6 +46,17 @@ impl Calibration {
             self.further_seeds(),
             self.further_seeds(),
         );
+    }
+
+    /// The rms ratios, the count of exceptions against chance, and the
+    /// statistics with no scatter.
+    fn overview(&self, md: &mut String, head: &[&Row], exceptions: &[&Row]) {
+        let n = self.statistics.len();
+        let below = self
+            .statistics
+            .iter()
+            .filter(|r| r.scatter.p < EXCEPTION_P)
+            .count();
         let _ = writeln!(
             md,
             "- rms ratio over the {} headline statistics: {}",
@@ -82,35 +100,33 @@ impl Calibration {
                     .join(", ")
             );
         }
-        for (title, rows) in [
-            ("Headline statistics", head),
-            ("Exceptions (p < 0.05 or ratio > 1.3)", exceptions),
-        ] {
-            let _ = writeln!(md, "\n## {title}\n");
-            if rows.is_empty() {
-                let _ = writeln!(md, "None.");
-                continue;
-            }
-            let _ = writeln!(
-                md,
-                "| statistic | weighted mean | rms quoted error | ratio | chi2 / dof | p |"
-            );
-            let _ = writeln!(md, "|---|---|---|---|---|---|");
-            for r in rows {
-                let _ = writeln!(
-                    md,
-                    "| `{}` | {:.6} | {:.2e} | {} | {:.2} / {} | {:.3} |",
-                    r.name,
-                    r.scatter.weighted_mean,
-                    r.typical_stderr(),
-                    fmt_ratio(r.scatter.ratio),
-                    r.scatter.chi2,
-                    r.scatter.dof,
-                    r.scatter.p
-                );
-            }
-        }
-        md
+    }
+}
+
+/// One section of rows under `title`, "None." when there are none.
+fn rows_table(md: &mut String, title: &str, rows: &[&Row]) {
+    let _ = writeln!(md, "\n## {title}\n");
+    if rows.is_empty() {
+        let _ = writeln!(md, "None.");
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "| statistic | weighted mean | rms quoted error | ratio | chi2 / dof | p |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|");
+    for r in rows {
+        let _ = writeln!(
+            md,
+            "| `{}` | {:.6} | {:.2e} | {} | {:.2} / {} | {:.3} |",
+            r.name,
+            r.scatter.weighted_mean,
+            r.typical_stderr(),
+            fmt_ratio(r.scatter.ratio),
+            r.scatter.chi2,
+            r.scatter.dof,
+            r.scatter.p
+        );
     }
 }
 

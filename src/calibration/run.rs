@@ -131,14 +131,7 @@ pub fn prepare(request: Request<'_>) -> Result<Prepared<'_>> {
         .root
         .join("figures")
         .join(format!("{id}.summary.yaml"));
-    let committed = match read_summary(&figures) {
-        Ok(s) => match mismatch(&s, id, request.quality, base, &[]) {
-            None if s.scene.is_none() => Ok((figures.clone(), s)),
-            None => Err(format!("it is of the scene {:?}", s.scene)),
-            Some(why) => Err(why),
-        },
-        Err(e) => Err(format!("{e:#}")),
-    };
+    let committed = committed_summary(&figures, id, request.quality, base);
     let mut runs = Vec::new();
     let committed = match committed {
         Ok(c) => Ok(c),
@@ -179,19 +172,7 @@ pub fn prepare(request: Request<'_>) -> Result<Prepared<'_>> {
             path: summary_path(request.out, k, id),
         });
     }
-    // Writable: a probe in every directory a summary will go to.
-    let mut dirs: Vec<PathBuf> = vec![request.out.to_path_buf()];
-    dirs.extend(
-        runs.iter()
-            .filter_map(|r| r.path.parent().map(Path::to_path_buf)),
-    );
-    for dir in dirs {
-        let probe = dir.join(format!(".probe-{}", std::process::id()));
-        std::fs::create_dir_all(&dir)
-            .and_then(|()| write_atomic(&probe, b""))
-            .and_then(|()| std::fs::remove_file(&probe))
-            .with_context(|| format!("--out {}: not writable", dir.display()))?;
-    }
+    writable(request.out, &runs)?;
     Ok(Prepared {
         request,
         committed,
@@ -216,49 +197,80 @@ impl Prepared<'_> {
         mut on: impl FnMut(Event),
     ) -> Result<Option<Calibration>> {
         let req = &self.request;
-        let (t, id) = (req.target, req.target.id);
+        let id = req.target.id;
         if let Err(why) = &self.committed {
             on(Event::Recompute { why: why.clone() });
         }
         for run in &self.runs {
-            if let Ok(s) = read_summary(&run.path) {
-                match mismatch(&s, id, req.quality, run.seed, &run.overrides) {
-                    None => {
-                        on(Event::Skipped {
-                            k: run.k,
-                            seed: run.seed,
-                            path: run.path.clone(),
-                        });
-                        continue;
-                    }
-                    Some(why) => on(Event::Stale {
-                        k: run.k,
-                        path: run.path.clone(),
-                        why,
-                    }),
-                }
-            }
-            let start = Instant::now();
-            let ctx = RunContext {
-                scene_file: scene_file(id),
-                scene_text: run.scene_text.clone(),
-                quality: req.quality,
-                progress: progress(run.k),
-                overrides: run.overrides.clone(),
-                custom: run.k != 0,
-            };
-            let out = t.run(&ctx);
-            ctx.progress.finish_and_clear();
-            let summary = out?.summary;
-            write_atomic(&run.path, serde_yaml_ng::to_string(&summary)?.as_bytes())
-                .with_context(|| format!("writing {}", run.path.display()))?;
-            on(Event::Computed {
-                k: run.k,
-                seed: run.seed,
-                seconds: start.elapsed().as_secs_f64(),
-                path: run.path.clone(),
-            });
+            self.run_seed(run, &progress, &mut on)?;
         }
+        let Some(summaries) = self.summaries(&mut on)? else {
+            return Ok(None);
+        };
+        let calibration = Calibration::of(&summaries)?;
+        calibration.write(req.out)?;
+        on(Event::Written {
+            yaml: table_path(req.out, id),
+            markdown: markdown_path(req.out, id),
+        });
+        Ok(Some(calibration))
+    }
+
+    /// Runs one seed unless a summary from this code, quality and seed is
+    /// there already, and writes its summary.
+    fn run_seed(
+        &self,
+        run: &SeedRun,
+        progress: &impl Fn(u64) -> ProgressBar,
+        on: &mut impl FnMut(Event),
+    ) -> Result<()> {
+        let req = &self.request;
+        let (t, id) = (req.target, req.target.id);
+        if let Ok(s) = read_summary(&run.path) {
+            match mismatch(&s, id, req.quality, run.seed, &run.overrides) {
+                None => {
+                    on(Event::Skipped {
+                        k: run.k,
+                        seed: run.seed,
+                        path: run.path.clone(),
+                    });
+                    return Ok(());
+                }
+                Some(why) => on(Event::Stale {
+                    k: run.k,
+                    path: run.path.clone(),
+                    why,
+                }),
+            }
+        }
+        let start = Instant::now();
+        let ctx = RunContext {
+            scene_file: scene_file(id),
+            scene_text: run.scene_text.clone(),
+            quality: req.quality,
+            progress: progress(run.k),
+            overrides: run.overrides.clone(),
+            custom: run.k != 0,
+        };
+        let out = t.run(&ctx);
+        ctx.progress.finish_and_clear();
+        let summary = out?.summary;
+        write_atomic(&run.path, serde_yaml_ng::to_string(&summary)?.as_bytes())
+            .with_context(|| format!("writing {}", run.path.display()))?;
+        on(Event::Computed {
+            k: run.k,
+            seed: run.seed,
+            seconds: start.elapsed().as_secs_f64(),
+            path: run.path.clone(),
+        });
+        Ok(())
+    }
+
+    /// Every seed's summary with its file, from this code, or none while
+    /// some are missing (another shard's).
+    fn summaries(&self, on: &mut impl FnMut(Event)) -> Result<Option<Vec<(String, Summary)>>> {
+        let req = &self.request;
+        let id = req.target.id;
         // The table: every seed's summary, from this code.
         let mut summaries = Vec::new();
         let mut missing = Vec::new();
@@ -294,13 +306,7 @@ impl Prepared<'_> {
             on(Event::Waiting { missing });
             return Ok(None);
         }
-        let calibration = Calibration::of(&summaries)?;
-        calibration.write(req.out)?;
-        on(Event::Written {
-            yaml: table_path(req.out, id),
-            markdown: markdown_path(req.out, id),
-        });
-        Ok(Some(calibration))
+        Ok(Some(summaries))
     }
 }
 
@@ -311,4 +317,40 @@ fn relative(root: &Path, path: &Path) -> String {
         .unwrap_or(path)
         .display()
         .to_string()
+}
+
+/// The committed summary at `figures` if it is seed 0 of this calibration
+/// (this code, quality and base seed, on the committed scene), else why not.
+fn committed_summary(
+    figures: &Path,
+    id: &str,
+    quality: Quality,
+    base: u64,
+) -> Result<(PathBuf, Summary), String> {
+    match read_summary(figures) {
+        Ok(s) => match mismatch(&s, id, quality, base, &[]) {
+            None if s.scene.is_none() => Ok((figures.to_path_buf(), s)),
+            None => Err(format!("it is of the scene {:?}", s.scene)),
+            Some(why) => Err(why),
+        },
+        Err(e) => Err(format!("{e:#}")),
+    }
+}
+
+/// Whether `out` and every directory a summary of `runs` goes to is
+/// writable: a probe in each, removed at once.
+fn writable(out: &Path, runs: &[SeedRun]) -> Result<()> {
+    let mut dirs: Vec<PathBuf> = vec![out.to_path_buf()];
+    dirs.extend(
+        runs.iter()
+            .filter_map(|r| r.path.parent().map(Path::to_path_buf)),
+    );
+    for dir in dirs {
+        let probe = dir.join(format!(".probe-{}", std::process::id()));
+        std::fs::create_dir_all(&dir)
+            .and_then(|()| write_atomic(&probe, b""))
+            .and_then(|()| std::fs::remove_file(&probe))
+            .with_context(|| format!("--out {}: not writable", dir.display()))?;
+    }
+    Ok(())
 }
