@@ -1,10 +1,9 @@
 //! The rules on Fig. 4, models 2 and 3 against each other, and the
 //! sentences on model 2's relative-speed pairs in the sweep.
 
-use super::shared::{case_label, cases, distinct, fmt, listing, z};
+use super::shared::{case_label, cases, distinct, fmt, listing, per_case, z};
 use super::{COINCIDE_SIGMA, DISTINCT_SIGMA, Judged, Outcome, Results};
 use crate::output::{Statistic, Summary};
-use crate::stats::Estimate;
 
 /// The q_avg values of Fig. 4 and the largest.
 fn q_avgs(r: &Results) -> Result<(Vec<f64>, f64), String> {
@@ -16,15 +15,7 @@ fn q_avgs(r: &Results) -> Result<(Vec<f64>, f64), String> {
 pub(super) fn model2_depends(r: &Results) -> Result<Judged, String> {
     let (_, q) = q_avgs(r)?;
     let n = r.number("fig4", "n_total")?;
-    let values: Vec<(String, Estimate)> = cases(r, "fig4")?
-        .into_iter()
-        .map(|c| {
-            Ok((
-                case_label(c),
-                r.get("fig4", &format!("model2.n{n}.ratio_{c}.q_{q}"))?,
-            ))
-        })
-        .collect::<Result<_, String>>()?;
+    let values = per_case(r, "fig4", |c| format!("model2.n{n}.ratio_{c}.q_{q}"))?;
     let (o, detail) = distinct(&values);
     Ok(Judged::of(
         format!("2N = {n}, the largest q_avg = {q}, {}", listing(&values)),

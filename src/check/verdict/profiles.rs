@@ -117,7 +117,7 @@ pub(super) fn nearly_constant(r: &Results) -> Result<Judged, String> {
 }
 
 pub(super) fn bulk_depends(r: &Results, id: &str) -> Result<Judged, String> {
-    let values = per_case(r, id, "bulk_gamma")?;
+    let values = per_case(r, id, |c| format!("bulk_gamma.gaussian.ratio_{c}"))?;
     let (o, detail) = distinct(&values);
     Ok(Judged::of(
         listing(&values),

@@ -60,21 +60,15 @@ pub(super) fn cases(r: &Results, id: &str) -> Result<Vec<f64>, String> {
     r.list(id, "energy_ratios")
 }
 
-/// The heating cases of a profile figure with `name` estimates of its
-/// gaussian-wall runs.
+/// Each heating case of `id`, labelled, with its statistic `name(case)`.
 pub(super) fn per_case(
     r: &Results,
     id: &str,
-    name: &str,
+    name: impl Fn(f64) -> String,
 ) -> Result<Vec<(String, Estimate)>, String> {
     cases(r, id)?
         .into_iter()
-        .map(|c| {
-            Ok((
-                case_label(c),
-                r.get(id, &format!("{name}.gaussian.ratio_{c}"))?,
-            ))
-        })
+        .map(|c| Ok((case_label(c), r.get(id, &name(c))?)))
         .collect()
 }
 

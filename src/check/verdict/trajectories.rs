@@ -1,7 +1,7 @@
 //! The rules on Fig. 3: the distribution P(l) of the heights l reached
 //! between collisions, and gamma after q collisions.
 
-use super::shared::{case_label, cases, coincide, distinct, fmt, listing, z};
+use super::shared::{case_label, cases, coincide, distinct, fmt, listing, per_case, z};
 use super::{COINCIDE_SIGMA, DISTINCT_SIGMA, Judged, Outcome, Results};
 use crate::stats::Estimate;
 
@@ -161,15 +161,7 @@ pub(super) fn plateau_onset(r: &Results) -> Result<Judged, String> {
 }
 
 pub(super) fn plateau_depends(r: &Results) -> Result<Judged, String> {
-    let values: Vec<(String, Estimate)> = cases(r, "fig3")?
-        .into_iter()
-        .map(|c| {
-            Ok((
-                case_label(c),
-                r.get("fig3", &format!("plateau_gamma.ratio_{c}"))?,
-            ))
-        })
-        .collect::<Result<_, String>>()?;
+    let values = per_case(r, "fig3", |c| format!("plateau_gamma.ratio_{c}"))?;
     let plateau = r.list("fig3", "plateau")?;
     let (o, detail) = distinct(&values);
     Ok(Judged::of(
