@@ -7,6 +7,11 @@
 //! records of its scene, never a constant of a committed scene, so that
 //! the summaries of any run can be judged; a row that cannot be computed
 //! says why instead of judging.
+//!
+//! The claims are the table `CLAIMS`, in the order of its rows; their rules
+//! are grouped by what they judge: `profiles` (Figs. 1 and 2),
+//! `trajectories` (Fig. 3), `models` (Fig. 4 and the sweep) and `height`,
+//! with the comparisons they share in `shared`.
 
 use crate::output::{Param, Statistic, Summary};
 use crate::stats::Estimate;
