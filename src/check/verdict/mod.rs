@@ -444,15 +444,12 @@ mod fixtures {
 mod tests {
     use super::*;
 
+    /// Also: the rows are numbered in the table's order.
     #[test]
-    fn claims_are_numbered_in_order() {
+    fn a_missing_summary_is_named_in_every_row_that_needs_it() {
         for (k, c) in CLAIMS.iter().enumerate() {
             assert_eq!(c.number, k + 1, "{}", c.claim);
         }
-    }
-
-    #[test]
-    fn a_missing_summary_is_named_in_every_row_that_needs_it() {
         let t = table(&Results::new(&[], "DIR"), &[]);
         assert_eq!(t.matches("not computed").count(), CLAIMS.len() - 1, "{t}");
         assert!(t.contains("needs the fig3 summary, which DIR lacks"), "{t}");
