@@ -14,7 +14,6 @@ use super::plot::{level, panel, point, series};
 use super::{Scene, dsmc, pair_collisions, relative};
 use crate::models::edmd::Edmd;
 use crate::models::edmd::engine::Stop;
-use crate::models::kinetic_theory as theory;
 use crate::output::{Legend, Mark, Panel, Point, Statistic};
 use crate::scene::{FieldError, check, check_at_least};
 use crate::seeds;
@@ -27,7 +26,7 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub(super) struct CoolingPart {
     #[serde(rename = "box")]
-    periodic: PeriodicBox,
+    pub(super) periodic: PeriodicBox,
     pub(super) eta: f64,
     /// Snapshots of the species energies per collision per disc.
     pub(super) snapshots_per_collision: usize,
@@ -87,12 +86,6 @@ impl CoolingRun {
     }
 }
 
-/// The Garzó-Dufty gamma of the cooling box's mixture at `eta`.
-pub(super) fn garzo_dufty(scene: &Scene, eta: f64) -> Result<f64> {
-    let mix = scene.cooling.periodic.mixture(scene.mass(), eta);
-    theory::hcs_gamma(&mix).ok_or_else(|| anyhow::anyhow!("no root of zeta_a = zeta_b for {mix:?}"))
-}
-
 /// The species' mean kinetic energies now.
 fn species_energies(sim: &Edmd) -> [f64; 2] {
     let mut e = [0.0; 2];
@@ -130,7 +123,7 @@ pub(super) fn statistics(
     stats: &mut Vec<Statistic>,
 ) -> Result<[Panel; 2]> {
     let c = &scene.cooling;
-    let theory = garzo_dufty(scene, c.eta)?;
+    let theory = scene.garzo_dufty(c.eta)?;
     let gamma = window_gamma(c, runs);
     stats.push(Statistic::new(
         "cooling.gamma_garzo_dufty",
@@ -260,7 +253,7 @@ fn eta_panel(scene: &Scene, gamma: Estimate, dsmc_points: Vec<Point>) -> Result<
             let eta = eta0 + (1.0 - eta0) * k as f64 / 60.0;
             Ok(Point {
                 x: eta,
-                y: garzo_dufty(scene, eta)?,
+                y: scene.garzo_dufty(eta)?,
                 y_err: 0.0,
             })
         })

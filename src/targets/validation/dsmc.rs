@@ -6,7 +6,7 @@
 //! error (about +1% in `gamma`, against +0.2% at 0.98).
 
 use super::plot::point;
-use super::{Scene, cooling, relative};
+use super::{Scene, relative};
 use crate::models::Mixture;
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::output::{Point, Statistic};
@@ -107,7 +107,7 @@ pub(super) fn statistics(
     let mut points = Vec::new();
     for (k, &eta) in scene.dsmc.eta.iter().enumerate() {
         let g = RatioOfReplicaMeans::gamma(sums[k].iter().copied());
-        let gd = cooling::garzo_dufty(scene, eta)?;
+        let gd = scene.garzo_dufty(eta)?;
         let tag = format!("dsmc.eta_{eta}");
         stats.push(Statistic::new(
             format!("{tag}.gamma_garzo_dufty"),

@@ -30,6 +30,7 @@ mod haff;
 mod periodic_box;
 mod plot;
 
+use crate::models::kinetic_theory as theory;
 use crate::output::{FigureData, Statistic};
 use crate::scene::event_driven::NOMINAL_COLLISIONS_PER_SECOND;
 use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least};
@@ -136,6 +137,14 @@ scene_file!(Scene);
 impl Scene {
     fn mass(&self) -> [f64; 2] {
         [self.physics.mass_a, self.physics.mass_b]
+    }
+
+    /// The Garzó-Dufty gamma of the cooling box's mixture at `eta` (the
+    /// reference of parts 5 and 6).
+    fn garzo_dufty(&self, eta: f64) -> Result<f64> {
+        let mix = self.cooling.periodic.mixture(self.mass(), eta);
+        theory::hcs_gamma(&mix)
+            .ok_or_else(|| anyhow::anyhow!("no root of zeta_a = zeta_b for {mix:?}"))
     }
 }
 
