@@ -34,10 +34,48 @@ struct Link {
     cz: u32,
 }
 
+/// A face of a cell, the way a disc leaves it. The discriminant indexes
+/// [`FACE_ROW`] and the steps of [`CellList::across`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum CellFace {
+    /// Towards -x.
+    MinusX = 0,
+    /// Towards +x.
+    PlusX = 1,
+    /// Towards -z.
+    MinusZ = 2,
+    /// Towards +z.
+    PlusZ = 3,
+}
+
+impl CellFace {
+    /// Every face, in discriminant order.
+    pub const ALL: [Self; 4] = [Self::MinusX, Self::PlusX, Self::MinusZ, Self::PlusZ];
+
+    /// The face ahead in x of a disc moving up (`up`, +x) or down.
+    #[inline(always)]
+    pub fn ahead_x(up: bool) -> Self {
+        if up { Self::PlusX } else { Self::MinusX }
+    }
+
+    /// The face ahead in z of a disc moving up (`up`, +z) or down.
+    #[inline(always)]
+    pub fn ahead_z(up: bool) -> Self {
+        if up { Self::PlusZ } else { Self::MinusZ }
+    }
+
+    /// The index of the face, `0..4`.
+    #[inline(always)]
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
 /// An empty link.
 pub(crate) const NONE: u32 = u32::MAX;
 
-/// For each face a disc crosses (0 = -x, 1 = +x, 2 = -z, 3 = +z), the
+/// For each face a disc crosses (by [`CellFace::index`]), the
 /// entries of the new cell's block (see [`CellList::block`]) that were not
 /// in the old cell's block: the far row or column. With at least 4 cells a
 /// periodic side (see [`CellList::new`]) they are always new cells.
@@ -114,9 +152,9 @@ impl CellList {
     /// `face` into it: [`FACE_ROW`]`[face]` of [`CellList::block`], without
     /// computing the rest.
     #[inline]
-    pub(crate) fn new_row(&self, cx: usize, cz: usize, face: u8) -> [u32; 3] {
+    pub(crate) fn new_row(&self, cx: usize, cz: usize, face: CellFace) -> [u32; 3] {
         let (columns, rows) = self.around(cx, cz);
-        FACE_ROW[face as usize & 3].map(|k| (rows[k / 3] + columns[k % 3]) as u32)
+        FACE_ROW[face.index()].map(|k| (rows[k / 3] + columns[k % 3]) as u32)
     }
 
     /// The columns around `cx` and the first cells of the rows around
@@ -143,14 +181,13 @@ impl CellList {
         (columns, [below, cz * nx, above])
     }
 
-    /// The cell across `face` of `(cx, cz)` (0 = -x, 1 = +x, 2 = -z,
-    /// 3 = +z), periodic directions wrapped; `None` past a wall. The step
+    /// The cell across `face` of `(cx, cz)`, periodic directions wrapped; `None` past a wall. The step
     /// is looked up, not matched: the face is a coin toss to the branch
     /// predictor, while wrapping is rare.
     #[inline]
-    pub(crate) fn across(&self, cx: usize, cz: usize, face: u8) -> Option<(usize, usize)> {
+    pub(crate) fn across(&self, cx: usize, cz: usize, face: CellFace) -> Option<(usize, usize)> {
         const STEP: [(isize, isize); 4] = [(-1, 0), (1, 0), (0, -1), (0, 1)];
-        let (dx, dz) = STEP[face as usize & 3];
+        let (dx, dz) = STEP[face.index()];
         let wrap = |c: isize, n: usize| -> usize {
             let n = n as isize;
             (if c < 0 {
@@ -279,13 +316,14 @@ mod tests {
     #[test]
     fn neighbours_wrap_in_x_and_stop_at_walls() {
         let c = CellList::new(10.0, 10.0, 1.0, 1.0, false, 0);
-        assert_eq!(c.across(0, 0, 0), Some((9, 0)));
-        assert_eq!(c.across(9, 3, 1), Some((0, 3)));
-        assert_eq!(c.across(0, 0, 2), None);
-        assert_eq!(c.across(0, 9, 3), None);
+        use CellFace::{MinusX, MinusZ, PlusX, PlusZ};
+        assert_eq!(c.across(0, 0, MinusX), Some((9, 0)));
+        assert_eq!(c.across(9, 3, PlusX), Some((0, 3)));
+        assert_eq!(c.across(0, 0, MinusZ), None);
+        assert_eq!(c.across(0, 9, PlusZ), None);
         let p = CellList::new(10.0, 10.0, 1.0, 1.0, true, 0);
-        assert_eq!(p.across(0, 0, 2), Some((0, 9)));
-        assert_eq!(p.across(0, 9, 3), Some((0, 0)));
+        assert_eq!(p.across(0, 0, MinusZ), Some((0, 9)));
+        assert_eq!(p.across(0, 9, PlusZ), Some((0, 0)));
         let b = p.block(0, 0);
         assert_eq!(b[0] as usize, p.index(9, 9));
         assert_eq!(b[8] as usize, p.index(1, 1));
@@ -308,13 +346,13 @@ mod tests {
         assert!(row.iter().all(|r| !old.contains(&(*r as u32))));
         // For every face, the new row is what the new block has and the
         // old one lacks.
-        for face in 0..4u8 {
+        for face in CellFace::ALL {
             let (nx, nz) = c.across(4, 4, face).unwrap();
             let (old, new) = (c.block(4, 4), c.block(nx, nz));
             let fresh: Vec<u32> = new.iter().copied().filter(|e| !old.contains(e)).collect();
-            let row: Vec<u32> = FACE_ROW[face as usize].iter().map(|&k| new[k]).collect();
-            assert_eq!(fresh, row, "face {face}");
-            assert_eq!(c.new_row(nx, nz, face).to_vec(), row, "face {face}");
+            let row: Vec<u32> = FACE_ROW[face.index()].iter().map(|&k| new[k]).collect();
+            assert_eq!(fresh, row, "face {face:?}");
+            assert_eq!(c.new_row(nx, nz, face).to_vec(), row, "face {face:?}");
         }
     }
 

@@ -3,13 +3,14 @@
 //! crossing), re-predicts, and reports to the observers. Snapshots for the
 //! observers are synchronisation points where every disc is advanced.
 
-use super::cell_list::CellList;
+use super::cell_list::{CellFace, CellList};
+use super::clock::{LocalTime, SimTime};
 use super::config::{Boundary, Config};
 use super::event_queue::{Event, EventQueue, Kind};
 use super::observer::{Observer, PairCollision, View, WallHit};
 use super::predict::{exit_time, minimum_image, pair_time};
 use super::state::Disc;
-use super::thermal_wall;
+use super::thermal_wall::{self, WallSide};
 use crate::seeds::ReplicaRng;
 
 /// Counts of processed (valid) events.
@@ -87,15 +88,15 @@ pub struct Edmd {
     /// Each disc's earliest collision found by its last scan (kept across
     /// cell crossings, see [`Edmd::predict_after_crossing`]).
     best_pair: Vec<Event>,
-    /// Time since the last rebase.
-    time: f64,
+    /// Now.
+    time: LocalTime,
     /// Absolute time of the last rebase.
-    origin: f64,
+    origin: SimTime,
     rng: ReplicaRng,
     counts: EventCounts,
     /// Scale of times: d / v with v the largest initial speed scale.
     time_scale: f64,
-    next_sample: f64,
+    next_sample: LocalTime,
 }
 
 impl Edmd {
@@ -119,12 +120,12 @@ impl Edmd {
             cells,
             queue: EventQueue::new(n),
             best_pair: vec![Event::NONE; n],
-            time: 0.0,
-            origin: 0.0,
+            time: LocalTime::ZERO,
+            origin: SimTime::ZERO,
             rng,
             counts: EventCounts::default(),
             time_scale,
-            next_sample: f64::INFINITY,
+            next_sample: LocalTime::INFINITY,
         };
         sim.rebuild();
         sim
@@ -206,12 +207,12 @@ impl Edmd {
         self.synchronise();
         let t = self.time;
         for d in &mut self.discs {
-            d.t = 0.0;
-            d.t_last_collision -= t;
+            d.t = LocalTime::ZERO;
+            d.t_last_collision = d.t_last_collision.rebased(t);
         }
-        self.origin += t;
-        self.next_sample -= t;
-        self.time = 0.0;
+        self.origin = self.origin.at(t);
+        self.next_sample = self.next_sample.rebased(t);
+        self.time = LocalTime::ZERO;
         self.rebuild();
     }
 
@@ -243,7 +244,7 @@ impl Edmd {
         let (wx, wz) = (self.cells.wx, self.cells.wz);
         let up_x = usize::from(d.v[0] > 0.0);
         let x0 = cx as f64 * wx;
-        let tx = d.t + exit_time(d.r[0], d.v[0], [x0, x0 + wx][up_x]);
+        let tx = d.t.plus(exit_time(d.r[0], d.v[0], [x0, x0 + wx][up_x]));
         let up_z = usize::from(d.v[1] > 0.0);
         let at_wall = !self.cells.periodic_z && [cz == 0, cz + 1 == self.cells.nz][up_z];
         let half = 0.5 * self.cfg.diameter;
@@ -251,16 +252,17 @@ impl Edmd {
             [cz as f64 * wz, (cz + 1) as f64 * wz],
             [half, self.cfg.lz - half],
         ];
-        let tz = d.t + exit_time(d.r[1], d.v[1], faces[usize::from(at_wall)][up_z]);
+        let tz =
+            d.t.plus(exit_time(d.r[1], d.v[1], faces[usize::from(at_wall)][up_z]));
         let z_kind = if at_wall {
-            Kind::Wall(up_z as u8)
+            Kind::Wall(WallSide::ahead(up_z == 1))
         } else {
-            Kind::Cell(2 + up_z as u8)
+            Kind::Cell(CellFace::ahead_z(up_z == 1))
         };
         let ahead = [
             Event {
                 t: tx,
-                kind: Kind::Cell(up_x as u8),
+                kind: Kind::Cell(CellFace::ahead_x(up_x == 1)),
             },
             Event {
                 t: tz,
@@ -297,9 +299,9 @@ impl Edmd {
                 let v = [di.v[0] - dj.v[0], di.v[1] - dj.v[1]];
                 let t = pair_time(r, v, dd);
                 let t = if j == skip { f64::INFINITY } else { t };
-                if di.t + t < best.t {
+                if di.t.plus(t) < best.t {
                     *best = Event {
-                        t: di.t + t,
+                        t: di.t.plus(t),
                         kind: Kind::Pair {
                             j: j as u32,
                             epoch_j: dj.epoch,
@@ -316,7 +318,7 @@ impl Edmd {
         let pair = self.best_pair[i];
         let boundary = self.boundary_event(i);
         let mut e = if pair.t <= boundary.t { pair } else { boundary };
-        if e.t == f64::INFINITY {
+        if e.t == LocalTime::INFINITY {
             // At rest, or nothing ahead: an empty slot, so that a system
             // with no events left stops with `EngineError::NoEvents`. (The
             // tie above already picks the empty pair slot; this keeps the
@@ -347,7 +349,7 @@ impl Edmd {
     /// is unchanged, so its stored best collision still holds if the
     /// partner has not changed, and only the row of cells new to its block
     /// need a scan (DynamO's cell-transition rule). Else from scratch.
-    fn predict_after_crossing(&mut self, i: usize, face: u8) {
+    fn predict_after_crossing(&mut self, i: usize, face: CellFace) {
         let mut best = self.best_pair[i];
         if let Kind::Pair { j, epoch_j } = best.kind
             && self.discs[j as usize].epoch != epoch_j
@@ -372,10 +374,10 @@ impl Edmd {
     /// interval, counted from the start of this call.
     pub fn run<O: Observer>(&mut self, stop: Stop, obs: &mut O) -> Result<(), EngineError> {
         let interval = obs.sample_interval();
-        self.next_sample = interval.map_or(f64::INFINITY, |dt| self.time + dt);
+        self.next_sample = interval.map_or(LocalTime::INFINITY, |dt| self.time.plus(dt));
         let (max_collisions, end) = match stop {
-            Stop::Collisions(n) => (self.counts.collisions + n, f64::INFINITY),
-            Stop::Time(t) => (u64::MAX, self.time + t),
+            Stop::Collisions(n) => (self.counts.collisions + n, LocalTime::INFINITY),
+            Stop::Time(t) => (u64::MAX, self.time.plus(t)),
         };
         let mut end = end;
         while self.counts.collisions < max_collisions {
@@ -386,17 +388,17 @@ impl Edmd {
                 self.time = self.next_sample;
                 self.synchronise();
                 obs.sample(&self.view());
-                self.next_sample += interval.unwrap_or(f64::INFINITY);
+                self.next_sample = self.next_sample.plus(interval.unwrap_or(f64::INFINITY));
                 continue;
             }
             if e.t > end {
                 self.time = end;
                 break;
             }
-            if self.time > REBASE_INTERVAL * self.time_scale {
+            if self.time.get() > REBASE_INTERVAL * self.time_scale {
                 let shift = self.time;
                 self.rebase();
-                end -= shift;
+                end = end.rebased(shift);
                 continue;
             }
             self.time = e.t;
@@ -450,7 +452,7 @@ impl Edmd {
         let elastic = self
             .cfg
             .tc
-            .is_some_and(|tc| t - a.t_last_collision < tc || t - b.t_last_collision < tc);
+            .is_some_and(|tc| t.since(a.t_last_collision) < tc || t.since(b.t_last_collision) < tc);
         let eta = if elastic { 1.0 } else { self.cfg.eta[si][sj] };
         let (mi, mj) = (self.cfg.mass[si], self.cfg.mass[sj]);
         let k = (1.0 + eta) * gn / (mi + mj);
@@ -459,7 +461,7 @@ impl Edmd {
         // they were (momentum intact).
         for idx in [i, j] {
             let d = &mut self.discs[idx];
-            if t - d.t_last_collision < COLLAPSE_DT * self.time_scale {
+            if t.since(d.t_last_collision) < COLLAPSE_DT * self.time_scale {
                 d.rapid_collisions += 1;
             } else {
                 d.rapid_collisions = 0;
@@ -468,7 +470,7 @@ impl Edmd {
             if d.rapid_collisions > COLLAPSE_COUNT {
                 return Err(EngineError::Collapse {
                     disc: idx,
-                    time: self.origin + t,
+                    time: self.origin.at(t).get(),
                     collisions: d.rapid_collisions,
                 });
             }
@@ -479,7 +481,7 @@ impl Edmd {
             let d = &mut self.discs[idx];
             d.v[0] += sign * k * m_other * n[0];
             d.v[1] += sign * k * m_other * n[1];
-            d.epoch += 1;
+            d.epoch = d.epoch.next();
             d.q += 1;
         }
         let ke1 = 0.5 * (mi * self.discs[i].speed2() + mj * self.discs[j].speed2());
@@ -495,7 +497,7 @@ impl Edmd {
         Ok(())
     }
 
-    fn wall_event<O: Observer>(&mut self, i: usize, wall: u8, obs: &mut O) {
+    fn wall_event<O: Observer>(&mut self, i: usize, wall: WallSide, obs: &mut O) {
         let Boundary::Walls { kind, energy } = self.cfg.boundary else {
             unreachable!("wall events exist only with walls")
         };
@@ -510,12 +512,15 @@ impl Edmd {
         // Pin the disc to the contact line so round-off never leaves it
         // outside the wall.
         let half = 0.5 * self.cfg.diameter;
-        d.r[1] = if wall == 0 { half } else { self.cfg.lz - half };
+        d.r[1] = match wall {
+            WallSide::Bottom => half,
+            WallSide::Top => self.cfg.lz - half,
+        };
         let q_before = d.q;
         let previous_wall = d.last_wall;
         d.q = 0;
-        d.last_wall = wall as i8;
-        d.epoch += 1;
+        d.last_wall = wall.number();
+        d.epoch = d.epoch.next();
         let gain = 0.5 * m * d.speed2() - before;
         self.counts.wall_events += 1;
         obs.wall_hit(
@@ -531,7 +536,7 @@ impl Edmd {
         self.predict(i, None);
     }
 
-    fn cell_event(&mut self, i: usize, face: u8) {
+    fn cell_event(&mut self, i: usize, face: CellFace) {
         let t = self.time;
         self.discs[i].advance(t);
         let (cx, cz) = self.cells.disc_coords(i);
@@ -542,11 +547,18 @@ impl Edmd {
         // Keep coordinates within one period: shift by one exactly when the
         // crossing wraps the cell index. Arithmetic on the face, not
         // branches: the face is a coin toss to the branch predictor.
-        let f = face as usize;
+        use CellFace::{MinusX, MinusZ, PlusX, PlusZ};
         let period_shift =
             |down: bool, up: bool| f64::from(u8::from(down)) - f64::from(u8::from(up));
-        let shift_x = period_shift((f == 0) & (ncx + 1 == self.cells.nx), (f == 1) & (ncx == 0));
-        let shift_z = period_shift((f == 2) & (ncz + 1 == self.cells.nz), (f == 3) & (ncz == 0));
+        let (nx, nz) = (self.cells.nx, self.cells.nz);
+        let shift_x = period_shift(
+            (face == MinusX) & (ncx + 1 == nx),
+            (face == PlusX) & (ncx == 0),
+        );
+        let shift_z = period_shift(
+            (face == MinusZ) & (ncz + 1 == nz),
+            (face == PlusZ) & (ncz == 0),
+        );
         let d = &mut self.discs[i];
         d.r[0] += shift_x * self.cfg.lx;
         d.r[1] += shift_z * self.cfg.lz;
@@ -561,6 +573,7 @@ mod tests {
     use super::*;
     use crate::models::edmd::WallKind;
     use crate::seeds;
+    use WallSide::{Bottom, Top};
 
     /// What an observer was told, in order.
     #[derive(Debug, PartialEq)]
@@ -637,7 +650,7 @@ mod tests {
         Edmd::new(cfg, discs, seeds::rng(1, &[]))
     }
 
-    fn hit(i: usize, wall: u8, q_before: u32, previous_wall: i8) -> WallHit {
+    fn hit(i: usize, wall: WallSide, q_before: u32, previous_wall: i8) -> WallHit {
         WallHit {
             i,
             wall,
@@ -657,11 +670,11 @@ mod tests {
             vec![
                 // Disc 2 at wall 0: q 3 -> 0, last wall 1 -> 0; no other
                 // disc changes.
-                Seen::Wall(hit(2, 0, 3, 1), vec![(2, 0), (4, 1), (0, 0), (6, 1)]),
+                Seen::Wall(hit(2, Bottom, 3, 1), vec![(2, 0), (4, 1), (0, 0), (6, 1)]),
                 Seen::Pair(0, 1),
                 // Disc 0 at wall 1 after its collision: q 3 -> 0; disc 1
                 // keeps its 5.
-                Seen::Wall(hit(0, 1, 3, 0), vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
+                Seen::Wall(hit(0, Top, 3, 0), vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
             ]
         );
         assert_eq!(sim.counts().collisions, 1);
@@ -686,7 +699,7 @@ mod tests {
                 Seen::Sample(0.5, start.clone()),
                 // Due with disc 2's wall hit: taken before it.
                 Seen::Sample(0.75, start),
-                Seen::Wall(hit(2, 0, 3, 1), hit_2.clone()),
+                Seen::Wall(hit(2, Bottom, 3, 1), hit_2.clone()),
                 // Due with the collision that ends the run: taken before it.
                 Seen::Sample(1.0, hit_2),
                 Seen::Pair(0, 1),
@@ -704,7 +717,7 @@ mod tests {
             obs.seen,
             vec![
                 Seen::Sample(2.0, vec![(3, 0), (5, 1), (0, 0), (6, 1)]),
-                Seen::Wall(hit(0, 1, 3, 0), vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
+                Seen::Wall(hit(0, Top, 3, 0), vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
                 Seen::Sample(3.0, vec![(0, 1), (5, 1), (0, 0), (6, 1)]),
             ]
         );

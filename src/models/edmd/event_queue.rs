@@ -14,6 +14,10 @@
 //! engine's hottest loop (measured: ENGINEERING.md, "Engine speed").
 #![allow(unsafe_code)]
 
+use super::cell_list::CellFace;
+use super::clock::{Epoch, LocalTime};
+use super::thermal_wall::WallSide;
+
 /// What happens at an event.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -22,12 +26,12 @@ pub enum Kind {
         /// The other disc.
         j: u32,
         /// Its epoch at prediction: the event is stale if `j` changed since.
-        epoch_j: u32,
+        epoch_j: Epoch,
     },
-    /// The disc touches wall 0 (z = 0) or 1 (z = Lz).
-    Wall(u8),
-    /// The disc leaves its cell through face 0 (-x), 1 (+x), 2 (-z), 3 (+z).
-    Cell(u8),
+    /// The disc touches a wall.
+    Wall(WallSide),
+    /// The disc leaves its cell through a face.
+    Cell(CellFace),
     /// No event (the disc cannot meet anything as it moves now).
     None,
 }
@@ -35,8 +39,8 @@ pub enum Kind {
 /// A predicted event of one disc.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Event {
-    /// Time (since the last rebase).
-    pub t: f64,
+    /// Time.
+    pub t: LocalTime,
     /// What happens.
     pub kind: Kind,
 }
@@ -44,7 +48,7 @@ pub struct Event {
 impl Event {
     /// The empty slot: never earliest.
     pub(crate) const NONE: Event = Event {
-        t: f64::INFINITY,
+        t: LocalTime::INFINITY,
         kind: Kind::None,
     };
 }
@@ -103,7 +107,7 @@ impl EventQueue {
         self.events[i] = e;
         let mut k = self.leaves + i;
         let nodes = &mut self.nodes[..2 * self.leaves];
-        let mut up = node(e.t, i);
+        let mut up = node(e.t.get(), i);
         // Bounds-checked: every index below is smaller than this one.
         nodes[k] = up;
         // Walk to the root, each parent the earlier of the node just
@@ -167,8 +171,8 @@ mod tests {
 
     fn ev(t: f64) -> Event {
         Event {
-            t,
-            kind: Kind::Wall(0),
+            t: LocalTime::new(t),
+            kind: Kind::Wall(WallSide::Bottom),
         }
     }
 
@@ -177,7 +181,7 @@ mod tests {
         std::iter::from_fn(|| {
             let (i, e) = q.peek()?;
             q.set(i, Event::NONE);
-            Some((e.t, i))
+            Some((e.t.get(), i))
         })
         .collect()
     }
@@ -199,10 +203,10 @@ mod tests {
             q.set(i, ev(10.0 + i as f64));
         }
         q.set(3, ev(0.5));
-        assert_eq!(q.peek().map(|(i, e)| (i, e.t)), Some((3, 0.5)));
+        assert_eq!(q.peek().map(|(i, e)| (i, e.t.get())), Some((3, 0.5)));
         q.set(3, ev(99.0));
-        assert_eq!(q.peek().map(|(i, e)| (i, e.t)), Some((0, 10.0)));
-        assert_eq!(q.get(3).t, 99.0);
+        assert_eq!(q.peek().map(|(i, e)| (i, e.t.get())), Some((0, 10.0)));
+        assert_eq!(q.get(3).t.get(), 99.0);
     }
 
     #[test]

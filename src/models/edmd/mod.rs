@@ -1,7 +1,8 @@
 //! Model 1: event-driven simulation of smooth inelastic hard discs of two
 //! species (CONVENTIONS.md, "Model 1: event-driven hard discs"; Figs. 1-3).
 //!
-//! Exact event by event, no time step. The parts are kept apart as in DynamO
+//! Exact event by event, no time step. The engine's [`clock`]s are types
+//! that do not mix. The parts are kept apart as in DynamO
 //! and NaokiHori/Collision: the particle [`state`], event prediction
 //! ([`predict`]), the [`event_queue`], the [`cell_list`], the boundaries
 //! ([`thermal_wall`]), the initial state ([`init`]), [`invariants`], the
@@ -10,6 +11,7 @@
 //! together. Observers see a read-only [`View`] and never drive the engine.
 
 pub mod cell_list;
+pub mod clock;
 pub mod config;
 pub mod engine;
 pub mod event_queue;
@@ -21,7 +23,8 @@ pub mod predict;
 pub mod state;
 pub mod thermal_wall;
 
+pub use clock::{Epoch, LocalTime, SimTime};
 pub use config::{Boundary, Config};
 pub use engine::{Edmd, EngineError, EventCounts};
 pub use observer::{Observer, View};
-pub use thermal_wall::WallKind;
+pub use thermal_wall::{WallKind, WallSide};

@@ -7,23 +7,25 @@
 //! the view's instant. At a sample every disc has been synchronised; at
 //! `before_velocity_change(i)` disc `i` is at the event.
 
+use super::clock::{LocalTime, SimTime};
 use super::config::Config;
 use super::state::Disc;
+use super::thermal_wall::WallSide;
 
 /// The system as an observer sees it: read-only, at one instant.
 #[derive(Clone, Copy, Debug)]
 pub struct View<'a> {
     cfg: &'a Config,
     discs: &'a [Disc],
-    /// Time since the engine's last time rebase.
-    local_time: f64,
+    /// The instant, counted from the engine's last rebase.
+    local_time: LocalTime,
     /// Absolute time of that rebase.
-    origin: f64,
+    origin: SimTime,
 }
 
 impl<'a> View<'a> {
     /// A view of `discs` at local time `local_time` after a rebase at `origin`.
-    pub fn new(cfg: &'a Config, discs: &'a [Disc], local_time: f64, origin: f64) -> Self {
+    pub fn new(cfg: &'a Config, discs: &'a [Disc], local_time: LocalTime, origin: SimTime) -> Self {
         Self {
             cfg,
             discs,
@@ -47,7 +49,7 @@ impl<'a> View<'a> {
     /// Absolute simulated time.
     #[inline]
     pub fn time(&self) -> f64 {
-        self.origin + self.local_time
+        self.origin.at(self.local_time).get()
     }
 
     /// Position of disc `i` now, wrapped into the box in x.
@@ -82,8 +84,8 @@ pub struct PairCollision {
 pub struct WallHit {
     /// The disc.
     pub i: usize,
-    /// The wall: 0 (z = 0) or 1 (z = Lz).
-    pub wall: u8,
+    /// The wall.
+    pub wall: WallSide,
     /// Kinetic energy the wall put in (negative if it took some).
     pub gain: f64,
     /// The disc's collision count q just before the hit.

@@ -36,10 +36,35 @@ impl WallKind {
     }
 }
 
-/// Draws a disc's velocity leaving `wall` (0: z = 0, moving up; 1: z = Lz,
-/// moving down), with per-component variance `s2 = 2 E_s / m_s` (the paper's
+/// One of the two walls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum WallSide {
+    /// At z = 0. Its discriminant, 0, is the wall's number in
+    /// [`super::state::Disc::last_wall`].
+    Bottom = 0,
+    /// At z = Lz: number 1.
+    Top = 1,
+}
+
+impl WallSide {
+    /// The wall a disc moving up (`up`) or down reaches.
+    #[inline(always)]
+    pub fn ahead(up: bool) -> Self {
+        if up { Self::Top } else { Self::Bottom }
+    }
+
+    /// The wall's number, as [`super::state::Disc::last_wall`] keeps it.
+    #[inline(always)]
+    pub fn number(self) -> i8 {
+        self as i8
+    }
+}
+
+/// Draws a disc's velocity leaving `wall` (moving up from the bottom, down
+/// from the top), with per-component variance `s2 = 2 E_s / m_s` (the paper's
 /// `<v_x^2> = 2E/m`).
-pub(crate) fn draw(kind: WallKind, wall: u8, s2: f64, rng: &mut ReplicaRng) -> [f64; 2] {
+pub(crate) fn draw(kind: WallKind, wall: WallSide, s2: f64, rng: &mut ReplicaRng) -> [f64; 2] {
     let s = s2.sqrt();
     let vx = s * rng.sample::<f64, _>(StandardNormal);
     let vz = match kind {
@@ -47,7 +72,10 @@ pub(crate) fn draw(kind: WallKind, wall: u8, s2: f64, rng: &mut ReplicaRng) -> [
         // Inverse CDF of the Rayleigh law; 1 - u in (0, 1] keeps ln finite.
         WallKind::Maxwell => s * (-2.0 * (1.0 - rng.random::<f64>()).ln()).sqrt(),
     };
-    [vx, if wall == 0 { vz } else { -vz }]
+    match wall {
+        WallSide::Bottom => [vx, vz],
+        WallSide::Top => [vx, -vz],
+    }
 }
 
 #[cfg(test)]
@@ -63,9 +91,13 @@ mod tests {
         for (kind, vz2) in [(WallKind::Gaussian, 4.0), (WallKind::Maxwell, 8.0)] {
             let (mut sx2, mut sz2) = (0.0, 0.0);
             for k in 0..n {
-                let w = (k % 2) as u8;
+                let w = WallSide::ahead(k % 2 == 1);
                 let v = draw(kind, w, 4.0, &mut rng);
-                assert!(if w == 0 { v[1] >= 0.0 } else { v[1] <= 0.0 });
+                assert!(if w == WallSide::Bottom {
+                    v[1] >= 0.0
+                } else {
+                    v[1] <= 0.0
+                });
                 sx2 += v[0] * v[0];
                 sz2 += v[1] * v[1];
             }

@@ -311,8 +311,8 @@ mod tests {
 
     #[test]
     fn a_snapshot_bins_each_disc_and_takes_q_in_the_bulk_only_after_a_wall() {
-        use crate::models::edmd::Config;
         use crate::models::edmd::state::Disc;
+        use crate::models::edmd::{Config, LocalTime, SimTime};
         let cfg = Config::test_box([2, 4]);
         let disc = |species: u8, z: f64, v: [f64; 2], q: u32, last_wall: i8| {
             let mut d = Disc::new([1.0, z], v, species);
@@ -328,7 +328,7 @@ mod tests {
             disc(1, 5.0, [0.0, 0.5], 2, 1),  // bulk; E = 0.5
         ];
         let mut p = SnapshotProfile::new(8.0, 8, 1.0);
-        p.sample(&View::new(&cfg, &discs, 0.0, 0.0));
+        p.sample(&View::new(&cfg, &discs, LocalTime::ZERO, SimTime::ZERO));
         // A disc on a bin edge is in the bin above it.
         assert_eq!(p.sums.count[0], [0., 0., 1., 0., 0., 0., 1., 0.]);
         assert_eq!(p.sums.energy[0], [0., 0., 0.5, 0., 0., 0., 1., 0.]);

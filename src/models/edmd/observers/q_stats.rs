@@ -90,7 +90,7 @@ impl Observer for QStats {
         let flight = std::mem::take(&mut self.pending[w.i]);
         // A flight counts for the subset only if it started at one wall and
         // ended at the other.
-        if w.previous_wall >= 0 && w.previous_wall != w.wall as i8 {
+        if w.previous_wall >= 0 && w.previous_wall != w.wall.number() {
             for (s, q, e) in &flight {
                 let b = &mut self.wall_to_wall[*s as usize][(*q as usize).min(self.q_max)];
                 b[0] += 1.0;
@@ -131,8 +131,9 @@ impl Observer for QStats {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
+    use crate::models::edmd::thermal_wall::WallSide::{self, Bottom, Top};
+    use crate::models::edmd::{Config, LocalTime, SimTime};
 
     /// An 8 x 8 box, masses [1, 4], so that the hand-set velocities below
     /// give dyadic energies.
@@ -150,10 +151,10 @@ mod tests {
     }
 
     fn sample(obs: &mut QStats, cfg: &Config, discs: &[Disc]) {
-        obs.sample(&View::new(cfg, discs, 0.0, 0.0));
+        obs.sample(&View::new(cfg, discs, LocalTime::ZERO, SimTime::ZERO));
     }
 
-    fn hit(obs: &mut QStats, cfg: &Config, discs: &[Disc], i: usize, wall: u8, previous: i8) {
+    fn hit(obs: &mut QStats, cfg: &Config, discs: &[Disc], i: usize, wall: WallSide, previous: i8) {
         let w = WallHit {
             i,
             wall,
@@ -161,7 +162,7 @@ mod tests {
             q_before: 0,
             previous_wall: previous,
         };
-        obs.wall_hit(&View::new(cfg, discs, 0.0, 0.0), &w);
+        obs.wall_hit(&View::new(cfg, discs, LocalTime::ZERO, SimTime::ZERO), &w);
     }
 
     /// Disc 0 (a) flies from wall 0 to wall 1, disc 1 (b) returns to wall 1,
@@ -189,17 +190,17 @@ mod tests {
         // Disc 1 is back at wall 1: its two samples are dropped.
         d[1].r[1] = 7.5;
         d[1].v = [0.0, -0.5]; // E = 0.5
-        hit(obs, &cfg, &d, 1, 1, 1);
+        hit(obs, &cfg, &d, 1, Top, 1);
         // Disc 3 reaches the opposite wall: its two samples count.
         (d[3].q, d[3].last_wall, d[3].r[1], d[3].v) = (0, 0, 0.5, [0.0, 0.5]);
-        hit(obs, &cfg, &d, 3, 0, 1);
+        hit(obs, &cfg, &d, 3, Bottom, 1);
         // So do disc 0's, at the other wall.
         (d[0].q, d[0].last_wall, d[0].r[1], d[0].v) = (0, 1, 7.5, [0.0, -1.0]);
-        hit(obs, &cfg, &d, 0, 1, 0);
+        hit(obs, &cfg, &d, 0, Top, 0);
         sample(obs, &cfg, &d);
         // Disc 3 goes back to wall 1: only its one new sample counts.
         (d[3].last_wall, d[3].r[1]) = (1, 7.5);
-        hit(obs, &cfg, &d, 3, 1, 0);
+        hit(obs, &cfg, &d, 3, Top, 0);
     }
 
     fn q_stats() -> QStats {
@@ -270,7 +271,7 @@ mod tests {
         assert!(obs.l_hist.iter().flatten().all(|c| *c == 0.0));
         // Disc 3 reaches wall 0 in the second part: its sample of the first
         // part counts there, once.
-        hit(&mut obs, &cfg, &d, 3, 0, 1);
+        hit(&mut obs, &cfg, &d, 3, Bottom, 1);
         assert_eq!(
             obs.wall_to_wall[1],
             vec![[0.0, 0.0], [0.0, 0.0], [1.0, 0.5]]

@@ -75,9 +75,10 @@ impl Observer for Recollisions {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::edmd::Config;
     use crate::models::edmd::observers::CollisionCount;
     use crate::models::edmd::state::Disc;
+    use crate::models::edmd::thermal_wall::WallSide;
+    use crate::models::edmd::{Config, LocalTime, SimTime};
 
     /// One hand-built event: a pair collision or a wall hit of a disc.
     #[derive(Clone, Copy)]
@@ -101,10 +102,10 @@ mod tests {
                     loss: 0.0,
                 }),
                 Event::Wall(i) => obs.wall_hit(
-                    &View::new(&cfg, &discs, 0.0, 0.0),
+                    &View::new(&cfg, &discs, LocalTime::ZERO, SimTime::ZERO),
                     &WallHit {
                         i,
-                        wall: 0,
+                        wall: WallSide::Bottom,
                         gain: 0.0,
                         q_before: 0,
                         previous_wall: -1,

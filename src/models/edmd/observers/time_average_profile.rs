@@ -65,8 +65,8 @@ impl Observer for TimeAverageProfile {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
+    use crate::models::edmd::{Config, LocalTime, SimTime};
 
     #[test]
     fn the_integral_starts_when_the_profile_is_made_not_before() {
@@ -77,7 +77,7 @@ mod tests {
             Disc::new([1.0, 0.5], [0.0, 0.25], 0),
             Disc::new([3.0, 6.0], [0.0, 0.0], 1),
         ];
-        let at = |t: f64| View::new(&cfg, &discs, t, 0.0);
+        let at = |t: f64| View::new(&cfg, &discs, LocalTime::new(t), SimTime::ZERO);
         // Made at t = 10, the end of a warm-up (disc 0 at z = 3).
         let mut p = TimeAverageProfile::new(&at(10.0), 8);
         // Disc 0's velocity changes at t = 12 (z = 3.5); the run ends at 13.

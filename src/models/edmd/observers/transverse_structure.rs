@@ -78,8 +78,8 @@ impl Observer for TransverseStructure {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
+    use crate::models::edmd::{Config, LocalTime, SimTime};
 
     #[test]
     fn counts_only_the_central_half_and_aligns_a_cluster_on_the_middle() {
@@ -93,7 +93,7 @@ mod tests {
             Disc::new([1.0, 7.0], [0.0, 0.0], 1),
         ];
         let mut t = TransverseStructure::new(1.0, 4);
-        t.sample(&View::new(&cfg, &discs, 0.0, 0.0));
+        t.sample(&View::new(&cfg, &discs, LocalTime::ZERO, SimTime::ZERO));
         assert_eq!(t.snapshots, 1.0);
         assert_eq!(t.discs, 3.0);
         // 2 exp(i pi/4) + exp(i pi) = (sqrt 2 - 1, sqrt 2): power 5 - 2 sqrt 2.
@@ -111,7 +111,7 @@ mod tests {
             .map(|k| Disc::new([k as f64 + 0.5, 4.0], [0.0, 0.0], (k % 2) as u8))
             .collect();
         let mut t = TransverseStructure::new(1.0, 8);
-        t.sample(&View::new(&cfg, &discs, 0.0, 0.0));
+        t.sample(&View::new(&cfg, &discs, LocalTime::ZERO, SimTime::ZERO));
         assert!(t.mode_power < 1e-20, "{}", t.mode_power);
         assert_eq!(t.aligned.iter().sum::<f64>(), 8.0);
     }

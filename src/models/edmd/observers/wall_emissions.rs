@@ -27,8 +27,9 @@ impl Observer for WallEmissions {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::edmd::Config;
     use crate::models::edmd::state::Disc;
+    use crate::models::edmd::thermal_wall::WallSide::{Bottom, Top};
+    use crate::models::edmd::{Config, LocalTime, SimTime};
 
     #[test]
     fn every_hit_of_either_wall_counts_with_the_energy_the_disc_leaves_with() {
@@ -36,9 +37,9 @@ mod tests {
         let mut w = WallEmissions::default();
         // Each hit with the velocity the disc leaves with.
         for (species, z, v, wall, gain) in [
-            (1, 0.5, [0.5, 1.0], 0, 1.5),    // E = 2.5
-            (0, 7.5, [1.0, 0.0], 1, 0.5),    // E = 0.5
-            (1, 7.5, [0.0, -0.5], 1, -0.25), // E = 0.5
+            (1, 0.5, [0.5, 1.0], Bottom, 1.5), // E = 2.5
+            (0, 7.5, [1.0, 0.0], Top, 0.5),    // E = 0.5
+            (1, 7.5, [0.0, -0.5], Top, -0.25), // E = 0.5
         ] {
             let discs = [Disc::new([1.0, z], v, species)];
             let hit = WallHit {
@@ -48,7 +49,10 @@ mod tests {
                 q_before: 0,
                 previous_wall: -1,
             };
-            w.wall_hit(&View::new(&cfg, &discs, 0.0, 0.0), &hit);
+            w.wall_hit(
+                &View::new(&cfg, &discs, LocalTime::ZERO, SimTime::ZERO),
+                &hit,
+            );
         }
         assert_eq!(w.emissions, [1.0, 2.0]);
         assert_eq!(w.emitted_energy, [0.5, 3.0]);
