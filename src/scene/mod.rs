@@ -15,6 +15,7 @@ pub mod event_driven;
 pub mod keys;
 pub mod overrides;
 pub mod sweep;
+mod wall_kind;
 pub use sweep::{Parameter, Spacing, Sweep, SweepPoint};
 
 /// Quality profiles every scene carries.

@@ -4,9 +4,9 @@ use crate::seeds::ReplicaRng;
 use rand::RngExt;
 use rand_distr::StandardNormal;
 
-/// The form of the thermal wall.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
+/// The form of the thermal wall. Its scene-file spelling, `name`, is read
+/// and written by `scene::wall_kind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WallKind {
     /// The paper's: v_x ~ N(0, s^2) and v_z = |N(0, s^2)| into the box.
     Gaussian,

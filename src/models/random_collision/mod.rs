@@ -15,7 +15,7 @@
 //!
 //! The model, its parameters and its time averages are here; the particle
 //! system one replica steps, with its collision rule and running sums, is
-//! [`system`].
+//! `system`.
 
 mod system;
 
