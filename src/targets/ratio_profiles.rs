@@ -4,7 +4,7 @@
 //! implementation serves both; a `ProfileBox` names the figure and its
 //! scene sets the box.
 
-use super::common::{WallRecord, wall_statistics};
+use super::common::{WallRecord, mean_gamma, wall_statistics};
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{ProfileSums, WallEmissions, profile};
 use crate::models::edmd::{Config, WallKind};
@@ -308,7 +308,7 @@ pub(crate) fn case_of(profiles: &[&ProfileRecord], lz: f64) -> CaseEstimates {
     let walls = [0, bins - 1];
     let centre = [bins / 2 - 1, bins / 2];
     let mean_of_gamma =
-        |ks: &[usize]| profile::mean_gamma(profiles.iter().map(|p| (&p.count, &p.energy)), ks);
+        |ks: &[usize]| mean_gamma(profiles.iter().map(|p| (&p.count, &p.energy)), ks);
     let all: Vec<usize> = (0..bins).collect();
     CaseEstimates {
         temperature: [0, 1].map(|s| {

@@ -24,6 +24,7 @@
 //! `q_r`. So a replica index stands for one event-driven run and two model-2
 //! runs at every point, and every point's error comes from the replicas.
 
+use super::common::mean_gamma;
 use crate::models::edmd::WallKind;
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{SnapshotProfile, profile};
@@ -376,7 +377,7 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
         })
         .collect();
     let bulk = |hs: &[Halves]| {
-        profile::mean_gamma(
+        mean_gamma(
             hs.iter().map(|h| (&h.count, &h.energy)),
             &profile::central_half_bins(lz, bins),
         )
@@ -385,7 +386,7 @@ fn point_estimates(scene: &Scene, point: &SweepPoint, runs: &[&PointRecord]) -> 
         q: mean_of(&|r| r.mean_q(None)),
         q_species: [0, 1].map(|s| mean_of(&|r| r.mean_q(Some(s)))),
         edmd: bulk(&whole),
-        edmd_centre: profile::mean_gamma(
+        edmd_centre: mean_gamma(
             whole.iter().map(|h| (&h.count, &h.energy)),
             &profile::centre_bins(lz, bins, profile::CENTRE_HALF_WIDTH),
         ),

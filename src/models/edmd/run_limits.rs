@@ -3,7 +3,7 @@
 //! early ([`EngineError`], with the thresholds of an inelastic collapse).
 
 /// Counts of processed (valid) events.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct EventCounts {
     /// Disc-disc collisions.
     pub collisions: u64,

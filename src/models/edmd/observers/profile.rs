@@ -6,7 +6,6 @@
 //! exact time integrals between events (CONVENTIONS.md, "Sampling").
 
 use crate::models::edmd::observer::{Observer, View};
-use crate::stats::{Estimate, MeanOfRatios};
 
 /// Sums per z-bin and species. From snapshots a disc found counts 1; from
 /// time averages a disc counts the time it spent there.
@@ -73,21 +72,6 @@ pub(crate) fn centre_bins(lz: f64, bins: usize, half_width: f64) -> Vec<usize> {
     (0..bins)
         .filter(|&k| (c[k] - 0.5 * lz).abs() <= half_width)
         .collect()
-}
-
-/// The mean of gamma(z) = T_a(z)/T_b(z) over the bins `ks`, each bin
-/// weighted equally, from every replica's per-bin `(count, energy)` sums
-/// (CONVENTIONS.md, "Bulk and centre gamma").
-pub(crate) fn mean_gamma<'a>(
-    replicas: impl Iterator<Item = (&'a [Vec<f64>; 2], &'a [Vec<f64>; 2])>,
-    ks: &[usize],
-) -> Estimate {
-    let mut m = MeanOfRatios::new();
-    for (count, energy) in replicas {
-        let t = |s: usize, k: usize| energy[s][k] / count[s][k];
-        m.push(ks.iter().map(|&k| (t(0, k), t(1, k))).collect());
-    }
-    m.estimate()
 }
 
 impl ProfileSums {
@@ -286,27 +270,6 @@ mod tests {
             centre_bins(64.0, 64, CENTRE_HALF_WIDTH),
             vec![30, 31, 32, 33]
         );
-    }
-
-    #[test]
-    fn the_bulk_gamma_is_the_mean_of_the_local_gammas_of_the_central_half() {
-        // Two replicas, 6 bins of a 24-high box; T_a/T_b = 0.5, 0.75, 1,
-        // 0.25 in the central half and 100 in the two outer bins.
-        let gamma = [100.0, 0.5, 0.75, 1.0, 0.25, 100.0];
-        let replica = |scale: f64| -> ([Vec<f64>; 2], [Vec<f64>; 2]) {
-            let count = [vec![scale; 6], vec![2.0 * scale; 6]];
-            let energy = [
-                gamma.iter().map(|g| g * scale).collect(),
-                vec![2.0 * scale; 6],
-            ];
-            (count, energy)
-        };
-        let reps = [replica(1.0), replica(4.0)];
-        let of = |ks: &[usize]| mean_gamma(reps.iter().map(|(c, e)| (c, e)), ks);
-        let bulk = of(&central_half_bins(24.0, 6));
-        assert_eq!(bulk.value, 0.625);
-        assert_eq!(bulk.stderr, 0.0);
-        assert_eq!(of(&centre_bins(24.0, 6, CENTRE_HALF_WIDTH)).value, 0.875);
     }
 
     #[test]
