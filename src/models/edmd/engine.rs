@@ -28,7 +28,7 @@ pub struct Edmd {
     /// Each disc's earliest collision found by its last scan (kept across
     /// cell crossings, see [`Edmd::predict_after_crossing`]).
     best_pair: Vec<Event>,
-    /// Now.
+    /// Now, counted from the last rebase.
     time: LocalTime,
     /// Absolute time of the last rebase.
     origin: SimTime,
