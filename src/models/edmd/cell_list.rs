@@ -35,7 +35,7 @@ struct Link {
 }
 
 /// A face of a cell, the way a disc leaves it. The discriminant indexes
-/// [`FACE_ROW`] and the steps of [`CellList::across`].
+/// `FACE_ROW` and the steps of `CellList::across`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u8)]
 pub enum CellFace {
