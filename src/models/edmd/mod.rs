@@ -6,10 +6,13 @@
 //! ([`predict`]), the [`event_queue`], the [`cell_list`], the boundaries
 //! ([`thermal_wall`]), the initial state ([`init`]), [`invariants`], the
 //! [`observer`] interface and the [`observers`] themselves; [`config`] holds
-//! a system's parameters and [`engine`] is the scheduler that ties them
-//! together. Observers see a read-only [`View`] and never drive the engine.
+//! a system's parameters, [`clock`] the engine's three clocks as types that
+//! do not mix, [`run_limits`] what a run is told and reports, and [`engine`]
+//! is the scheduler that ties them together. Observers see a read-only
+//! [`View`] and never drive the engine.
 
 pub mod cell_list;
+pub mod clock;
 pub mod config;
 pub mod engine;
 pub mod event_queue;
@@ -18,10 +21,12 @@ pub mod invariants;
 pub mod observer;
 pub mod observers;
 pub mod predict;
+pub mod run_limits;
 pub mod state;
 pub mod thermal_wall;
 
+pub use clock::{Epoch, LocalTime, SimTime};
 pub use config::{Boundary, Config};
 pub use engine::{Edmd, EngineError, EventCounts};
 pub use observer::{Observer, View};
-pub use thermal_wall::WallKind;
+pub use thermal_wall::{WallKind, WallSide};

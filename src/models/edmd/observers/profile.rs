@@ -6,7 +6,6 @@
 //! exact time integrals between events (CONVENTIONS.md, "Sampling").
 
 use crate::models::edmd::observer::{Observer, View};
-use crate::stats::{Estimate, MeanOfRatios};
 
 /// Sums per z-bin and species. From snapshots a disc found counts 1; from
 /// time averages a disc counts the time it spent there.
@@ -73,21 +72,6 @@ pub(crate) fn centre_bins(lz: f64, bins: usize, half_width: f64) -> Vec<usize> {
     (0..bins)
         .filter(|&k| (c[k] - 0.5 * lz).abs() <= half_width)
         .collect()
-}
-
-/// The mean of gamma(z) = T_a(z)/T_b(z) over the bins `ks`, each bin
-/// weighted equally, from every replica's per-bin `(count, energy)` sums
-/// (CONVENTIONS.md, "Bulk and centre gamma").
-pub(crate) fn mean_gamma<'a>(
-    replicas: impl Iterator<Item = (&'a [Vec<f64>; 2], &'a [Vec<f64>; 2])>,
-    ks: &[usize],
-) -> Estimate {
-    let mut m = MeanOfRatios::new();
-    for (count, energy) in replicas {
-        let t = |s: usize, k: usize| energy[s][k] / count[s][k];
-        m.push(ks.iter().map(|&k| (t(0, k), t(1, k))).collect());
-    }
-    m.estimate()
 }
 
 impl ProfileSums {
@@ -289,30 +273,9 @@ mod tests {
     }
 
     #[test]
-    fn the_bulk_gamma_is_the_mean_of_the_local_gammas_of_the_central_half() {
-        // Two replicas, 6 bins of a 24-high box; T_a/T_b = 0.5, 0.75, 1,
-        // 0.25 in the central half and 100 in the two outer bins.
-        let gamma = [100.0, 0.5, 0.75, 1.0, 0.25, 100.0];
-        let replica = |scale: f64| -> ([Vec<f64>; 2], [Vec<f64>; 2]) {
-            let count = [vec![scale; 6], vec![2.0 * scale; 6]];
-            let energy = [
-                gamma.iter().map(|g| g * scale).collect(),
-                vec![2.0 * scale; 6],
-            ];
-            (count, energy)
-        };
-        let reps = [replica(1.0), replica(4.0)];
-        let of = |ks: &[usize]| mean_gamma(reps.iter().map(|(c, e)| (c, e)), ks);
-        let bulk = of(&central_half_bins(24.0, 6));
-        assert_eq!(bulk.value, 0.625);
-        assert_eq!(bulk.stderr, 0.0);
-        assert_eq!(of(&centre_bins(24.0, 6, CENTRE_HALF_WIDTH)).value, 0.875);
-    }
-
-    #[test]
     fn a_snapshot_bins_each_disc_and_takes_q_in_the_bulk_only_after_a_wall() {
-        use crate::models::edmd::Config;
         use crate::models::edmd::state::Disc;
+        use crate::models::edmd::{Config, LocalTime, SimTime};
         let cfg = Config::test_box([2, 4]);
         let disc = |species: u8, z: f64, v: [f64; 2], q: u32, last_wall: i8| {
             let mut d = Disc::new([1.0, z], v, species);
@@ -328,7 +291,7 @@ mod tests {
             disc(1, 5.0, [0.0, 0.5], 2, 1),  // bulk; E = 0.5
         ];
         let mut p = SnapshotProfile::new(8.0, 8, 1.0);
-        p.sample(&View::new(&cfg, &discs, 0.0, 0.0));
+        p.sample(&View::new(&cfg, &discs, LocalTime::ZERO, SimTime::ZERO));
         // A disc on a bin edge is in the bin above it.
         assert_eq!(p.sums.count[0], [0., 0., 1., 0., 0., 0., 1., 0.]);
         assert_eq!(p.sums.energy[0], [0., 0., 0.5, 0., 0., 0., 1., 0.]);
