@@ -478,7 +478,12 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
         write_scene(&out, t.id, &ctx)?;
         // The summary a sweep gathers: the one just computed, or the one a
         // skipped run left on disk.
-        let summary = if !a.force && cache::up_to_date(&out, &stamp) {
+        let stale = if a.force {
+            Some("--force".to_string())
+        } else {
+            cache::stale(&out, &stamp)
+        };
+        let summary = if stale.is_none() {
             eprintln!(
                 "{}: up to date (hash {}), skipped; --force rebuilds",
                 t.id, stamp.key
@@ -492,6 +497,9 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
                 None
             }
         } else {
+            if let Some(why) = &stale {
+                eprintln!("{}: running: {why}", t.id);
+            }
             let result = t.run(&ctx);
             ctx.progress.finish_and_clear();
             let result = result?;

@@ -67,16 +67,51 @@ pub fn path(dir: &Path, id: &str) -> PathBuf {
     dir.join(format!("{id}.hash"))
 }
 
-/// Whether `dir` holds every output of `stamp`'s target, made under the
-/// same key.
-pub fn up_to_date(dir: &Path, stamp: &Stamp) -> bool {
-    let stored = std::fs::read_to_string(path(dir, &stamp.target))
-        .ok()
-        .and_then(|t| serde_yaml_ng::from_str::<Stamp>(&t).ok());
-    stored.is_some_and(|s| s.key == stamp.key)
-        && TargetOutput::FILES
+/// Why `dir`'s outputs of `stamp`'s target must be rebuilt, or `None` when
+/// it holds every output made under the same key. The reason names the
+/// first input of the key that changed, in the order a user edits them.
+pub fn stale(dir: &Path, stamp: &Stamp) -> Option<String> {
+    let file = path(dir, &stamp.target);
+    let stored = match std::fs::read_to_string(&file) {
+        Err(_) => return Some(format!("no key {} (never built here)", file.display())),
+        Ok(text) => match serde_yaml_ng::from_str::<Stamp>(&text) {
+            Ok(s) => s,
+            Err(_) => return Some(format!("the key {} is unreadable", file.display())),
+        },
+    };
+    let why = if stored.key == stamp.key {
+        None
+    } else if stored.target != stamp.target {
+        Some(format!("the key is of target {}", stored.target))
+    } else if stored.quality != stamp.quality {
+        Some(format!(
+            "the quality changed ({} -> {})",
+            stored.quality, stamp.quality
+        ))
+    } else if stored.seed != stamp.seed {
+        Some(format!(
+            "the seed changed ({} -> {})",
+            stored.seed, stamp.seed
+        ))
+    } else if stored.scene_hash != stamp.scene_hash {
+        Some(format!(
+            "the scene changed (scene hash {} -> {}; a `--set` counts as a change)",
+            stored.scene_hash, stamp.scene_hash
+        ))
+    } else if stored.code != stamp.code {
+        Some(format!(
+            "the code changed ({} -> {}: a build input differs)",
+            stored.code, stamp.code
+        ))
+    } else {
+        Some("the key's recipe changed".to_string())
+    };
+    why.or_else(|| {
+        TargetOutput::FILES
             .iter()
-            .all(|ext| TargetOutput::file(dir, &stamp.target, ext).is_file())
+            .find(|ext| !TargetOutput::file(dir, &stamp.target, ext).is_file())
+            .map(|ext| format!("{}.{ext} is missing", stamp.target))
+    })
 }
 
 /// Writes `out` to `dir` with its key: key removed, outputs written, key
@@ -128,5 +163,34 @@ mod tests {
         ] {
             assert_ne!(base.key, other.key, "{other:?}");
         }
+    }
+
+    #[test]
+    fn a_stale_key_names_the_input_that_changed() {
+        let dir = std::env::temp_dir().join(format!("repro-cache-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let base = Stamp::new("fig4", Quality::Quick, 1, "seed: 1\n");
+        assert!(stale(&dir, &base).unwrap().contains("never built"));
+        std::fs::write(path(&dir, "fig4"), serde_yaml_ng::to_string(&base).unwrap()).unwrap();
+        let why = |s: &Stamp| stale(&dir, s).unwrap();
+        assert!(why(&base).contains("fig4.png is missing"), "{}", why(&base));
+        for ext in TargetOutput::FILES {
+            std::fs::write(TargetOutput::file(&dir, "fig4", ext), "").unwrap();
+        }
+        assert_eq!(stale(&dir, &base), None);
+        let paper = Stamp::new("fig4", Quality::Paper, 1, "seed: 1\n");
+        assert!(why(&paper).contains("quality changed (quick -> paper)"));
+        let seed = Stamp::new("fig4", Quality::Quick, 2, "seed: 2\n");
+        assert!(why(&seed).contains("seed changed (1 -> 2)"));
+        let scene = Stamp::new("fig4", Quality::Quick, 1, "seed: 1\nx: 2\n");
+        assert!(why(&scene).contains("scene changed"));
+        let code = Stamp {
+            key: "k".into(),
+            code: "0.1.0+src-other".into(),
+            ..base.clone()
+        };
+        assert!(why(&code).contains("code changed ("), "{}", why(&code));
+        assert!(why(&code).contains(" -> 0.1.0+src-other"), "{}", why(&code));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
