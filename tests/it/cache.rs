@@ -17,7 +17,11 @@ fn an_unchanged_target_is_skipped_and_force_rebuilds_it() {
         a.extend(extra);
         repro_ok(&a).stderr
     };
-    assert!(run(&[]).contains(BUILT));
+    let first = run(&[]);
+    assert!(
+        first.contains(BUILT) && first.contains("system: running: no key "),
+        "{first}"
+    );
     let summary = bytes(&out, "system.summary.yaml");
     let second = run(&[]);
     assert!(
@@ -25,14 +29,27 @@ fn an_unchanged_target_is_skipped_and_force_rebuilds_it() {
         "{second}"
     );
     assert!(!second.contains(BUILT), "{second}");
-    assert!(run(&["--force"]).contains(BUILT));
+    let forced = run(&["--force"]);
+    assert!(
+        forced.contains(BUILT) && forced.contains("system: running: --force"),
+        "{forced}"
+    );
     assert_eq!(bytes(&out, "system.summary.yaml"), summary);
 
     std::fs::remove_file(out.join("system.svg")).unwrap();
-    assert!(run(&[]).contains(BUILT), "a missing output must rebuild");
+    let missing = run(&[]);
+    assert!(missing.contains(BUILT), "a missing output must rebuild");
+    assert!(
+        missing.contains("running: system.svg is missing"),
+        "{missing}"
+    );
     assert!(run(&[]).contains(SKIPPED));
 
     s.root("root", "system", |t| format!("{t}# an edit\n"));
-    assert!(run(&[]).contains(BUILT), "an edited scene must rebuild");
+    let edited = run(&[]);
+    assert!(edited.contains(BUILT), "an edited scene must rebuild");
+    assert!(edited.contains("running: the scene changed"), "{edited}");
     assert!(run(&[]).contains(SKIPPED));
+    let reseeded = run(&["--set", "seed=5"]);
+    assert!(reseeded.contains("running: the seed changed"), "{reseeded}");
 }
