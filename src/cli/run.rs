@@ -376,6 +376,180 @@ fn no_statistic(id: &str, pattern: Option<&str>, statistics: &[Statistic]) -> St
     }
 }
 
+/// A sweep's plan: its directory and whether its field is a list.
+struct SweepPlan {
+    sweep: Sweep,
+    top: PathBuf,
+    list: bool,
+}
+
+/// Every run the arguments ask for, each validated with its output
+/// directory, before anything runs: a bad scene, override or replica range
+/// is reported before a file is written.
+fn plan(
+    root: &Path,
+    a: &RunArgs,
+    sets: &[Override],
+    bases: &[(&'static Target, PathBuf, String)],
+    sweep: Option<Sweep>,
+) -> Result<(Vec<Planned>, Option<SweepPlan>)> {
+    let mut plan = Vec::new();
+    let mut sweep_plan = None;
+    for (t, file, text) in bases {
+        let base = context(root, t, file, text, sets, a.quality)?;
+        let Some(sw) = &sweep else {
+            let out = out_dir(root, a, t.id, &base, "");
+            plan.push(Planned {
+                target: t,
+                ctx: base,
+                out,
+            });
+            continue;
+        };
+        let list = sw.check_numeric(&base.scene_text)?;
+        let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
+        let key = sw.key();
+        let top = sweep_dir(root, a, t.id, &base, sw);
+        for k in 0..sw.values.len() {
+            let mut point = sets.to_vec();
+            point.push(sw.point(k, list));
+            point.push(Override::parse(&format!(
+                "seed={}",
+                sweep::point_seed(seed, k)
+            ))?);
+            let ctx = context(root, t, file, text, &point, a.quality)
+                .with_context(|| format!("sweep point {key}={}", sw.values[k]))?;
+            plan.push(Planned {
+                target: t,
+                ctx,
+                out: top.join(format!("{key}_{}", sw.values[k])),
+            });
+        }
+        sweep_plan = Some(SweepPlan {
+            sweep: sw.clone(),
+            top,
+            list,
+        });
+    }
+    if partial_run(a) {
+        for p in &plan {
+            replica_range(a, p)?;
+        }
+    }
+    for p in &plan {
+        if p.ctx.custom {
+            eprintln!(
+                "{}: the scene differs from the committed one; writing to {}",
+                p.target.id,
+                p.out.display()
+            );
+        }
+    }
+    Ok((plan, sweep_plan))
+}
+
+/// Whether the arguments ask for partial results (`--replicas`, `--shard`).
+fn partial_run(a: &RunArgs) -> bool {
+    a.replicas.is_some() || a.shard.is_some()
+}
+
+/// The replicas `--replicas` and `--shard` select of planned run `p`.
+fn replica_range(a: &RunArgs, p: &Planned) -> Result<Range<u64>> {
+    let set = p.target.replicas(&p.ctx)?;
+    partial::select(
+        p.target.id,
+        a.quality,
+        set.count,
+        a.replicas.clone(),
+        a.shard,
+    )
+}
+
+/// Computes the selected replicas of `p` into a partial-results file.
+fn run_partial(a: &RunArgs, p: &Planned) -> Result<()> {
+    let start = Instant::now();
+    let range = replica_range(a, p)?;
+    let count = p.target.replicas(&p.ctx)?.count;
+    let path = partial::compute(p.target, &p.ctx, range.clone(), &p.out)?;
+    p.ctx.progress.finish_and_clear();
+    eprintln!(
+        "{}: replicas {}..{} of {count} at {} quality in {:.1} s on {} threads -> {}",
+        p.target.id,
+        range.start,
+        range.end,
+        a.quality,
+        start.elapsed().as_secs_f64(),
+        rayon::current_num_threads(),
+        path.display()
+    );
+    Ok(())
+}
+
+/// Runs `p` whole unless its outputs are up to date, saying why it runs;
+/// returns its summary when `keep` asks for it (a sweep gathers them), read
+/// back from disk for a skipped run.
+fn run_whole(a: &RunArgs, p: &Planned, keep: bool) -> Result<Option<Summary>> {
+    let (t, ctx, out) = (p.target, &p.ctx, &p.out);
+    let start = Instant::now();
+    let set = t.replicas(ctx)?;
+    let stamp = cache::Stamp::new(t.id, a.quality, set.seed, &ctx.scene_text);
+    write_scene(out, t.id, ctx)?;
+    let stale = if a.force {
+        Some("--force".to_string())
+    } else {
+        cache::stale(out, &stamp)
+    };
+    let Some(why) = stale else {
+        eprintln!(
+            "{}: up to date (hash {}), skipped; --force rebuilds",
+            t.id, stamp.key
+        );
+        if !keep {
+            return Ok(None);
+        }
+        let path = out.join(format!("{}.summary.yaml", t.id));
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("reading {}", path.display()))?;
+        return Ok(Some(serde_yaml_ng::from_str(&text)?));
+    };
+    eprintln!("{}: running: {why}", t.id);
+    let result = t.run(ctx);
+    ctx.progress.finish_and_clear();
+    let result = result?;
+    let seconds = start.elapsed().as_secs_f64();
+    write_result(out, t.id, &result, &stamp, a.quality, seconds)?;
+    eprintln!(
+        "{}: {} quality in {seconds:.1} s on {} threads -> {}",
+        t.id,
+        a.quality,
+        rayon::current_num_threads(),
+        outputs(out, t.id)
+    );
+    Ok(keep.then_some(result.summary))
+}
+
+/// Writes a sweep's table and figure from its points' summaries.
+fn write_sweep(id: &str, sp: &SweepPlan, done: &[(f64, Summary)]) -> Result<()> {
+    let key = sp.sweep.key();
+    let fig = sweep::figure(id, &key, done, sp.list);
+    let stem = sp.top.join(format!("{id}.sweep"));
+    write_atomic(
+        &stem.with_extension("sweep.csv"),
+        &sweep::table(&key, done)?,
+    )?;
+    repro::render::png(&fig, &stem.with_extension("sweep.png"))?;
+    write_atomic(
+        &stem.with_extension("sweep.svg"),
+        repro::render::svg(&fig)?.as_bytes(),
+    )?;
+    eprintln!(
+        "{id}: sweep over {key} ({} points) -> {}",
+        done.len(),
+        stem.with_extension("sweep.{csv,png,svg}").display()
+    );
+    Ok(())
+}
+
 pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     a.jobs.apply()?;
     let sets = a
@@ -391,151 +565,21 @@ pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     if sweep.is_some() && bases.len() != 1 {
         bail!("--sweep runs one target: name exactly one");
     }
-    let mut plan = Vec::new();
-    // A sweep's directory, and whether its field is a list.
-    let mut sweep_out: Option<(PathBuf, bool)> = None;
-    for (t, file, text) in &bases {
-        let base = context(root, t, file, text, &sets, a.quality)?;
-        match &sweep {
-            None => {
-                let out = out_dir(root, a, t.id, &base, "");
-                plan.push(Planned {
-                    target: t,
-                    ctx: base,
-                    out,
-                });
-            }
-            Some(sw) => {
-                let list = sw.check_numeric(&base.scene_text)?;
-                let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
-                let key = sw.key();
-                let top = sweep_dir(root, a, t.id, &base, sw);
-                sweep_out = Some((top.clone(), list));
-                for k in 0..sw.values.len() {
-                    let mut point = sets.clone();
-                    point.push(sw.point(k, list));
-                    point.push(Override::parse(&format!(
-                        "seed={}",
-                        sweep::point_seed(seed, k)
-                    ))?);
-                    let ctx = context(root, t, file, text, &point, a.quality)
-                        .with_context(|| format!("sweep point {key}={}", sw.values[k]))?;
-                    plan.push(Planned {
-                        target: t,
-                        ctx,
-                        out: top.join(format!("{key}_{}", sw.values[k])),
-                    });
-                }
-            }
-        }
-    }
-    // Partial runs: every replica range is checked before anything runs.
-    if a.replicas.is_some() || a.shard.is_some() {
-        for p in &plan {
-            let set = p.target.replicas(&p.ctx)?;
-            partial::select(
-                p.target.id,
-                a.quality,
-                set.count,
-                a.replicas.clone(),
-                a.shard,
-            )?;
-        }
-    }
-    for p in &plan {
-        if p.ctx.custom {
-            eprintln!(
-                "{}: the scene differs from the committed one; writing to {}",
-                p.target.id,
-                p.out.display()
-            );
-        }
-    }
-    let threads = rayon::current_num_threads();
+    let (plan, sweep_plan) = plan(root, a, &sets, &bases, sweep)?;
     let mut done: Vec<(f64, Summary)> = Vec::new();
-    for (k, p) in plan.into_iter().enumerate() {
-        let (t, ctx, out) = (p.target, p.ctx, p.out);
-        std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-        let start = Instant::now();
-        let set = t.replicas(&ctx)?;
-        if a.replicas.is_some() || a.shard.is_some() {
-            let range = partial::select(t.id, a.quality, set.count, a.replicas.clone(), a.shard)?;
-            let path = partial::compute(t, &ctx, range.clone(), &out)?;
-            ctx.progress.finish_and_clear();
-            eprintln!(
-                "{}: replicas {}..{} of {} at {} quality in {:.1} s on {threads} threads -> {}",
-                t.id,
-                range.start,
-                range.end,
-                set.count,
-                a.quality,
-                start.elapsed().as_secs_f64(),
-                path.display()
-            );
-            continue;
-        }
-        let stamp = cache::Stamp::new(t.id, a.quality, set.seed, &ctx.scene_text);
-        write_scene(&out, t.id, &ctx)?;
-        // The summary a sweep gathers: the one just computed, or the one a
-        // skipped run left on disk.
-        let stale = if a.force {
-            Some("--force".to_string())
+    for (k, p) in plan.iter().enumerate() {
+        std::fs::create_dir_all(&p.out).with_context(|| format!("creating {}", p.out.display()))?;
+        if partial_run(a) {
+            run_partial(a, p)?;
         } else {
-            cache::stale(&out, &stamp)
-        };
-        let summary = if stale.is_none() {
-            eprintln!(
-                "{}: up to date (hash {}), skipped; --force rebuilds",
-                t.id, stamp.key
-            );
-            if sweep.is_some() {
-                let path = out.join(format!("{}.summary.yaml", t.id));
-                let text = std::fs::read_to_string(&path)
-                    .with_context(|| format!("reading {}", path.display()))?;
-                Some(serde_yaml_ng::from_str(&text)?)
-            } else {
-                None
+            let summary = run_whole(a, p, sweep_plan.is_some())?;
+            if let (Some(summary), Some(sp)) = (summary, &sweep_plan) {
+                done.push((sp.sweep.values[k], summary));
             }
-        } else {
-            if let Some(why) = &stale {
-                eprintln!("{}: running: {why}", t.id);
-            }
-            let result = t.run(&ctx);
-            ctx.progress.finish_and_clear();
-            let result = result?;
-            let seconds = start.elapsed().as_secs_f64();
-            write_result(&out, t.id, &result, &stamp, a.quality, seconds)?;
-            eprintln!(
-                "{}: {} quality in {seconds:.1} s on {threads} threads -> {}",
-                t.id,
-                a.quality,
-                outputs(&out, t.id)
-            );
-            Some(result.summary)
-        };
-        if let (Some(sw), Some(summary)) = (&sweep, summary) {
-            done.push((sw.values[k], summary));
         }
     }
-    if let (Some(sw), Some((top, list)), Some((t, _, _))) = (&sweep, sweep_out, bases.first()) {
-        let key = sw.key();
-        let fig = sweep::figure(t.id, &key, &done, list);
-        let stem = top.join(format!("{}.sweep", t.id));
-        write_atomic(
-            &stem.with_extension("sweep.csv"),
-            &sweep::table(&key, &done)?,
-        )?;
-        repro::render::png(&fig, &stem.with_extension("sweep.png"))?;
-        write_atomic(
-            &stem.with_extension("sweep.svg"),
-            repro::render::svg(&fig)?.as_bytes(),
-        )?;
-        eprintln!(
-            "{}: sweep over {key} ({} points) -> {}",
-            t.id,
-            done.len(),
-            stem.with_extension("sweep.{csv,png,svg}").display()
-        );
+    if let (Some(sp), Some((t, _, _))) = (&sweep_plan, bases.first()) {
+        write_sweep(t.id, sp, &done)?;
     }
     Ok(ExitCode::SUCCESS)
 }
