@@ -224,6 +224,27 @@ pub struct Point {
     pub y_err: f64,
 }
 
+impl Point {
+    /// A point of an estimate at `x`, its error bar the estimate's error.
+    pub fn new(x: f64, e: Estimate) -> Self {
+        Self {
+            x,
+            y: e.value,
+            y_err: e.stderr,
+        }
+    }
+
+    /// An exact point (no error bar).
+    pub fn exact(x: f64, y: f64) -> Self {
+        Self { x, y, y_err: 0.0 }
+    }
+
+    /// The exact points of `f` at `xs` (a closed-form curve).
+    pub fn curve(xs: &[f64], f: impl Fn(f64) -> f64) -> Vec<Self> {
+        xs.iter().map(|&x| Self::exact(x, f(x))).collect()
+    }
+}
+
 /// A plotted series.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
@@ -242,6 +263,42 @@ pub struct Series {
     pub join: Option<Mark>,
     /// The data.
     pub points: Vec<Point>,
+}
+
+impl Series {
+    /// A series drawn in `mark` and colour `color`, its points unjoined and
+    /// of no heating case (`e_ratio` NaN) until [`Series::case`] sets one;
+    /// a `label` of `None` keeps it out of the legend.
+    pub fn new(
+        name: impl Into<String>,
+        label: impl Into<Option<String>>,
+        color: usize,
+        mark: Mark,
+        points: Vec<Point>,
+    ) -> Self {
+        Self {
+            name: name.into(),
+            label: label.into(),
+            e_ratio: f64::NAN,
+            color,
+            mark,
+            join: None,
+            points,
+        }
+    }
+
+    /// The series of heating case `e_ratio`.
+    pub fn case(mut self, e_ratio: f64) -> Self {
+        self.e_ratio = e_ratio;
+        self
+    }
+
+    /// Joins a symbol series' points with the line style `join`; `None`
+    /// leaves them unjoined.
+    pub fn joined(mut self, join: impl Into<Option<Mark>>) -> Self {
+        self.join = join.into();
+        self
+    }
 }
 
 /// A text note drawn at data coordinates.

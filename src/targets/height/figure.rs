@@ -14,44 +14,14 @@ use crate::stats::Estimate;
 const LINES: [Mark; 3] = [Mark::Dotted, Mark::Solid, Mark::Dashed];
 const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
 
-fn point(x: f64, e: Estimate) -> Point {
-    Point {
-        x,
-        y: e.value,
-        y_err: e.stderr,
-    }
-}
-
-fn series(
-    name: String,
-    label: Option<String>,
-    color: usize,
-    mark: Mark,
-    join: Option<Mark>,
-    points: Vec<Point>,
-) -> Series {
-    Series {
+/// A thin level line at `y` across `x`: a threshold or a reference value.
+fn reference(name: &str, label: String, color: usize, x: (f64, f64), y: f64) -> Series {
+    Series::new(
         name,
         label,
-        e_ratio: f64::NAN,
         color,
-        mark,
-        join,
-        points,
-    }
-}
-
-fn line(name: &str, label: &str, color: usize, mark: Mark, points: Vec<(f64, f64)>) -> Series {
-    series(
-        name.into(),
-        Some(label.into()),
-        color,
-        mark,
-        None,
-        points
-            .into_iter()
-            .map(|(x, y)| Point { x, y, y_err: 0.0 })
-            .collect(),
+        Mark::Thin,
+        Point::curve(&[x.0, x.1], |_| y),
     )
 }
 
@@ -118,23 +88,22 @@ fn by_case(
             } else {
                 format!("{}, E_b/E_a = {r}", s.study.name)
             };
-            let mut out = series(
+            Series::new(
                 format!("{id}_{}_ratio_{r}", s.study.name),
-                Some(label),
+                label,
                 c,
                 if symbols_only {
                     Mark::Square
                 } else {
                     SYMBOLS[c % 3]
                 },
-                (!symbols_only).then_some(LINES[c % 3]),
                 s.points
                     .iter()
-                    .map(|row| point(x(row[c].lz), pick(&row[c].whole)))
+                    .map(|row| Point::new(x(row[c].lz), pick(&row[c].whole)))
                     .collect(),
-            );
-            out.e_ratio = r;
-            out
+            )
+            .joined((!symbols_only).then_some(LINES[c % 3]))
+            .case(r)
         })
         .collect()
 }
@@ -173,12 +142,12 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         if let Some(f) = f {
             let pts = (0..=40)
                 .map(|k| h_lo * 2f64.powf(k as f64 * (h_hi.log2() + 4.0 - h_lo.log2()) / 40.0))
-                .map(|lz| (1.0 / lz, f.at(lz)))
-                .chain(std::iter::once((0.0, f.s_inf.value)))
+                .map(|lz| Point::exact(1.0 / lz, f.at(lz)))
+                .chain(std::iter::once(Point::exact(0.0, f.s_inf.value)))
                 .collect();
-            a.push(line(
-                &format!("centre_gamma_fit_ratio_{}", ratios[c]),
-                &format!("fit, limit {:.4} ± {:.4}", f.s_inf.value, f.s_inf.stderr),
+            a.push(Series::new(
+                format!("centre_gamma_fit_ratio_{}", ratios[c]),
+                format!("fit, limit {:.4} ± {:.4}", f.s_inf.value, f.s_inf.stderr),
                 c,
                 Mark::Thin,
                 pts,
@@ -197,15 +166,12 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
             true,
         ));
     }
-    a.push(line(
+    a.push(reference(
         "cooling_gamma",
-        "homogeneous cooling (Garzó-Dufty), a reference",
+        "homogeneous cooling (Garzó-Dufty), a reference".to_string(),
         5,
-        Mark::Thin,
-        vec![
-            (inv.1.0, family.cooling_gamma),
-            (inv.1.1, family.cooling_gamma),
-        ],
+        inv.1,
+        family.cooling_gamma,
     ));
 
     // (b) |spread| against Lz on log axes, with the fit and the controls.
@@ -216,7 +182,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                 .iter()
                 .filter(|x| x.2 == settled)
                 .map(|&(lz, e, _)| {
-                    point(
+                    Point::new(
                         lz,
                         Estimate {
                             value: e.value.abs(),
@@ -226,22 +192,23 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                 })
                 .collect::<Vec<_>>()
         };
-        let mut out = vec![series(
-            format!("abs_spread_{}", s.study.name),
-            Some(s.study.name.clone()),
-            color,
-            mark,
-            (s.study.name == MAIN).then_some(Mark::Thin),
-            part(true),
-        )];
+        let mut out = vec![
+            Series::new(
+                format!("abs_spread_{}", s.study.name),
+                s.study.name.clone(),
+                color,
+                mark,
+                part(true),
+            )
+            .joined((s.study.name == MAIN).then_some(Mark::Thin)),
+        ];
         let unsettled = part(false);
         if !unsettled.is_empty() {
-            out.push(series(
+            out.push(Series::new(
                 format!("abs_spread_{}_not_stationary", s.study.name),
-                Some(format!("{}, not stationary (not fitted)", s.study.name)),
+                format!("{}, not stationary (not fitted)", s.study.name),
                 color,
                 Mark::Cross,
-                None,
                 unsettled,
             ));
         }
@@ -251,11 +218,11 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
     if let Some(f) = &main.spread_fit {
         let pts = (0..=40)
             .map(|k| lz_log.1.0 * (lz_log.1.1 / lz_log.1.0).powf(k as f64 / 40.0))
-            .map(|lz| (lz, f.at(lz).abs()))
+            .map(|lz| Point::exact(lz, f.at(lz).abs()))
             .collect();
-        b.push(line(
+        b.push(Series::new(
             "abs_spread_fit",
-            &format!(
+            format!(
                 "|s_inf + c Lz^-p|, s_inf = {:.4} ± {:.4}, p = {:.2}",
                 f.s_inf.value, f.s_inf.stderr, f.p.value
             ),
@@ -280,15 +247,14 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
             .map(|(k, row)| {
                 let p = &row[c];
                 let z = profile::centres(p.lz, p.whole.gamma_z.len());
-                series(
+                Series::new(
                     format!("gamma_z_lz_{}_ratio_{}", p.lz, p.ratio),
-                    Some(format!("Lz = {}", p.lz)),
+                    format!("Lz = {}", p.lz),
                     k,
                     Mark::Solid,
-                    None,
                     z.iter()
                         .zip(&p.whole.gamma_z)
-                        .map(|(&z, &g)| point(z / p.lz, g))
+                        .map(|(&z, &g)| Point::new(z / p.lz, g))
                         .collect(),
                 )
             })
@@ -304,19 +270,19 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         &|o| o.peak_area_fraction,
         false,
     );
-    e.push(line(
+    e.push(reference(
         "gas_below",
-        &format!("gas below {GAS_PEAK}"),
+        format!("gas below {GAS_PEAK}"),
         5,
-        Mark::Thin,
-        vec![(lz_log.1.0, GAS_PEAK), (lz_log.1.1, GAS_PEAK)],
+        lz_log.1,
+        GAS_PEAK,
     ));
-    e.push(line(
+    e.push(reference(
         "cluster_above",
-        &format!("cluster from {CLUSTER_PEAK}"),
+        format!("cluster from {CLUSTER_PEAK}"),
         4,
-        Mark::Thin,
-        vec![(lz_log.1.0, CLUSTER_PEAK), (lz_log.1.1, CLUSTER_PEAK)],
+        lz_log.1,
+        CLUSTER_PEAK,
     ));
     let mut f = by_case(
         main,
@@ -325,22 +291,19 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         &|o| o.mode_power_per_disc,
         false,
     );
-    f.push(line(
+    f.push(reference(
         "gas_below",
-        &format!("gas below {GAS_MODE_POWER}"),
+        format!("gas below {GAS_MODE_POWER}"),
         5,
-        Mark::Thin,
-        vec![(lz_log.1.0, GAS_MODE_POWER), (lz_log.1.1, GAS_MODE_POWER)],
+        lz_log.1,
+        GAS_MODE_POWER,
     ));
-    f.push(line(
+    f.push(reference(
         "cluster_above",
-        &format!("cluster from {CLUSTER_MODE_POWER}"),
+        format!("cluster from {CLUSTER_MODE_POWER}"),
         4,
-        Mark::Thin,
-        vec![
-            (lz_log.1.0, CLUSTER_MODE_POWER),
-            (lz_log.1.1, CLUSTER_MODE_POWER),
-        ],
+        lz_log.1,
+        CLUSTER_MODE_POWER,
     ));
 
     // (g) the aligned transverse density of the central half, tallest box.
@@ -350,17 +313,16 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         .enumerate()
         .map(|(c, p)| {
             let n = p.whole.aligned_density.len();
-            series(
+            Series::new(
                 format!("aligned_density_lz_{}_ratio_{}", p.lz, p.ratio),
-                Some(format!("E_b/E_a = {}", p.ratio)),
+                format!("E_b/E_a = {}", p.ratio),
                 c,
                 LINES[c % 3],
-                None,
                 p.whole
                     .aligned_density
                     .iter()
                     .enumerate()
-                    .map(|(k, &d)| point((k as f64 + 0.5) / n as f64, d))
+                    .map(|(k, &d)| Point::new((k as f64 + 0.5) / n as f64, d))
                     .collect(),
             )
         })
@@ -369,12 +331,12 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
     let mut h = by_case(main, "heavy_share", &|lz| lz, &|o| o.heavy_share, false);
     let [na, nb] = scene.system(&main.study, heights[0]).counts();
     let mix = nb as f64 / (na + nb) as f64;
-    h.push(line(
+    h.push(reference(
         "no_segregation",
-        "without segregation",
+        "without segregation".to_string(),
         5,
-        Mark::Thin,
-        vec![(lz_lin.1.0, mix), (lz_lin.1.1, mix)],
+        lz_lin.1,
+        mix,
     ));
     let i = by_case(
         main,
