@@ -438,24 +438,21 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
                     continue;
                 }
                 stats.push(Statistic::new(format!("gamma_q.{name}.{tag}.q_{k}"), g));
-                points.push(Point {
-                    x: k as f64,
-                    y: g.value,
-                    y_err: g.stderr,
-                });
+                points.push(Point::new(k as f64, g));
             }
-            gamma_series.push(Series {
-                name: format!("gamma_q_{name}"),
-                label: Some(format!(
-                    "E_b/E_a = {r}{}",
-                    if subset { ", wall to wall" } else { "" }
-                )),
-                e_ratio: r,
-                color: c,
-                mark,
-                join: None,
-                points,
-            });
+            gamma_series.push(
+                Series::new(
+                    format!("gamma_q_{name}"),
+                    format!(
+                        "E_b/E_a = {r}{}",
+                        if subset { ", wall to wall" } else { "" }
+                    ),
+                    c,
+                    mark,
+                    points,
+                )
+                .case(r),
+            );
         }
     }
 
@@ -528,22 +525,18 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
                 let y = c / (total * q.l_bin);
                 debug_assert!((y - p.value).abs() <= 1e-12 * y.abs().max(1.0));
                 l_top = l_top.max(y + p.stderr);
-                Point {
-                    x: (b as f64 + 0.5) * q.l_bin,
-                    y,
-                    y_err: p.stderr,
-                }
+                Point::new(
+                    (b as f64 + 0.5) * q.l_bin,
+                    Estimate {
+                        value: y,
+                        stderr: p.stderr,
+                    },
+                )
             })
             .collect();
-        l_series.push(Series {
-            name: format!("p_l.{range}"),
-            label: Some(label),
-            e_ratio: q.l_ratio,
-            color: k,
-            mark: Mark::Solid,
-            join: None,
-            points,
-        });
+        l_series.push(
+            Series::new(format!("p_l.{range}"), label, k, Mark::Solid, points).case(q.l_ratio),
+        );
     }
 
     let panels = vec![

@@ -565,25 +565,22 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                 let points: Vec<Point> = centres
                     .iter()
                     .zip(est)
-                    .map(|(&x, e)| Point {
-                        x,
-                        y: e.value,
-                        y_err: e.stderr,
-                    })
+                    .map(|(&x, &e)| Point::new(x, e))
                     .collect();
                 for p in &points {
                     lo = lo.min(p.y - p.y_err);
                     hi = hi.max(p.y + p.y_err);
                 }
-                series.push(Series {
-                    name: format!("{}_walls", wall.name()),
-                    label: Some(format!("E_b/E_a = {r}")),
-                    e_ratio: r,
-                    color: c,
-                    mark: style(r),
-                    join: None,
-                    points,
-                });
+                series.push(
+                    Series::new(
+                        format!("{}_walls", wall.name()),
+                        format!("E_b/E_a = {r}"),
+                        c,
+                        style(r),
+                        points,
+                    )
+                    .case(r),
+                );
             }
             // The species' own profiles behind the ratio, exported, not drawn:
             // T_s(z) in the temperature panel, n_s(z) (discs per unit area)
@@ -602,23 +599,20 @@ fn finish(scene: &Scene, records: &[Record], id: &str) -> (Vec<Statistic>, Figur
                             &k.bin_share[s],
                         )
                     };
-                    series.push(Series {
-                        name: format!("{name}.{}_walls", wall.name()),
-                        label: None,
-                        e_ratio: r,
-                        color: c,
-                        mark: Mark::Data,
-                        join: None,
-                        points: centres
-                            .iter()
-                            .zip(est)
-                            .map(|(&x, e)| Point {
-                                x,
-                                y: scale * e.value,
-                                y_err: scale * e.stderr,
-                            })
-                            .collect(),
-                    });
+                    series.push(
+                        Series::new(
+                            format!("{name}.{}_walls", wall.name()),
+                            None,
+                            c,
+                            Mark::Data,
+                            centres
+                                .iter()
+                                .zip(est)
+                                .map(|(&x, e)| Point::new(x, e.scaled(scale)))
+                                .collect(),
+                        )
+                        .case(r),
+                    );
                 }
             }
             let pad = 0.05 * (hi - lo);

@@ -491,26 +491,18 @@ fn series_of(
     e_ratio: f64,
     pick: impl Fn(usize) -> Estimate,
 ) -> Series {
-    Series {
-        name: name.into(),
-        label: Some(label.into()),
-        e_ratio,
+    Series::new(
+        name,
+        label.to_string(),
         color,
         mark,
-        join: None,
-        points: points
+        points
             .iter()
             .enumerate()
-            .map(|(k, p)| {
-                let e = pick(k);
-                Point {
-                    x: p.value,
-                    y: e.value,
-                    y_err: e.stderr,
-                }
-            })
+            .map(|(k, p)| Point::new(p.value, pick(k)))
             .collect(),
-    }
+    )
+    .case(e_ratio)
 }
 
 /// Padded y range around every point and its error bar.
@@ -589,23 +581,17 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
         points: Some(CURVE_POINTS),
         spacing: Some(if x_log { Spacing::Log } else { Spacing::Linear }),
     };
-    let limit = Series {
-        name: "model3_limit".into(),
-        label: Some("model 3, q_avg → ∞".into()),
-        e_ratio,
-        color: 2,
-        mark: Mark::Dotted,
-        join: None,
-        points: grid
-            .points(&scene.physics)
+    let limit = Series::new(
+        "model3_limit",
+        "model 3, q_avg → ∞".to_string(),
+        2,
+        Mark::Dotted,
+        grid.points(&scene.physics)
             .iter()
-            .map(|p| Point {
-                x: p.value,
-                y: scene.model3_limit(p),
-                y_err: 0.0,
-            })
+            .map(|p| Point::exact(p.value, scene.model3_limit(p)))
             .collect(),
-    };
+    )
+    .case(e_ratio);
     gamma.push(limit);
     let range = y_range(&gamma);
     let q = vec![

@@ -195,45 +195,32 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
         ));
         let mut series = Vec::new();
         for (s, name) in [(0u8, "a (light)"), (1, "b (heavy, m_b = 5 m_a)")] {
-            series.push(Series {
-                name: format!("species_{}", if s == 0 { "a" } else { "b" }),
-                label: Some(format!("species {name}")),
-                e_ratio: ratio,
-                color: s as usize,
-                mark: Mark::Disc,
-                join: None,
-                points: picture
-                    .iter()
-                    .filter(|(_, sp)| *sp == s)
-                    .map(|(r, _)| Point {
-                        x: r[0],
-                        y: r[1],
-                        y_err: 0.0,
-                    })
-                    .collect(),
-            });
+            series.push(
+                Series::new(
+                    format!("species_{}", if s == 0 { "a" } else { "b" }),
+                    format!("species {name}"),
+                    s as usize,
+                    Mark::Disc,
+                    picture
+                        .iter()
+                        .filter(|(_, sp)| *sp == s)
+                        .map(|(r, _)| Point::exact(r[0], r[1]))
+                        .collect(),
+                )
+                .case(ratio),
+            );
         }
         for (k, z) in [0.0, bx.lz].into_iter().enumerate() {
-            series.push(Series {
-                name: "wall".into(),
-                label: (k == 0).then(|| format!("{} thermal walls", scene.wall.name())),
-                e_ratio: ratio,
-                color: 5,
-                mark: Mark::Solid,
-                join: None,
-                points: vec![
-                    Point {
-                        x: 0.0,
-                        y: z,
-                        y_err: 0.0,
-                    },
-                    Point {
-                        x: bx.lx,
-                        y: z,
-                        y_err: 0.0,
-                    },
-                ],
-            });
+            series.push(
+                Series::new(
+                    "wall",
+                    (k == 0).then(|| format!("{} thermal walls", scene.wall.name())),
+                    5,
+                    Mark::Solid,
+                    Point::curve(&[0.0, bx.lx], |_| z),
+                )
+                .case(ratio),
+            );
         }
         panels.push(Panel {
             id: ["a", "b", "c", "d"][b.min(3)].into(),
