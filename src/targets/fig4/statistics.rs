@@ -1,0 +1,120 @@
+//! Fig. 4's statistics: model 2's gamma at every (size, case, q_avg),
+//! model 3's limits and curve values beside it, the closure, and the Monte
+//! Carlo check of model 3; then those of the sampling phases and the
+//! heating study.
+
+use super::Replica;
+use super::figure::figure;
+use super::heating_study::heating_study;
+use super::phase::{Phase, phase_statistics};
+use super::scene::Scene;
+use crate::models::random_collision::MEAN_COS2_IMPACT;
+use crate::models::stochastic::StochasticModel;
+use crate::output::{FigureData, Statistic};
+use crate::stats::{Estimate, RatioOfReplicaMeans};
+
+/// The statistic-name tag of heating case `E_b/E_a = r`.
+pub(super) fn ratio_tag(r: f64) -> String {
+    format!("ratio_{r}")
+}
+
+/// The statistic-name tag of `q_avg = q`.
+pub(super) fn q_tag(q: f64) -> String {
+    format!("q_{q}")
+}
+
+/// Every statistic of the replicas, and the figure they draw.
+pub(super) fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, FigureData) {
+    let ratios = &scene.physics.energy_ratios;
+    let qs = &scene.model2.q_avg;
+    let n_mc_points = scene.model3.monte_carlo_q_avg.len();
+    let energies = |size: usize, case: usize, point: usize, phase: Phase| {
+        let at = (size * ratios.len() + case) * qs.len() + point;
+        replicas.iter().map(move |r| phase.of(&r.model2[at]))
+    };
+    let gamma_in = |size: usize, case: usize, point: usize, phase: Phase| {
+        RatioOfReplicaMeans::gamma(energies(size, case, point, phase))
+    };
+    let gamma2 =
+        |size: usize, case: usize, point: usize| gamma_in(size, case, point, Phase::AfterHeating);
+
+    let mut stats = Vec::new();
+    // The caption's asymptotes are those of the paper's stochastic model:
+    // the figures' (partner from the other 2N - 1) and Eq. 1 as printed
+    // (p = 1/2) are each set beside them.
+    let paper_limits = [(1.0, 0.926), (5.0, 0.798), (25.0, 0.755)];
+    let with_paper = |s: Statistic, r: f64| match paper_limits.iter().find(|(pr, _)| *pr == r) {
+        Some(&(_, p)) => s.paper(p),
+        None => s,
+    };
+    for &r in ratios {
+        let mixture = scene.physics.mixture(r);
+        let m3 = scene.model3(r, scene.model2.n_total);
+        stats.push(with_paper(
+            Statistic::new(
+                format!("model3.gamma_inf.{}", ratio_tag(r)),
+                Estimate::exact(m3.gamma_limit(mixture.energy)),
+            ),
+            r,
+        ));
+        let eq1 = StochasticModel::paper_eq1(&mixture);
+        stats.push(with_paper(
+            Statistic::new(
+                format!("model3_eq1.gamma_inf.{}", ratio_tag(r)),
+                Estimate::exact(eq1.gamma_limit(mixture.energy)),
+            )
+            .headline(),
+            r,
+        ));
+    }
+    let n_total = scene.model2.n_total;
+    for (c, &r) in ratios.iter().enumerate() {
+        let e0 = scene.physics.mixture(r).energy;
+        for (size, &n) in scene.sizes().iter().enumerate() {
+            for (k, &q) in qs.iter().enumerate() {
+                let mut s = Statistic::new(
+                    format!("model2.n{n}.{}.{}", ratio_tag(r), q_tag(q)),
+                    gamma2(size, c, k),
+                );
+                if q == 10.0 || q == 100.0 {
+                    s = s.headline();
+                }
+                stats.push(s);
+            }
+        }
+        // Model 3 beside model 2 at every q_avg: the partner drawn from the
+        // other 2N - 1 of 2N = n_total, the symbols' system; the difference
+        // carries model 2's error alone, model 3 being exact.
+        let m3 = scene.model3(r, n_total);
+        for (k, &q) in qs.iter().enumerate() {
+            let at = format!("{}.{}", ratio_tag(r), q_tag(q));
+            let exact = m3.gamma(q, e0);
+            stats.push(Statistic::new(
+                format!("model3.gamma.{at}"),
+                Estimate::exact(exact),
+            ));
+            stats.push(Statistic::new(
+                format!("closure.gamma.{at}"),
+                Estimate::exact(scene.closure(r).gamma(MEAN_COS2_IMPACT * q, e0)),
+            ));
+            stats.push(Statistic::new(
+                format!("model2_minus_model3.{at}"),
+                gamma2(0, c, k).minus(Estimate::exact(exact)),
+            ));
+        }
+        for (k, &q) in scene.model3.monte_carlo_q_avg.iter().enumerate() {
+            let at = c * n_mc_points + k;
+            stats.push(Statistic::new(
+                format!("model3_monte_carlo.gamma.{}.{}", ratio_tag(r), q_tag(q)),
+                RatioOfReplicaMeans::gamma(replicas.iter().map(|rep| rep.monte_carlo[at])),
+            ));
+        }
+    }
+    stats.extend(phase_statistics(scene, &|size, case, point, phase| {
+        energies(size, case, point, phase).collect()
+    }));
+    let study = heating_study(scene, replicas);
+    stats.extend(study.iter().flat_map(|s| s.statistics(scene)));
+
+    (stats, figure(scene, &gamma2, study.as_ref()))
+}
