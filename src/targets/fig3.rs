@@ -323,6 +323,7 @@ fn plateau_of(
     })
 }
 
+/// Every statistic of the replicas `records`, and the figure.
 fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let ratios = &scene.physics.energy_ratios;
     let q = &scene.q;
@@ -337,109 +338,18 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let cases: Vec<Vec<&QRecord>> = (0..ratios.len())
         .map(|c| whole.iter().map(|r| &r[c]).collect())
         .collect();
-    let case = |c: usize| cases[c].as_slice();
-    let [lo, hi] = q.plateau;
 
     let mut stats = Vec::new();
     let mut gamma_series = Vec::new();
     for (c, &r) in ratios.iter().enumerate() {
-        let runs = case(c);
-        let plateau = plateau_of(runs, lo, hi, |s| &s.all);
-        let plateau_w2w = plateau_of(runs, lo, hi, |s| &s.wall_to_wall);
-        // Paired difference: both come from the same replicas.
-        let mut diff = MeanOfReplicas::new();
-        for &s in runs {
-            let g = |sums: &[Vec<[f64; 2]>; 2]| {
-                let (a, b) = (
-                    QStats::pooled(sums, 0, lo, hi),
-                    QStats::pooled(sums, 1, lo, hi),
-                );
-                (a[1] / a[0]) / (b[1] / b[0])
-            };
-            diff.push(g(&s.wall_to_wall) - g(&s.all));
-        }
-        let tag = format!("ratio_{r}");
-        // The species' mean energies on the plateau: set by the balance of
-        // heating and dissipation, so they move with eta much more than gamma.
-        for (sp, name) in [(0, "a"), (1, "b")] {
-            let mut e = MeanOfReplicas::new();
-            for s in runs {
-                let [count, energy] = QStats::pooled(&s.all, sp, lo, hi);
-                e.push(energy / count);
-            }
-            stats.push(Statistic::new(
-                format!("plateau_energy_{name}.{tag}"),
-                e.estimate(),
-            ));
-        }
-        stats.push(Statistic::new(format!("plateau_gamma.{tag}"), plateau).headline());
-        let halves: [Vec<&QRecord>; 2] =
-            [0, 1].map(|h| records.iter().map(|r| &r[c].halves[h]).collect());
-        for (name, pick) in [
-            (
-                "plateau_gamma",
-                (|s| &s.all) as fn(&QRecord) -> &[Vec<[f64; 2]>; 2],
-            ),
-            ("plateau_gamma_wall_to_wall", |s| &s.wall_to_wall),
-        ] {
-            let [first, second] = [0, 1].map(|h| plateau_of(&halves[h], lo, hi, pick));
-            stats.push(Statistic::new(
-                format!("stationarity_z.{name}.{tag}"),
-                first.stationarity_z(second),
-            ));
-        }
-        // gamma of the discs that have not collided since their last wall
-        // hit. Where E_b/E_a = m_b/m_a both species leave the walls with the
-        // same velocity law, and a flight's length does not depend on the
-        // mass, so gamma(q = 0) is m_a/m_b exactly.
-        let q0 = gamma_of(runs, |s| [s.all[0][0], s.all[1][0]]);
-        stats.push(Statistic::new(format!("gamma_q0.{tag}"), q0).headline());
-        let [ma, mb] = [scene.physics.mass_a, scene.physics.mass_b];
-        if r * scene.physics.energy_a / mb == scene.physics.energy_a / ma {
-            stats.push(Statistic::new(
-                format!("gamma_q0_exact.{tag}"),
-                Estimate::exact(ma / mb),
-            ));
-        }
-        let walls: Vec<&WallRecord> = records.iter().map(|rec| &rec[c].walls).collect();
-        stats.extend(wall_statistics(
-            &walls,
-            scene.wall,
-            scene.physics.mixture(r).energy,
-            &tag,
-        ));
-        stats.push(
-            Statistic::new(format!("plateau_gamma_wall_to_wall.{tag}"), plateau_w2w).headline(),
-        );
-        stats.push(
-            Statistic::new(format!("wall_to_wall_minus_all.{tag}"), diff.estimate()).headline(),
-        );
-        stats.extend(onset_statistics(runs, q, &tag));
+        let runs = cases[c].as_slice();
+        stats.extend(plateau_statistics(scene, records, runs, c));
         for (name, subset, mark) in [
             ("all", false, Mark::Solid),
             ("wall_to_wall", true, Mark::Dotted),
         ] {
-            let mut points = Vec::new();
-            for k in 0..=q.q_max {
-                let g = gamma_of(runs, |s| {
-                    let sums = if subset { &s.wall_to_wall } else { &s.all };
-                    [sums[0][k], sums[1][k]]
-                });
-                if !(g.value.is_finite() && g.stderr.is_finite()) {
-                    continue;
-                }
-                // The last bin pools every q >= q_max: a statistic, not a
-                // point at q = q_max.
-                if k == q.q_max {
-                    stats.push(Statistic::new(
-                        format!("gamma_q.{name}.{tag}.q_{k}_plus"),
-                        g,
-                    ));
-                    continue;
-                }
-                stats.push(Statistic::new(format!("gamma_q.{name}.{tag}.q_{k}"), g));
-                points.push(Point::new(k as f64, g));
-            }
+            let (s, points) = gamma_q(runs, q, subset, &format!("{name}.ratio_{r}"));
+            stats.extend(s);
             gamma_series.push(
                 Series::new(
                     format!("gamma_q_{name}"),
@@ -456,7 +366,7 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
         }
     }
 
-    // P(l | q range) for one heating case, normalised to a density.
+    // P(l | q range) for one heating case.
     let lc = ratios
         .iter()
         .position(|&r| r == q.l_ratio)
@@ -464,81 +374,213 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
     let mut l_series = Vec::new();
     let mut l_top: f64 = 0.0;
     for k in 0..q.p_l_q_bounds.len() - 1 {
-        let nb = case(lc)[0].l_hist[k].len();
-        let total: f64 = case(lc)
-            .iter()
-            .map(|s| s.l_hist[k].iter().sum::<f64>())
-            .sum();
-        let mut mean_l = MeanOfReplicas::new();
-        for s in case(lc) {
-            let t: f64 = s.l_hist[k].iter().sum();
-            let m: f64 = s.l_hist[k]
-                .iter()
-                .enumerate()
-                .map(|(b, c)| (b as f64 + 0.5) * q.l_bin * c)
-                .sum();
-            mean_l.push(m / t);
-        }
-        let (q0, q1) = (q.p_l_q_bounds[k], q.p_l_q_bounds[k + 1]);
-        let open_ended = k + 2 == q.p_l_q_bounds.len() && q1 as usize > 100 * q.q_max;
-        let (label, range) = if open_ended {
-            (format!("q ≥ {q0}"), format!("q_{q0}_plus"))
-        } else {
-            (format!("{q0} ≤ q < {q1}"), format!("q_{q0}_{q1}"))
-        };
-        let range_tag = format!(
-            "ratio_{}.q_{}_{}",
-            q.l_ratio,
-            q.p_l_q_bounds[k],
-            q.p_l_q_bounds[k + 1]
-        );
-        stats.push(Statistic::new(
-            format!("mean_l.{range_tag}"),
-            mean_l.estimate(),
-        ));
-        let hists: Vec<&Vec<f64>> = case(lc).iter().map(|s| &s.l_hist[k]).collect();
-        let n = hists.len();
-        stats.push(Statistic::new(
-            format!("mode_l.{range_tag}"),
-            jackknife(n, |rs| peak_and_width(&hists, rs, q.l_bin).0),
-        ));
-        stats.push(Statistic::new(
-            format!("fwhm_l.{range_tag}"),
-            jackknife(n, |rs| peak_and_width(&hists, rs, q.l_bin).1),
-        ));
-        // A disc's centre is at least d/2 from either wall, so bins wholly
-        // outside [d/2, Lz - d/2] are empty by construction: not drawn.
-        let half = 0.5;
-        let points: Vec<Point> = (0..nb)
-            .filter(|&b| {
-                let (l0, l1) = (b as f64 * q.l_bin, (b + 1) as f64 * q.l_bin);
-                l1 > half && l0 < scene.system.lz - half
-            })
-            .map(|b| {
-                // The density in bin b: a ratio of replica means (counts in
-                // the bin over the replica's total times the bin width).
-                let p = RatioOfReplicaMeans::of(case(lc).iter().map(|s| {
-                    let t: f64 = s.l_hist[k].iter().sum();
-                    (s.l_hist[k][b], t * q.l_bin)
-                }));
-                let c: f64 = case(lc).iter().map(|s| s.l_hist[k][b]).sum();
-                let y = c / (total * q.l_bin);
-                debug_assert!((y - p.value).abs() <= 1e-12 * y.abs().max(1.0));
-                l_top = l_top.max(y + p.stderr);
-                Point::new(
-                    (b as f64 + 0.5) * q.l_bin,
-                    Estimate {
-                        value: y,
-                        stderr: p.stderr,
-                    },
-                )
-            })
-            .collect();
-        l_series.push(
-            Series::new(format!("p_l.{range}"), label, k, Mark::Solid, points).case(q.l_ratio),
-        );
+        let (s, series, top) = p_l(scene, &cases[lc], k);
+        stats.extend(s);
+        l_series.push(series);
+        l_top = l_top.max(top);
     }
+    (stats, figure(scene, gamma_series, l_series, l_top))
+}
 
+/// The plateau and wall statistics of heating case `c`, whose replicas'
+/// whole-window sums are `runs`.
+fn plateau_statistics(
+    scene: &Scene,
+    records: &[Record],
+    runs: &[&QRecord],
+    c: usize,
+) -> Vec<Statistic> {
+    let r = scene.physics.energy_ratios[c];
+    let q = &scene.q;
+    let [lo, hi] = q.plateau;
+    let plateau = plateau_of(runs, lo, hi, |s| &s.all);
+    let plateau_w2w = plateau_of(runs, lo, hi, |s| &s.wall_to_wall);
+    // Paired difference: both come from the same replicas.
+    let mut diff = MeanOfReplicas::new();
+    for &s in runs {
+        let g = |sums: &[Vec<[f64; 2]>; 2]| {
+            let (a, b) = (
+                QStats::pooled(sums, 0, lo, hi),
+                QStats::pooled(sums, 1, lo, hi),
+            );
+            (a[1] / a[0]) / (b[1] / b[0])
+        };
+        diff.push(g(&s.wall_to_wall) - g(&s.all));
+    }
+    let tag = format!("ratio_{r}");
+    let mut stats = Vec::new();
+    // The species' mean energies on the plateau: set by the balance of
+    // heating and dissipation, so they move with eta much more than gamma.
+    for (sp, name) in [(0, "a"), (1, "b")] {
+        let mut e = MeanOfReplicas::new();
+        for s in runs {
+            let [count, energy] = QStats::pooled(&s.all, sp, lo, hi);
+            e.push(energy / count);
+        }
+        stats.push(Statistic::new(
+            format!("plateau_energy_{name}.{tag}"),
+            e.estimate(),
+        ));
+    }
+    stats.push(Statistic::new(format!("plateau_gamma.{tag}"), plateau).headline());
+    let halves: [Vec<&QRecord>; 2] =
+        [0, 1].map(|h| records.iter().map(|r| &r[c].halves[h]).collect());
+    for (name, pick) in [
+        (
+            "plateau_gamma",
+            (|s| &s.all) as fn(&QRecord) -> &[Vec<[f64; 2]>; 2],
+        ),
+        ("plateau_gamma_wall_to_wall", |s| &s.wall_to_wall),
+    ] {
+        let [first, second] = [0, 1].map(|h| plateau_of(&halves[h], lo, hi, pick));
+        stats.push(Statistic::new(
+            format!("stationarity_z.{name}.{tag}"),
+            first.stationarity_z(second),
+        ));
+    }
+    // gamma of the discs that have not collided since their last wall
+    // hit. Where E_b/E_a = m_b/m_a both species leave the walls with the
+    // same velocity law, and a flight's length does not depend on the
+    // mass, so gamma(q = 0) is m_a/m_b exactly.
+    let q0 = gamma_of(runs, |s| [s.all[0][0], s.all[1][0]]);
+    stats.push(Statistic::new(format!("gamma_q0.{tag}"), q0).headline());
+    let [ma, mb] = [scene.physics.mass_a, scene.physics.mass_b];
+    if r * scene.physics.energy_a / mb == scene.physics.energy_a / ma {
+        stats.push(Statistic::new(
+            format!("gamma_q0_exact.{tag}"),
+            Estimate::exact(ma / mb),
+        ));
+    }
+    let walls: Vec<&WallRecord> = records.iter().map(|rec| &rec[c].walls).collect();
+    stats.extend(wall_statistics(
+        &walls,
+        scene.wall,
+        scene.physics.mixture(r).energy,
+        &tag,
+    ));
+    let w2w = Statistic::new(format!("plateau_gamma_wall_to_wall.{tag}"), plateau_w2w);
+    stats.push(w2w.headline());
+    stats.push(Statistic::new(format!("wall_to_wall_minus_all.{tag}"), diff.estimate()).headline());
+    stats.extend(onset_statistics(runs, q, &tag));
+    stats
+}
+
+/// gamma(q) of every disc, or of the wall-to-wall flights (`subset`), at
+/// each q: the statistics `gamma_q.<tag>.q_<k>` and the points drawn. The
+/// last bin pools every q >= q_max: a statistic, not a point at q = q_max.
+fn gamma_q(
+    runs: &[&QRecord],
+    q: &QSettings,
+    subset: bool,
+    tag: &str,
+) -> (Vec<Statistic>, Vec<Point>) {
+    let mut stats = Vec::new();
+    let mut points = Vec::new();
+    for k in 0..=q.q_max {
+        let g = gamma_of(runs, |s| {
+            let sums = if subset { &s.wall_to_wall } else { &s.all };
+            [sums[0][k], sums[1][k]]
+        });
+        if !(g.value.is_finite() && g.stderr.is_finite()) {
+            continue;
+        }
+        if k == q.q_max {
+            stats.push(Statistic::new(format!("gamma_q.{tag}.q_{k}_plus"), g));
+            continue;
+        }
+        stats.push(Statistic::new(format!("gamma_q.{tag}.q_{k}"), g));
+        points.push(Point::new(k as f64, g));
+    }
+    (stats, points)
+}
+
+/// P(l) for q range `k` of the heating case whose replicas' sums are
+/// `runs`, normalised to a density: its statistics (mean, mode and width
+/// of l), its series, and the top of its error bars.
+fn p_l(scene: &Scene, runs: &[&QRecord], k: usize) -> (Vec<Statistic>, Series, f64) {
+    let q = &scene.q;
+    let mut stats = Vec::new();
+    let mut l_top: f64 = 0.0;
+    let nb = runs[0].l_hist[k].len();
+    let total: f64 = runs.iter().map(|s| s.l_hist[k].iter().sum::<f64>()).sum();
+    let mut mean_l = MeanOfReplicas::new();
+    for s in runs {
+        let t: f64 = s.l_hist[k].iter().sum();
+        let m: f64 = s.l_hist[k]
+            .iter()
+            .enumerate()
+            .map(|(b, c)| (b as f64 + 0.5) * q.l_bin * c)
+            .sum();
+        mean_l.push(m / t);
+    }
+    let (q0, q1) = (q.p_l_q_bounds[k], q.p_l_q_bounds[k + 1]);
+    let open_ended = k + 2 == q.p_l_q_bounds.len() && q1 as usize > 100 * q.q_max;
+    let (label, range) = if open_ended {
+        (format!("q ≥ {q0}"), format!("q_{q0}_plus"))
+    } else {
+        (format!("{q0} ≤ q < {q1}"), format!("q_{q0}_{q1}"))
+    };
+    let range_tag = format!(
+        "ratio_{}.q_{}_{}",
+        q.l_ratio,
+        q.p_l_q_bounds[k],
+        q.p_l_q_bounds[k + 1]
+    );
+    stats.push(Statistic::new(
+        format!("mean_l.{range_tag}"),
+        mean_l.estimate(),
+    ));
+    let hists: Vec<&Vec<f64>> = runs.iter().map(|s| &s.l_hist[k]).collect();
+    let n = hists.len();
+    stats.push(Statistic::new(
+        format!("mode_l.{range_tag}"),
+        jackknife(n, |rs| peak_and_width(&hists, rs, q.l_bin).0),
+    ));
+    stats.push(Statistic::new(
+        format!("fwhm_l.{range_tag}"),
+        jackknife(n, |rs| peak_and_width(&hists, rs, q.l_bin).1),
+    ));
+    // A disc's centre is at least d/2 from either wall, so bins wholly
+    // outside [d/2, Lz - d/2] are empty by construction: not drawn.
+    let half = 0.5;
+    let points: Vec<Point> = (0..nb)
+        .filter(|&b| {
+            let (l0, l1) = (b as f64 * q.l_bin, (b + 1) as f64 * q.l_bin);
+            l1 > half && l0 < scene.system.lz - half
+        })
+        .map(|b| {
+            // The density in bin b: a ratio of replica means (counts in
+            // the bin over the replica's total times the bin width).
+            let p = RatioOfReplicaMeans::of(runs.iter().map(|s| {
+                let t: f64 = s.l_hist[k].iter().sum();
+                (s.l_hist[k][b], t * q.l_bin)
+            }));
+            let c: f64 = runs.iter().map(|s| s.l_hist[k][b]).sum();
+            let y = c / (total * q.l_bin);
+            debug_assert!((y - p.value).abs() <= 1e-12 * y.abs().max(1.0));
+            l_top = l_top.max(y + p.stderr);
+            Point::new(
+                (b as f64 + 0.5) * q.l_bin,
+                Estimate {
+                    value: y,
+                    stderr: p.stderr,
+                },
+            )
+        })
+        .collect();
+    let series = Series::new(format!("p_l.{range}"), label, k, Mark::Solid, points);
+    (stats, series.case(q.l_ratio), l_top)
+}
+
+/// Panel (a), gamma(q) of every case, and panel (b), P(l) of the q ranges
+/// (`l_top`, the top of its error bars, sets its y range).
+fn figure(
+    scene: &Scene,
+    gamma_series: Vec<Series>,
+    l_series: Vec<Series>,
+    l_top: f64,
+) -> FigureData {
+    let q = &scene.q;
     let panels = vec![
         Panel {
             id: "a".into(),
@@ -569,11 +611,8 @@ fn finish(scene: &Scene, records: &[Record]) -> (Vec<Statistic>, FigureData) {
             equal_aspect: false,
         },
     ];
-    (
-        stats,
-        FigureData {
-            target: Fig3::ID.into(),
-            panels,
-        },
-    )
+    FigureData {
+        target: Fig3::ID.into(),
+        panels,
+    }
 }
