@@ -108,29 +108,27 @@ fn by_case(
         .collect()
 }
 
-pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
-    let main = &family.studies[0];
-    let controls = &family.studies[1..];
-    let heights = &main.study.heights;
-    let (h_lo, h_hi) = (
+/// The smallest and the largest box height of every study of `family`.
+fn height_range(family: &Family) -> (f64, f64) {
+    let heights = || {
         family
             .studies
             .iter()
             .flat_map(|s| s.study.heights.iter().copied())
-            .fold(f64::INFINITY, f64::min),
-        family
-            .studies
-            .iter()
-            .flat_map(|s| s.study.heights.iter().copied())
-            .fold(0.0, f64::max),
-    );
-    let lz_log = ("box height Lz / d", (h_lo / 1.3, h_hi * 1.3), true);
-    let lz_lin = ("box height Lz / d", (0.0, h_hi * 1.08), false);
-    let inv = ("d / Lz", (0.0, 1.08 / h_lo), false);
-    let ratios = main.study.ratios();
-    let last = ratios.len() - 1;
+    };
+    (
+        heights().fold(f64::INFINITY, f64::min),
+        heights().fold(0.0, f64::max),
+    )
+}
 
-    // (a) centre gamma against 1/Lz, the fitted limits at 1/Lz = 0.
+/// Panel (a): centre gamma against 1/Lz (`x` its range) per case of the
+/// main study, the fitted limits at 1/Lz = 0 over heights up to 16 times
+/// `h_hi`, the controls at eta = 1 and the main study's walls, and the
+/// homogeneous-cooling reference.
+fn centre_gamma_series(family: &Family, (h_lo, h_hi): (f64, f64), x: (f64, f64)) -> Vec<Series> {
+    let main = &family.studies[0];
+    let ratios = main.study.ratios();
     let mut a = by_case(
         main,
         "centre_gamma",
@@ -154,7 +152,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
             ));
         }
     }
-    for s in controls
+    for s in family.studies[1..]
         .iter()
         .filter(|s| s.study.physics.eta == 1.0 && s.study.wall == main.study.wall)
     {
@@ -170,54 +168,61 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         "cooling_gamma",
         "homogeneous cooling (Garzó-Dufty), a reference".to_string(),
         5,
-        inv.1,
+        x,
         family.cooling_gamma,
     ));
+    a
+}
 
-    // (b) |spread| against Lz on log axes, with the fit and the controls.
-    // A study's stationary heights, then (crosses) those left out of its fit.
-    let spread_series = |s: &StudyResult, color: usize, mark: Mark| {
-        let part = |settled: bool| {
-            s.spread
-                .iter()
-                .filter(|x| x.2 == settled)
-                .map(|&(lz, e, _)| {
-                    Point::new(
-                        lz,
-                        Estimate {
-                            value: e.value.abs(),
-                            stderr: e.stderr,
-                        },
-                    )
-                })
-                .collect::<Vec<_>>()
-        };
-        let mut out = vec![
-            Series::new(
-                format!("abs_spread_{}", s.study.name),
-                s.study.name.clone(),
-                color,
-                mark,
-                part(true),
-            )
-            .joined((s.study.name == MAIN).then_some(Mark::Thin)),
-        ];
-        let unsettled = part(false);
-        if !unsettled.is_empty() {
-            out.push(Series::new(
-                format!("abs_spread_{}_not_stationary", s.study.name),
-                format!("{}, not stationary (not fitted)", s.study.name),
-                color,
-                Mark::Cross,
-                unsettled,
-            ));
-        }
-        out
+/// Study `s`'s |spread| against Lz: its stationary heights, then (crosses)
+/// those left out of its fit.
+fn study_spread(s: &StudyResult, color: usize, mark: Mark) -> Vec<Series> {
+    let part = |settled: bool| {
+        s.spread
+            .iter()
+            .filter(|x| x.2 == settled)
+            .map(|&(lz, e, _)| {
+                Point::new(
+                    lz,
+                    Estimate {
+                        value: e.value.abs(),
+                        stderr: e.stderr,
+                    },
+                )
+            })
+            .collect::<Vec<_>>()
     };
-    let mut b = spread_series(main, 0, Mark::Circle);
+    let mut out = vec![
+        Series::new(
+            format!("abs_spread_{}", s.study.name),
+            s.study.name.clone(),
+            color,
+            mark,
+            part(true),
+        )
+        .joined((s.study.name == MAIN).then_some(Mark::Thin)),
+    ];
+    let unsettled = part(false);
+    if !unsettled.is_empty() {
+        out.push(Series::new(
+            format!("abs_spread_{}_not_stationary", s.study.name),
+            format!("{}, not stationary (not fitted)", s.study.name),
+            color,
+            Mark::Cross,
+            unsettled,
+        ));
+    }
+    out
+}
+
+/// Panel (b): |spread| against Lz (`x` its range, log), the main study
+/// with its fit, then the controls that measured one.
+fn spread_series(family: &Family, x: (f64, f64)) -> Vec<Series> {
+    let main = &family.studies[0];
+    let mut b = study_spread(main, 0, Mark::Circle);
     if let Some(f) = &main.spread_fit {
         let pts = (0..=40)
-            .map(|k| lz_log.1.0 * (lz_log.1.1 / lz_log.1.0).powf(k as f64 / 40.0))
+            .map(|k| x.0 * (x.1 / x.0).powf(k as f64 / 40.0))
             .map(|lz| Point::exact(lz, f.at(lz).abs()))
             .collect();
         b.push(Series::new(
@@ -231,84 +236,70 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
             pts,
         ));
     }
-    for (k, s) in controls
+    for (k, s) in family.studies[1..]
         .iter()
         .enumerate()
         .filter(|(_, s)| !s.spread.is_empty())
     {
-        b.extend(spread_series(s, k + 1, SYMBOLS[(k + 1) % 3]));
+        b.extend(study_spread(s, k + 1, SYMBOLS[(k + 1) % 3]));
     }
+    b
+}
 
-    // (c), (d) gamma(z) against z/Lz, one line a height.
-    let profiles = |c: usize| -> Vec<Series> {
-        main.points
-            .iter()
-            .enumerate()
-            .map(|(k, row)| {
-                let p = &row[c];
-                let z = profile::centres(p.lz, p.whole.gamma_z.len());
-                Series::new(
-                    format!("gamma_z_lz_{}_ratio_{}", p.lz, p.ratio),
-                    format!("Lz = {}", p.lz),
-                    k,
-                    Mark::Solid,
-                    z.iter()
-                        .zip(&p.whole.gamma_z)
-                        .map(|(&z, &g)| Point::new(z / p.lz, g))
-                        .collect(),
-                )
-            })
-            .collect()
-    };
-    let zx = ("z / Lz", (0.0, 1.0), false);
+/// Panels (c), (d): gamma(z) of case `c` against z/Lz, one line a height.
+fn gamma_z_series(main: &StudyResult, c: usize) -> Vec<Series> {
+    main.points
+        .iter()
+        .enumerate()
+        .map(|(k, row)| {
+            let p = &row[c];
+            let z = profile::centres(p.lz, p.whole.gamma_z.len());
+            Series::new(
+                format!("gamma_z_lz_{}_ratio_{}", p.lz, p.ratio),
+                format!("Lz = {}", p.lz),
+                k,
+                Mark::Solid,
+                z.iter()
+                    .zip(&p.whole.gamma_z)
+                    .map(|(&z, &g)| Point::new(z / p.lz, g))
+                    .collect(),
+            )
+        })
+        .collect()
+}
 
-    // (e), (f) the band's diagnostics with the regime thresholds.
-    let mut e = by_case(
-        main,
-        "peak_area_fraction",
-        &|lz| lz,
-        &|o| o.peak_area_fraction,
-        false,
-    );
-    e.push(reference(
+/// Panels (e), (f): a band diagnostic `pick` against Lz (`x` its range),
+/// with the regime thresholds `[gas, cluster]`.
+fn diagnostic_series(
+    main: &StudyResult,
+    id: &str,
+    pick: &dyn Fn(&Observables) -> Estimate,
+    [gas, cluster]: [f64; 2],
+    x: (f64, f64),
+) -> Vec<Series> {
+    let mut out = by_case(main, id, &|lz| lz, pick, false);
+    out.push(reference(
         "gas_below",
-        format!("gas below {GAS_PEAK}"),
+        format!("gas below {gas}"),
         5,
-        lz_log.1,
-        GAS_PEAK,
+        x,
+        gas,
     ));
-    e.push(reference(
+    out.push(reference(
         "cluster_above",
-        format!("cluster from {CLUSTER_PEAK}"),
+        format!("cluster from {cluster}"),
         4,
-        lz_log.1,
-        CLUSTER_PEAK,
+        x,
+        cluster,
     ));
-    let mut f = by_case(
-        main,
-        "mode_power",
-        &|lz| lz,
-        &|o| o.mode_power_per_disc,
-        false,
-    );
-    f.push(reference(
-        "gas_below",
-        format!("gas below {GAS_MODE_POWER}"),
-        5,
-        lz_log.1,
-        GAS_MODE_POWER,
-    ));
-    f.push(reference(
-        "cluster_above",
-        format!("cluster from {CLUSTER_MODE_POWER}"),
-        4,
-        lz_log.1,
-        CLUSTER_MODE_POWER,
-    ));
+    out
+}
 
-    // (g) the aligned transverse density of the central half, tallest box.
-    let tallest = &main.points[heights.len() - 1];
-    let g: Vec<Series> = tallest
+/// Panel (g): the aligned transverse density of the central half in the
+/// tallest box, per case.
+fn aligned_density_series(main: &StudyResult) -> Vec<Series> {
+    let tallest = &main.points[main.study.heights.len() - 1];
+    tallest
         .iter()
         .enumerate()
         .map(|(c, p)| {
@@ -326,18 +317,52 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                     .collect(),
             )
         })
-        .collect();
+        .collect()
+}
 
+/// Panel (h): the heavy discs' share of the central half against Lz (`x`
+/// its range), and the share without segregation.
+fn heavy_share_series(scene: &Scene, main: &StudyResult, x: (f64, f64)) -> Vec<Series> {
     let mut h = by_case(main, "heavy_share", &|lz| lz, &|o| o.heavy_share, false);
-    let [na, nb] = scene.system(&main.study, heights[0]).counts();
+    let [na, nb] = scene.system(&main.study, main.study.heights[0]).counts();
     let mix = nb as f64 / (na + nb) as f64;
     h.push(reference(
         "no_segregation",
         "without segregation".to_string(),
         5,
-        lz_lin.1,
+        x,
         mix,
     ));
+    h
+}
+
+/// The nine panels, one list (their series are built above): split, it would only scatter.
+pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
+    let main = &family.studies[0];
+    let heights = &main.study.heights;
+    let (h_lo, h_hi) = height_range(family);
+    let lz_log = ("box height Lz / d", (h_lo / 1.3, h_hi * 1.3), true);
+    let lz_lin = ("box height Lz / d", (0.0, h_hi * 1.08), false);
+    let inv = ("d / Lz", (0.0, 1.08 / h_lo), false);
+    let zx = ("z / Lz", (0.0, 1.0), false);
+    let ratios = main.study.ratios();
+    let last = ratios.len() - 1;
+    let a = centre_gamma_series(family, (h_lo, h_hi), inv.1);
+    let b = spread_series(family, lz_log.1);
+    let e = diagnostic_series(
+        main,
+        "peak_area_fraction",
+        &|o| o.peak_area_fraction,
+        [GAS_PEAK, CLUSTER_PEAK],
+        lz_log.1,
+    );
+    let f = diagnostic_series(
+        main,
+        "mode_power",
+        &|o| o.mode_power_per_disc,
+        [GAS_MODE_POWER, CLUSTER_MODE_POWER],
+        lz_log.1,
+    );
     let i = by_case(
         main,
         "recollision_fraction",
@@ -377,7 +402,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                 zx,
                 "γ = T_a / T_b",
                 false,
-                profiles(0),
+                gamma_z_series(main, 0),
             ),
             panel(
                 "d",
@@ -385,7 +410,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                 zx,
                 "γ = T_a / T_b",
                 false,
-                profiles(last),
+                gamma_z_series(main, last),
             ),
             panel(
                 "e",
@@ -412,7 +437,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                 ("x / Lx (density maximum at 1/2)", (0.0, 1.0), false),
                 "n(x) / mean",
                 false,
-                g,
+                aligned_density_series(main),
             ),
             panel(
                 "h",
@@ -420,7 +445,7 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
                 lz_lin,
                 "N_b / N",
                 false,
-                h,
+                heavy_share_series(scene, main, lz_lin.1),
             ),
             panel(
                 "i",
