@@ -517,23 +517,18 @@ fn y_range(series: &[Series]) -> (f64, f64) {
     (lo - pad, hi + 3.0 * pad)
 }
 
-fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> FigureData {
+/// Panel (a): gamma of the event-driven discs, model 2 (both pair
+/// selections) and model 3 at the sweep values, and model 3's limit on a
+/// fine grid over them (`x_log`: log spaced).
+fn gamma_series(
+    scene: &Scene,
+    points: &[SweepPoint],
+    est: &[PointEstimates],
+    e_ratio: f64,
+    x_log: bool,
+) -> Vec<Series> {
     let sweep = &scene.sweep;
     let (x0, x1) = (points[0].value, points[points.len() - 1].value);
-    let x_log = sweep.log_axis();
-    let x_range = if x_log {
-        (x0 / 1.3, x1 * 1.3)
-    } else {
-        let pad = 0.05 * (x1 - x0);
-        (x0 - pad, x1 + pad)
-    };
-    // The heating case of every series: one for an eta or mass_b sweep;
-    // an E_b/E_a sweep runs over several, so the CSV column is NaN there.
-    let e_ratio = if points.iter().all(|p| p.ratio() == points[0].ratio()) {
-        points[0].ratio()
-    } else {
-        f64::NAN
-    };
     let mut gamma = vec![
         series_of(
             "edmd",
@@ -593,8 +588,12 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
     )
     .case(e_ratio);
     gamma.push(limit);
-    let range = y_range(&gamma);
-    let q = vec![
+    gamma
+}
+
+/// Panel (b): the mean q of the discs in the bulk, both species and each.
+fn q_series(points: &[SweepPoint], est: &[PointEstimates], e_ratio: f64) -> Vec<Series> {
+    vec![
         series_of(
             "q_bulk",
             "both species",
@@ -622,7 +621,30 @@ fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> Figur
             e_ratio,
             |k| est[k].q_species[1],
         ),
-    ];
+    ]
+}
+
+/// Panels (a) and (b) against the swept parameter.
+fn figure(scene: &Scene, points: &[SweepPoint], est: &[PointEstimates]) -> FigureData {
+    let sweep = &scene.sweep;
+    let (x0, x1) = (points[0].value, points[points.len() - 1].value);
+    let x_log = sweep.log_axis();
+    let x_range = if x_log {
+        (x0 / 1.3, x1 * 1.3)
+    } else {
+        let pad = 0.05 * (x1 - x0);
+        (x0 - pad, x1 + pad)
+    };
+    // The heating case of every series: one for an eta or mass_b sweep;
+    // an E_b/E_a sweep runs over several, so the CSV column is NaN there.
+    let e_ratio = if points.iter().all(|p| p.ratio() == points[0].ratio()) {
+        points[0].ratio()
+    } else {
+        f64::NAN
+    };
+    let gamma = gamma_series(scene, points, est, e_ratio, x_log);
+    let range = y_range(&gamma);
+    let q = q_series(points, est, e_ratio);
     let box_size = format!("{} x {} box", scene.system.lx, scene.system.lz);
     let panel = |id: &str, title: String, y_label: &str, series: Vec<Series>, y, legend| Panel {
         id: id.into(),
