@@ -1,4 +1,4 @@
-//! Figure targets, one file a figure, and the table of them. A target reads
+//! Figure targets, one module a figure, and the table of them. A target reads
 //! its scene, asks the models for the observables it draws, and returns
 //! statistics and figure data through the [`Figure`](crate::target::Figure)
 //! trait.
