@@ -1,9 +1,8 @@
 //! Fig. 4's panels (a) and (b): gamma against q_avg at each system size,
-//! model 2's symbols, model 3's curves and the one-step recursion; panel
-//! (c) is the heating study's.
+//! model 2's symbols, model 3's curves and the one-step recursion (panel
+//! (c) is the heating study's).
 
 use super::Fig4;
-use super::heating_study::{StudyGammas, study_panel};
 use super::scene::Scene;
 use crate::models::recursion;
 use crate::models::stochastic::PartnerRule;
@@ -32,7 +31,6 @@ fn p_text(rule: PartnerRule) -> String {
 pub(super) fn figure(
     scene: &Scene,
     gamma2: &dyn Fn(usize, usize, usize) -> Estimate,
-    study: Option<&StudyGammas>,
 ) -> FigureData {
     let ratios = &scene.physics.energy_ratios;
     let qs = &scene.model2.q_avg;
@@ -121,7 +119,6 @@ pub(super) fn figure(
             equal_aspect: false,
         });
     }
-    panels.extend(study.map(|s| study_panel(scene, s)));
     FigureData {
         target: Fig4::ID.into(),
         panels,

@@ -5,7 +5,7 @@ use super::Replica;
 use super::figure::{CURVES, SYMBOLS};
 use super::phase::Phase;
 use super::scene::Scene;
-use super::statistics::{q_tag, ratio_tag};
+use super::{q_tag, ratio_tag};
 use crate::models::recursion;
 use crate::output::{Legend, Mark, Note, Panel, Point, Series, Statistic};
 use crate::stats::{Estimate, RatioOfReplicaMeans};

@@ -64,6 +64,16 @@ pub(crate) enum Outcome {
     MonteCarlo([f64; 2]),
 }
 
+/// The statistic-name tag of heating case `E_b/E_a = r`.
+fn ratio_tag(r: f64) -> String {
+    format!("ratio_{r}")
+}
+
+/// The statistic-name tag of `q_avg = q`.
+fn q_tag(q: f64) -> String {
+    format!("q_{q}")
+}
+
 /// One run of a replica index: a model-2 run (of a curve point or of the
 /// heating study), or a model-3 Monte Carlo run.
 pub enum Run {

@@ -4,7 +4,7 @@
 //! (CONVENTIONS.md, "Model 2 sampling phase and the one-step recursion").
 
 use super::scene::Scene;
-use super::statistics::{q_tag, ratio_tag};
+use super::{q_tag, ratio_tag};
 use crate::models::random_collision::{EnergyAverages, MEAN_COS2_IMPACT, uncorrelated_peculiar};
 use crate::models::recursion::OneStepRecursion;
 use crate::output::Statistic;

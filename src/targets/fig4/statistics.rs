@@ -5,23 +5,14 @@
 
 use super::Replica;
 use super::figure::figure;
-use super::heating_study::heating_study;
+use super::heating_study::{heating_study, study_panel};
 use super::phase::{Phase, phase_statistics};
 use super::scene::Scene;
+use super::{q_tag, ratio_tag};
 use crate::models::random_collision::MEAN_COS2_IMPACT;
 use crate::models::stochastic::StochasticModel;
 use crate::output::{FigureData, Statistic};
 use crate::stats::{Estimate, RatioOfReplicaMeans};
-
-/// The statistic-name tag of heating case `E_b/E_a = r`.
-pub(super) fn ratio_tag(r: f64) -> String {
-    format!("ratio_{r}")
-}
-
-/// The statistic-name tag of `q_avg = q`.
-pub(super) fn q_tag(q: f64) -> String {
-    format!("q_{q}")
-}
 
 /// Every statistic of the replicas, and the figure they draw.
 pub(super) fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, FigureData) {
@@ -116,5 +107,9 @@ pub(super) fn finish(scene: &Scene, replicas: &[Replica]) -> (Vec<Statistic>, Fi
     let study = heating_study(scene, replicas);
     stats.extend(study.iter().flat_map(|s| s.statistics(scene)));
 
-    (stats, figure(scene, &gamma2, study.as_ref()))
+    let mut figure = figure(scene, &gamma2);
+    figure
+        .panels
+        .extend(study.as_ref().map(|s| study_panel(scene, s)));
+    (stats, figure)
 }
