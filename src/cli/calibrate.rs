@@ -23,7 +23,7 @@ pub(crate) struct CalibrateArgs {
           value_parser = clap::value_parser!(u64).range(1..=MAX_SEEDS))]
     seeds: u64,
     /// Quality profile of every run.
-    #[arg(long, value_enum, default_value_t = Quality::Paper)]
+    #[arg(long, value_parser = super::quality_parser(), default_value_t = Quality::Paper)]
     quality: Quality,
     /// Output directory [default: <root>/calibration].
     #[arg(long)]

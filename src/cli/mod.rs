@@ -17,9 +17,29 @@ pub(crate) mod verdicts;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use repro::scene::Quality;
 use repro::target::Target;
 use repro::targets::{self, TARGETS};
 use std::path::{Path, PathBuf};
+
+/// The command line's names of a [`Quality`]: the library's enum stays free
+/// of clap, and `--quality` parses to it through [`quality_parser`].
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum QualityArg {
+    /// Short runs for the golden tests (seconds).
+    Quick,
+    /// The published figures.
+    Paper,
+}
+
+/// The value parser of every `--quality`.
+pub(crate) fn quality_parser() -> impl clap::builder::TypedValueParser<Value = Quality> {
+    use clap::builder::TypedValueParser;
+    clap::builder::EnumValueParser::<QualityArg>::new().map(|q| match q {
+        QualityArg::Quick => Quality::Quick,
+        QualityArg::Paper => Quality::Paper,
+    })
+}
 
 /// `--out`: where outputs go.
 #[derive(Args, Clone)]

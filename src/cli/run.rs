@@ -25,7 +25,7 @@ pub(crate) struct RunArgs {
     #[arg(long, conflicts_with = "ids")]
     all: bool,
     /// Quality profile of the scene.
-    #[arg(long, value_enum, default_value_t = Quality::Paper)]
+    #[arg(long, value_parser = super::quality_parser(), default_value_t = Quality::Paper)]
     quality: Quality,
     #[command(flatten)]
     out: OutDir,

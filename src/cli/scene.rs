@@ -61,7 +61,7 @@ pub(crate) fn show(root: &Path, a: &SceneArgs) -> Result<ExitCode> {
     out.push_str("\n\n# Every key: value; meaning; allowed values.\n");
     for (key, value) in keys::leaves(&ctx.scene_text)? {
         let (meaning, allowed) =
-            keys::lookup(&key).unwrap_or(("(undocumented)", "see the scene's schema"));
+            keys::lookup(&key).unwrap_or(("(undocumented)", "see the scene's schema".into()));
         out.push_str(&format!(
             "{key} = {value}\n    {meaning}; allowed: {allowed}\n"
         ));

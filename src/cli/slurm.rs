@@ -23,7 +23,7 @@ pub(crate) struct SlurmArgs {
     #[arg(long)]
     partition: Option<String>,
     /// Quality profile of the scene.
-    #[arg(long, value_enum, default_value_t = Quality::Paper)]
+    #[arg(long, value_parser = super::quality_parser(), default_value_t = Quality::Paper)]
     quality: Quality,
     /// Where the merge job writes the outputs.
     #[command(flatten)]

@@ -6,9 +6,8 @@
 //! Invariant: a validated [`System`] gives an engine configuration the
 //! engine accepts (area fraction below 0.7, box at least 4 x 2 diameters).
 
-use super::{
-    ByQuality, FieldError, Physics, check, check_at_least, check_non_negative, check_positive,
-};
+use super::keys::{self, MAX_DISCS};
+use super::{ByQuality, FieldError, Physics, check};
 use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{ProfileSums, SnapshotProfile, TimeAverageProfile};
 use crate::models::edmd::{Boundary, Config, Edmd, EngineError, Observer, WallKind, init};
@@ -21,12 +20,8 @@ use serde::Deserialize;
 /// edmd` measures it).
 pub(crate) const NOMINAL_COLLISIONS_PER_SECOND: f64 = 4.0e5;
 
-/// Largest box side, in diameters.
-const MAX_SIDE: f64 = 1e5;
 /// Most cells of the cell list.
 const MAX_CELLS: f64 = 1e8;
-/// Most discs of a box.
-const MAX_DISCS: u64 = 10_000_000;
 
 /// The box of an event-driven scene (`system`). The disc count is given
 /// either directly (`n_per_species`) or by the area fraction it fills
@@ -54,92 +49,72 @@ pub struct System {
 }
 
 impl System {
-    /// Checks the box fields.
+    /// Checks the box fields, named under `system`.
     pub fn validate(&self, physics: &Physics) -> Result<(), FieldError> {
-        check(
-            "system.lx",
-            self.lx,
-            self.lx.is_finite() && (4.0..=MAX_SIDE).contains(&self.lx),
-            "[4, 1e5] diameters",
-        )?;
-        check(
-            "system.lz",
-            self.lz,
-            self.lz.is_finite() && (2.0..=MAX_SIDE).contains(&self.lz),
-            "[2, 1e5] diameters",
-        )?;
-        check(
-            "system.cell_size",
-            self.cell_size,
-            self.cell_size >= 1.0 && self.cell_size.is_finite(),
-            "[1, inf) diameters",
-        )?;
+        self.validate_at("system", physics)
+    }
+
+    /// Checks the box fields, named under `at` (`equilibrium.system`, say).
+    pub fn validate_at(&self, at: &str, physics: &Physics) -> Result<(), FieldError> {
+        let field = |name: &str| format!("{at}.{name}");
+        keys::system::LX.check_at(&field("lx"), self.lx)?;
+        keys::system::LZ.check_at(&field("lz"), self.lz)?;
+        keys::system::CELL_SIZE.check_at(&field("cell_size"), self.cell_size)?;
         let cells = (self.lx / self.cell_size).floor() * (self.lz / self.cell_size).floor();
         check(
-            "system.cell_size",
+            &field("cell_size"),
             self.cell_size,
             cells <= MAX_CELLS,
             "values leaving at most 1e8 cells in the box (the cell list's size)",
         )?;
         match (self.n_per_species, self.area_fraction) {
-            (Some(n), None) => {
-                check_at_least("system.n_per_species", n, 2)?;
-                check(
-                    "system.n_per_species",
-                    n,
-                    n <= MAX_DISCS / 2,
-                    "[2, 5e6] (the engine's 32-bit indices and memory)",
-                )?
+            (Some(n), None) => keys::system::N_PER_SPECIES.check_at(&field("n_per_species"), n)?,
+            (None, Some(phi)) => {
+                keys::system::AREA_FRACTION.check_at(&field("area_fraction"), phi)?
             }
-            (None, Some(phi)) => check(
-                "system.area_fraction",
-                phi,
-                phi.is_finite() && phi > 0.0 && phi < 0.7,
-                "(0, 0.7)",
-            )?,
             (Some(n), Some(_)) => check(
-                "system.n_per_species",
+                &field("n_per_species"),
                 n,
                 false,
-                "absent when `system.area_fraction` is given (give one of them; \
-                 `--set system.n_per_species=null` removes it)",
+                &format!(
+                    "absent when `{at}.area_fraction` is given (give one of them; \
+                     `--set {at}.n_per_species=null` removes it)"
+                ),
             )?,
             (None, None) => check(
-                "system.n_per_species",
+                &field("n_per_species"),
                 "(absent)",
                 false,
-                "[2, inf), or give `system.area_fraction` instead",
+                &format!(
+                    "{}, or give `{at}.area_fraction` instead",
+                    keys::system::N_PER_SPECIES.range.text()
+                ),
             )?,
         }
         if let Some(x) = self.heavy_fraction {
-            check(
-                "system.heavy_fraction",
-                x,
-                x.is_finite() && x > 0.0 && x < 1.0,
-                "(0, 1)",
-            )?;
+            keys::system::HEAVY_FRACTION.check_at(&field("heavy_fraction"), x)?;
         }
         // The key that sets the disc count, for the errors below.
-        let count_key = if self.area_fraction.is_some() {
-            "system.area_fraction"
+        let count_key = field(if self.area_fraction.is_some() {
+            "area_fraction"
         } else {
-            "system.n_per_species"
-        };
+            "n_per_species"
+        });
         let total = self.area_fraction.map_or(0.0, |phi| {
             phi * self.lx * self.lz / (std::f64::consts::PI / 4.0)
         });
         check(
-            count_key,
+            &count_key,
             format!("{total:.0} discs"),
             total <= MAX_DISCS as f64,
             "values giving at most 1e7 discs (the engine's 32-bit indices and memory)",
         )?;
         let n = self.counts();
         check(
-            if self.heavy_fraction.is_some() {
-                "system.heavy_fraction"
+            &if self.heavy_fraction.is_some() {
+                field("heavy_fraction")
             } else {
-                count_key
+                count_key.clone()
             },
             format!("{n:?} discs of species a and b"),
             n[0] >= 2 && n[1] >= 2,
@@ -149,7 +124,7 @@ impl System {
             .config(physics, WallKind::Gaussian, 1.0)
             .area_fraction();
         check(
-            count_key,
+            &count_key,
             format!("area fraction {phi:.3}"),
             phi < 0.7,
             "values giving an area fraction below 0.7",
@@ -221,12 +196,12 @@ pub(crate) struct RunLengths {
 impl RunLengths {
     /// Checks the lengths at `at` (`quality.quick`, say).
     pub(crate) fn validate(&self, at: &str) -> Result<(), FieldError> {
-        check_at_least(&format!("{at}.replicas"), self.replicas, 2)?;
-        check_non_negative(
+        keys::quality::REPLICAS.check_at(&format!("{at}.replicas"), self.replicas)?;
+        keys::quality::WARMUP_PER_LZ2.check_at(
             &format!("{at}.warmup_collisions_per_disc_per_lz2"),
             self.warmup_collisions_per_disc_per_lz2,
         )?;
-        check_positive(
+        keys::quality::SAMPLE.check_at(
             &format!("{at}.sample_collisions_per_disc"),
             self.sample_collisions_per_disc,
         )

@@ -18,7 +18,7 @@ pub mod sweep;
 pub use sweep::{Parameter, Spacing, Sweep, SweepPoint};
 
 /// Quality profiles every scene carries.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, serde::Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Quality {
     /// Short runs for the golden tests (seconds).
@@ -89,16 +89,14 @@ impl Physics {
     /// Checks every field's range.
     pub fn validate(&self, at: &str) -> Result<(), FieldError> {
         Parameter::Eta.check(&format!("{at}.eta"), self.eta)?;
-        check_positive(&format!("{at}.mass_a"), self.mass_a)?;
+        keys::physics::MASS_A.check_at(&format!("{at}.mass_a"), self.mass_a)?;
         Parameter::MassB.check(&format!("{at}.mass_b"), self.mass_b)?;
-        check_positive(&format!("{at}.energy_a"), self.energy_a)?;
-        if self.energy_ratios.is_empty() {
-            return Err(FieldError::new(
-                format!("{at}.energy_ratios"),
-                "[]",
-                "a non-empty list of positive numbers",
-            ));
-        }
+        keys::physics::ENERGY_A.check_at(&format!("{at}.energy_a"), self.energy_a)?;
+        keys::physics::ENERGY_RATIOS.require(
+            &format!("{at}.energy_ratios"),
+            "[]",
+            !self.energy_ratios.is_empty(),
+        )?;
         for (k, r) in self.energy_ratios.iter().enumerate() {
             Parameter::EnergyRatio.check(&format!("{at}.energy_ratios[{k}]"), *r)?;
         }
@@ -153,26 +151,6 @@ pub fn check(
     } else {
         Err(FieldError::new(field, value, allowed))
     }
-}
-
-/// A finite, strictly positive number.
-pub(crate) fn check_positive(field: &str, value: f64) -> Result<(), FieldError> {
-    check(field, value, value.is_finite() && value > 0.0, "(0, inf)")
-}
-
-/// A finite number >= 0.
-pub(crate) fn check_non_negative(field: &str, value: f64) -> Result<(), FieldError> {
-    check(field, value, value.is_finite() && value >= 0.0, "[0, inf)")
-}
-
-/// A whole number of at least `min`.
-pub(crate) fn check_at_least(field: &str, value: u64, min: u64) -> Result<(), FieldError> {
-    check(
-        field,
-        value,
-        value >= min,
-        &format!("whole numbers >= {min}"),
-    )
 }
 
 /// What went wrong with a scene file.

@@ -15,7 +15,8 @@
 //! heating case: an `energy_ratio` sweep sets it, so `physics.energy_ratios`
 //! is left out; an `eta` or `mass_b` sweep takes the single case listed there.
 
-use super::{FieldError, Physics, check, check_at_least};
+use super::keys::{self, Key};
+use super::{FieldError, Physics, check};
 use serde::Deserialize;
 
 /// A physical parameter a sweep may vary.
@@ -52,9 +53,15 @@ impl Parameter {
     /// Checks that `value` (found at `field`) is an allowed value of the
     /// parameter: E_b/E_a and m_b in (0, inf), eta in (0, 1].
     pub fn check(self, field: &str, value: f64) -> Result<(), FieldError> {
+        self.key().check_at(field, value)
+    }
+
+    /// The key of the parameter in `physics`, which defines its range.
+    fn key(self) -> &'static Key {
         match self {
-            Self::Eta => check(field, value, value > 0.0 && value <= 1.0, "(0, 1]"),
-            Self::EnergyRatio | Self::MassB => super::check_positive(field, value),
+            Self::EnergyRatio => &keys::physics::ENERGY_RATIOS,
+            Self::Eta => &keys::physics::ETA,
+            Self::MassB => &keys::physics::MASS_B,
         }
     }
 
@@ -179,7 +186,7 @@ impl Sweep {
                     to > from,
                     &format!("values greater than {at}.from = {from}"),
                 )?;
-                check_at_least(&format!("{at}.points"), points, 2)?;
+                keys::sweep::POINTS.check_at(&format!("{at}.points"), points)?;
             }
         }
         match self.parameter {

@@ -11,7 +11,8 @@ use crate::output::{
     FigureData, Geometry, Legend, Mark, Panel, Point, Series, Statistic, geometry,
 };
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
-use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_positive};
+use crate::scene::keys::{common, fig3 as keys};
+use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans, jackknife};
 use crate::target::{Figure, scene_file};
@@ -115,7 +116,7 @@ impl Validate for Scene {
         self.physics.validate("physics")?;
         self.system.validate(&self.physics)?;
         let q = &self.q;
-        check("q.q_max", q.q_max, q.q_max >= 2, "whole numbers >= 2")?;
+        keys::Q_MAX.check(q.q_max)?;
         check(
             "q.plateau",
             format!("{:?}", q.plateau),
@@ -138,14 +139,14 @@ impl Validate for Scene {
             "an increasing list of at least two edges ending at q.plateau's lower end, \
              with q.plateau's upper end below q_max - 1",
         )?;
-        check_positive("q.l_bin", q.l_bin)?;
+        keys::L_BIN.check(q.l_bin)?;
         check(
             "q.l_ratio",
             q.l_ratio,
             self.physics.energy_ratios.contains(&q.l_ratio),
             "one of physics.energy_ratios",
         )?;
-        check_positive("sample_interval", self.sample_interval)?;
+        common::SAMPLE_INTERVAL.check(self.sample_interval)?;
         RunLengths::validate_all(&self.quality)
     }
 }

@@ -31,8 +31,8 @@ use crate::output::{
     FigureData, Geometry, Legend, Mark, Note, Panel, Point, Series, Statistic, geometry,
 };
 use crate::scene::{
-    ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_non_negative,
-    check_positive,
+    ByQuality, FieldError, Physics, Quality, Validate, check,
+    keys::{fig4 as keys, quality},
 };
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
@@ -195,31 +195,17 @@ struct Fig4RunLengths {
     monte_carlo_sweeps: u64,
 }
 
-fn check_system_size(field: &str, n_total: u64) -> Result<(), FieldError> {
-    check(
-        field,
-        n_total,
-        n_total >= 4 && n_total.is_multiple_of(2),
-        "even whole numbers >= 4 (N >= 2 per species)",
-    )
-}
-
 impl Validate for Scene {
     fn validate(&self) -> Result<(), FieldError> {
         self.physics.validate("physics")?;
         let m2 = &self.model2;
-        check_system_size("model2.n_total", m2.n_total)?;
-        check_system_size("model2.n_total_large", m2.n_total_large)?;
-        check_at_least("model2.heatings_per_step", m2.heatings_per_step, 1)?;
-        check(
-            "model2.q_avg",
-            "[]",
-            !m2.q_avg.is_empty(),
-            "a non-empty list of positive numbers",
-        )?;
+        keys::N_TOTAL.check(m2.n_total)?;
+        keys::N_TOTAL_LARGE.check(m2.n_total_large)?;
+        keys::HEATINGS_PER_STEP.check(m2.heatings_per_step)?;
+        keys::Q_AVG.require("model2.q_avg", "[]", !m2.q_avg.is_empty())?;
         for (k, &q) in m2.q_avg.iter().enumerate() {
             let field = format!("model2.q_avg[{k}]");
-            check_positive(&field, q)?;
+            keys::Q_AVG.check_at(&field, q)?;
             let c = q * m2.heatings_per_step as f64 / 2.0;
             check(
                 &field,
@@ -231,19 +217,21 @@ impl Validate for Scene {
         if let Some(study) = &m2.heating_study {
             study.validate(m2.n_total)?;
         }
-        check_at_least("model3.curve_points", self.model3.curve_points, 2)?;
+        keys::CURVE_POINTS.check(self.model3.curve_points)?;
         for (k, &q) in self.model3.monte_carlo_q_avg.iter().enumerate() {
-            check_positive(&format!("model3.monte_carlo_q_avg[{k}]"), q)?;
+            keys::MONTE_CARLO_Q_AVG.check_at(&format!("model3.monte_carlo_q_avg[{k}]"), q)?;
         }
         self.quality.validate(|at, s| {
-            check_at_least(&format!("{at}.replicas"), s.replicas, 2)?;
-            check_non_negative(&format!("{at}.warmup_heatings"), s.warmup_heatings)?;
-            check_positive(
+            quality::REPLICAS.check_at(&format!("{at}.replicas"), s.replicas)?;
+            quality::WARMUP.check_at(&format!("{at}.warmup_heatings"), s.warmup_heatings)?;
+            quality::SAMPLE.check_at(
                 &format!("{at}.sample_heating_events"),
                 s.sample_heating_events,
             )?;
-            check_non_negative(&format!("{at}.sample_collisions"), s.sample_collisions)?;
-            check_at_least(&format!("{at}.monte_carlo_sweeps"), s.monte_carlo_sweeps, 1)
+            quality::SAMPLE_COLLISIONS
+                .check_at(&format!("{at}.sample_collisions"), s.sample_collisions)?;
+            quality::MONTE_CARLO_SWEEPS
+                .check_at(&format!("{at}.monte_carlo_sweeps"), s.monte_carlo_sweeps)
         })
     }
 }
@@ -267,7 +255,7 @@ impl HeatingStudy {
             )?;
         }
         let q = self.q_avg;
-        check_positive(&format!("{at}.q_avg"), q)?;
+        keys::STUDY_Q_AVG.check(q)?;
         for &h in hs {
             check(
                 &format!("{at}.q_avg"),

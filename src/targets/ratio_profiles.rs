@@ -15,7 +15,7 @@ use crate::scene::event_driven::{
     NOMINAL_COLLISIONS_PER_SECOND, RunLengths, Sampling, System, warmed_up,
 };
 use crate::scene::{
-    ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_positive,
+    ByQuality, FieldError, Physics, Quality, Validate, check, keys::ratio_profiles as keys,
 };
 use crate::seeds::{self, ReplicaRng};
 use crate::stats::{Estimate, RatioOfReplicaMeans, jackknife};
@@ -70,10 +70,9 @@ enum SamplingKind {
 
 impl ProfileSettings {
     fn validate(&self) -> Result<(), FieldError> {
-        check_at_least("profile.bins", self.bins, 4)?;
-        check("profile.bins", self.bins, self.bins <= 100_000, "[4, 1e5]")?;
+        keys::BINS.check(self.bins)?;
         match (self.sampling, self.sample_interval) {
-            (SamplingKind::Snapshots, Some(dt)) => check_positive("profile.sample_interval", dt),
+            (SamplingKind::Snapshots, Some(dt)) => keys::SAMPLE_INTERVAL.check(dt),
             (SamplingKind::Snapshots, None) => check(
                 "profile.sample_interval",
                 "(absent)",
@@ -103,12 +102,7 @@ impl Validate for Scene {
     fn validate(&self) -> Result<(), FieldError> {
         self.physics.validate("physics")?;
         self.system.validate(&self.physics)?;
-        check(
-            "walls",
-            "[]",
-            !self.walls.is_empty(),
-            "a non-empty list of gaussian/maxwell",
-        )?;
+        keys::WALLS.require("walls", "[]", !self.walls.is_empty())?;
         self.profile.validate()?;
         RunLengths::validate_all(&self.quality)
     }

@@ -33,7 +33,7 @@ use crate::output::{FigureData, Legend, Mark, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System, warmed_up};
 use crate::scene::{
     ByQuality, FieldError, Physics, Quality, Spacing, Sweep, SweepPoint, Validate, check,
-    check_at_least, check_non_negative, check_positive,
+    keys::{common, fig4, quality},
 };
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
@@ -112,16 +112,16 @@ impl Validate for Scene {
                 "values giving as many discs of each species (models 2 and 3 here have equal species)",
             )?;
         }
-        check_positive("sample_interval", self.sample_interval)?;
-        check_at_least("bins", self.bins, 4)?;
-        check_at_least("model2.heatings_per_step", self.model2.heatings_per_step, 1)?;
+        common::SAMPLE_INTERVAL.check(self.sample_interval)?;
+        common::BINS.check(self.bins)?;
+        fig4::HEATINGS_PER_STEP.check(self.model2.heatings_per_step)?;
         self.quality.validate(|at, q| {
             q.edmd().validate(at)?;
-            check_non_negative(
+            quality::MODEL2_WARMUP.check_at(
                 &format!("{at}.model2_warmup_heatings"),
                 q.model2_warmup_heatings,
             )?;
-            check_positive(
+            quality::SAMPLE.check_at(
                 &format!("{at}.sample_model2_heatings"),
                 q.sample_model2_heatings,
             )

@@ -68,8 +68,8 @@ impl Validate for Scene {
             !self.boxes.is_empty(),
             "a non-empty list of boxes",
         )?;
-        for b in &self.boxes {
-            b.validate(&self.physics)?;
+        for (k, b) in self.boxes.iter().enumerate() {
+            b.validate_at(&format!("boxes[{k}]"), &self.physics)?;
         }
         RunLengths::validate_all(&self.quality)
     }

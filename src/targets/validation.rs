@@ -57,7 +57,8 @@ use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::output::{FigureData, Legend, Mark, Note, Panel, Point, Series, Statistic};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, System, warmed_up};
 use crate::scene::{
-    ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least, check_positive,
+    ByQuality, FieldError, Physics, Quality, Validate, check,
+    keys::{common, quality, validation as keys},
 };
 use crate::seeds;
 use crate::stats::tolerance::normal_score;
@@ -168,24 +169,9 @@ impl PeriodicBox {
     }
 
     fn validate(&self, at: &str) -> Result<(), FieldError> {
-        check(
-            &format!("{at}.discs"),
-            self.discs,
-            self.discs >= 4 && self.discs.is_multiple_of(2),
-            "even whole numbers >= 4",
-        )?;
-        check(
-            &format!("{at}.area_fraction"),
-            self.area_fraction,
-            self.area_fraction > 0.0 && self.area_fraction <= 0.5,
-            "(0, 0.5]",
-        )?;
-        check(
-            &format!("{at}.cell_size"),
-            self.cell_size,
-            self.cell_size >= 1.0,
-            "[1, inf) diameters",
-        )?;
+        keys::BOX_DISCS.check_at(&format!("{at}.discs"), self.discs)?;
+        keys::BOX_AREA_FRACTION.check_at(&format!("{at}.area_fraction"), self.area_fraction)?;
+        keys::BOX_CELL_SIZE.check_at(&format!("{at}.cell_size"), self.cell_size)?;
         check(
             &format!("{at}.discs"),
             self.discs,
@@ -283,46 +269,39 @@ impl Validate for Scene {
             "a list of exactly one value (the energy balance's heating case)",
         )?;
         let eq = &self.equilibrium;
-        eq.system.validate(&self.physics)?;
-        check_positive("equilibrium.energy", eq.energy)?;
-        check_at_least("equilibrium.bins", eq.bins as u64, 4)?;
-        check_positive("equilibrium.sample_interval", eq.sample_interval)?;
-        check(
-            "equilibrium.velocity_bins",
-            eq.velocity_bins,
-            eq.velocity_bins >= 4 && eq.velocity_bins.is_multiple_of(2),
-            "even whole numbers >= 4",
-        )?;
-        check_positive("equilibrium.velocity_range", eq.velocity_range)?;
-        self.energy_balance.system.validate(&self.physics)?;
-        check(
+        eq.system.validate_at("equilibrium.system", &self.physics)?;
+        keys::ENERGY.check(eq.energy)?;
+        common::BINS.check_at("equilibrium.bins", eq.bins)?;
+        common::SAMPLE_INTERVAL.check_at("equilibrium.sample_interval", eq.sample_interval)?;
+        keys::VELOCITY_BINS.check(eq.velocity_bins)?;
+        keys::VELOCITY_RANGE.check(eq.velocity_range)?;
+        self.energy_balance
+            .system
+            .validate_at("energy_balance.system", &self.physics)?;
+        keys::BALANCE_WALLS.require(
             "energy_balance.walls",
             "[]",
             !self.energy_balance.walls.is_empty(),
-            "a non-empty list of wall forms",
         )?;
         let f = &self.collision_frequency;
         f.periodic.validate("collision_frequency.box")?;
-        check_positive("collision_frequency.temperature", f.temperature)?;
-        check_positive("collision_frequency.sample_interval", f.sample_interval)?;
+        keys::TEMPERATURE.check(f.temperature)?;
+        common::SAMPLE_INTERVAL
+            .check_at("collision_frequency.sample_interval", f.sample_interval)?;
         let h = &self.haff;
         h.periodic.validate("haff.box")?;
-        check("haff.eta", h.eta, h.eta > 0.0 && h.eta < 1.0, "(0, 1)")?;
-        check_positive("haff.mass", h.mass)?;
+        keys::ETA.check_at("haff.eta", h.eta)?;
+        keys::HAFF_MASS.check(h.mass)?;
         check(
             "haff.fit",
             format!("{:?}", h.fit),
             h.fit[0] >= 0.0 && h.fit[0] < h.fit[1] && h.fit[1].is_finite(),
             "[start, end] with 0 <= start < end",
         )?;
-        check_at_least("haff.samples", h.samples as u64, 4)?;
+        keys::HAFF_SAMPLES.check(h.samples)?;
         let c = &self.cooling;
         c.periodic.validate("cooling.box")?;
-        check_at_least(
-            "cooling.snapshots_per_collision",
-            c.snapshots_per_collision as u64,
-            1,
-        )?;
+        keys::SNAPSHOTS_PER_COLLISION.check(c.snapshots_per_collision)?;
         check(
             "cooling.box.discs",
             c.periodic.discs,
@@ -337,15 +316,15 @@ impl Validate for Scene {
             c.window[0] < c.window[1],
             "[start, end] with start < end",
         )?;
-        check("cooling.eta", c.eta, c.eta > 0.0 && c.eta < 1.0, "(0, 1)")?;
+        keys::ETA.check_at("cooling.eta", c.eta)?;
         let d = &self.dsmc;
         check(
             "dsmc.eta",
             format!("{:?}", d.eta),
-            d.eta.contains(&c.eta) && d.eta.iter().all(|&e| e > 0.0 && e < 1.0),
+            d.eta.contains(&c.eta) && d.eta.iter().all(|&e| keys::ETA.range.contains(e)),
             "values in (0, 1), one of them cooling.eta",
         )?;
-        check_at_least("dsmc.n_per_species", d.n_per_species as u64, 2)?;
+        keys::DSMC_N_PER_SPECIES.check(d.n_per_species)?;
         check(
             "dsmc.window",
             format!("{:?}", d.window),
@@ -353,7 +332,7 @@ impl Validate for Scene {
             "[start, end] with start < end",
         )?;
         self.quality.validate(|at, q| {
-            check_at_least(&format!("{at}.replicas"), q.replicas, 2)?;
+            quality::REPLICAS.check_at(&format!("{at}.replicas"), q.replicas)?;
             for (name, v) in [
                 (
                     "sample_equilibrium_collisions_per_disc",
@@ -370,7 +349,7 @@ impl Validate for Scene {
                 ("sample_cooling_runs", q.sample_cooling_runs),
                 ("sample_dsmc_runs", q.sample_dsmc_runs),
             ] {
-                check_at_least(&format!("{at}.{name}"), v, 1)?;
+                quality::SAMPLE.check_at(&format!("{at}.{name}"), v)?;
             }
             Ok(())
         })

@@ -25,7 +25,8 @@ use crate::models::edmd::WallKind;
 use crate::models::kinetic_theory::{self as theory, Mixture2d};
 use crate::output::{FigureData, Geometry, Statistic, geometry};
 use crate::scene::event_driven::{NOMINAL_COLLISIONS_PER_SECOND, RunLengths, System};
-use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_positive};
+use crate::scene::keys::height as keys;
+use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
 use crate::target::{Figure, scene_file};
 use anyhow::{Result, anyhow};
 use serde::Deserialize;
@@ -182,15 +183,12 @@ impl Scene {
 }
 
 fn check_heights(field: &str, heights: &[f64]) -> Result<(), FieldError> {
-    check(
+    keys::HEIGHTS.require(
         field,
         format!("{heights:?}"),
         !heights.is_empty()
-            && heights
-                .iter()
-                .all(|h| h.is_finite() && (4.0..=1e5).contains(h))
+            && heights.iter().all(|&h| keys::HEIGHTS.range.contains(h))
             && heights.windows(2).all(|w| w[0] < w[1]),
-        "a non-empty, strictly increasing list of heights from 4 to 1e5 diameters",
     )
 }
 
@@ -198,15 +196,9 @@ impl Validate for Scene {
     fn validate(&self) -> Result<(), FieldError> {
         self.physics.validate("physics")?;
         check_heights("boxes.heights", &self.boxes.heights)?;
-        check_positive("profile.bins_per_diameter", self.profile.bins_per_diameter)?;
-        check_positive("profile.snapshot_interval", self.profile.snapshot_interval)?;
-        check(
-            "profile.x_bins_per_diameter",
-            self.profile.x_bins_per_diameter,
-            self.profile.x_bins_per_diameter.is_finite()
-                && (0.01..=10.0).contains(&self.profile.x_bins_per_diameter),
-            "[0.01, 10]",
-        )?;
+        keys::BINS_PER_DIAMETER.check(self.profile.bins_per_diameter)?;
+        keys::SNAPSHOT_INTERVAL.check(self.profile.snapshot_interval)?;
+        keys::X_BINS_PER_DIAMETER.check(self.profile.x_bins_per_diameter)?;
         for (k, c) in self.controls.iter().enumerate() {
             let at = format!("controls[{k}]");
             check(
@@ -237,13 +229,9 @@ impl Validate for Scene {
             })?;
             for &lz in &study.heights {
                 self.system(study, lz)
-                    .validate(&study.physics)
+                    .validate_at(&at, &study.physics)
                     .map_err(|e| {
-                        FieldError::new(
-                            e.field.replacen("system", &at, 1),
-                            format!("{} (height {lz})", e.value),
-                            e.allowed,
-                        )
+                        FieldError::new(e.field, format!("{} (height {lz})", e.value), e.allowed)
                     })?;
                 check(
                     "profile.bins_per_diameter",
