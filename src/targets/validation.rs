@@ -318,10 +318,13 @@ impl Validate for Scene {
         )?;
         keys::ETA.check_at("cooling.eta", c.eta)?;
         let d = &self.dsmc;
+        for (k, &e) in d.eta.iter().enumerate() {
+            keys::ETA.check_at(&format!("dsmc.eta[{k}]"), e)?;
+        }
         check(
             "dsmc.eta",
             format!("{:?}", d.eta),
-            d.eta.contains(&c.eta) && d.eta.iter().all(|&e| keys::ETA.range.contains(e)),
+            d.eta.contains(&c.eta),
             "values in (0, 1), one of them cooling.eta",
         )?;
         keys::DSMC_N_PER_SPECIES.check(d.n_per_species)?;

@@ -22,6 +22,7 @@ mod model3;
 mod provenance;
 mod references;
 mod sampling;
+mod scene_keys;
 mod stress;
 mod sweep_gamma;
 mod until_se;
