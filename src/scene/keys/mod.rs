@@ -1,7 +1,7 @@
 //! Every scene key, defined once: its meaning, its allowed values and the
 //! check of a value. `repro scene` prints the definition and the scenes'
 //! `validate` calls its [`Key::check`], so a range cannot be printed one way
-//! and enforced another. The tables are one a scene type ([`tables`]); a
+//! and enforced another. The tables are one a scene type ([`TABLES`]); a
 //! unit test checks that every key of every committed scene has an entry.
 
 use super::FieldError;
@@ -408,6 +408,72 @@ mod tests {
             missing.is_empty(),
             "undocumented keys:\n{}",
             missing.join("\n")
+        );
+    }
+
+    #[test]
+    fn every_range_is_printed_once_and_every_pattern_defined_once() {
+        // A key two scene types share is listed in both tables, as one definition.
+        let mut seen = std::collections::HashMap::new();
+        for k in TABLES.iter().flat_map(|t| t.iter()) {
+            let slots = k.allowed.matches("{}").count();
+            let expected = usize::from(k.range != Range::Words);
+            assert_eq!(slots, expected, "{}: `{}`", k.pattern, k.allowed);
+            let def = format!("{k:?}");
+            let first = seen.entry(k.pattern).or_insert_with(|| def.clone());
+            assert_eq!(*first, def, "{} defined twice", k.pattern);
+        }
+    }
+
+    #[test]
+    fn ranges_print_and_check_the_same_ends() {
+        let cases: &[(Range, &str, &[f64], &[f64])] = &[
+            (
+                open_closed(0.0, 1.0),
+                "(0, 1]",
+                &[1e-9, 1.0],
+                &[0.0, 1.0001],
+            ),
+            (
+                closed(2.0, 1e5),
+                "[2, 1e5]",
+                &[2.0, 1e5],
+                &[1.99, 100_001.0],
+            ),
+            (
+                POSITIVE,
+                "(0, inf)",
+                &[1e300],
+                &[0.0, f64::INFINITY, f64::NAN],
+            ),
+            (closed(0.01, 10.0), "[0.01, 10]", &[0.01, 10.0], &[0.0099]),
+            (
+                whole_in(2, 5_000_000),
+                "[2, 5e6]",
+                &[2.0, 5e6],
+                &[1.0, 5e6 + 1.0],
+            ),
+            (even(4), "even, [4, inf)", &[4.0, 6.0], &[2.0, 5.0, 4.5]),
+        ];
+        for &(range, text, inside, outside) in cases {
+            assert_eq!(range.text(), text);
+            for &v in inside {
+                assert!(range.contains(v), "{v} in {text}");
+            }
+            for &v in outside {
+                assert!(!range.contains(v), "{v} not in {text}");
+            }
+        }
+        assert!(!whole_in(2, 5_000_000).contains(u64::MAX));
+        let e = system::N_PER_SPECIES.check(1u64).unwrap_err();
+        assert_eq!(e.field, "system.n_per_species");
+        assert_eq!(
+            e.allowed,
+            "whole numbers in [2, 5e6] (the engine's 32-bit indices and memory)"
+        );
+        assert_eq!(
+            system::N_PER_SPECIES.allowed(),
+            "[2, 5e6], area fraction below 0.7"
         );
     }
 
