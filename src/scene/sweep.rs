@@ -173,9 +173,9 @@ impl Sweep {
                 let to = self
                     .to
                     .ok_or_else(|| missing(format!("{at}.to"), "a number"))?;
-                let points = self
-                    .points
-                    .ok_or_else(|| missing(format!("{at}.points"), "whole numbers >= 2"))?;
+                let points = self.points.ok_or_else(|| {
+                    missing(format!("{at}.points"), &keys::sweep::POINTS.range.words())
+                })?;
                 self.spacing
                     .ok_or_else(|| missing(format!("{at}.spacing"), "log or linear"))?;
                 self.parameter.check(&format!("{at}.from"), from)?;

@@ -210,7 +210,7 @@ impl Range {
 
     /// The range in the words of an error: a range of reals as printed,
     /// one of whole numbers says so (`whole numbers >= 2`).
-    fn words(self) -> String {
+    pub(crate) fn words(self) -> String {
         match self {
             Self::Whole {
                 min,
