@@ -86,6 +86,14 @@ fn room(key: &str, value: f64) -> Vec<String> {
     }
 }
 
+/// Whether an error's allowed values are a range (as [`Key::check`] words
+/// it), not a relation with other fields.
+fn is_range(allowed: &str) -> bool {
+    allowed.starts_with(['(', '['])
+        || allowed.starts_with("whole numbers")
+        || allowed.starts_with("even whole numbers")
+}
+
 /// A YAML number: whole numbers without a fraction, so that integer fields parse.
 fn yaml(v: f64) -> String {
     if v.fract() == 0.0 && v.abs() < 1e15 {
@@ -160,11 +168,11 @@ fn probe(
             (true, Ok(())) => {
                 passed.insert(key.pattern);
             }
-            // Refused for its relation with other fields (worded `values
-            // giving ...`), or on another field: not by a range of its own.
+            // Refused for its relation with other fields, or on another
+            // field: not by a range of its own.
             (true, Err(SceneError::Field(_, e)))
                 if !own.contains(&e.allowed)
-                    && (e.allowed.starts_with("values ")
+                    && (!is_range(&e.allowed)
                         || (e.field != path && e.field != format!("{path}[0]"))) => {}
             (false, Err(SceneError::Field(_, e)))
                 if (e.field == path || e.field == format!("{path}[0]"))
