@@ -8,7 +8,8 @@ use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{CollisionCount, SpeciesEnergy};
 use crate::models::kinetic_theory as theory;
 use crate::output::Statistic;
-use crate::scene::{FieldError, check_positive};
+use crate::scene::FieldError;
+use crate::scene::keys::{common, validation as keys};
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas};
 use anyhow::{Result, bail};
@@ -28,8 +29,9 @@ pub(super) struct FrequencyPart {
 impl FrequencyPart {
     pub(super) fn validate(&self) -> Result<(), FieldError> {
         self.periodic.validate("collision_frequency.box")?;
-        check_positive("collision_frequency.temperature", self.temperature)?;
-        check_positive("collision_frequency.sample_interval", self.sample_interval)
+        keys::TEMPERATURE.check(self.temperature)?;
+        common::SAMPLE_INTERVAL
+            .check_at("collision_frequency.sample_interval", self.sample_interval)
     }
 
     /// Collisions of one run.

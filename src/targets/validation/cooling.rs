@@ -15,7 +15,8 @@ use super::{Scene, dsmc, pair_collisions, relative};
 use crate::models::edmd::Edmd;
 use crate::models::edmd::engine::Stop;
 use crate::output::{Legend, Mark, Panel, Point, Statistic};
-use crate::scene::{FieldError, check, check_at_least};
+use crate::scene::keys::validation as keys;
+use crate::scene::{FieldError, check};
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use anyhow::Result;
@@ -38,11 +39,7 @@ pub(super) struct CoolingPart {
 impl CoolingPart {
     pub(super) fn validate(&self) -> Result<(), FieldError> {
         self.periodic.validate("cooling.box")?;
-        check_at_least(
-            "cooling.snapshots_per_collision",
-            self.snapshots_per_collision as u64,
-            1,
-        )?;
+        keys::SNAPSHOTS_PER_COLLISION.check(self.snapshots_per_collision)?;
         check(
             "cooling.box.discs",
             self.periodic.discs,
@@ -57,12 +54,7 @@ impl CoolingPart {
             self.window[0] < self.window[1],
             "[start, end] with start < end",
         )?;
-        check(
-            "cooling.eta",
-            self.eta,
-            self.eta > 0.0 && self.eta < 1.0,
-            "(0, 1)",
-        )
+        keys::ETA.check_at("cooling.eta", self.eta)
     }
 
     /// Collisions of one run.

@@ -10,7 +10,8 @@ use super::{Scene, relative};
 use crate::models::Mixture;
 use crate::models::random_collision::{PairSelection, RandomCollisionModel};
 use crate::output::{Point, Statistic};
-use crate::scene::{FieldError, check, check_at_least};
+use crate::scene::keys::validation as keys;
+use crate::scene::{FieldError, check};
 use crate::seeds;
 use crate::stats::{Estimate, RatioOfReplicaMeans};
 use anyhow::Result;
@@ -35,13 +36,16 @@ pub(super) struct DsmcPart {
 impl DsmcPart {
     /// `cooling_eta` must be one of the cases.
     pub(super) fn validate(&self, cooling_eta: f64) -> Result<(), FieldError> {
+        for (k, &e) in self.eta.iter().enumerate() {
+            keys::ETA.check_at(&format!("dsmc.eta[{k}]"), e)?;
+        }
         check(
             "dsmc.eta",
             format!("{:?}", self.eta),
-            self.eta.contains(&cooling_eta) && self.eta.iter().all(|&e| e > 0.0 && e < 1.0),
+            self.eta.contains(&cooling_eta),
             "values in (0, 1), one of them cooling.eta",
         )?;
-        check_at_least("dsmc.n_per_species", self.n_per_species as u64, 2)?;
+        keys::DSMC_N_PER_SPECIES.check(self.n_per_species)?;
         check(
             "dsmc.window",
             format!("{:?}", self.window),

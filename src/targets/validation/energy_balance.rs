@@ -8,7 +8,8 @@ use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::EnergyLedger;
 use crate::output::Statistic;
 use crate::scene::event_driven::{System, warmed_up};
-use crate::scene::{FieldError, Physics, check};
+use crate::scene::keys::validation as keys;
+use crate::scene::{FieldError, Physics};
 use crate::seeds;
 use crate::stats::MeanOfReplicas;
 use anyhow::Result;
@@ -24,13 +25,8 @@ pub(super) struct BalancePart {
 
 impl BalancePart {
     pub(super) fn validate(&self, physics: &Physics) -> Result<(), FieldError> {
-        self.system.validate(physics)?;
-        check(
-            "energy_balance.walls",
-            "[]",
-            !self.walls.is_empty(),
-            "a non-empty list of wall forms",
-        )
+        self.system.validate_at("energy_balance.system", physics)?;
+        keys::BALANCE_WALLS.require("energy_balance.walls", "[]", !self.walls.is_empty())
     }
 
     /// Collisions of one run.

@@ -10,8 +10,10 @@ use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::{SnapshotProfile, VelocityHistogram, VelocityMoments};
 use crate::models::edmd::{Config, Edmd, WallKind, init};
 use crate::output::{Mark, Panel, Point, Statistic};
+use crate::scene::FieldError;
+use crate::scene::Physics;
 use crate::scene::event_driven::System;
-use crate::scene::{FieldError, Physics, check, check_at_least, check_positive};
+use crate::scene::keys::{common, validation as keys};
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas, RatioOfReplicaMeans};
 use anyhow::Result;
@@ -37,17 +39,12 @@ pub(super) struct EquilibriumPart {
 
 impl EquilibriumPart {
     pub(super) fn validate(&self, physics: &Physics) -> Result<(), FieldError> {
-        self.system.validate(physics)?;
-        check_positive("equilibrium.energy", self.energy)?;
-        check_at_least("equilibrium.bins", self.bins as u64, 4)?;
-        check_positive("equilibrium.sample_interval", self.sample_interval)?;
-        check(
-            "equilibrium.velocity_bins",
-            self.velocity_bins,
-            self.velocity_bins >= 4 && self.velocity_bins.is_multiple_of(2),
-            "even whole numbers >= 4",
-        )?;
-        check_positive("equilibrium.velocity_range", self.velocity_range)
+        self.system.validate_at("equilibrium.system", physics)?;
+        keys::ENERGY.check(self.energy)?;
+        common::BINS.check_at("equilibrium.bins", self.bins)?;
+        common::SAMPLE_INTERVAL.check_at("equilibrium.sample_interval", self.sample_interval)?;
+        keys::VELOCITY_BINS.check(self.velocity_bins)?;
+        keys::VELOCITY_RANGE.check(self.velocity_range)
     }
 
     /// The system: the paper's masses, `eta = 1`, both species heated with

@@ -8,7 +8,8 @@ use crate::models::edmd::engine::Stop;
 use crate::models::edmd::observers::SpeciesEnergy;
 use crate::models::kinetic_theory as theory;
 use crate::output::{Mark, Note, Panel, Point, Statistic};
-use crate::scene::{FieldError, check, check_at_least, check_positive};
+use crate::scene::keys::validation as keys;
+use crate::scene::{FieldError, check};
 use crate::seeds;
 use crate::stats::{Estimate, MeanOfReplicas};
 use anyhow::{Result, bail};
@@ -33,20 +34,15 @@ pub(super) struct HaffPart {
 impl HaffPart {
     pub(super) fn validate(&self) -> Result<(), FieldError> {
         self.periodic.validate("haff.box")?;
-        check(
-            "haff.eta",
-            self.eta,
-            self.eta > 0.0 && self.eta < 1.0,
-            "(0, 1)",
-        )?;
-        check_positive("haff.mass", self.mass)?;
+        keys::ETA.check_at("haff.eta", self.eta)?;
+        keys::HAFF_MASS.check(self.mass)?;
         check(
             "haff.fit",
             format!("{:?}", self.fit),
             self.fit[0] >= 0.0 && self.fit[0] < self.fit[1] && self.fit[1].is_finite(),
             "[start, end] with 0 <= start < end",
         )?;
-        check_at_least("haff.samples", self.samples as u64, 4)
+        keys::HAFF_SAMPLES.check(self.samples)
     }
 
     /// Collisions of one run, estimated.

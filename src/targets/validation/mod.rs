@@ -33,7 +33,8 @@ mod plot;
 use crate::models::kinetic_theory as theory;
 use crate::output::{FigureData, Statistic};
 use crate::scene::event_driven::NOMINAL_COLLISIONS_PER_SECOND;
-use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check, check_at_least};
+use crate::scene::keys::quality;
+use crate::scene::{ByQuality, FieldError, Physics, Quality, Validate, check};
 use crate::stats::Estimate;
 use crate::stats::tolerance::normal_score;
 use crate::target::{Figure, scene_file};
@@ -108,7 +109,7 @@ impl Validate for Scene {
         self.cooling.validate()?;
         self.dsmc.validate(self.cooling.eta)?;
         self.quality.validate(|at, q| {
-            check_at_least(&format!("{at}.replicas"), q.replicas, 2)?;
+            quality::REPLICAS.check_at(&format!("{at}.replicas"), q.replicas)?;
             for (name, v) in [
                 (
                     "sample_equilibrium_collisions_per_disc",
@@ -125,7 +126,7 @@ impl Validate for Scene {
                 ("sample_cooling_runs", q.sample_cooling_runs),
                 ("sample_dsmc_runs", q.sample_dsmc_runs),
             ] {
-                check_at_least(&format!("{at}.{name}"), v, 1)?;
+                quality::SAMPLE.check_at(&format!("{at}.{name}"), v)?;
             }
             Ok(())
         })

@@ -12,6 +12,7 @@
 
 use crate::models::edmd::{Boundary, Config, Edmd, init};
 use crate::models::kinetic_theory::{self as theory, Mixture2d};
+use crate::scene::keys::validation as keys;
 use crate::scene::{FieldError, check};
 use crate::seeds;
 use anyhow::Result;
@@ -68,24 +69,9 @@ impl PeriodicBox {
     }
 
     pub(super) fn validate(&self, at: &str) -> Result<(), FieldError> {
-        check(
-            &format!("{at}.discs"),
-            self.discs,
-            self.discs >= 4 && self.discs.is_multiple_of(2),
-            "even whole numbers >= 4",
-        )?;
-        check(
-            &format!("{at}.area_fraction"),
-            self.area_fraction,
-            self.area_fraction > 0.0 && self.area_fraction <= 0.5,
-            "(0, 0.5]",
-        )?;
-        check(
-            &format!("{at}.cell_size"),
-            self.cell_size,
-            self.cell_size >= 1.0,
-            "[1, inf) diameters",
-        )?;
+        keys::BOX_DISCS.check_at(&format!("{at}.discs"), self.discs)?;
+        keys::BOX_AREA_FRACTION.check_at(&format!("{at}.area_fraction"), self.area_fraction)?;
+        keys::BOX_CELL_SIZE.check_at(&format!("{at}.cell_size"), self.cell_size)?;
         check(
             &format!("{at}.discs"),
             self.discs,
