@@ -57,7 +57,8 @@ fn references(mods: &BTreeMap<Module, String>) -> BTreeSet<(Module, Module)> {
     for (m, text) in mods {
         let code = code(text);
         let bytes = code.as_bytes();
-        for head in ["crate::", "super::", "self::"] {
+        // The binary (`main`, `cli`) reaches the library as `repro::`.
+        for head in ["crate::", "repro::", "super::", "self::"] {
             let mut at = 0;
             while let Some(k) = code[at..].find(head) {
                 let start = at + k;
@@ -78,7 +79,7 @@ fn references(mods: &BTreeMap<Module, String>) -> BTreeSet<(Module, Module)> {
                     .map(String::from)
                     .collect();
                 let mut base: Module = match segs[0].as_str() {
-                    "crate" => Vec::new(),
+                    "crate" | "repro" => Vec::new(),
                     "self" => m.clone(),
                     _ => m[..m.len().saturating_sub(1)].to_vec(),
                 };
@@ -256,4 +257,138 @@ fn the_checker_sees_a_cycle_and_a_layer_breach() {
         "comments are not imports"
     );
     assert_eq!(cycles(&sibling_edges(&refs)), vec![vec![m("a"), m("b")]]);
+}
+
+/// One row of ARCHITECTURE.md's "Import rules" table: a top-level module,
+/// the modules it imports (exactly), and whether it may do I/O.
+struct Rule {
+    module: String,
+    imports: BTreeSet<String>,
+    io: bool,
+}
+
+/// The "Import rules" table of ARCHITECTURE.md: rows
+/// `| `m` | `a`, `b` | yes/no |`, the second column `nothing` for none.
+fn rules() -> Vec<Rule> {
+    let text =
+        std::fs::read_to_string(repro::scene::project_root().join("ARCHITECTURE.md")).unwrap();
+    let table = text
+        .split("## Import rules")
+        .nth(1)
+        .expect("ARCHITECTURE.md has a section `## Import rules`");
+    let names = |cell: &str| -> BTreeSet<String> {
+        cell.split('`')
+            .skip(1)
+            .step_by(2)
+            .map(str::to_string)
+            .collect()
+    };
+    table
+        .lines()
+        .skip_while(|l| !l.starts_with('|'))
+        .take_while(|l| l.starts_with('|'))
+        .skip(2)
+        .map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            let module = names(cells[1]).into_iter().next().expect("a module name");
+            Rule {
+                module,
+                imports: names(cells[2]),
+                io: cells[3].starts_with("yes"),
+            }
+        })
+        .collect()
+}
+
+/// Which top-level modules each top-level module imports.
+fn top_level_imports() -> BTreeMap<String, BTreeSet<String>> {
+    let mods = src();
+    let mut out: BTreeMap<String, BTreeSet<String>> = mods
+        .keys()
+        .filter(|m| m.len() == 1)
+        .map(|m| (m[0].clone(), BTreeSet::new()))
+        .collect();
+    for (a, b) in sibling_edges(&references(&mods)) {
+        if a.len() == 1 {
+            out.entry(a[0].clone()).or_default().insert(b[0].clone());
+        }
+    }
+    out
+}
+
+/// Whether module `m`'s code (tests and comments aside) touches files,
+/// streams or the terminal.
+fn does_io(m: &str) -> Vec<String> {
+    const IO: [&str; 7] = [
+        "std::fs",
+        "std::io",
+        "File::",
+        "println!",
+        "eprintln!",
+        "print!",
+        "stdout()",
+    ];
+    src()
+        .iter()
+        .filter(|(k, _)| k.first().is_some_and(|f| f == m))
+        .flat_map(|(k, text)| {
+            let code = code(text);
+            IO.iter()
+                .filter(|w| code.contains(**w))
+                .map(|w| format!("{} uses {w}", show(k)))
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[test]
+fn every_module_imports_what_the_map_says_and_no_more() {
+    let actual = top_level_imports();
+    let rules = rules();
+    let mut wrong = Vec::new();
+    for (m, imports) in &actual {
+        if m == "main" || m == "lib" {
+            continue;
+        }
+        let Some(rule) = rules.iter().find(|r| r.module == *m) else {
+            wrong.push(format!(
+                "`{m}` has no row in ARCHITECTURE.md's import rules"
+            ));
+            continue;
+        };
+        let extra: Vec<_> = imports.difference(&rule.imports).collect();
+        let unused: Vec<_> = rule.imports.difference(imports).collect();
+        if !extra.is_empty() || !unused.is_empty() {
+            wrong.push(format!(
+                "`{m}` imports {imports:?}; the map says {:?}",
+                rule.imports
+            ));
+        }
+        if !rule.io {
+            wrong.extend(does_io(m));
+        }
+    }
+    for r in &rules {
+        if !actual.contains_key(&r.module) {
+            wrong.push(format!(
+                "the map has a row for `{}`, which does not exist",
+                r.module
+            ));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
+fn only_the_binary_knows_the_command_line() {
+    let bad: Vec<String> = src()
+        .iter()
+        .filter(|(m, _)| !m.first().is_some_and(|f| f == "cli") && !m.is_empty())
+        .filter(|(_, text)| code(text).contains("clap"))
+        .map(|(m, _)| show(m))
+        .collect();
+    assert!(
+        bad.is_empty(),
+        "modules naming clap outside the binary: {bad:?}"
+    );
 }
