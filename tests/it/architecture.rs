@@ -383,7 +383,7 @@ fn every_module_imports_what_the_map_says_and_no_more() {
 fn only_the_binary_knows_the_command_line() {
     let bad: Vec<String> = src()
         .iter()
-        .filter(|(m, _)| !m.first().is_some_and(|f| f == "cli") && !m.is_empty())
+        .filter(|(m, _)| m.first().is_some_and(|f| f != "cli"))
         .filter(|(_, text)| code(text).contains("clap"))
         .map(|(m, _)| show(m))
         .collect();
