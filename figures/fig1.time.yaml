@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 15.60119553
+seconds: 13.504157013
 threads: 2

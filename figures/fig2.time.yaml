@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 35.95647539
+seconds: 30.054618857
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 7.153275371
+seconds: 6.847323706
 threads: 2

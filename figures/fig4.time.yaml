@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 16.409429292
+seconds: 14.161888786
 threads: 2

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 114.481675387
+seconds: 114.485140062
 threads: 2

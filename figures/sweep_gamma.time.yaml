@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 75.943402273
+seconds: 79.126788562
 threads: 2

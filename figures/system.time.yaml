@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.522079618
+seconds: 1.431258109
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 21.065669847
+seconds: 22.682881672
 threads: 2
