@@ -1,6 +1,6 @@
 target: validation
 quality: paper
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+2b8f155f8c99.src-abb70ae20a14b773
 replicas: 32
 seeds:
 - 2007103210

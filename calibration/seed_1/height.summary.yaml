@@ -2,7 +2,7 @@ target: height
 quality: paper
 seed: 17996534563672330186
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+030648314222.src-abb70ae20a14b773
 replicas: 16
 scene: paper/scenes/height.yaml
 overrides:
@@ -50,6 +50,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
   value: 0.6102720249845521
@@ -100,6 +103,9 @@ statistics:
 - name: regime.main.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
   value: -0.11814305096427481
   stderr: 1.0
@@ -146,6 +152,9 @@ statistics:
 - name: regime.main.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
   value: -0.5559586579483148
   stderr: 1.0
@@ -191,6 +200,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
   value: 1.6496863865627254
@@ -241,6 +253,9 @@ statistics:
 - name: regime.main.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
   value: 0.2798020345576089
   stderr: 1.0
@@ -287,6 +302,9 @@ statistics:
 - name: regime.main.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
   value: 0.5569360042154359
   stderr: 1.0
@@ -332,6 +350,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
   value: 1.0753102425055177
@@ -382,6 +403,9 @@ statistics:
 - name: regime.main.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
   value: 1.980094963507871
   stderr: 1.0
@@ -428,6 +452,9 @@ statistics:
 - name: regime.main.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
   value: -0.8919481538067163
   stderr: 1.0
@@ -472,6 +499,9 @@ statistics:
   value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
+  value: 1.0
+  stderr: 0.0
+- name: stationary.main.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
@@ -523,6 +553,9 @@ statistics:
 - name: regime.main.lz_128.ratio_5
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
   value: 1.1735788927932271
   stderr: 1.0
@@ -569,6 +602,9 @@ statistics:
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
   value: -0.5481007853621507
   stderr: 1.0
@@ -602,6 +638,9 @@ statistics:
 - name: spread_fit.main.points
   value: 4.0
   stderr: 0.0
+- name: spread_fit.main.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.main.limit
   value: -0.02821879951443132
   stderr: 0.007397498342134336
@@ -621,6 +660,9 @@ statistics:
 - name: spread_fit.main.p_value
   value: 0.37948332604656443
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
   value: 0.8681162840127323
   stderr: 0.01711108158072376
@@ -639,6 +681,9 @@ statistics:
 - name: centre_gamma_fit.main.ratio_1.p_value
   value: 4.51747225266818e-9
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
   value: 0.8624192957861323
   stderr: 0.004302881945926104
@@ -656,6 +701,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
   value: 7.919451607342059e-11
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_25.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
   value: 0.8365650640089966
@@ -701,6 +749,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
   value: -0.4253482043603426
@@ -750,6 +801,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_5
   value: 0.6783318997161708
   stderr: 1.0
@@ -795,6 +849,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
   value: -0.7482895660757055
   stderr: 1.0
@@ -839,6 +896,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
   value: 0.4309772068907419
@@ -888,6 +948,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_5
   value: -0.4190295714566713
   stderr: 1.0
@@ -933,6 +996,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
   value: -0.7200171788445849
   stderr: 1.0
@@ -977,6 +1043,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
   value: 0.09205592874947706
@@ -1026,6 +1095,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_5
   value: 0.8800128317171528
   stderr: 1.0
@@ -1071,6 +1143,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
   value: -2.054007369461891
   stderr: 1.0
@@ -1101,6 +1176,9 @@ statistics:
 - name: spread_fit.elastic.points
   value: 3.0
   stderr: 0.0
+- name: spread_fit.elastic.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.elastic.limit
   value: 0.03845531479922093
   stderr: 0.012362586682686541
@@ -1115,6 +1193,33 @@ statistics:
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 0.0
+  stderr: 0.0
+- name: spread_fit.elastic.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_5.limit
   value: 1.0117758047029537
@@ -1131,6 +1236,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_5.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
   value: 1.0255041020364621
   stderr: 0.007820616847371144
@@ -1145,6 +1256,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.p_value
+  value: .nan
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: 1.0040844115444245
@@ -1172,6 +1286,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic_maxwell.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: -0.1350583759849693
@@ -1221,6 +1338,9 @@ statistics:
 - name: regime.elastic_maxwell.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic_maxwell.lz_64.ratio_1
+  value: 0.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_64.ratio_1
   value: -0.7857685390964221
   stderr: 1.0
@@ -1241,4 +1361,25 @@ statistics:
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_64.ratio_1
   value: 3.005161848972872
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.p_value
+  value: .nan
   stderr: 0.0

@@ -2,7 +2,7 @@ target: height
 quality: paper
 seed: 1360080562164272678
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+030648314222.src-abb70ae20a14b773
 replicas: 16
 scene: paper/scenes/height.yaml
 overrides:
@@ -50,6 +50,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
   value: 0.8868657850980586
@@ -100,6 +103,9 @@ statistics:
 - name: regime.main.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
   value: -1.314305263657743
   stderr: 1.0
@@ -146,6 +152,9 @@ statistics:
 - name: regime.main.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
   value: 0.5759075815656618
   stderr: 1.0
@@ -191,6 +200,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
   value: -0.7114995042404424
@@ -241,6 +253,9 @@ statistics:
 - name: regime.main.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
   value: -0.030144670483220018
   stderr: 1.0
@@ -287,6 +302,9 @@ statistics:
 - name: regime.main.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
   value: 1.1149193454661737
   stderr: 1.0
@@ -332,6 +350,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
   value: 0.3077825570658556
@@ -382,6 +403,9 @@ statistics:
 - name: regime.main.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
   value: -0.35472430787129344
   stderr: 1.0
@@ -428,6 +452,9 @@ statistics:
 - name: regime.main.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
   value: 0.7214743933794866
   stderr: 1.0
@@ -472,6 +499,9 @@ statistics:
   value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
+  value: 1.0
+  stderr: 0.0
+- name: stationary.main.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
@@ -523,6 +553,9 @@ statistics:
 - name: regime.main.lz_128.ratio_5
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
   value: -0.8541704572001667
   stderr: 1.0
@@ -569,6 +602,9 @@ statistics:
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
   value: -0.9606637733175148
   stderr: 1.0
@@ -602,6 +638,9 @@ statistics:
 - name: spread_fit.main.points
   value: 4.0
   stderr: 0.0
+- name: spread_fit.main.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.main.limit
   value: -0.01824564428779396
   stderr: 0.010290251470130019
@@ -621,6 +660,9 @@ statistics:
 - name: spread_fit.main.p_value
   value: 0.2746144180601582
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
   value: 0.8727084232281602
   stderr: 0.016897293012346108
@@ -639,6 +681,9 @@ statistics:
 - name: centre_gamma_fit.main.ratio_1.p_value
   value: 1.3392174423613787e-24
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
   value: 0.8764962360706585
   stderr: 0.0050116502653511
@@ -656,6 +701,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
   value: 3.3612221375078187e-29
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_25.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
   value: 0.8434131507229299
@@ -701,6 +749,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
   value: 0.043554391897446414
@@ -750,6 +801,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_5
   value: -0.49194943214842857
   stderr: 1.0
@@ -795,6 +849,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
   value: -0.4655373857249041
   stderr: 1.0
@@ -839,6 +896,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
   value: -0.03657675418922147
@@ -888,6 +948,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_5
   value: 1.2415614396195955
   stderr: 1.0
@@ -933,6 +996,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
   value: 0.30762027061340663
   stderr: 1.0
@@ -977,6 +1043,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
   value: -1.0797758990893074
@@ -1026,6 +1095,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_5
   value: -0.5953348870695891
   stderr: 1.0
@@ -1071,6 +1143,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
   value: -0.7568041907128458
   stderr: 1.0
@@ -1101,6 +1176,9 @@ statistics:
 - name: spread_fit.elastic.points
   value: 3.0
   stderr: 0.0
+- name: spread_fit.elastic.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.elastic.limit
   value: 0.022554951484125757
   stderr: 0.009368587811878226
@@ -1115,6 +1193,12 @@ statistics:
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 0.0
+  stderr: 0.0
+- name: spread_fit.elastic.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
   value: 1.0040814995688507
@@ -1131,6 +1215,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_5.limit
   value: 1.0101238699176194
   stderr: 0.006076906813735294
@@ -1146,6 +1236,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_5.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
   value: 1.0265236921663268
   stderr: 0.0060163379740811335
@@ -1160,6 +1256,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.p_value
+  value: .nan
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: 0.9982545671059814
@@ -1187,6 +1286,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic_maxwell.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: -1.5678953815222085
@@ -1236,6 +1338,9 @@ statistics:
 - name: regime.elastic_maxwell.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic_maxwell.lz_64.ratio_1
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_64.ratio_1
   value: 0.08519441074350695
   stderr: 1.0
@@ -1256,4 +1361,25 @@ statistics:
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_64.ratio_1
   value: 2.2926584246903268
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.p_value
+  value: .nan
   stderr: 0.0

@@ -2,7 +2,7 @@ target: height
 quality: paper
 seed: 9954182707246275466
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+030648314222.src-abb70ae20a14b773
 replicas: 16
 scene: paper/scenes/height.yaml
 overrides:
@@ -49,6 +49,9 @@ statistics:
   value: 2400000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
+  value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_16.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
@@ -100,6 +103,9 @@ statistics:
 - name: regime.main.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
   value: 0.6834208211166454
   stderr: 1.0
@@ -146,6 +152,9 @@ statistics:
 - name: regime.main.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
   value: -0.029537784316887014
   stderr: 1.0
@@ -191,6 +200,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
   value: 0.4264150742522175
@@ -241,6 +253,9 @@ statistics:
 - name: regime.main.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
   value: -0.7853720369508884
   stderr: 1.0
@@ -287,6 +302,9 @@ statistics:
 - name: regime.main.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
   value: 0.22036380644227752
   stderr: 1.0
@@ -332,6 +350,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
   value: 0.9521049457683495
@@ -382,6 +403,9 @@ statistics:
 - name: regime.main.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
   value: -1.3667576092951546
   stderr: 1.0
@@ -428,6 +452,9 @@ statistics:
 - name: regime.main.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
   value: -1.8226038351588094
   stderr: 1.0
@@ -472,6 +499,9 @@ statistics:
   value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
+  value: 1.0
+  stderr: 0.0
+- name: stationary.main.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
@@ -523,6 +553,9 @@ statistics:
 - name: regime.main.lz_128.ratio_5
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
   value: -0.3666535781985867
   stderr: 1.0
@@ -569,6 +602,9 @@ statistics:
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
   value: 0.13577297225863694
   stderr: 1.0
@@ -602,6 +638,9 @@ statistics:
 - name: spread_fit.main.points
   value: 3.0
   stderr: 0.0
+- name: spread_fit.main.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.main.limit
   value: 0.04539709265917608
   stderr: 0.11761195276125036
@@ -617,6 +656,33 @@ statistics:
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 0.0
+  stderr: 0.0
+- name: spread_fit.main.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.main.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.main.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.main.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_5.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
   value: 0.8555606643465442
@@ -635,6 +701,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
   value: 3.987571270039904e-11
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_25.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
   value: 0.8481322504166678
@@ -680,6 +749,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
   value: -0.47905214996224094
@@ -729,6 +801,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_5
   value: 0.09583194019145258
   stderr: 1.0
@@ -774,6 +849,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
   value: 0.6010473944659287
   stderr: 1.0
@@ -818,6 +896,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
   value: 0.8356616716848386
@@ -867,6 +948,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_5
   value: -0.7063088610661012
   stderr: 1.0
@@ -912,6 +996,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
   value: 0.36547218137806126
   stderr: 1.0
@@ -956,6 +1043,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
   value: -0.5886081970442432
@@ -1005,6 +1095,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_5
   value: 0.8991007149557333
   stderr: 1.0
@@ -1050,6 +1143,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
   value: -0.12468415538289773
   stderr: 1.0
@@ -1080,6 +1176,9 @@ statistics:
 - name: spread_fit.elastic.points
   value: 3.0
   stderr: 0.0
+- name: spread_fit.elastic.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.elastic.limit
   value: 0.01950531358199634
   stderr: 0.008727804780757902
@@ -1094,6 +1193,12 @@ statistics:
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 0.0
+  stderr: 0.0
+- name: spread_fit.elastic.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
   value: 1.0023853776444156
@@ -1110,6 +1215,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_5.limit
   value: 1.00971604523111
   stderr: 0.006459433259332278
@@ -1125,6 +1236,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_5.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
   value: 1.021773749633792
   stderr: 0.006109282478631107
@@ -1139,6 +1256,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.p_value
+  value: .nan
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: 0.9986262642578045
@@ -1166,6 +1286,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic_maxwell.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: -0.985817047581876
@@ -1215,6 +1338,9 @@ statistics:
 - name: regime.elastic_maxwell.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic_maxwell.lz_64.ratio_1
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_64.ratio_1
   value: 1.780676462178935
   stderr: 1.0
@@ -1235,4 +1361,25 @@ statistics:
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_64.ratio_1
   value: 2.6992344512338735
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.p_value
+  value: .nan
   stderr: 0.0

@@ -2,7 +2,7 @@ target: height
 quality: paper
 seed: 14080827334227581564
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e32fec79070f.src-3d29b0a489463523
+code_version: 0.1.0+030648314222.src-abb70ae20a14b773
 replicas: 16
 scene: paper/scenes/height.yaml
 overrides:
@@ -50,6 +50,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
   value: 0.9069053952222953
@@ -100,6 +103,9 @@ statistics:
 - name: regime.main.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
   value: 2.130524067433549
   stderr: 1.0
@@ -146,6 +152,9 @@ statistics:
 - name: regime.main.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
   value: -0.338799981736215
   stderr: 1.0
@@ -191,6 +200,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
   value: 0.16282896247630035
@@ -241,6 +253,9 @@ statistics:
 - name: regime.main.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
   value: -0.714404934478637
   stderr: 1.0
@@ -287,6 +302,9 @@ statistics:
 - name: regime.main.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_32.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
   value: -0.9046164062383542
   stderr: 1.0
@@ -332,6 +350,9 @@ statistics:
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.main.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
   value: 1.347084167233114
@@ -382,6 +403,9 @@ statistics:
 - name: regime.main.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
   value: -1.1293275390778055
   stderr: 1.0
@@ -428,6 +452,9 @@ statistics:
 - name: regime.main.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.main.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
   value: -0.146236699621083
   stderr: 1.0
@@ -472,6 +499,9 @@ statistics:
   value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
+  value: 1.0
+  stderr: 0.0
+- name: stationary.main.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
@@ -523,6 +553,9 @@ statistics:
 - name: regime.main.lz_128.ratio_5
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
   value: -1.8969888806993123
   stderr: 1.0
@@ -569,6 +602,9 @@ statistics:
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
+- name: stationary.main.lz_128.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
   value: 2.5690947012523657
   stderr: 1.0
@@ -602,6 +638,9 @@ statistics:
 - name: spread_fit.main.points
   value: 4.0
   stderr: 0.0
+- name: spread_fit.main.fitted
+  value: 1.0
+  stderr: 0.0
 - name: spread_fit.main.limit
   value: -0.020571689974098806
   stderr: 0.009109598350023685
@@ -621,6 +660,9 @@ statistics:
 - name: spread_fit.main.p_value
   value: 0.1680163672910595
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
   value: 0.8683073803565013
   stderr: 0.012402005245751913
@@ -639,6 +681,9 @@ statistics:
 - name: centre_gamma_fit.main.ratio_1.p_value
   value: 3.5222252290633633e-13
   stderr: 0.0
+- name: centre_gamma_fit.main.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
   value: 0.8671852345293463
   stderr: 0.004086128549963284
@@ -656,6 +701,9 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
   value: 2.3835305046311625e-19
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_25.fitted
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
   value: 0.8488822362321322
@@ -701,6 +749,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
   value: 0.5087007879421557
@@ -750,6 +801,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_5
   value: -0.3965722050991957
   stderr: 1.0
@@ -795,6 +849,9 @@ statistics:
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_16.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
   value: 0.8313788042302335
   stderr: 1.0
@@ -839,6 +896,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
   value: -0.5337247313017839
@@ -888,6 +948,9 @@ statistics:
 - name: regime.elastic.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_5
   value: 1.4523401833932854
   stderr: 1.0
@@ -931,6 +994,9 @@ statistics:
   value: 4800000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
+  value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
@@ -977,6 +1043,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
   value: 0.24785055055584382
@@ -1026,6 +1095,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_5
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_5
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_5
   value: -0.3411383683678188
   stderr: 1.0
@@ -1071,6 +1143,9 @@ statistics:
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic.lz_64.ratio_25
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
   value: 0.1988814768096419
   stderr: 1.0
@@ -1101,6 +1176,30 @@ statistics:
 - name: spread_fit.elastic.points
   value: 2.0
   stderr: 0.0
+- name: spread_fit.elastic.fitted
+  value: 0.0
+  stderr: 0.0
+- name: spread_fit.elastic.limit
+  value: .nan
+  stderr: .nan
+- name: spread_fit.elastic.amplitude
+  value: .nan
+  stderr: .nan
+- name: spread_fit.elastic.exponent
+  value: .nan
+  stderr: .nan
+- name: spread_fit.elastic.chi2
+  value: .nan
+  stderr: 0.0
+- name: spread_fit.elastic.dof
+  value: .nan
+  stderr: 0.0
+- name: spread_fit.elastic.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
   value: 1.0029414456180175
   stderr: 0.005799207366054249
@@ -1116,6 +1215,12 @@ statistics:
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 0.0
   stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_1.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.fitted
+  value: 1.0
+  stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_5.limit
   value: 1.016155884489098
   stderr: 0.006475576261138374
@@ -1130,6 +1235,30 @@ statistics:
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_5.dof
   value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_5.p_value
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic.ratio_25.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic.ratio_25.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic.ratio_25.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic.ratio_25.p_value
+  value: .nan
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: 1.0017126370123703
@@ -1157,6 +1286,9 @@ statistics:
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_16.ratio_1
   value: 0.0
+  stderr: 0.0
+- name: stationary.elastic_maxwell.lz_16.ratio_1
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_16.ratio_1
   value: -0.025901032779601443
@@ -1206,6 +1338,9 @@ statistics:
 - name: regime.elastic_maxwell.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
+- name: stationary.elastic_maxwell.lz_64.ratio_1
+  value: 1.0
+  stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_64.ratio_1
   value: -2.460059664100845
   stderr: 1.0
@@ -1226,4 +1361,25 @@ statistics:
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_64.ratio_1
   value: 3.367227769161887
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.limit
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.amplitude
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.exponent
+  value: .nan
+  stderr: .nan
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.chi2
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.dof
+  value: .nan
+  stderr: 0.0
+- name: centre_gamma_fit.elastic_maxwell.ratio_1.p_value
+  value: .nan
   stderr: 0.0
