@@ -4,7 +4,9 @@
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{bench, calibrate, diff, list, merge, report, run, scene, slurm, stress, verdicts};
+use cli::{
+    bench, calibrate, diff, golden, list, merge, report, run, scene, slurm, stress, verdicts,
+};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -40,8 +42,13 @@ enum Command {
     /// Rerun targets at further seeds and check their standard errors
     /// against the seed-to-seed scatter (calibration/<id>.calibration.{yaml,md}).
     Calibrate(calibrate::CalibrateArgs),
-    /// Recompute targets at quick quality and compare with golden/<id>.snap (Markdown table).
+    /// Compare the committed outputs of --base REV with the working tree in
+    /// standard errors (overlays with --plot, a PR comment with --markdown);
+    /// without --base, recompute targets at quick quality against golden/.
     Diff(diff::DiffArgs),
+    /// Accept new golden snapshots: `repro golden accept <ids>`.
+    #[command(subcommand)]
+    Golden(golden::Golden),
     /// Rewrite the generated parts of paper/REPRODUCTION.md, paper/ENGINEERING.md and README.md from figures/.
     Report(report::ReportArgs),
     /// Print the verdict table of the summaries in a directory (writes nothing).
@@ -65,6 +72,7 @@ fn main() -> ExitCode {
         Command::Slurm(a) => slurm::submit(root, a),
         Command::Calibrate(a) => calibrate::calibrate(root, a),
         Command::Diff(a) => diff::diff(root, a),
+        Command::Golden(g) => golden::golden(root, g),
         Command::Report(a) => report::report(root, a),
         Command::Verdicts(a) => verdicts::verdicts(root, a),
         Command::Bench(b) => bench::bench(root, b),

@@ -201,6 +201,9 @@ pub enum Mark {
     /// Filled discs of diameter 1 in data units, centred at the points
     /// (pictures of configurations).
     Disc,
+    /// A shaded band of one standard error about the points, without a
+    /// line (under the line of the same points: an overlay's error band).
+    Band,
     /// Not drawn: a series the CSV exports beside the plotted ones (the
     /// species' own profiles behind a plotted ratio, say).
     Data,

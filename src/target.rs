@@ -329,6 +329,18 @@ impl Target {
         self.finish(&*scene, ctx, set, records)
     }
 
+    /// The output of `records` alone, some replicas of the set taken as an
+    /// independent run of their own (a group of a sharded run's replicas,
+    /// which `repro calibrate --from-parts` sets against the other groups).
+    pub fn aggregate_group(&self, ctx: &RunContext, records: &[Value]) -> Result<TargetOutput> {
+        let scene = self.load(&ctx.scene_text, &ctx.scene_file)?;
+        let set = ReplicaSet {
+            count: records.len() as u64,
+            ..scene.replica_set(ctx.quality)
+        };
+        self.finish(&*scene, ctx, set, records)
+    }
+
     fn finish(
         &self,
         scene: &dyn LoadedScene,

@@ -13,6 +13,9 @@
 //! to the root) and the override `seed=...`, which together are its
 //! effective scene, so no `<id>.scene.yaml` is written beside it.
 //!
+//! A sharded study too long to rerun at further seeds is calibrated from
+//! its own replicas instead, split into independent groups ([`groups`]).
+//!
 //! Layout below the output directory (`calibration/` by default):
 //! `seed_<k>/<id>.summary.yaml` for `k = 1..=K` (and `seed_0/` only when
 //! the committed seed is recomputed on request), `<id>.calibration.yaml`
@@ -29,10 +32,12 @@ use crate::seeds;
 use anyhow::{Context, Result};
 use std::path::{Path, PathBuf};
 
+mod groups;
 mod markdown;
 mod run;
 mod table;
 
+pub use groups::{Groups, calibrate as calibrate_groups, group_path};
 pub use run::{Event, Prepared, Request, prepare};
 pub use table::{Calibration, EXCEPTION_P, EXCEPTION_RATIO, Row, exception_probability, rms_ratio};
 
@@ -79,6 +84,15 @@ pub fn load(dir: &Path, id: &str) -> Result<Calibration> {
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     serde_yaml_ng::from_str(&text).with_context(|| format!("parsing {}", path.display()))
+}
+
+/// `path` relative to `root` where it lies below it, for the table's record
+/// of its files.
+fn relative(root: &Path, path: &Path) -> String {
+    path.strip_prefix(root)
+        .unwrap_or(path)
+        .display()
+        .to_string()
 }
 
 /// Reads the summary at `path`.

@@ -3,7 +3,7 @@
 //! summary is there.
 
 use super::table::Calibration;
-use super::{MAX_SEEDS, markdown_path, read_summary, seed, summary_path, table_path};
+use super::{MAX_SEEDS, markdown_path, read_summary, relative, seed, summary_path, table_path};
 use crate::output::{Summary, write_atomic};
 use crate::provenance;
 use crate::scene::{self, Quality, overrides};
@@ -308,15 +308,6 @@ impl Prepared<'_> {
         }
         Ok(Some(summaries))
     }
-}
-
-/// `path` relative to `root` where it lies below it, for the table's record
-/// of its files.
-fn relative(root: &Path, path: &Path) -> String {
-    path.strip_prefix(root)
-        .unwrap_or(path)
-        .display()
-        .to_string()
 }
 
 /// The committed summary at `figures` if it is seed 0 of this calibration

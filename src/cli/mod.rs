@@ -5,6 +5,7 @@
 pub(crate) mod bench;
 pub(crate) mod calibrate;
 pub(crate) mod diff;
+pub(crate) mod golden;
 pub(crate) mod list;
 pub(crate) mod merge;
 pub(crate) mod report;

@@ -250,19 +250,46 @@ pub struct Merged {
 /// quality, seed and code version (this binary's), and every replica of the
 /// set exactly once.
 pub fn merge(parts: Vec<(PathBuf, Partial)>) -> Result<Vec<Merged>> {
+    by_target(parts).map(|g| merge_one(g, Code::This)).collect()
+}
+
+/// [`merge`] of partial results computed by another code version, which
+/// each group must share and is returned beside it. Only for a reader that
+/// checks what this binary makes of the records against what that code
+/// made of them (`repro calibrate --from-parts`): a merge for outputs must
+/// be made by the code that ran the shards.
+pub fn merge_recorded(parts: Vec<(PathBuf, Partial)>) -> Result<Vec<(Merged, String)>> {
+    by_target(parts)
+        .map(|g| {
+            let code = g[0].1.code_version.clone();
+            Ok((merge_one(g, Code::Recorded)?, code))
+        })
+        .collect()
+}
+
+fn by_target(parts: Vec<(PathBuf, Partial)>) -> impl Iterator<Item = Vec<(PathBuf, Partial)>> {
     let mut groups: BTreeMap<String, Vec<(PathBuf, Partial)>> = BTreeMap::new();
     for (f, p) in parts {
         groups.entry(p.target.clone()).or_default().push((f, p));
     }
-    groups.into_values().map(merge_one).collect()
+    groups.into_values()
 }
 
-fn merge_one(mut parts: Vec<(PathBuf, Partial)>) -> Result<Merged> {
+/// Whose code the partial results must come from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Code {
+    /// This binary's.
+    This,
+    /// Any one version, the same for every part.
+    Recorded,
+}
+
+fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
     let (first_file, first) = &parts[0];
     let id = first.target.clone();
     let target = targets::find(&id).with_context(|| format!("{}", first_file.display()))?;
     let here = provenance::code_version();
-    if first.code_version != here {
+    if code == Code::This && first.code_version != here {
         bail!(
             "{}: computed by code version {}, but this repro is {here}; \
              merge with the binary that ran the shards, or rerun them",

@@ -84,9 +84,19 @@ type Cell = (i32, i32, u32, u32);
 /// column at one common scale (data units per pixel), each as tall as its
 /// y range needs, so that no panel carries empty space; others sit in
 /// [`grid`] cells of [`PANEL_SIZE`], widened by any legend beside the plot.
-fn layout(fig: &FigureData) -> (Vec<Cell>, (u32, u32)) {
+fn layout(fig: &FigureData, arrange: Arrange) -> (Vec<Cell>, (u32, u32)) {
     let legend = fig.panels.iter().map(legend_width).max().unwrap_or(0);
     let width = PANEL_SIZE.0 + legend;
+    if arrange == Arrange::Column {
+        let mut top = 0;
+        let mut cells = Vec::new();
+        for k in 0..fig.panels.len() {
+            let h = if k == 0 { PANEL_SIZE.1 } else { COLUMN_BELOW };
+            cells.push((0, top as i32, width, h));
+            top += h;
+        }
+        return (cells, (width, top));
+    }
     if !fig.panels.is_empty() && fig.panels.iter().all(|p| p.equal_aspect) {
         let extent = |r: (f64, f64)| (r.1 - r.0).abs().max(f64::MIN_POSITIVE);
         let widest = fig
@@ -119,9 +129,19 @@ fn layout(fig: &FigureData) -> (Vec<Cell>, (u32, u32)) {
     (cells, (width * cols as u32, PANEL_SIZE.1 * rows as u32))
 }
 
-fn size(fig: &FigureData) -> (u32, u32) {
-    layout(fig).1
+/// How a figure's panels are placed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arrange {
+    /// The figures' layout ([`layout`]): a row of up to three, four as two
+    /// by two, equal-aspect panels stacked.
+    Grid,
+    /// One column, the first panel full size and the others below it
+    /// shorter (a plot over its residuals).
+    Column,
 }
+
+/// Height of a panel below the first in [`Arrange::Column`].
+const COLUMN_BELOW: u32 = 420;
 
 /// The fewest decimals that print every tick exactly, so that an axis has
 /// one format (`0.80, 0.85, 0.90`, not `0.8, 0.85, 0.9`).
@@ -158,12 +178,17 @@ fn tick_label(x: f64, decimals: usize) -> String {
 /// Writes the figure as a PNG at `path`: drawn into an RGB buffer, encoded
 /// with the `png` crate, and written atomically (temporary file, rename).
 pub fn png(fig: &FigureData, path: &Path) -> Result<()> {
+    png_arranged(fig, Arrange::Grid, path)
+}
+
+/// [`png`] with the panels placed by `arrange`.
+pub fn png_arranged(fig: &FigureData, arrange: Arrange, path: &Path) -> Result<()> {
     register_font()?;
-    let (w, h) = size(fig);
+    let (w, h) = layout(fig, arrange).1;
     let mut rgb = vec![0u8; 3 * (w * h) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-        draw(&root, fig)?;
+        draw(&root, fig, arrange)?;
         root.present()
             .map_err(|e| anyhow!("rendering {}: {e}", path.display()))?;
     }
@@ -181,11 +206,16 @@ pub fn png(fig: &FigureData, path: &Path) -> Result<()> {
 
 /// The figure as an SVG document.
 pub fn svg(fig: &FigureData) -> Result<String> {
+    svg_arranged(fig, Arrange::Grid)
+}
+
+/// [`svg`] with the panels placed by `arrange`.
+pub fn svg_arranged(fig: &FigureData, arrange: Arrange) -> Result<String> {
     register_font()?;
     let mut s = String::new();
     {
-        let root = SVGBackend::with_string(&mut s, size(fig)).into_drawing_area();
-        draw(&root, fig)?;
+        let root = SVGBackend::with_string(&mut s, layout(fig, arrange).1).into_drawing_area();
+        draw(&root, fig, arrange)?;
         root.present().map_err(|e| anyhow!("rendering svg: {e}"))?;
     }
     Ok(s)
@@ -195,9 +225,13 @@ fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e}")
 }
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &FigureData) -> Result<()> {
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &FigureData,
+    arrange: Arrange,
+) -> Result<()> {
     root.fill(&WHITE).map_err(err)?;
-    for (&(x, y, w, h), panel) in layout(fig).0.iter().zip(&fig.panels) {
+    for (&(x, y, w, h), panel) in layout(fig, arrange).0.iter().zip(&fig.panels) {
         draw_panel(&root.clone().shrink((x, y), (w, h)), panel)?;
     }
     Ok(())
@@ -287,7 +321,7 @@ where
     for s in panel.series.iter().filter(|s| s.mark != Mark::Data) {
         let color = PALETTE[s.color % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
-        if s.points.iter().any(|p| p.y_err > 0.0) {
+        if s.mark != Mark::Band && s.points.iter().any(|p| p.y_err > 0.0) {
             // One standard error: bold bars on symbols, thin ones on lines.
             let (style, cap) = if s.mark.is_symbol() {
                 (color.stroke_width(2), 10)
@@ -317,6 +351,20 @@ where
                             .iter()
                             .map(|p| Circle::new((p.x, p.y), r, color.filled())),
                     )
+                    .map_err(err)?
+            }
+            Mark::Band => {
+                let band: Vec<(f64, f64)> = s
+                    .points
+                    .iter()
+                    .map(|p| (p.x, p.y + p.y_err))
+                    .chain(s.points.iter().rev().map(|p| (p.x, p.y - p.y_err)))
+                    .collect();
+                chart
+                    .draw_series(std::iter::once(Polygon::new(
+                        band,
+                        color.mix(0.18).filled(),
+                    )))
                     .map_err(err)?
             }
             Mark::Circle | Mark::Cross | Mark::Square => {
@@ -503,6 +551,15 @@ impl<C, DB: DrawingBackend> Drawable<DB> for Symbol<C> {
             }
             Mark::Solid | Mark::Dashed | Mark::Dotted | Mark::Thin => {
                 swatch(backend, (x, y), self.mark, self.color)?;
+            }
+            Mark::Band => {
+                let half = LEGEND_KEY / 2;
+                backend.draw_rect(
+                    (x - half, y - r + 2),
+                    (x + half, y + r - 2),
+                    &self.color.mix(0.18),
+                    true,
+                )?;
             }
             Mark::Data => {}
         }

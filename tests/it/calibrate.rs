@@ -149,3 +149,88 @@ fn calibrate_refuses_bad_input() {
         assert_eq!(std::fs::read(&file).unwrap(), b"", "{args:?}");
     }
 }
+
+/// `--from-parts`: the shards of one run in independent groups; each
+/// group's summary is the target aggregated on its replicas alone, and the
+/// parts must reproduce the committed summary, or nothing is written.
+#[test]
+fn calibrate_from_parts_splits_one_run_into_independent_groups() {
+    let dir = Scratch::new("calibrate-parts");
+    let root = dir.root("root", "fig4", |t| t.to_string());
+    let parts = dir.join("parts");
+    let r = root.to_str().unwrap();
+    for range in ["0..2", "2..4"] {
+        repro_ok(&[
+            "--root",
+            r,
+            "run",
+            "fig4",
+            "--quality",
+            "quick",
+            "--replicas",
+            range,
+            "--out",
+            parts.to_str().unwrap(),
+        ]);
+    }
+    repro_ok(&["--root", r, "merge", parts.to_str().unwrap()]);
+    let out = dir.join("cal");
+    let args = [
+        "--root",
+        r,
+        "calibrate",
+        "fig4",
+        "--from-parts",
+        parts.to_str().unwrap(),
+        "--groups",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let o = repro_ok(&args);
+    assert!(
+        o.stderr.contains("bit for bit; 2 groups of 2"),
+        "{}",
+        o.stderr
+    );
+    let c = calibration::load(&out, "fig4").unwrap();
+    assert_eq!((c.files.len(), c.replicas), (2, Some(2)));
+    // Group 1 is replicas 2 and 3 alone: the summary a 2-replica run of
+    // them gives, whatever the parts' boundaries.
+    let g1 = summary(&calibration::group_path(&out, "fig4", 1));
+    assert_eq!(g1.replicas, Some(2));
+    let committed = summary(&root.join("figures/fig4.summary.yaml"));
+    assert_eq!(g1.statistics.len(), committed.statistics.len());
+    let i = committed
+        .statistics
+        .iter()
+        .position(|s| s.stderr > 0.0)
+        .unwrap();
+    assert_ne!(g1.statistics[i].value, committed.statistics[i].value);
+    // Three groups do not divide four replicas.
+    let mut bad = args.to_vec();
+    bad[7] = "3";
+    let o = repro(&bad);
+    assert_eq!(o.code, 2);
+    assert!(
+        o.stderr.contains("--groups: 3 does not split 4 replicas"),
+        "{}",
+        o.stderr
+    );
+    // A committed summary the parts do not give: refused, nothing written.
+    std::fs::remove_dir_all(&out).unwrap();
+    let path = root.join("figures/fig4.summary.yaml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let first = &committed.statistics[i];
+    let edited = text.replacen(&format!("value: {}", first.value), "value: 0.5", 1);
+    assert_ne!(edited, text);
+    std::fs::write(&path, edited).unwrap();
+    let o = repro(&args);
+    assert_eq!(o.code, 2);
+    assert!(
+        o.stderr.contains("is not the committed summary"),
+        "{}",
+        o.stderr
+    );
+    assert!(!out.join("fig4.calibration.yaml").exists());
+}

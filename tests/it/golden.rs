@@ -30,16 +30,7 @@ fn every_target_matches_its_golden_snapshot() {
             .map(|g| golden::compare_all(&g, &new, K_SIGMA));
         let pass = match &verdict {
             Ok(rows) => {
-                // A statistic without jackknife deviations (a fit over the
-                // stationary heights that some leave-one-out replica set
-                // cannot make) is judged by its own z alone: the joint
-                // test takes the rows it can pair.
-                let paired: Vec<_> = rows
-                    .iter()
-                    .filter(|r| r.spread.is_some())
-                    .cloned()
-                    .collect();
-                let pass = rows.iter().all(|r| r.cmp.pass) && golden::family(&paired).pass;
+                let pass = golden::within_noise(rows);
                 if !pass {
                     let bad: Vec<_> = rows.iter().filter(|r| !r.cmp.pass).cloned().collect();
                     eprintln!("{}", golden::markdown(t.id, &bad, K_SIGMA));

@@ -21,6 +21,7 @@ mod model2;
 mod model3;
 mod provenance;
 mod references;
+mod review;
 mod sampling;
 mod scene_keys;
 mod stress;

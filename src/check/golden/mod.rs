@@ -13,8 +13,10 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+mod insta;
 mod joint;
 
+pub use insta::{read, text, write};
 pub use joint::{FAMILY_ALPHA, Family, IndependentChi2, ROTATIONS, family, independent_chi2};
 
 /// Number of combined standard errors a statistic may move before the golden
@@ -195,25 +197,6 @@ pub fn path(root: &Path, id: &str) -> PathBuf {
     root.join("golden").join(format!("{id}.snap"))
 }
 
-/// Reads an insta snapshot file: an insta header between `---` lines, then
-/// the YAML body.
-pub fn read(path: &Path) -> anyhow::Result<Snapshot> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| anyhow::anyhow!("{}: cannot read golden snapshot: {e}", path.display()))?;
-    let body = text
-        .strip_prefix("---\n")
-        .and_then(|rest| rest.split_once("\n---\n"))
-        .map(|(_, body)| body)
-        .ok_or_else(|| {
-            anyhow::anyhow!(
-                "{}: not an insta snapshot (no `---` header)",
-                path.display()
-            )
-        })?;
-    serde_yaml_ng::from_str(body)
-        .map_err(|e| anyhow::anyhow!("{}: invalid golden snapshot: {e}", path.display()))
-}
-
 /// One row of a golden comparison.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
@@ -292,6 +275,21 @@ pub fn compare_all(golden: &Snapshot, new: &Snapshot, k: f64) -> Vec<Row> {
 /// `FAMILY_ALPHA + m * 6.3e-5` for `m` statistical rows (union bound).
 pub fn passes(rows: &[Row]) -> bool {
     rows.iter().all(|r| r.cmp.pass) && family(rows).pass
+}
+
+/// The golden test's rule, which `repro diff` and `repro golden accept`
+/// also call "within noise": every row within k sigma, and the joint test
+/// over the rows that carry replica deviations on both sides. A row
+/// without them (a fit that some leave-one-out replica set cannot make; a
+/// committed summary, which stores no deviations) is judged by its own z
+/// alone. Where every row has them this is [`passes`].
+pub fn within_noise(rows: &[Row]) -> bool {
+    let paired: Vec<Row> = rows
+        .iter()
+        .filter(|r| r.spread.is_some())
+        .cloned()
+        .collect();
+    rows.iter().all(|r| r.cmp.pass) && family(&paired).pass
 }
 
 fn fmt_est(e: Option<(f64, f64)>) -> String {
