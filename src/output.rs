@@ -118,6 +118,24 @@ impl Summary {
     pub fn get(&self, name: &str) -> Option<&Statistic> {
         self.statistics.iter().find(|s| s.name == name)
     }
+
+    /// A hand-made summary for the unit tests: `statistics` of target `id`
+    /// at quick quality, seed `seed`, 4 replicas, nothing else recorded.
+    #[cfg(test)]
+    pub(crate) fn for_test(id: &str, seed: u64, statistics: Vec<Statistic>) -> Self {
+        Self {
+            target: id.into(),
+            quality: crate::scene::Quality::Quick,
+            seed,
+            seeds: String::new(),
+            code_version: String::new(),
+            replicas: Some(4),
+            scene: None,
+            overrides: Vec::new(),
+            geometry: Geometry::default(),
+            statistics,
+        }
+    }
 }
 
 /// A scene's geometry as its summary records it: named numbers and lists

@@ -209,33 +209,29 @@ mod tests {
 
     fn summary(seed: u64, code: &str, values: &[(f64, f64)]) -> Summary {
         Summary {
-            target: "fig4".into(),
-            quality: Quality::Quick,
-            seed,
-            seeds: String::new(),
             code_version: code.into(),
-            replicas: Some(4),
-            scene: None,
-            overrides: Vec::new(),
-            geometry: Default::default(),
-            statistics: vec![
-                Statistic::new(
-                    "x",
-                    Estimate {
-                        value: values[0].0,
-                        stderr: values[0].1,
-                    },
-                )
-                .headline(),
-                Statistic::new("exact", Estimate::exact(1.0)),
-                Statistic::new(
-                    "y",
-                    Estimate {
-                        value: values[1].0,
-                        stderr: values[1].1,
-                    },
-                ),
-            ],
+            ..Summary::for_test(
+                "fig4",
+                seed,
+                vec![
+                    Statistic::new(
+                        "x",
+                        Estimate {
+                            value: values[0].0,
+                            stderr: values[0].1,
+                        },
+                    )
+                    .headline(),
+                    Statistic::new("exact", Estimate::exact(1.0)),
+                    Statistic::new(
+                        "y",
+                        Estimate {
+                            value: values[1].0,
+                            stderr: values[1].1,
+                        },
+                    ),
+                ],
+            )
         }
     }
 

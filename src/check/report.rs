@@ -420,31 +420,27 @@ mod tests {
             "deviation.phase.n200.ratio_25.q_100"
         ));
     }
-    use crate::scene::Quality;
     use crate::stats::Estimate;
 
     #[test]
     fn rewrites_between_markers_only() {
         let summary = Summary {
-            target: "t".into(),
-            quality: Quality::Quick,
-            seed: 7,
             seeds: "s".into(),
             code_version: "v".into(),
-            replicas: Some(4),
-            scene: None,
-            overrides: Vec::new(),
-            geometry: Default::default(),
-            statistics: vec![
-                Statistic::new(
-                    "g",
-                    Estimate {
-                        value: 0.81234,
-                        stderr: 0.0012,
-                    },
-                )
-                .paper(0.8),
-            ],
+            ..Summary::for_test(
+                "t",
+                7,
+                vec![
+                    Statistic::new(
+                        "g",
+                        Estimate {
+                            value: 0.81234,
+                            stderr: 0.0012,
+                        },
+                    )
+                    .paper(0.8),
+                ],
+            )
         };
         let text = "a <!-- BEGIN generated:t:value:g -->old<!-- END generated:t:value:g --> b\n\
                     <!-- BEGIN generated:u:headline -->keep<!-- END generated:u:headline -->\n\

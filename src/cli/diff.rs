@@ -8,6 +8,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use repro::check::golden;
 use repro::check::review::{self, File, Outputs, Review, Sides, Status};
+use repro::output::FigureData;
 use repro::render::{self, Arrange};
 use repro::scene::Quality;
 use repro::target::{RunContext, Target};
@@ -144,17 +145,45 @@ fn committed(root: &Path, a: &DiffArgs, base: &str) -> Result<ExitCode> {
         Some(h) => revision(root, "head", h)?,
         None => Side::Tree,
     };
+    let sides = Sides {
+        base: base.label(),
+        head: head.label(),
+    };
+    let (reviews, figures) = review_all(root, a, [&base, &head], &sides)?;
+    let images = match &a.plot {
+        Some(dir) => write_overlays(dir, a.markdown.as_deref(), &figures)?,
+        None => BTreeMap::new(),
+    };
+    print_reviews(&reviews);
+    if let Some(md) = &a.markdown {
+        write_markdown(md, &review::markdown(&reviews, &sides, &images))?;
+    }
+    let moved = count(&reviews, Status::Moved);
+    Ok(if moved == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+/// An overlay figure and its file name, `<id>.<panel>`.
+type Overlay = (String, FigureData);
+
+/// The review of every target asked for (or every target with outputs on
+/// either side), and with `--plot` the overlays of their changed panels,
+/// named `<id>.<panel>`.
+fn review_all(
+    root: &Path,
+    a: &DiffArgs,
+    [base, head]: [&Side; 2],
+    sides: &Sides,
+) -> Result<(Vec<Review>, Vec<Overlay>)> {
     let ids: Vec<&str> = if a.ids.is_empty() {
         TARGETS.iter().map(|t| t.id).collect()
     } else {
         selected(&a.ids, false)?.iter().map(|t| t.id).collect()
     };
-    let sides = Sides {
-        base: base.label(),
-        head: head.label(),
-    };
     let mut reviews = Vec::new();
-    let mut images: BTreeMap<String, Vec<String>> = BTreeMap::new();
     let mut figures = Vec::new();
     for id in ids {
         let (old, new) = (base.outputs(root, id)?, head.outputs(root, id)?);
@@ -175,57 +204,60 @@ fn committed(root: &Path, a: &DiffArgs, base: &str) -> Result<ExitCode> {
                 read(&old)?.unwrap_or_default(),
                 read(&new)?.unwrap_or_default(),
             );
-            for (panel, fig) in review::overlays(id, &cb, &ch, &sides) {
+            for (panel, fig) in review::overlays(id, &cb, &ch, sides) {
                 figures.push((format!("{id}.{panel}"), fig));
-                images.entry(id.to_string()).or_default();
             }
         }
         reviews.push(r);
     }
-    if let Some(dir) = &a.plot {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("--plot: creating {}", dir.display()))?;
-        let rel = relative_to_markdown(a.markdown.as_deref(), dir);
-        for (name, fig) in &figures {
-            let png = dir.join(format!("{name}.png"));
-            render::png_arranged(fig, Arrange::Column, &png)?;
-            let svg = render::svg_arranged(fig, Arrange::Column)?;
-            repro::output::write_atomic(&dir.join(format!("{name}.svg")), svg.as_bytes())
-                .with_context(|| {
-                    format!("writing {}", dir.join(format!("{name}.svg")).display())
-                })?;
-            let id = name.split_once('.').map_or(name.as_str(), |(id, _)| id);
-            images
-                .entry(id.to_string())
-                .or_default()
-                .push(format!("{rel}{name}.png"));
-        }
+    Ok((reviews, figures))
+}
+
+/// Writes each overlay as `<dir>/<name>.{png,svg}`; returns, per target,
+/// the PNGs as the Markdown file links them.
+fn write_overlays(
+    dir: &Path,
+    markdown: Option<&Path>,
+    figures: &[Overlay],
+) -> Result<BTreeMap<String, Vec<String>>> {
+    std::fs::create_dir_all(dir).with_context(|| format!("--plot: creating {}", dir.display()))?;
+    let rel = relative_to_markdown(markdown, dir);
+    let mut images: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for (name, fig) in figures {
+        render::png_arranged(fig, Arrange::Column, &dir.join(format!("{name}.png")))?;
+        let svg_path = dir.join(format!("{name}.svg"));
+        let svg = render::svg_arranged(fig, Arrange::Column)?;
+        repro::output::write_atomic(&svg_path, svg.as_bytes())
+            .with_context(|| format!("writing {}", svg_path.display()))?;
+        let id = name.split_once('.').map_or(name.as_str(), |(id, _)| id);
+        images
+            .entry(id.to_string())
+            .or_default()
+            .push(format!("{rel}{name}.png"));
     }
-    for r in &reviews {
+    Ok(images)
+}
+
+/// Per target its line and its first flagged statistics, then the count.
+fn print_reviews(reviews: &[Review]) {
+    const SHOWN: usize = 12;
+    for r in reviews {
         println!("{}", review::line(r));
-        for row in r.flagged().take(12) {
+        for row in r.flagged().take(SHOWN) {
             println!("    {}", flagged_line(row));
         }
-        let more = r.flagged().count().saturating_sub(12);
+        let more = r.flagged().count().saturating_sub(SHOWN);
         if more > 0 {
             println!("    ... and {more} more (see --markdown)");
         }
     }
-    if let Some(md) = &a.markdown {
-        write_markdown(md, &review::markdown(&reviews, &sides, &images))?;
-    }
-    let moved = reviews.iter().filter(|r| r.status == Status::Moved).count();
     println!(
-        "{} targets: {} identical, {} within noise, {moved} moved",
+        "{} targets: {} identical, {} within noise, {} moved",
         reviews.len(),
-        count(&reviews, Status::Identical),
-        count(&reviews, Status::WithinNoise)
+        count(reviews, Status::Identical),
+        count(reviews, Status::WithinNoise),
+        count(reviews, Status::Moved)
     );
-    Ok(if moved == 0 {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
 }
 
 fn count(reviews: &[Review], s: Status) -> usize {

@@ -3,8 +3,10 @@
 //! statistics and figure data through the [`Figure`](crate::target::Figure)
 //! trait.
 //!
-//! May import: [`crate::target`], [`crate::scene`], [`crate::models`],
-//! [`crate::stats`], [`crate::output`], [`crate::paper`]. Must never know:
+//! Imports exactly what ARCHITECTURE.md's table gives it: [`crate::models`],
+//! [`crate::output`], [`crate::scene`], [`crate::seeds`], [`crate::stats`],
+//! [`crate::target`] (the paper's quoted numbers reach a target through its
+//! scene and the verdicts, not through [`crate::paper`]). Must never know:
 //! files, the command line, rendering, the pipeline.
 
 use crate::target::Target;

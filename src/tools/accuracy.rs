@@ -201,11 +201,7 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
         let pts: Vec<Point> = measurements
             .iter()
             .filter(|m| m.target == f.target && m.statistic == f.statistic)
-            .map(|m| Point {
-                x: m.seconds.log10(),
-                y: m.sigma.log10(),
-                y_err: 0.0,
-            })
+            .map(|m| Point::exact(m.seconds.log10(), m.sigma.log10()))
             .collect();
         for p in &pts {
             (t_lo, t_hi) = (t_lo.min(p.x), t_hi.max(p.x));
@@ -215,30 +211,12 @@ pub fn figure(measurements: &[Measurement], fits: &[Fit]) -> FigureData {
             pts.first().map_or(0.0, |p| p.x),
             pts.last().map_or(0.0, |p| p.x),
         );
-        let line = |x: f64| Point {
-            x,
-            y: f.a.log10() - 0.5 * x,
-            y_err: 0.0,
-        };
+        let line = |x: f64| Point::exact(x, f.a.log10() - 0.5 * x);
         let name = format!("{}:{}", f.target, f.statistic);
-        series.push(Series {
-            name: name.clone(),
-            label: Some(name.clone()),
-            e_ratio: 0.0,
-            color: c,
-            mark: [Mark::Circle, Mark::Cross, Mark::Square][(c / output::COLOURS) % 3],
-            join: None,
-            points: pts,
-        });
-        series.push(Series {
-            name: format!("{name}:fit"),
-            label: None,
-            e_ratio: 0.0,
-            color: c,
-            mark: Mark::Solid,
-            join: None,
-            points: vec![line(x0), line(x1)],
-        });
+        let mark = [Mark::Circle, Mark::Cross, Mark::Square][(c / output::COLOURS) % 3];
+        series.push(Series::new(name.clone(), Some(name.clone()), c, mark, pts).case(0.0));
+        let fit = vec![line(x0), line(x1)];
+        series.push(Series::new(format!("{name}:fit"), None, c, Mark::Solid, fit).case(0.0));
     }
     let pad = |lo: f64, hi: f64| (lo - 0.1 * (hi - lo).max(0.5), hi + 0.1 * (hi - lo).max(0.5));
     FigureData {

@@ -52,14 +52,14 @@ fn committed_summaries_come_from_these_committed_sources() {
     let dir = root.join("figures");
     let here = repro::provenance::code_version();
     let mut bad = Vec::new();
-    let mut seen = 0;
+    let mut seen = Vec::new();
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         if !path.to_string_lossy().ends_with(".summary.yaml") {
             continue;
         }
         let s: Summary = serde_yaml_ng::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        seen += 1;
+        seen.push(s.target.clone());
         let in_all = repro::targets::TARGETS
             .iter()
             .find(|t| t.id == s.target)
@@ -73,11 +73,16 @@ fn committed_summaries_come_from_these_committed_sources() {
             bad.push(format!("{}: {why}", path.display()));
         }
     }
+    // Every target `--all` runs has its own summary; a study run by name
+    // (height_long) may not have been run yet.
+    let missing: Vec<&str> = repro::targets::TARGETS
+        .iter()
+        .filter(|t| t.in_all && !seen.iter().any(|id| id == t.id))
+        .map(|t| t.id)
+        .collect();
     assert!(
-        // Every target `--all` runs; a study run by name (height_long) may
-        // not have been run yet.
-        seen >= repro::targets::TARGETS.iter().filter(|t| t.in_all).count(),
-        "{seen} summaries in {}",
+        missing.is_empty(),
+        "no summary in {} of {missing:?}",
         dir.display()
     );
     assert!(bad.is_empty(), "{}", bad.join("\n"));

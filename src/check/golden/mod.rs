@@ -410,18 +410,7 @@ mod fixtures {
                     .collect()
             })
             .collect();
-        let summary = Summary {
-            target: "t".into(),
-            quality: Quality::Quick,
-            seed: 1,
-            seeds: String::new(),
-            code_version: String::new(),
-            replicas: Some(4),
-            scene: None,
-            overrides: Vec::new(),
-            geometry: Default::default(),
-            statistics: stats,
-        };
+        let summary = Summary::for_test("t", 1, stats);
         Snapshot::jackknifed(&summary, &loo)
     }
 }

@@ -417,7 +417,6 @@ mod fixtures {
     //! Hand-made summaries for the rules' tests.
 
     use crate::output::{Geometry, Statistic, Summary};
-    use crate::scene::Quality;
     use crate::stats::Estimate;
 
     pub(super) fn e(value: f64, stderr: f64) -> Estimate {
@@ -426,16 +425,12 @@ mod fixtures {
 
     pub(super) fn summary(target: &str, geometry: Geometry, stats: &[(&str, Estimate)]) -> Summary {
         Summary {
-            target: target.into(),
-            quality: Quality::Quick,
-            seed: 1,
-            seeds: String::new(),
-            code_version: String::new(),
-            replicas: Some(4),
-            scene: None,
-            overrides: Vec::new(),
             geometry,
-            statistics: stats.iter().map(|(n, v)| Statistic::new(*n, *v)).collect(),
+            ..Summary::for_test(
+                target,
+                1,
+                stats.iter().map(|(n, v)| Statistic::new(*n, *v)).collect(),
+            )
         }
     }
 }

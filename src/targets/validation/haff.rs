@@ -179,11 +179,7 @@ fn temperature_panel(h: &HaffPart, zeta0: f64, runs: &[&HaffRun], fitted: Estima
     let curve: Vec<Point> = (0..=100)
         .map(|k| {
             let x = h.fit[1] * k as f64 / 100.0;
-            Point {
-                x,
-                y: theory::haff_temperature(x / zeta0, 1.0, zeta0),
-                y_err: 0.0,
-            }
+            Point::exact(x, theory::haff_temperature(x / zeta0, 1.0, zeta0))
         })
         .collect();
     Panel {

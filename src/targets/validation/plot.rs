@@ -6,27 +6,12 @@ use crate::stats::Estimate;
 
 /// `e` at `x`, with its error.
 pub(super) fn point(x: f64, e: Estimate) -> Point {
-    Point {
-        x,
-        y: e.value,
-        y_err: e.stderr,
-    }
+    Point::new(x, e)
 }
 
 /// The horizontal line at `y` over `[from, to]`.
 pub(super) fn level(y: f64, from: f64, to: f64) -> Vec<Point> {
-    vec![
-        Point {
-            x: from,
-            y,
-            y_err: 0.0,
-        },
-        Point {
-            x: to,
-            y,
-            y_err: 0.0,
-        },
-    ]
+    vec![Point::exact(from, y), Point::exact(to, y)]
 }
 
 pub(super) fn series(
@@ -36,15 +21,7 @@ pub(super) fn series(
     mark: Mark,
     points: Vec<Point>,
 ) -> Series {
-    Series {
-        name: name.into(),
-        label: Some(label.into()),
-        e_ratio: 1.0,
-        color,
-        mark,
-        join: None,
-        points,
-    }
+    Series::new(name, Some(label.into()), color, mark, points).case(1.0)
 }
 
 /// A panel with `[x, y]` labels and ranges, no notes, the legend upper
