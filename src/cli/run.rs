@@ -5,13 +5,14 @@
 use super::{Jobs, OutDir, outputs, progress_bar, selected};
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use repro::output::{RunTime, Statistic, Summary, write_atomic};
+use repro::output::Statistic;
+use repro::pipeline::execute::{self, Event};
+use repro::pipeline::partial;
+use repro::pipeline::plan::{self, Base, Request};
 use repro::pipeline::until_se::{self, Step};
-use repro::pipeline::{cache, partial, sweep};
-use repro::scene::overrides::{self, Override, Sweep};
-use repro::scene::{self, Quality};
-use repro::target::{RunContext, Target, TargetOutput};
-use repro::targets;
+use repro::scene::Quality;
+use repro::scene::overrides::{Override, Sweep};
+use repro::target::RunContext;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -86,165 +87,6 @@ fn parse_until_se(text: &str) -> Result<f64, String> {
     }
 }
 
-/// One run to make: a target, its effective scene, and where it goes.
-struct Planned {
-    target: &'static Target,
-    ctx: RunContext,
-    out: PathBuf,
-}
-
-/// The `target:` of the scene file at `path`.
-fn target_of(path: &Path, text: &str) -> Result<&'static Target> {
-    let tree: serde_yaml_ng::Value = serde_yaml_ng::from_str(text)
-        .map_err(|e| scene::SceneError::Parse(path.into(), e.to_string()))?;
-    let Some(id) = tree.get("target").and_then(|t| t.as_str()) else {
-        bail!(
-            "{}: invalid scene: no `target` (one of: {})",
-            path.display(),
-            targets::TARGETS
-                .iter()
-                .map(|t| t.id)
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-    };
-    targets::find(id).with_context(|| format!("--scene {}: field `target`", path.display()))
-}
-
-/// The base scene of each target: (target, scene file, text).
-pub(crate) fn scenes(root: &Path, a: &RunArgs) -> Result<Vec<(&'static Target, PathBuf, String)>> {
-    let Some(file) = &a.scene else {
-        return selected(&a.ids, a.all)?
-            .into_iter()
-            .map(|t| {
-                let path = scene::path(root, t.id);
-                let text = scene::read(&path)?;
-                Ok((t, path, text))
-            })
-            .collect();
-    };
-    Ok(vec![scene_file(file, &a.ids)?])
-}
-
-/// The scene at `file` with its target, which the ids named (none, or
-/// that target's) must agree with.
-pub(crate) fn scene_file(
-    file: &Path,
-    ids: &[String],
-) -> Result<(&'static Target, PathBuf, String)> {
-    let text = scene::read(file)?;
-    let t = target_of(file, &text)?;
-    match ids {
-        [] => {}
-        [id] if id == t.id => {}
-        [id] => bail!(
-            "--scene {}: field `target` is `{}`, not the `{id}` named (a scene file belongs to one target)",
-            file.display(),
-            t.id
-        ),
-        _ => bail!("--scene reads one target's scene: name at most that target"),
-    }
-    Ok((t, file.to_path_buf(), text))
-}
-
-/// The context of `target` on `text` (read from `file`) with `overrides`,
-/// validated: every error a scene file can have is reported here, before
-/// anything is written.
-pub(crate) fn context(
-    root: &Path,
-    target: &Target,
-    file: &Path,
-    text: &str,
-    overrides: &[Override],
-    quality: Quality,
-) -> Result<RunContext> {
-    let effective = overrides::apply(text, overrides)
-        .with_context(|| format!("{}: applying the overrides", file.display()))?;
-    // Errors name the file and the overrides: their line numbers are those
-    // of the effective scene.
-    let shown = if overrides.is_empty() {
-        file.to_path_buf()
-    } else {
-        let list: Vec<&str> = overrides.iter().map(Override::text).collect();
-        PathBuf::from(format!(
-            "{} with --set {}",
-            file.display(),
-            list.join(" --set ")
-        ))
-    };
-    target.load(&effective, &shown)?;
-    let committed = scene::read(&scene::path(root, target.id)).ok();
-    Ok(RunContext {
-        scene_file: file.to_path_buf(),
-        custom: committed.as_deref() != Some(effective.as_str()),
-        scene_text: effective,
-        quality,
-        progress: progress_bar(target.id),
-        overrides: overrides.iter().map(|o| o.text().to_string()).collect(),
-    })
-}
-
-/// Where a run goes: `--out`, else `figures/` for the committed scene, else
-/// `runs/<id>-<hash of the effective scene>/`, so that a custom scene never
-/// writes into `figures/` by accident.
-fn out_dir(root: &Path, a: &RunArgs, id: &str, ctx: &RunContext, tag: &str) -> PathBuf {
-    match &a.out.out {
-        Some(dir) => dir.clone(),
-        None if !ctx.custom && tag.is_empty() => a.out.resolve(root),
-        None => {
-            let hash = partial::scene_hash(&ctx.scene_text);
-            root.join("runs").join(format!("{id}{tag}-{}", &hash[..8]))
-        }
-    }
-}
-
-/// Where a sweep goes: `--out`, else `runs/<id>-sweep-<key>-<hash>/`, the
-/// hash covering the base scene and the swept values.
-fn sweep_dir(root: &Path, a: &RunArgs, id: &str, base: &RunContext, sw: &Sweep) -> PathBuf {
-    match &a.out.out {
-        Some(dir) => dir.clone(),
-        None => {
-            let hash = partial::scene_hash(&format!("{}\n{:?}", base.scene_text, sw.values));
-            root.join("runs")
-                .join(format!("{id}-sweep-{}-{}", sw.key(), &hash[..8]))
-        }
-    }
-}
-
-/// Writes the effective scene beside the outputs of a custom run.
-fn write_scene(out: &Path, id: &str, ctx: &RunContext) -> Result<()> {
-    if ctx.custom {
-        write_atomic(
-            &out.join(format!("{id}.scene.yaml")),
-            ctx.scene_text.as_bytes(),
-        )?;
-    }
-    Ok(())
-}
-
-/// Writes a run's outputs with their cache key, and its run time.
-fn write_result(
-    out: &Path,
-    id: &str,
-    result: &TargetOutput,
-    stamp: &cache::Stamp,
-    quality: Quality,
-    seconds: f64,
-) -> Result<()> {
-    cache::write(out, result, stamp)?;
-    let time = RunTime {
-        target: id.into(),
-        quality,
-        seconds,
-        threads: rayon::current_num_threads(),
-    };
-    write_atomic(
-        &RunTime::path(out, id),
-        serde_yaml_ng::to_string(&time)?.as_bytes(),
-    )?;
-    Ok(())
-}
-
 /// `--until-se`: rounds of replicas until the largest standard error of the
 /// chosen statistics is at most `se` or `--max-replicas` stops them. Round
 /// `k` is a run of the scene with `quality.<q>.replicas` overridden to its
@@ -252,25 +94,16 @@ fn write_result(
 /// scene (a custom run, its override recorded). A replica's record depends
 /// on the scene and its index, never on the replica count, so a round
 /// simulates only the replicas the one before did not.
-fn until_se(
-    root: &Path,
-    a: &RunArgs,
-    se: f64,
-    sets: &[Override],
-    bases: &[(&'static Target, PathBuf, String)],
-) -> Result<ExitCode> {
-    let [(t, file, text)] = bases else {
+fn until_se(req: &Request<'_>, a: &RunArgs, se: f64) -> Result<ExitCode> {
+    let [base] = req.bases.as_slice() else {
         bail!("--until-se runs one target: name exactly one");
     };
+    let t = base.target;
     let key = format!("quality.{}.replicas", a.quality);
     let at = |count: u64| -> Result<RunContext> {
-        let mut list = sets.to_vec();
-        list.push(Override::parse(&format!("{key}={count}"))?);
-        context(root, t, file, text, &list, a.quality)
+        req.context(base, &[Override::parse(&format!("{key}={count}"))?])
     };
-    let first = t
-        .replicas(&context(root, t, file, text, sets, a.quality)?)?
-        .count;
+    let first = t.replicas(&req.context(base, &[])?)?.count;
     let max = a.max_replicas.unwrap_or(first.saturating_mul(16));
     if max < first {
         bail!(
@@ -310,7 +143,7 @@ fn until_se(
             step => break (ctx, result, largest, step),
         }
     };
-    let out = out_dir(root, a, t.id, &ctx, "");
+    let out = req.out_dir(t.id, &ctx, "");
     if ctx.custom {
         eprintln!(
             "{}: the scene with {key}={count} differs from the committed one; writing to {}",
@@ -318,12 +151,8 @@ fn until_se(
             out.display()
         );
     }
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let seed = t.replicas(&ctx)?.seed;
-    let stamp = cache::Stamp::new(t.id, a.quality, seed, &ctx.scene_text);
-    write_scene(&out, t.id, &ctx)?;
     let seconds = start.elapsed().as_secs_f64();
-    write_result(&out, t.id, &result, &stamp, a.quality, seconds)?;
+    execute::write_whole(&out, t, &ctx, &result, seconds)?;
     let shown = until_se::shown(largest.stderr, se);
     let threads = rayon::current_num_threads();
     match step {
@@ -376,210 +205,88 @@ fn no_statistic(id: &str, pattern: Option<&str>, statistics: &[Statistic]) -> St
     }
 }
 
-/// A sweep's plan: its directory and whether its field is a list.
-struct SweepPlan {
-    sweep: Sweep,
-    top: PathBuf,
-    list: bool,
-}
-
-/// Every run the arguments ask for, each validated with its output
-/// directory, before anything runs: a bad scene, override or replica range
-/// is reported before a file is written.
-fn plan(
-    root: &Path,
-    a: &RunArgs,
-    sets: &[Override],
-    bases: &[(&'static Target, PathBuf, String)],
-    sweep: Option<Sweep>,
-) -> Result<(Vec<Planned>, Option<SweepPlan>)> {
-    let mut plan = Vec::new();
-    let mut sweep_plan = None;
-    for (t, file, text) in bases {
-        let base = context(root, t, file, text, sets, a.quality)?;
-        let Some(sw) = &sweep else {
-            let out = out_dir(root, a, t.id, &base, "");
-            plan.push(Planned {
-                target: t,
-                ctx: base,
-                out,
-            });
-            continue;
-        };
-        let list = sw.check_numeric(&base.scene_text)?;
-        let seed = t.load(&base.scene_text, file)?.replica_set(a.quality).seed;
-        let key = sw.key();
-        let top = sweep_dir(root, a, t.id, &base, sw);
-        for k in 0..sw.values.len() {
-            let mut point = sets.to_vec();
-            point.push(sw.point(k, list));
-            point.push(Override::parse(&format!(
-                "seed={}",
-                sweep::point_seed(seed, k)
-            ))?);
-            let ctx = context(root, t, file, text, &point, a.quality)
-                .with_context(|| format!("sweep point {key}={}", sw.values[k]))?;
-            plan.push(Planned {
-                target: t,
-                ctx,
-                out: top.join(format!("{key}_{}", sw.values[k])),
-            });
-        }
-        sweep_plan = Some(SweepPlan {
-            sweep: sw.clone(),
-            top,
-            list,
-        });
-    }
-    if partial_run(a) {
-        for p in &plan {
-            replica_range(a, p)?;
-        }
-    }
-    for p in &plan {
-        if p.ctx.custom {
-            eprintln!(
-                "{}: the scene differs from the committed one; writing to {}",
-                p.target.id,
-                p.out.display()
-            );
-        }
-    }
-    Ok((plan, sweep_plan))
-}
-
-/// Whether the arguments ask for partial results (`--replicas`, `--shard`).
-fn partial_run(a: &RunArgs) -> bool {
-    a.replicas.is_some() || a.shard.is_some()
-}
-
-/// The replicas `--replicas` and `--shard` select of planned run `p`.
-fn replica_range(a: &RunArgs, p: &Planned) -> Result<Range<u64>> {
-    let set = p.target.replicas(&p.ctx)?;
-    partial::select(
-        p.target.id,
-        a.quality,
-        set.count,
-        a.replicas.clone(),
-        a.shard,
-    )
-}
-
-/// Computes the selected replicas of `p` into a partial-results file.
-fn run_partial(a: &RunArgs, p: &Planned) -> Result<()> {
-    let start = Instant::now();
-    let range = replica_range(a, p)?;
-    let count = p.target.replicas(&p.ctx)?.count;
-    let path = partial::compute(p.target, &p.ctx, range.clone(), &p.out)?;
-    p.ctx.progress.finish_and_clear();
-    eprintln!(
-        "{}: replicas {}..{} of {count} at {} quality in {:.1} s on {} threads -> {}",
-        p.target.id,
-        range.start,
-        range.end,
-        a.quality,
-        start.elapsed().as_secs_f64(),
-        rayon::current_num_threads(),
-        path.display()
-    );
-    Ok(())
-}
-
-/// Runs `p` whole unless its outputs are up to date, saying why it runs;
-/// returns its summary when `keep` asks for it (a sweep gathers them), read
-/// back from disk for a skipped run.
-fn run_whole(a: &RunArgs, p: &Planned, keep: bool) -> Result<Option<Summary>> {
-    let (t, ctx, out) = (p.target, &p.ctx, &p.out);
-    let start = Instant::now();
-    let set = t.replicas(ctx)?;
-    let stamp = cache::Stamp::new(t.id, a.quality, set.seed, &ctx.scene_text);
-    write_scene(out, t.id, ctx)?;
-    let stale = if a.force {
-        Some("--force".to_string())
-    } else {
-        cache::stale(out, &stamp)
-    };
-    let Some(why) = stale else {
-        eprintln!(
-            "{}: up to date (hash {}), skipped; --force rebuilds",
-            t.id, stamp.key
-        );
-        if !keep {
-            return Ok(None);
-        }
-        let path = out.join(format!("{}.summary.yaml", t.id));
-        let text = std::fs::read_to_string(&path)
-            .with_context(|| format!("reading {}", path.display()))?;
-        return Ok(Some(serde_yaml_ng::from_str(&text)?));
-    };
-    eprintln!("{}: running: {why}", t.id);
-    let result = t.run(ctx);
-    ctx.progress.finish_and_clear();
-    let result = result?;
-    let seconds = start.elapsed().as_secs_f64();
-    write_result(out, t.id, &result, &stamp, a.quality, seconds)?;
-    eprintln!(
-        "{}: {} quality in {seconds:.1} s on {} threads -> {}",
-        t.id,
-        a.quality,
-        rayon::current_num_threads(),
-        outputs(out, t.id)
-    );
-    Ok(keep.then_some(result.summary))
-}
-
-/// Writes a sweep's table and figure from its points' summaries.
-fn write_sweep(id: &str, sp: &SweepPlan, done: &[(f64, Summary)]) -> Result<()> {
-    let key = sp.sweep.key();
-    let fig = sweep::figure(id, &key, done, sp.list);
-    let stem = sp.top.join(format!("{id}.sweep"));
-    write_atomic(
-        &stem.with_extension("sweep.csv"),
-        &sweep::table(&key, done)?,
-    )?;
-    repro::render::png(&fig, &stem.with_extension("sweep.png"))?;
-    write_atomic(
-        &stem.with_extension("sweep.svg"),
-        repro::render::svg(&fig)?.as_bytes(),
-    )?;
-    eprintln!(
-        "{id}: sweep over {key} ({} points) -> {}",
-        done.len(),
-        stem.with_extension("sweep.{csv,png,svg}").display()
-    );
-    Ok(())
-}
-
 pub(crate) fn run(root: &Path, a: &RunArgs) -> Result<ExitCode> {
     a.jobs.apply()?;
-    let sets = a
+    let req = request(root, a)?;
+    if let Some(se) = a.until_se {
+        return until_se(&req, a, se);
+    }
+    let plan = plan::plan(&req)?;
+    execute::execute(&plan, a.force, &mut show)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Prints an event of a plan's execution on the terminal.
+fn show(e: Event<'_>) {
+    let threads = rayon::current_num_threads();
+    match e {
+        Event::Custom { id, out } => eprintln!(
+            "{id}: the scene differs from the committed one; writing to {}",
+            out.display()
+        ),
+        Event::UpToDate { id, key } => {
+            eprintln!("{id}: up to date (hash {key}), skipped; --force rebuilds")
+        }
+        Event::Running { id, why } => eprintln!("{id}: running: {why}"),
+        Event::Written {
+            id,
+            quality,
+            seconds,
+            out,
+        } => eprintln!(
+            "{id}: {quality} quality in {seconds:.1} s on {threads} threads -> {}",
+            outputs(out, id)
+        ),
+        Event::Partial {
+            id,
+            range,
+            count,
+            quality,
+            seconds,
+            path,
+        } => eprintln!(
+            "{id}: replicas {}..{} of {count} at {quality} quality in {seconds:.1} s on {threads} threads -> {}",
+            range.start,
+            range.end,
+            path.display()
+        ),
+        Event::Sweep {
+            id,
+            key,
+            points,
+            stem,
+        } => eprintln!(
+            "{id}: sweep over {key} ({points} points) -> {}",
+            stem.with_extension("sweep.{csv,png,svg}").display()
+        ),
+    }
+}
+
+/// The arguments as a plan's request: overrides and sweep parsed, every
+/// base scene read once.
+fn request<'a>(root: &'a Path, a: &RunArgs) -> Result<Request<'a>> {
+    let overrides = a
         .sets
         .iter()
         .map(|s| Override::parse(s))
         .collect::<Result<Vec<_>, _>>()?;
     let sweep = a.sweep.as_deref().map(Sweep::parse).transpose()?;
-    let bases = scenes(root, a)?;
-    if let Some(se) = a.until_se {
-        return until_se(root, a, se, &sets, &bases);
-    }
-    if sweep.is_some() && bases.len() != 1 {
-        bail!("--sweep runs one target: name exactly one");
-    }
-    let (plan, sweep_plan) = plan(root, a, &sets, &bases, sweep)?;
-    let mut done: Vec<(f64, Summary)> = Vec::new();
-    for (k, p) in plan.iter().enumerate() {
-        std::fs::create_dir_all(&p.out).with_context(|| format!("creating {}", p.out.display()))?;
-        if partial_run(a) {
-            run_partial(a, p)?;
-        } else {
-            let summary = run_whole(a, p, sweep_plan.is_some())?;
-            if let (Some(summary), Some(sp)) = (summary, &sweep_plan) {
-                done.push((sp.sweep.values[k], summary));
-            }
-        }
-    }
-    if let (Some(sp), Some((t, _, _))) = (&sweep_plan, bases.first()) {
-        write_sweep(t.id, sp, &done)?;
-    }
-    Ok(ExitCode::SUCCESS)
+    let bases = match &a.scene {
+        Some(file) => vec![Base::from_file(file, &a.ids)?],
+        None => selected(&a.ids, a.all)?
+            .into_iter()
+            .map(|t| Base::committed(root, t))
+            .collect::<Result<_>>()?,
+    };
+    Ok(Request {
+        root,
+        bases,
+        quality: a.quality,
+        overrides,
+        sweep,
+        out: a.out.out.clone(),
+        replicas: a.replicas.clone(),
+        shard: a.shard,
+        progress: &progress_bar,
+    })
 }

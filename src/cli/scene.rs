@@ -1,11 +1,12 @@
 //! `repro scene`: the effective scene of a target, after `--scene` and
 //! `--set`, validated, with every key's meaning and allowed values.
 
-use super::run::{context, scene_file};
 use anyhow::{Result, bail};
 use clap::Args;
+use indicatif::ProgressBar;
+use repro::pipeline::plan::Base;
 use repro::scene::overrides::Override;
-use repro::scene::{self, Quality, keys};
+use repro::scene::{Quality, keys};
 use repro::targets;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -30,18 +31,13 @@ pub(crate) fn show(root: &Path, a: &SceneArgs) -> Result<ExitCode> {
         .map(|s| Override::parse(s))
         .collect::<Result<Vec<_>, _>>()?;
     let ids: Vec<String> = a.id.iter().cloned().collect();
-    let (target, file, text) = match (&a.scene, &a.id) {
-        (Some(f), _) => scene_file(f, &ids)?,
-        (None, Some(id)) => {
-            let t = targets::find(id)?;
-            let p = scene::path(root, t.id);
-            let text = scene::read(&p)?;
-            (t, p, text)
-        }
+    let base = match (&a.scene, &a.id) {
+        (Some(f), _) => Base::from_file(f, &ids)?,
+        (None, Some(id)) => Base::committed(root, targets::find(id)?)?,
         (None, None) => bail!("name a target or give --scene FILE"),
     };
-    let id = target.id;
-    let ctx = context(root, target, &file, &text, &sets, Quality::Paper)?;
+    let (id, file) = (base.target.id, &base.file);
+    let ctx = base.context(root, &sets, Quality::Paper, ProgressBar::hidden())?;
     let mut out = format!(
         "# The effective scene of `{id}` ({}{}), validated.\n",
         file.display(),
