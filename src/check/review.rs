@@ -405,54 +405,29 @@ fn overlay_panel(id: &str, panel: &str, b: &[CsvPoint], h: &[CsvPoint], sides: &
         // A series with its x in order is a curve; any other (positions,
         // one point) is drawn as symbols.
         let curve = |p: &[Point]| p.len() > 1 && p.windows(2).all(|w| w[0].x <= w[1].x);
-        let label = format!("{} (E_b/E_a = {})", k.0, k.1);
-        if curve(&pb) || curve(&ph) {
-            series.push(Series::new(
-                format!("{}.base.band", k.0),
-                None,
-                c,
-                Mark::Band,
-                pb.clone(),
-            ));
-            series.push(Series::new(
-                format!("{}.head.band", k.0),
-                None,
-                c,
-                Mark::Band,
-                ph.clone(),
-            ));
-            series.push(Series::new(
-                format!("{}.base", k.0),
-                None,
-                c,
-                Mark::Dashed,
-                pb,
-            ));
-            series.push(Series::new(
-                format!("{}.head", k.0),
-                label,
-                c,
-                Mark::Solid,
-                ph,
-            ));
+        let label = match k.1.as_str() {
+            "NaN" => k.0.clone(),
+            case => format!("{} (E_b/E_a = {case})", k.0),
+        };
+        let (base_mark, head_mark) = if curve(&pb) || curve(&ph) {
+            for (side, p) in [("base", &pb), ("head", &ph)] {
+                let name = format!("{}.{side}.band", k.0);
+                series.push(Series::new(name, None, c, Mark::Band, p.clone()));
+            }
+            (Mark::Dashed, Mark::Solid)
         } else {
-            series.push(Series::new(
-                format!("{}.base", k.0),
-                None,
-                c,
-                Mark::Cross,
-                pb,
-            ));
-            series.push(Series::new(
-                format!("{}.head", k.0),
-                label,
-                c,
-                Mark::Circle,
-                ph,
-            ));
-        }
+            (Mark::Cross, Mark::Circle)
+        };
+        series.push(Series::new(format!("{}.base", k.0), None, c, base_mark, pb));
+        series.push(Series::new(
+            format!("{}.head", k.0),
+            label,
+            c,
+            head_mark,
+            ph,
+        ));
     }
-    let all: Vec<Point> = b.iter().chain(h).map(|p| p.point).collect();
+    let all = shown_points(b, h);
     let x_log = log_axis(all.iter().map(|p| p.x));
     Panel {
         id: panel.to_string(),
@@ -507,7 +482,7 @@ fn residual_panel(b: &[CsvPoint], h: &[CsvPoint]) -> Panel {
             ));
         }
     }
-    let all: Vec<Point> = b.iter().chain(h).map(|p| p.point).collect();
+    let all = shown_points(b, h);
     let x_log = log_axis(all.iter().map(|p| p.x));
     let x_range = range(all.iter().map(|p| p.x), x_log);
     let bound = series
@@ -532,6 +507,17 @@ fn residual_panel(b: &[CsvPoint], h: &[CsvPoint]) -> Panel {
         legend: Legend::UpperRight,
         equal_aspect: false,
     }
+}
+
+/// The points of the series an overlay shows, both sides: what its axes
+/// must hold.
+fn shown_points(b: &[CsvPoint], h: &[CsvPoint]) -> Vec<Point> {
+    let keys = series_keys(b, h);
+    b.iter()
+        .chain(h)
+        .filter(|p| keys.iter().any(|k| p.series == k.0 && p.e_ratio == k.1))
+        .map(|p| p.point)
+        .collect()
 }
 
 /// A log axis where every value is positive and they span over two decades.
