@@ -78,7 +78,7 @@ fn same_statistics(a: &Summary, b: &Summary) -> Option<String> {
 pub fn calibrate(g: &Groups<'_>) -> Result<Calibration> {
     let id = g.target.id;
     let n = g.records.len() as u64;
-    if g.groups < 2 || n % g.groups != 0 || n / g.groups < 2 {
+    if g.groups < 2 || !n.is_multiple_of(g.groups) || n / g.groups < 2 {
         bail!(
             "--groups: {} does not split {n} replicas into at least 2 equal groups of at least 2 \
              (allowed: a divisor of {n} from 2 to {})",
