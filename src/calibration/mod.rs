@@ -14,7 +14,7 @@
 //! effective scene, so no `<id>.scene.yaml` is written beside it.
 //!
 //! A sharded study too long to rerun at further seeds is calibrated from
-//! its own replicas instead, split into independent groups ([`groups`]).
+//! its own replicas instead, split into independent groups (module `groups`).
 //!
 //! Layout below the output directory (`calibration/` by default):
 //! `seed_<k>/<id>.summary.yaml` for `k = 1..=K` (and `seed_0/` only when

@@ -132,7 +132,7 @@ fn layout(fig: &FigureData, arrange: Arrange) -> (Vec<Cell>, (u32, u32)) {
 /// How a figure's panels are placed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Arrange {
-    /// The figures' layout ([`layout`]): a row of up to three, four as two
+    /// The figures' layout (`layout`): a row of up to three, four as two
     /// by two, equal-aspect panels stacked.
     Grid,
     /// One column, the first panel full size and the others below it
@@ -181,7 +181,7 @@ pub fn png(fig: &FigureData, path: &Path) -> Result<()> {
     png_arranged(fig, Arrange::Grid, path)
 }
 
-/// [`png`] with the panels placed by `arrange`.
+/// [`png()`] with the panels placed by `arrange`.
 pub fn png_arranged(fig: &FigureData, arrange: Arrange, path: &Path) -> Result<()> {
     register_font()?;
     let (w, h) = layout(fig, arrange).1;

@@ -31,7 +31,7 @@ pub fn read(path: &Path) -> anyhow::Result<Snapshot> {
         .map_err(|e| anyhow::anyhow!("{}: invalid golden snapshot: {e}", path.display()))
 }
 
-/// The snapshot file's text: [`HEADER`], then the YAML body in insta's
+/// The snapshot file's text: `HEADER`, then the YAML body in insta's
 /// layout (two-space indented lists, numbers by Rust's `Display`, a string
 /// quoted where YAML would read it as something else).
 pub fn text(s: &Snapshot) -> String {
