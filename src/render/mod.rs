@@ -2,7 +2,7 @@
 //! DejaVu Sans font (`src/render/fonts/`, Bitstream Vera licence) so that no
 //! system font is needed.
 
-use crate::output::{COLOURS, FigureData, Legend, Mark, Panel, write_atomic};
+use crate::output::{COLOURS, FigureData, Legend, Mark, Panel, Series, write_atomic};
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{BoldPoints, Ranged, ValueFormatter};
@@ -291,8 +291,33 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
     }
 }
 
+/// Draws the panel into `chart`: mesh, series, notes and the legend inside
+/// the plot (a [`Legend::Right`] legend is drawn beside it by [`draw_panel`]).
 fn draw_series<'a, DB, X, Y>(
     mut chart: ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    panel: &Panel,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    draw_mesh(&mut chart, panel)?;
+    let mut any_label = false;
+    for s in panel.series.iter().filter(|s| s.mark != Mark::Data) {
+        any_label |= draw_one_series(&mut chart, panel, s)?;
+    }
+    draw_notes(&mut chart, panel)?;
+    if any_label && panel.legend != Legend::Right {
+        draw_series_labels(&mut chart, panel)?;
+    }
+    Ok(())
+}
+
+/// Draws the axes, their labels and the grid; tick labels carry the fewest
+/// decimals that print every tick exactly ([`tick_decimals`]).
+fn draw_mesh<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     panel: &Panel,
 ) -> Result<()>
 where
@@ -316,75 +341,134 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(210, 210, 210))
         .draw()
-        .map_err(err)?;
-    let mut any_label = false;
-    for s in panel.series.iter().filter(|s| s.mark != Mark::Data) {
-        let color = PALETTE[s.color % PALETTE.len()];
-        let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
-        if s.mark != Mark::Band && s.points.iter().any(|p| p.y_err > 0.0) {
-            // One standard error: bold bars on symbols, thin ones on lines.
-            let (style, cap) = if s.mark.is_symbol() {
-                (color.stroke_width(2), 10)
-            } else {
-                (color.mix(0.6).stroke_width(1), 4)
-            };
-            chart
-                .draw_series(s.points.iter().map(|p| {
-                    ErrorBar::new_vertical(p.x, p.y - p.y_err, p.y, p.y + p.y_err, style, cap)
-                }))
-                .map_err(err)?;
-        }
-        if let Some(join) = s.join {
-            draw_line(&mut chart, pts.clone(), join, color)?;
-        }
-        let anno = match s.mark {
-            Mark::Solid | Mark::Thin | Mark::Dashed | Mark::Dotted | Mark::Data => {
-                draw_line(&mut chart, pts, s.mark, color)?
-            }
-            Mark::Disc => {
-                let (xa, _) = chart.backend_coord(&(panel.x_range.0, 0.0));
-                let (xb, _) = chart.backend_coord(&(panel.x_range.0 + 0.5, 0.0));
-                let r = (xb - xa).unsigned_abs().max(1);
-                chart
-                    .draw_series(
-                        s.points
-                            .iter()
-                            .map(|p| Circle::new((p.x, p.y), r, color.filled())),
-                    )
-                    .map_err(err)?
-            }
-            Mark::Band => {
-                let band: Vec<(f64, f64)> = s
-                    .points
-                    .iter()
-                    .map(|p| (p.x, p.y + p.y_err))
-                    .chain(s.points.iter().rev().map(|p| (p.x, p.y - p.y_err)))
-                    .collect();
-                chart
-                    .draw_series(std::iter::once(Polygon::new(
-                        band,
-                        color.mix(0.18).filled(),
-                    )))
-                    .map_err(err)?
-            }
-            Mark::Circle | Mark::Cross | Mark::Square => {
-                let mark = s.mark;
-                chart
-                    .draw_series(
-                        s.points
-                            .iter()
-                            .map(move |p| Symbol::new(mark, None, (p.x, p.y), color)),
-                    )
-                    .map_err(err)?
-            }
-        };
-        if let Some(label) = &s.label {
-            any_label = true;
-            let (mark, join) = (s.mark, s.join);
-            anno.label(label)
-                .legend(move |(x, y)| Symbol::new(mark, join, (x + 14, y), color));
-        }
+        .map_err(err)
+}
+
+/// Draws one series: its error bars, any joining line, its marks, and its
+/// legend entry; whether it has a label (and so a legend entry).
+fn draw_one_series<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    panel: &Panel,
+    s: &Series,
+) -> Result<bool>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let color = PALETTE[s.color % PALETTE.len()];
+    let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.y)).collect();
+    if s.mark != Mark::Band && s.points.iter().any(|p| p.y_err > 0.0) {
+        draw_error_bars(chart, s, color)?;
     }
+    if let Some(join) = s.join {
+        draw_line(chart, pts.clone(), join, color)?;
+    }
+    let anno = draw_marks(chart, panel, s, pts, color)?;
+    let Some(label) = &s.label else {
+        return Ok(false);
+    };
+    let (mark, join) = (s.mark, s.join);
+    anno.label(label)
+        .legend(move |(x, y)| Symbol::new(mark, join, (x + 14, y), color));
+    Ok(true)
+}
+
+/// Draws one standard error of each point as a vertical bar: bold bars on
+/// symbols, thin ones on lines.
+fn draw_error_bars<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    s: &Series,
+    color: RGBColor,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let (style, cap) = if s.mark.is_symbol() {
+        (color.stroke_width(2), 10)
+    } else {
+        (color.mix(0.6).stroke_width(1), 4)
+    };
+    chart
+        .draw_series(
+            s.points.iter().map(|p| {
+                ErrorBar::new_vertical(p.x, p.y - p.y_err, p.y, p.y + p.y_err, style, cap)
+            }),
+        )
+        .map_err(err)?;
+    Ok(())
+}
+
+/// Draws a series' points `pts` in its mark (line, discs half a data unit
+/// across, shaded band of one standard error, or symbols); the drawn
+/// series' annotation, for its legend entry.
+fn draw_marks<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    panel: &Panel,
+    s: &Series,
+    pts: Vec<(f64, f64)>,
+    color: RGBColor,
+) -> Result<&'b mut plotters::chart::SeriesAnno<'a, DB>>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    Ok(match s.mark {
+        Mark::Solid | Mark::Thin | Mark::Dashed | Mark::Dotted | Mark::Data => {
+            draw_line(chart, pts, s.mark, color)?
+        }
+        Mark::Disc => {
+            let (xa, _) = chart.backend_coord(&(panel.x_range.0, 0.0));
+            let (xb, _) = chart.backend_coord(&(panel.x_range.0 + 0.5, 0.0));
+            let r = (xb - xa).unsigned_abs().max(1);
+            chart
+                .draw_series(
+                    s.points
+                        .iter()
+                        .map(|p| Circle::new((p.x, p.y), r, color.filled())),
+                )
+                .map_err(err)?
+        }
+        Mark::Band => {
+            let band: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .map(|p| (p.x, p.y + p.y_err))
+                .chain(s.points.iter().rev().map(|p| (p.x, p.y - p.y_err)))
+                .collect();
+            chart
+                .draw_series(std::iter::once(Polygon::new(
+                    band,
+                    color.mix(0.18).filled(),
+                )))
+                .map_err(err)?
+        }
+        Mark::Circle | Mark::Cross | Mark::Square => {
+            let mark = s.mark;
+            chart
+                .draw_series(
+                    s.points
+                        .iter()
+                        .map(move |p| Symbol::new(mark, None, (p.x, p.y), color)),
+                )
+                .map_err(err)?
+        }
+    })
+}
+
+/// Draws the panel's text notes at their data coordinates.
+fn draw_notes<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    panel: &Panel,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
     for n in &panel.notes {
         let color = PALETTE[n.color % PALETTE.len()];
         chart
@@ -395,22 +479,32 @@ where
             )))
             .map_err(err)?;
     }
-    if any_label && panel.legend != Legend::Right {
-        chart
-            .configure_series_labels()
-            .position(match panel.legend {
-                Legend::UpperRight => SeriesLabelPosition::UpperRight,
-                Legend::UpperMiddle => SeriesLabelPosition::UpperMiddle,
-                Legend::LowerRight => SeriesLabelPosition::LowerRight,
-                Legend::LowerMiddle | Legend::Right => SeriesLabelPosition::LowerMiddle,
-            })
-            .label_font((FONT, 20))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160))
-            .draw()
-            .map_err(err)?;
-    }
     Ok(())
+}
+
+/// Draws the legend inside the plot, at the corner `panel.legend` names.
+fn draw_series_labels<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    panel: &Panel,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    chart
+        .configure_series_labels()
+        .position(match panel.legend {
+            Legend::UpperRight => SeriesLabelPosition::UpperRight,
+            Legend::UpperMiddle => SeriesLabelPosition::UpperMiddle,
+            Legend::LowerRight => SeriesLabelPosition::LowerRight,
+            Legend::LowerMiddle | Legend::Right => SeriesLabelPosition::LowerMiddle,
+        })
+        .label_font((FONT, 20))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .draw()
+        .map_err(err)
 }
 
 /// Draws `pts` as a line in one of the line styles.
