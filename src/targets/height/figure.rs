@@ -336,19 +336,85 @@ fn heavy_share_series(scene: &Scene, main: &StudyResult, x: (f64, f64)) -> Vec<S
     h
 }
 
-/// The nine panels, one list (their series are built above): split, it would only scatter.
+/// The nine panels: the gamma panels (a)-(d), then the band's diagnostics
+/// (e)-(i).
 pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
+    let heights = height_range(family);
+    let mut panels = gamma_panels(scene, family, heights);
+    panels.extend(band_panels(scene, &family.studies[0], heights));
+    FigureData {
+        target: id.into(),
+        panels,
+    }
+}
+
+/// The box-height axis on log scale over `(h_lo, h_hi)`, padded.
+fn lz_log_axis((h_lo, h_hi): (f64, f64)) -> (&'static str, (f64, f64), bool) {
+    ("box height Lz / d", (h_lo / 1.3, h_hi * 1.3), true)
+}
+
+/// Panels (a)-(d): centre gamma against 1/Lz, the spread of centre gamma
+/// against Lz, and gamma(z) of the first and last heating case at the
+/// tallest box; `(h_lo, h_hi)` the range of the heights.
+fn gamma_panels(scene: &Scene, family: &Family, (h_lo, h_hi): (f64, f64)) -> Vec<Panel> {
     let main = &family.studies[0];
-    let heights = &main.study.heights;
-    let (h_lo, h_hi) = height_range(family);
-    let lz_log = ("box height Lz / d", (h_lo / 1.3, h_hi * 1.3), true);
-    let lz_lin = ("box height Lz / d", (0.0, h_hi * 1.08), false);
+    let lz_log = lz_log_axis((h_lo, h_hi));
     let inv = ("d / Lz", (0.0, 1.08 / h_lo), false);
     let zx = ("z / Lz", (0.0, 1.0), false);
     let ratios = main.study.ratios();
     let last = ratios.len() - 1;
     let a = centre_gamma_series(family, (h_lo, h_hi), inv.1);
     let b = spread_series(family, lz_log.1);
+    vec![
+        panel(
+            "a",
+            format!(
+                "(a) centre gamma (|z - Lz/2| ≤ 2 d), area fraction {}",
+                scene.boxes.area_fraction
+            ),
+            inv,
+            "γ = T_a / T_b",
+            false,
+            a,
+        ),
+        panel(
+            "b",
+            format!(
+                "(b) |centre γ, E_b/E_a = {} minus {}|",
+                ratios[last], ratios[0]
+            ),
+            lz_log,
+            "|difference of γ|",
+            true,
+            b,
+        ),
+        panel(
+            "c",
+            format!("(c) γ(z), E_b/E_a = {}", ratios[0]),
+            zx,
+            "γ = T_a / T_b",
+            false,
+            gamma_z_series(main, 0),
+        ),
+        panel(
+            "d",
+            format!("(d) γ(z), E_b/E_a = {}", ratios[last]),
+            zx,
+            "γ = T_a / T_b",
+            false,
+            gamma_z_series(main, last),
+        ),
+    ]
+}
+
+/// Panels (e)-(i) of the main study, the band's diagnostics: peak area
+/// fraction, transverse mode power, aligned transverse density at the
+/// tallest box, heavy share and recollisions; `(h_lo, h_hi)` the range of
+/// the heights.
+fn band_panels(scene: &Scene, main: &StudyResult, (h_lo, h_hi): (f64, f64)) -> Vec<Panel> {
+    let heights = &main.study.heights;
+    let lz_log = lz_log_axis((h_lo, h_hi));
+    let lz_lin = ("box height Lz / d", (0.0, h_hi * 1.08), false);
     let e = diagnostic_series(
         main,
         "peak_area_fraction",
@@ -370,91 +436,49 @@ pub(super) fn figure(id: &str, scene: &Scene, family: &Family) -> FigureData {
         &|o| o.recollision_fraction,
         false,
     );
-
-    FigureData {
-        target: id.into(),
-        panels: vec![
-            panel(
-                "a",
-                format!(
-                    "(a) centre gamma (|z - Lz/2| ≤ 2 d), area fraction {}",
-                    scene.boxes.area_fraction
-                ),
-                inv,
-                "γ = T_a / T_b",
-                false,
-                a,
+    vec![
+        panel(
+            "e",
+            "(e) peak area fraction".into(),
+            lz_log,
+            "area fraction",
+            false,
+            e,
+        ),
+        panel(
+            "f",
+            "(f) first transverse mode power per disc, central half".into(),
+            lz_log,
+            "|Σ exp(2πi x/Lx)|² / N",
+            true,
+            f,
+        ),
+        panel(
+            "g",
+            format!(
+                "(g) central-half density along x, aligned, Lz = {}",
+                heights[heights.len() - 1]
             ),
-            panel(
-                "b",
-                format!(
-                    "(b) |centre γ, E_b/E_a = {} minus {}|",
-                    ratios[last], ratios[0]
-                ),
-                lz_log,
-                "|difference of γ|",
-                true,
-                b,
-            ),
-            panel(
-                "c",
-                format!("(c) γ(z), E_b/E_a = {}", ratios[0]),
-                zx,
-                "γ = T_a / T_b",
-                false,
-                gamma_z_series(main, 0),
-            ),
-            panel(
-                "d",
-                format!("(d) γ(z), E_b/E_a = {}", ratios[last]),
-                zx,
-                "γ = T_a / T_b",
-                false,
-                gamma_z_series(main, last),
-            ),
-            panel(
-                "e",
-                "(e) peak area fraction".into(),
-                lz_log,
-                "area fraction",
-                false,
-                e,
-            ),
-            panel(
-                "f",
-                "(f) first transverse mode power per disc, central half".into(),
-                lz_log,
-                "|Σ exp(2πi x/Lx)|² / N",
-                true,
-                f,
-            ),
-            panel(
-                "g",
-                format!(
-                    "(g) central-half density along x, aligned, Lz = {}",
-                    heights[heights.len() - 1]
-                ),
-                ("x / Lx (density maximum at 1/2)", (0.0, 1.0), false),
-                "n(x) / mean",
-                false,
-                aligned_density_series(main),
-            ),
-            panel(
-                "h",
-                "(h) heavy discs' share of the central half".into(),
-                lz_lin,
-                "N_b / N",
-                false,
-                heavy_share_series(scene, main, lz_lin.1),
-            ),
-            panel(
-                "i",
-                "(i) recollisions: a pair meets again before either meets another".into(),
-                lz_log,
-                "fraction of collisions",
-                false,
-                i,
-            ),
-        ],
-    }
+            ("x / Lx (density maximum at 1/2)", (0.0, 1.0), false),
+            "n(x) / mean",
+            false,
+            aligned_density_series(main),
+        ),
+        panel(
+            "h",
+            "(h) heavy discs' share of the central half".into(),
+            lz_lin,
+            "N_b / N",
+            false,
+            heavy_share_series(scene, main, lz_lin.1),
+        ),
+        panel(
+            "i",
+            "(i) recollisions: a pair meets again before either meets another".into(),
+            lz_log,
+            "fraction of collisions",
+            false,
+            i,
+        ),
+    ]
 }
