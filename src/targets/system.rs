@@ -143,104 +143,14 @@ impl Figure for SystemPicture {
     }
 }
 
+/// The statistics and the figure: each box's segregation statistics and its
+/// picture, box by box.
 fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureData)> {
-    let ratio = scene.physics.energy_ratios[0];
     let mut stats = Vec::new();
     let mut panels = Vec::new();
     for (b, bx) in scene.boxes.iter().enumerate() {
-        let share_of = |pick: fn(&BoxRun) -> u64| {
-            let mut share = MeanOfReplicas::new();
-            for r in records {
-                share.push(pick(&r[b]) as f64 / bx.counts()[1] as f64);
-            }
-            share.estimate()
-        };
-        let share = share_of(|r| r.heavy_in_central_half);
-        let total = (bx.counts()[0] + bx.counts()[1]) as f64;
-        let fraction_of = |f: &dyn Fn(&BoxRun) -> f64| {
-            let mut m = MeanOfReplicas::new();
-            records.iter().for_each(|r| m.push(f(&r[b])));
-            m.estimate()
-        };
-        let all = fraction_of(&|r| r.all_in_central_half as f64 / total);
-        let heavy_n = bx.counts()[1] as f64;
-        let excess = fraction_of(&|r| {
-            r.heavy_in_central_half as f64 / heavy_n - r.all_in_central_half as f64 / total
-        });
-        // Replica 0 carries the picture; a replica set without it (the
-        // jackknife's leave-one-out of replica 0, whose figure is not drawn)
-        // has no discs to show.
-        let picture = records
-            .iter()
-            .find_map(|r| r[b].picture.as_deref())
-            .unwrap_or(&[]);
-        let tag = format!("{}x{}", bx.lx, bx.lz);
-        stats.push(
-            Statistic::new(format!("heavy_fraction_in_central_half.{tag}"), share).headline(),
-        );
-        stats.push(Statistic::new(
-            format!("all_fraction_in_central_half.{tag}"),
-            all,
-        ));
-        stats.push(
-            Statistic::new(
-                format!("heavy_fraction_minus_all_fraction_in_central_half.{tag}"),
-                excess,
-            )
-            .headline(),
-        );
-        stats.push(Statistic::new(
-            format!("stationarity_z.heavy_fraction_in_central_half.{tag}"),
-            share_of(|r| r.heavy_after_warmup).stationarity_z(share),
-        ));
-        let mut series = Vec::new();
-        for (s, name) in [(0u8, "a (light)"), (1, "b (heavy, m_b = 5 m_a)")] {
-            series.push(
-                Series::new(
-                    format!("species_{}", if s == 0 { "a" } else { "b" }),
-                    format!("species {name}"),
-                    s as usize,
-                    Mark::Disc,
-                    picture
-                        .iter()
-                        .filter(|(_, sp)| *sp == s)
-                        .map(|(r, _)| Point::exact(r[0], r[1]))
-                        .collect(),
-                )
-                .case(ratio),
-            );
-        }
-        for (k, z) in [0.0, bx.lz].into_iter().enumerate() {
-            series.push(
-                Series::new(
-                    "wall",
-                    (k == 0).then(|| format!("{} thermal walls", scene.wall.name())),
-                    5,
-                    Mark::Solid,
-                    Point::curve(&[0.0, bx.lx], |_| z),
-                )
-                .case(ratio),
-            );
-        }
-        panels.push(Panel {
-            id: ["a", "b", "c", "d"][b.min(3)].into(),
-            title: format!(
-                "{} x {} box, {} discs, E_b/E_a = {ratio}",
-                bx.lx,
-                bx.lz,
-                bx.n_total()
-            ),
-            x_label: "x / d (periodic)".into(),
-            y_label: "z / d".into(),
-            x_log: false,
-            y_log: false,
-            x_range: (0.0, bx.lx),
-            y_range: (-0.5, bx.lz + 0.5),
-            series,
-            notes: Vec::new(),
-            legend: Legend::Right,
-            equal_aspect: true,
-        });
+        stats.extend(box_statistics(records, b, bx));
+        panels.push(box_panel(scene, records, b, bx));
     }
     Ok((
         stats,
@@ -249,4 +159,105 @@ fn finish(scene: &Scene, records: &[Record]) -> Result<(Vec<Statistic>, FigureDa
             panels,
         },
     ))
+}
+
+/// The segregation statistics of box `b` (`bx`) over the replicas: the
+/// heavy discs' and all discs' fractions in the central half, their
+/// difference, and the heavy fraction's stationarity against the end of
+/// the warm-up.
+fn box_statistics(records: &[Record], b: usize, bx: &System) -> Vec<Statistic> {
+    let share_of = |pick: fn(&BoxRun) -> u64| {
+        let mut share = MeanOfReplicas::new();
+        for r in records {
+            share.push(pick(&r[b]) as f64 / bx.counts()[1] as f64);
+        }
+        share.estimate()
+    };
+    let share = share_of(|r| r.heavy_in_central_half);
+    let total = (bx.counts()[0] + bx.counts()[1]) as f64;
+    let fraction_of = |f: &dyn Fn(&BoxRun) -> f64| {
+        let mut m = MeanOfReplicas::new();
+        records.iter().for_each(|r| m.push(f(&r[b])));
+        m.estimate()
+    };
+    let all = fraction_of(&|r| r.all_in_central_half as f64 / total);
+    let heavy_n = bx.counts()[1] as f64;
+    let excess = fraction_of(&|r| {
+        r.heavy_in_central_half as f64 / heavy_n - r.all_in_central_half as f64 / total
+    });
+    let tag = format!("{}x{}", bx.lx, bx.lz);
+    vec![
+        Statistic::new(format!("heavy_fraction_in_central_half.{tag}"), share).headline(),
+        Statistic::new(format!("all_fraction_in_central_half.{tag}"), all),
+        Statistic::new(
+            format!("heavy_fraction_minus_all_fraction_in_central_half.{tag}"),
+            excess,
+        )
+        .headline(),
+        Statistic::new(
+            format!("stationarity_z.heavy_fraction_in_central_half.{tag}"),
+            share_of(|r| r.heavy_after_warmup).stationarity_z(share),
+        ),
+    ]
+}
+
+/// The picture of box `b` (`bx`), to scale: replica 0's discs by species
+/// and the two walls.
+fn box_panel(scene: &Scene, records: &[Record], b: usize, bx: &System) -> Panel {
+    let ratio = scene.physics.energy_ratios[0];
+    // Replica 0 carries the picture; a replica set without it (the
+    // jackknife's leave-one-out of replica 0, whose figure is not drawn)
+    // has no discs to show.
+    let picture = records
+        .iter()
+        .find_map(|r| r[b].picture.as_deref())
+        .unwrap_or(&[]);
+    let mut series = Vec::new();
+    for (s, name) in [(0u8, "a (light)"), (1, "b (heavy, m_b = 5 m_a)")] {
+        series.push(
+            Series::new(
+                format!("species_{}", if s == 0 { "a" } else { "b" }),
+                format!("species {name}"),
+                s as usize,
+                Mark::Disc,
+                picture
+                    .iter()
+                    .filter(|(_, sp)| *sp == s)
+                    .map(|(r, _)| Point::exact(r[0], r[1]))
+                    .collect(),
+            )
+            .case(ratio),
+        );
+    }
+    for (k, z) in [0.0, bx.lz].into_iter().enumerate() {
+        series.push(
+            Series::new(
+                "wall",
+                (k == 0).then(|| format!("{} thermal walls", scene.wall.name())),
+                5,
+                Mark::Solid,
+                Point::curve(&[0.0, bx.lx], |_| z),
+            )
+            .case(ratio),
+        );
+    }
+    Panel {
+        id: ["a", "b", "c", "d"][b.min(3)].into(),
+        title: format!(
+            "{} x {} box, {} discs, E_b/E_a = {ratio}",
+            bx.lx,
+            bx.lz,
+            bx.n_total()
+        ),
+        x_label: "x / d (periodic)".into(),
+        y_label: "z / d".into(),
+        x_log: false,
+        y_log: false,
+        x_range: (0.0, bx.lx),
+        y_range: (-0.5, bx.lz + 0.5),
+        series,
+        notes: Vec::new(),
+        legend: Legend::Right,
+        equal_aspect: true,
+    }
 }
