@@ -374,96 +374,113 @@ pub(crate) fn statistics(scene: &Scene, family: &Family) -> Result<Vec<Statistic
         .headline(),
     ];
     for s in &family.studies {
-        let name = &s.study.name;
-        let main = name == MAIN;
+        let main = s.study.name == MAIN;
         for (k, row) in s.points.iter().enumerate() {
             let lz = s.study.heights[k];
             let [na, nb] = scene.system(&s.study, lz).counts();
             let mixture = nb as f64 / (na + nb) as f64;
             for p in row {
-                let tag = p.tag(name);
-                let w = &p.whole;
-                let centre = Statistic::new(format!("centre_gamma.{tag}"), w.centre_gamma);
-                stats.push(if main { centre.headline() } else { centre });
-                stats.push(Statistic::new(format!("bulk_gamma.{tag}"), w.bulk_gamma));
-                stats.push(Statistic::new(
-                    format!("heavy_share_of_central_half.{tag}"),
-                    w.heavy_share,
-                ));
-                stats.push(Statistic::new(
-                    format!("heavy_share_of_central_half_minus_mixture.{tag}"),
-                    w.heavy_share.minus(Estimate::exact(mixture)),
-                ));
-                stats.push(Statistic::new(
-                    format!("peak_area_fraction.{tag}"),
-                    w.peak_area_fraction,
-                ));
-                stats.push(Statistic::new(
-                    format!("transverse_mode_power_per_disc.{tag}"),
-                    w.mode_power_per_disc,
-                ));
-                stats.push(Statistic::new(
-                    format!("recollision_fraction.{tag}"),
-                    w.recollision_fraction,
-                ));
-                stats.push(Statistic::new(
-                    format!("sampled_collisions.{tag}"),
-                    Estimate::exact(p.sampled_collisions as f64),
-                ));
-                stats.push(Statistic::new(
-                    format!("regime.{tag}"),
-                    Estimate::exact(p.regime().code()),
-                ));
-                stats.push(Statistic::new(
-                    format!("stationary.{tag}"),
-                    Estimate::exact(if p.stationary() { 1.0 } else { 0.0 }),
-                ));
-                for (obs, z) in &p.stationarity {
-                    stats.push(Statistic::new(format!("stationarity_z.{obs}.{tag}"), *z));
-                }
-                if p.ratio == 1.0 {
-                    stats.push(Statistic::new(
-                        format!("equipartition_max_abs_z.{tag}"),
-                        Estimate::exact(equipartition_max_abs_z(&w.gamma_z)),
-                    ));
-                }
+                point_statistics(&mut stats, &s.study.name, p, mixture, main);
             }
         }
+        spread_statistics(&mut stats, s, main);
         let ratios = s.study.ratios();
-        let last = ratios.len().saturating_sub(1);
-        for &(lz, e, _) in &s.spread {
-            stats.push(Statistic::new(
-                format!(
-                    "centre_gamma_spread.{name}.lz_{lz}.ratio_{}_minus_ratio_{}",
-                    ratios[last], ratios[0]
-                ),
-                e,
-            ));
-        }
-        if !s.spread.is_empty() {
-            stats.push(Statistic::new(
-                format!("spread_fit.{name}.points"),
-                Estimate::exact(s.spread.iter().filter(|x| x.2).count() as f64),
-            ));
-        }
-        if !s.spread.is_empty() {
-            fit_statistics(
-                &mut stats,
-                &format!("spread_fit.{name}"),
-                s.spread_fit.as_ref(),
-                main,
-            );
-        }
         for (c, f) in s.limit_fits.iter().enumerate() {
             fit_statistics(
                 &mut stats,
-                &format!("centre_gamma_fit.{name}.ratio_{}", ratios[c]),
+                &format!("centre_gamma_fit.{}.ratio_{}", s.study.name, ratios[c]),
                 f.as_ref(),
                 false,
             );
         }
     }
     Ok(stats)
+}
+
+/// Pushes the statistics of point `p` of study `name` onto `stats`: its
+/// observables, run length, regime and stationarity checks (and, at
+/// E_b/E_a = 1, the equipartition check); `mixture` the heavy discs' share
+/// of all discs, the heavy share without segregation. Centre gamma is a
+/// headline of the `main` study.
+fn point_statistics(stats: &mut Vec<Statistic>, name: &str, p: &Point, mixture: f64, main: bool) {
+    let tag = p.tag(name);
+    let w = &p.whole;
+    let centre = Statistic::new(format!("centre_gamma.{tag}"), w.centre_gamma);
+    stats.push(if main { centre.headline() } else { centre });
+    stats.push(Statistic::new(format!("bulk_gamma.{tag}"), w.bulk_gamma));
+    stats.push(Statistic::new(
+        format!("heavy_share_of_central_half.{tag}"),
+        w.heavy_share,
+    ));
+    stats.push(Statistic::new(
+        format!("heavy_share_of_central_half_minus_mixture.{tag}"),
+        w.heavy_share.minus(Estimate::exact(mixture)),
+    ));
+    stats.push(Statistic::new(
+        format!("peak_area_fraction.{tag}"),
+        w.peak_area_fraction,
+    ));
+    stats.push(Statistic::new(
+        format!("transverse_mode_power_per_disc.{tag}"),
+        w.mode_power_per_disc,
+    ));
+    stats.push(Statistic::new(
+        format!("recollision_fraction.{tag}"),
+        w.recollision_fraction,
+    ));
+    stats.push(Statistic::new(
+        format!("sampled_collisions.{tag}"),
+        Estimate::exact(p.sampled_collisions as f64),
+    ));
+    stats.push(Statistic::new(
+        format!("regime.{tag}"),
+        Estimate::exact(p.regime().code()),
+    ));
+    stats.push(Statistic::new(
+        format!("stationary.{tag}"),
+        Estimate::exact(if p.stationary() { 1.0 } else { 0.0 }),
+    ));
+    for (obs, z) in &p.stationarity {
+        stats.push(Statistic::new(format!("stationarity_z.{obs}.{tag}"), *z));
+    }
+    if p.ratio == 1.0 {
+        stats.push(Statistic::new(
+            format!("equipartition_max_abs_z.{tag}"),
+            Estimate::exact(equipartition_max_abs_z(&w.gamma_z)),
+        ));
+    }
+}
+
+/// Pushes the spread statistics of study `s` onto `stats`: the spread of
+/// centre gamma between the last and first heating case at each height,
+/// then (when there is a spread) the number of points fitted and the
+/// spread's fit, a headline of the `main` study.
+fn spread_statistics(stats: &mut Vec<Statistic>, s: &StudyResult, main: bool) {
+    let name = &s.study.name;
+    let ratios = s.study.ratios();
+    let last = ratios.len().saturating_sub(1);
+    for &(lz, e, _) in &s.spread {
+        stats.push(Statistic::new(
+            format!(
+                "centre_gamma_spread.{name}.lz_{lz}.ratio_{}_minus_ratio_{}",
+                ratios[last], ratios[0]
+            ),
+            e,
+        ));
+    }
+    if s.spread.is_empty() {
+        return;
+    }
+    stats.push(Statistic::new(
+        format!("spread_fit.{name}.points"),
+        Estimate::exact(s.spread.iter().filter(|x| x.2).count() as f64),
+    ));
+    fit_statistics(
+        stats,
+        &format!("spread_fit.{name}"),
+        s.spread_fit.as_ref(),
+        main,
+    );
 }
 
 #[cfg(test)]
