@@ -284,10 +284,44 @@ enum Code {
     Recorded,
 }
 
+/// The replicas of one target's partial results, checked to belong
+/// together (one target, scene, seed, quality, code and replica set) and to
+/// cover the set once, in replica order.
 fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
     let (first_file, first) = &parts[0];
     let id = first.target.clone();
     let target = targets::find(&id).with_context(|| format!("{}", first_file.display()))?;
+    check_code(first_file, first, code)?;
+    check_belong_together(&id, &parts)?;
+    check_record_counts(&parts)?;
+    if scene_hash(&first.scene_text) != first.scene_hash {
+        bail!(
+            "{}: scene text does not match its scene hash",
+            first_file.display()
+        );
+    }
+    parts.sort_by_key(|(_, p)| p.replicas);
+    check_cover_once(&id, &parts)?;
+    let (_, first) = &parts[0];
+    let context = RunContext {
+        scene_file: first.scene_file.clone(),
+        scene_text: first.scene_text.clone(),
+        quality: first.quality,
+        progress: ProgressBar::hidden(),
+        overrides: first.overrides.clone(),
+        custom: first.custom,
+    };
+    let records = parts.into_iter().flat_map(|(_, p)| p.records).collect();
+    Ok(Merged {
+        target,
+        context,
+        records,
+    })
+}
+
+/// With [`Code::This`], an error unless `first` (read from `first_file`)
+/// was computed by this binary's code.
+fn check_code(first_file: &Path, first: &Partial, code: Code) -> Result<()> {
     let here = provenance::code_version();
     if code == Code::This && first.code_version != here {
         bail!(
@@ -297,6 +331,12 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
             first.code_version
         );
     }
+    Ok(())
+}
+
+/// An error unless every part of target `id` has the first part's quality,
+/// seed, scene hash, code version and replica count.
+fn check_belong_together(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
     type Field = (&'static str, fn(&Partial) -> String);
     let fields: [Field; 5] = [
         ("quality", |p| p.quality.to_string()),
@@ -305,6 +345,7 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
         ("code version", |p| p.code_version.clone()),
         ("replica count", |p| p.replica_count.to_string()),
     ];
+    let (first_file, first) = &parts[0];
     for (f, p) in &parts[1..] {
         for (name, get) in &fields {
             if get(p) != get(first) {
@@ -318,7 +359,13 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
             }
         }
     }
-    for (f, p) in &parts {
+    Ok(())
+}
+
+/// An error unless each part holds one record for each replica of a
+/// non-empty range within its replica set.
+fn check_record_counts(parts: &[(PathBuf, Partial)]) -> Result<()> {
+    for (f, p) in parts {
         let [a, b] = p.replicas;
         if a >= b || b > p.replica_count || p.records.len() as u64 != b - a {
             bail!(
@@ -329,17 +376,16 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
             );
         }
     }
-    if scene_hash(&first.scene_text) != first.scene_hash {
-        bail!(
-            "{}: scene text does not match its scene hash",
-            first_file.display()
-        );
-    }
-    parts.sort_by_key(|(_, p)| p.replicas);
+    Ok(())
+}
+
+/// An error unless the parts of target `id`, sorted by replica range,
+/// cover the replica set with neither gap nor overlap.
+fn check_cover_once(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
     let count = parts[0].1.replica_count;
     let mut next = 0;
     let mut previous: Option<&Path> = None;
-    for (f, p) in &parts {
+    for (f, p) in parts {
         let [a, b] = p.replicas;
         if a > next {
             bail!(
@@ -362,21 +408,7 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
             "{id}: replicas {next}..{count} of 0..{count} are missing (no partial results cover them)"
         );
     }
-    let (_, first) = &parts[0];
-    let context = RunContext {
-        scene_file: first.scene_file.clone(),
-        scene_text: first.scene_text.clone(),
-        quality: first.quality,
-        progress: ProgressBar::hidden(),
-        overrides: first.overrides.clone(),
-        custom: first.custom,
-    };
-    let records = parts.into_iter().flat_map(|(_, p)| p.records).collect();
-    Ok(Merged {
-        target,
-        context,
-        records,
-    })
+    Ok(())
 }
 
 #[cfg(test)]
