@@ -268,9 +268,38 @@ fn until_se(
         list.push(Override::parse(&format!("{key}={count}"))?);
         context(root, t, file, text, &list, a.quality)
     };
-    let first = t
-        .replicas(&context(root, t, file, text, sets, a.quality)?)?
-        .count;
+    let base = context(root, t, file, text, sets, a.quality)?;
+    let (first, max) = replica_bounds(t, a, &key, &base, &at)?;
+    let start = Instant::now();
+    let last = rounds(t, a, se, first, max, &at)?;
+    let (out, seconds) = write_until_se(root, a, t, &key, &last, start)?;
+    report_until_se(t, se, max, &last, &out, seconds);
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The last round of `--until-se`: its context and outputs, the statistic
+/// with the largest error, and why the rounds stopped.
+struct LastRound {
+    ctx: RunContext,
+    result: TargetOutput,
+    largest: until_se::Largest,
+    step: Step,
+    count: u64,
+}
+
+/// The replica counts `--until-se` runs between: the scene's own (of
+/// `base`) and `--max-replicas` (16 times that without it); an error when
+/// the cap is below the start, or is not a count the scene allows (`at` a
+/// count's context, `key` the overridden field). Every count between is
+/// then allowed too.
+fn replica_bounds(
+    t: &Target,
+    a: &RunArgs,
+    key: &str,
+    base: &RunContext,
+    at: &dyn Fn(u64) -> Result<RunContext>,
+) -> Result<(u64, u64)> {
+    let first = t.replicas(base)?.count;
     let max = a.max_replicas.unwrap_or(first.saturating_mul(16));
     if max < first {
         bail!(
@@ -280,13 +309,24 @@ fn until_se(
             a.quality
         );
     }
-    // Counts run from `first` to `max`: both in the scene's range, so is
-    // every round's.
     at(max).with_context(|| format!("--max-replicas {max}"))?;
-    let start = Instant::now();
+    Ok((first, max))
+}
+
+/// Runs rounds of `--until-se` from `first` replicas, each adding the
+/// replicas [`until_se::next`] asks for, until the error reaches `se` or
+/// the count reaches `max`; `at` a count's context. The last round.
+fn rounds(
+    t: &Target,
+    a: &RunArgs,
+    se: f64,
+    first: u64,
+    max: u64,
+    at: &dyn Fn(u64) -> Result<RunContext>,
+) -> Result<LastRound> {
     let mut records = Vec::new();
     let mut count = first;
-    let (ctx, result, largest, step) = loop {
+    loop {
         let ctx = at(count)?;
         let scene = t.load(&ctx.scene_text, &ctx.scene_file)?;
         let fresh = scene.simulate(a.quality, records.len() as u64..count, &ctx.progress);
@@ -307,10 +347,34 @@ fn until_se(
                 );
                 count = n;
             }
-            step => break (ctx, result, largest, step),
+            step => {
+                return Ok(LastRound {
+                    ctx,
+                    result,
+                    largest,
+                    step,
+                    count,
+                });
+            }
         }
-    };
-    let out = out_dir(root, a, t.id, &ctx, "");
+    }
+}
+
+/// Writes the outputs of `--until-se`'s last round (with its scene, when
+/// custom; `key` the overridden field); the output directory and the
+/// seconds since `start`, the start of the first round.
+fn write_until_se(
+    root: &Path,
+    a: &RunArgs,
+    t: &Target,
+    key: &str,
+    last: &LastRound,
+    start: Instant,
+) -> Result<(PathBuf, f64)> {
+    let LastRound {
+        ctx, result, count, ..
+    } = last;
+    let out = out_dir(root, a, t.id, ctx, "");
     if ctx.custom {
         eprintln!(
             "{}: the scene with {key}={count} differs from the committed one; writing to {}",
@@ -319,11 +383,23 @@ fn until_se(
         );
     }
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let seed = t.replicas(&ctx)?.seed;
+    let seed = t.replicas(ctx)?.seed;
     let stamp = cache::Stamp::new(t.id, a.quality, seed, &ctx.scene_text);
-    write_scene(&out, t.id, &ctx)?;
+    write_scene(&out, t.id, ctx)?;
     let seconds = start.elapsed().as_secs_f64();
-    write_result(&out, t.id, &result, &stamp, a.quality, seconds)?;
+    write_result(&out, t.id, result, &stamp, a.quality, seconds)?;
+    Ok((out, seconds))
+}
+
+/// Reports how `--until-se` ended: the error `se` reached, or the cap
+/// `max` reached first; `out` where the outputs went, `seconds` the time.
+fn report_until_se(t: &Target, se: f64, max: u64, last: &LastRound, out: &Path, seconds: f64) {
+    let LastRound {
+        largest,
+        step,
+        count,
+        ..
+    } = last;
     let shown = until_se::shown(largest.stderr, se);
     let threads = rayon::current_num_threads();
     match step {
@@ -333,17 +409,16 @@ fn until_se(
              {count} replicas in {seconds:.1} s on {threads} threads -> {}",
             t.id,
             largest.name,
-            outputs(&out, t.id)
+            outputs(out, t.id)
         ),
         _ => eprintln!(
             "{}: reached SE {shown} ({}) <= {se} with {count} replicas in {seconds:.1} s \
              on {threads} threads -> {}",
             t.id,
             largest.name,
-            outputs(&out, t.id)
+            outputs(out, t.id)
         ),
     }
-    Ok(ExitCode::SUCCESS)
 }
 
 /// Why `--until-se` has no statistic to follow in `statistics` of `id`.
