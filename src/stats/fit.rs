@@ -126,6 +126,46 @@ struct Point {
 pub(crate) fn fit_power_law_with_limit(
     points: &[(f64, Estimate)],
 ) -> Result<PowerLawFit, FitError> {
+    let data = fit_data(points)?;
+    let q = profile_minimum(&data)?;
+    let start = linear(&data, q.exp()).ok_or(FitError::Singular)?;
+    let theta = polish(&data, [start.s, start.c, q.exp()]);
+
+    let p = theta[2];
+    let edge = 1e-6;
+    if p.ln() < P_MIN.ln() + edge || p.ln() > P_MAX.ln() - edge {
+        return Err(FitError::ExponentAtLimit(p));
+    }
+    let normal = Normal::at(&data, theta);
+    if !normal.chi2.is_finite() {
+        return Err(FitError::NoConvergence);
+    }
+    let covariance = converged_covariance(&normal)?;
+    let dof = data.len() - 3;
+    let p_value = if dof == 0 {
+        f64::NAN
+    } else {
+        ChiSquared::new(dof as f64).map_or(f64::NAN, |d| d.sf(normal.chi2))
+    };
+    let estimate = |i: usize| Estimate {
+        value: theta[i],
+        stderr: covariance[i][i].sqrt(),
+    };
+    Ok(PowerLawFit {
+        s_inf: estimate(0),
+        c: estimate(1),
+        p: estimate(2),
+        covariance,
+        chi2: normal.chi2,
+        dof,
+        p_value,
+    })
+}
+
+/// `points` as the fit uses them, checked: at least three, each with a
+/// finite positive size, a finite value and a finite positive error with a
+/// finite inverse square, at three distinct sizes or more.
+fn fit_data(points: &[(f64, Estimate)]) -> Result<Vec<Point>, FitError> {
     if points.len() < 3 {
         return Err(FitError::TooFewPoints(points.len()));
     }
@@ -153,15 +193,20 @@ pub(crate) fn fit_power_law_with_limit(
     if sizes.len() < 3 {
         return Err(FitError::Singular);
     }
+    Ok(data)
+}
 
-    // The profile over a grid in q = ln p.
+/// The minimum of the profile `chi2(q)`, `q = ln p`: the best point of a
+/// grid over `[ln P_MIN, ln P_MAX]`, refined by golden-section search
+/// between its neighbours.
+fn profile_minimum(data: &[Point]) -> Result<f64, FitError> {
     let (q_lo, q_hi) = (P_MIN.ln(), P_MAX.ln());
     let q_at = |k: usize| q_lo + (q_hi - q_lo) * k as f64 / (GRID - 1) as f64;
-    let profile: Vec<Option<Linear>> = (0..GRID).map(|k| linear(&data, q_at(k).exp())).collect();
+    let profile: Vec<Option<Linear>> = (0..GRID).map(|k| linear(data, q_at(k).exp())).collect();
     if profile.iter().all(Option::is_none) {
         return Err(FitError::Singular);
     }
-    let chi2_at = |q: f64| linear(&data, q.exp()).map_or(f64::INFINITY, |s| s.chi2);
+    let chi2_at = |q: f64| linear(data, q.exp()).map_or(f64::INFINITY, |s| s.chi2);
     let best = (0..GRID)
         .filter_map(|k| profile[k].map(|s| (k, s.chi2)))
         .filter(|(_, chi2)| chi2.is_finite())
@@ -169,19 +214,12 @@ pub(crate) fn fit_power_law_with_limit(
         .map(|(k, _)| k)
         .ok_or(FitError::NoConvergence)?;
     let (a, b) = (q_at(best.saturating_sub(1)), q_at((best + 1).min(GRID - 1)));
-    let q = golden_section(chi2_at, a, b);
-    let start = linear(&data, q.exp()).ok_or(FitError::Singular)?;
-    let theta = polish(&data, [start.s, start.c, q.exp()]);
+    Ok(golden_section(chi2_at, a, b))
+}
 
-    let p = theta[2];
-    let edge = 1e-6;
-    if p.ln() < q_lo + edge || p.ln() > q_hi - edge {
-        return Err(FitError::ExponentAtLimit(p));
-    }
-    let normal = Normal::at(&data, theta);
-    if !normal.chi2.is_finite() {
-        return Err(FitError::NoConvergence);
-    }
+/// The covariance `(J^T W J)^-1` at the optimum `normal`, once the Newton
+/// decrease of `chi2` still possible there shows it converged.
+fn converged_covariance(normal: &Normal) -> Result<[[f64; 3]; 3], FitError> {
     let covariance = inverse(&normal.a).ok_or(FitError::Singular)?;
     let newton_decrease: f64 = (0..3)
         .map(|i| {
@@ -193,26 +231,7 @@ pub(crate) fn fit_power_law_with_limit(
     if newton_decrease.is_nan() || newton_decrease > CONVERGED {
         return Err(FitError::NoConvergence);
     }
-
-    let dof = data.len() - 3;
-    let p_value = if dof == 0 {
-        f64::NAN
-    } else {
-        ChiSquared::new(dof as f64).map_or(f64::NAN, |d| d.sf(normal.chi2))
-    };
-    let estimate = |i: usize| Estimate {
-        value: theta[i],
-        stderr: covariance[i][i].sqrt(),
-    };
-    Ok(PowerLawFit {
-        s_inf: estimate(0),
-        c: estimate(1),
-        p: estimate(2),
-        covariance,
-        chi2: normal.chi2,
-        dof,
-        p_value,
-    })
+    Ok(covariance)
 }
 
 /// The exact weighted fit of `s + c x` with `x = L^-p` at fixed `p`.
