@@ -522,7 +522,7 @@ mod tests {
     }
 
     #[test]
-    fn bad_input_is_an_error_never_a_panic() {
+    fn too_few_points_are_an_error() {
         let good = exact(&SIZES, 1e-3);
         assert_eq!(
             fit_power_law_with_limit(&good[..2]),
@@ -532,6 +532,11 @@ mod tests {
             fit_power_law_with_limit(&[]),
             Err(FitError::TooFewPoints(0))
         );
+    }
+
+    #[test]
+    fn a_bad_size_value_or_error_names_its_point() {
+        let good = exact(&SIZES, 1e-3);
         for (k, l, value, stderr) in [
             (1, 0.0, 0.1, 1e-3),
             (2, -4.0, 0.1, 1e-3),
@@ -551,15 +556,23 @@ mod tests {
                 "{points:?}"
             );
         }
+    }
+
+    #[test]
+    fn fewer_than_three_distinct_sizes_are_singular() {
         // All sizes equal, or only two distinct: p is not determined.
+        let good = exact(&SIZES, 1e-3);
         let same: Vec<_> = (0..4).map(|k| (32.0, good[k].1)).collect();
         assert_eq!(fit_power_law_with_limit(&same), Err(FitError::Singular));
         for sizes in [[16.0, 16.0, 256.0, 256.0], [16.0, 256.0, 16.0, 16.0]] {
             let two = exact(&sizes, 1e-3);
             assert_eq!(fit_power_law_with_limit(&two), Err(FitError::Singular));
         }
-        // No correction at all, or one growing with L: the exponent runs
-        // to a limit.
+    }
+
+    #[test]
+    fn no_correction_or_a_growing_one_is_refused() {
+        // The exponent runs to a limit.
         let flat = exact(&SIZES, 1e-3)
             .into_iter()
             .map(|(l, e)| (l, Estimate { value: 0.5, ..e }))
@@ -581,7 +594,10 @@ mod tests {
             fit_power_law_with_limit(&growing),
             Err(FitError::ExponentAtLimit(_))
         ));
-        // Values so large that chi2 overflows.
+    }
+
+    #[test]
+    fn an_overflowing_chi2_does_not_converge() {
         let huge: Vec<_> = SIZES
             .iter()
             .map(|&l| {
@@ -598,7 +614,10 @@ mod tests {
             fit_power_law_with_limit(&huge),
             Err(FitError::NoConvergence)
         );
-        // Every error prints.
+    }
+
+    #[test]
+    fn every_error_prints() {
         for e in [
             FitError::TooFewPoints(2),
             FitError::BadPoint(1),
