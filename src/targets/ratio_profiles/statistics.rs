@@ -84,22 +84,7 @@ fn case_statistics(
             k.pooled_central_gamma,
         ),
     ];
-    let [h1, h2] = [&est.halves[0][est.at(w, c)], &est.halves[1][est.at(w, c)]];
-    for (name, first, second) in [
-        ("bulk_gamma", h1.bulk_gamma, h2.bulk_gamma),
-        ("centre_gamma", h1.centre_gamma, h2.centre_gamma),
-        ("wall_gamma", h1.wall_gamma, h2.wall_gamma),
-        (
-            "centre_density_ratio",
-            h1.centre_density_ratio,
-            h2.centre_density_ratio,
-        ),
-    ] {
-        stats.push(Statistic::new(
-            format!("stationarity_z.{name}.{tag}"),
-            first.stationarity_z(second),
-        ));
-    }
+    stats.extend(stationarity_statistics(est, w, c, &tag));
     let at = est.at(w, c);
     let runs: Vec<&WallRecord> = records.iter().map(|rec| &rec[at].walls).collect();
     stats.extend(wall_statistics(
@@ -109,21 +94,7 @@ fn case_statistics(
         &tag,
     ));
     stats.push(Statistic::new(format!("wall_gamma.{tag}"), k.wall_gamma).headline());
-    let runs: Vec<ProfileRecord> = records.iter().map(|rec| rec[at].whole()).collect();
-    let e = scene.physics.mixture(r).energy;
-    let shape = ProfileShape::of(
-        &runs.iter().collect::<Vec<_>>(),
-        scene.system.lz,
-        e[0] / e[1],
-    );
-    for (name, e) in [
-        ("bulk_dome", shape.bulk_dome),
-        ("wall_to_bulk_change", shape.wall_to_bulk_change),
-        ("bulk_dome_over_wall_change", shape.dome_over_change),
-        ("wall_nearer_heating_ratio_than_bulk", shape.wall_nearer),
-    ] {
-        stats.push(Statistic::new(format!("{name}.{tag}"), e));
-    }
+    stats.extend(shape_statistics(scene, records, at, r, &tag));
     stats.push(Statistic::new(
         format!("wall_density_ratio.{tag}"),
         k.wall_density_ratio,
@@ -148,6 +119,60 @@ fn case_statistics(
         );
     }
     stats
+}
+
+/// The stationarity checks of (wall `w`, case `c`), `tag` naming it: the
+/// z-score of the difference between the two halves of the sampling window
+/// for the bulk, centre and wall gamma and the centre density ratio.
+fn stationarity_statistics(est: &Estimates, w: usize, c: usize, tag: &str) -> Vec<Statistic> {
+    let [h1, h2] = [&est.halves[0][est.at(w, c)], &est.halves[1][est.at(w, c)]];
+    [
+        ("bulk_gamma", h1.bulk_gamma, h2.bulk_gamma),
+        ("centre_gamma", h1.centre_gamma, h2.centre_gamma),
+        ("wall_gamma", h1.wall_gamma, h2.wall_gamma),
+        (
+            "centre_density_ratio",
+            h1.centre_density_ratio,
+            h2.centre_density_ratio,
+        ),
+    ]
+    .into_iter()
+    .map(|(name, first, second)| {
+        Statistic::new(
+            format!("stationarity_z.{name}.{tag}"),
+            first.stationarity_z(second),
+        )
+    })
+    .collect()
+}
+
+/// The shape of the gamma(z) profile at record position `at` (heating case
+/// E_b/E_a = `r`, `tag` naming it): the bulk dome, the change from the
+/// walls in, their ratio, and whether the wall is nearer the heating ratio
+/// than the bulk.
+fn shape_statistics(
+    scene: &Scene,
+    records: &[Record],
+    at: usize,
+    r: f64,
+    tag: &str,
+) -> Vec<Statistic> {
+    let runs: Vec<ProfileRecord> = records.iter().map(|rec| rec[at].whole()).collect();
+    let e = scene.physics.mixture(r).energy;
+    let shape = ProfileShape::of(
+        &runs.iter().collect::<Vec<_>>(),
+        scene.system.lz,
+        e[0] / e[1],
+    );
+    [
+        ("bulk_dome", shape.bulk_dome),
+        ("wall_to_bulk_change", shape.wall_to_bulk_change),
+        ("bulk_dome_over_wall_change", shape.dome_over_change),
+        ("wall_nearer_heating_ratio_than_bulk", shape.wall_nearer),
+    ]
+    .into_iter()
+    .map(|(name, e)| Statistic::new(format!("{name}.{tag}"), e))
+    .collect()
 }
 
 /// The bulk gamma of each case of wall form `w` minus that of the case
