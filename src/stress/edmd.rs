@@ -473,50 +473,10 @@ impl Checks {
             let k0 = kinetic_energy(sim);
             let t0 = sim.time();
             let c0 = sim.counts().collisions;
-            let mut obs = (EnergyLedger::default(), WallScale::default());
-            let start = Instant::now();
-            let result = sim.run(Stop::Collisions(k), &mut obs);
-            self.seconds += start.elapsed().as_secs_f64();
-            sim.synchronise();
-            let state = invariants::check(sim);
-            match (result, state) {
-                (Err(e @ EngineError::Collapse { .. }), Ok(())) => {
-                    return Err(End::Collapse(e.to_string()));
-                }
-                (Err(e), Ok(())) => return Err(End::Fail(format!("engine: {e}"))),
-                (Err(e), Err(v)) => return Err(End::Fail(format!("engine: {e}; then {v}"))),
-                (Ok(()), Err(v)) => {
-                    return Err(End::Fail(format!(
-                        "after {} collisions: {v}",
-                        done + (sim.counts().collisions - c0)
-                    )));
-                }
-                (Ok(()), Ok(())) => {}
-            }
+            let obs = self.run_chunk(sim, k, done)?;
             let dc = sim.counts().collisions - c0;
-            let k1 = kinetic_energy(sim);
-            let (ledger, walls) = obs;
-            let residual = (ledger.wall_input - ledger.collision_loss) - (k1 - k0);
-            let bound = balance_bound(n, dc, &ledger, &walls, k0, k1);
-            if !(residual.is_finite() && k1.is_finite()) || residual.abs() > bound {
-                return Err(End::Fail(format!(
-                    "energy balance after {done} collisions: in {} - lost {} - dK {} = {residual:e}, bound {bound:e}",
-                    ledger.wall_input,
-                    ledger.collision_loss,
-                    k1 - k0
-                )));
-            }
-            self.worst_bound_ratio = self.worst_bound_ratio.max(residual.abs() / bound);
-            self.worst_residual_units = self
-                .worst_residual_units
-                .max(residual.abs() / (U * k1.max(k0)));
-            let dt = sim.time() - t0;
-            if !(dt >= 0.0 && sim.time().is_finite()) {
-                return Err(End::Fail(format!(
-                    "simulated time went from {t0} to {} after {done} collisions",
-                    sim.time()
-                )));
-            }
+            self.check_balance(sim, done, dc, k0, &obs)?;
+            let dt = elapsed_time(sim, t0, done)?;
             // Mean time between a disc's collisions over the chunk, 2 n dt / dc.
             if 2.0 * n as f64 * dt < dc as f64 * COLLAPSE_DT * tau {
                 stalled += dc;
@@ -530,6 +490,77 @@ impl Checks {
         }
         Ok(())
     }
+
+    /// Runs one chunk of `k` collisions of `sim` (`done` before it), timed,
+    /// and checks the engine's result and the state's invariants after it;
+    /// the energy ledger and wall sums it recorded.
+    fn run_chunk(
+        &mut self,
+        sim: &mut Edmd,
+        k: u64,
+        done: u64,
+    ) -> Result<(EnergyLedger, WallScale), End> {
+        let c0 = sim.counts().collisions;
+        let mut obs = (EnergyLedger::default(), WallScale::default());
+        let start = Instant::now();
+        let result = sim.run(Stop::Collisions(k), &mut obs);
+        self.seconds += start.elapsed().as_secs_f64();
+        sim.synchronise();
+        let state = invariants::check(sim);
+        match (result, state) {
+            (Err(e @ EngineError::Collapse { .. }), Ok(())) => Err(End::Collapse(e.to_string())),
+            (Err(e), Ok(())) => Err(End::Fail(format!("engine: {e}"))),
+            (Err(e), Err(v)) => Err(End::Fail(format!("engine: {e}; then {v}"))),
+            (Ok(()), Err(v)) => Err(End::Fail(format!(
+                "after {} collisions: {v}",
+                done + (sim.counts().collisions - c0)
+            ))),
+            (Ok(()), Ok(())) => Ok(obs),
+        }
+    }
+
+    /// Checks the energy balance of a chunk of `dc` collisions (`done`
+    /// before it) that started at kinetic energy `k0` and recorded `obs`:
+    /// `(W - L) - (K1 - K0)` within [`balance_bound`]; records the worst
+    /// residual relative to the bound and to u K.
+    fn check_balance(
+        &mut self,
+        sim: &Edmd,
+        done: u64,
+        dc: u64,
+        k0: f64,
+        (ledger, walls): &(EnergyLedger, WallScale),
+    ) -> Result<(), End> {
+        let k1 = kinetic_energy(sim);
+        let residual = (ledger.wall_input - ledger.collision_loss) - (k1 - k0);
+        let bound = balance_bound(sim.discs().len(), dc, ledger, walls, k0, k1);
+        if !(residual.is_finite() && k1.is_finite()) || residual.abs() > bound {
+            return Err(End::Fail(format!(
+                "energy balance after {done} collisions: in {} - lost {} - dK {} = {residual:e}, bound {bound:e}",
+                ledger.wall_input,
+                ledger.collision_loss,
+                k1 - k0
+            )));
+        }
+        self.worst_bound_ratio = self.worst_bound_ratio.max(residual.abs() / bound);
+        self.worst_residual_units = self
+            .worst_residual_units
+            .max(residual.abs() / (U * k1.max(k0)));
+        Ok(())
+    }
+}
+
+/// The simulated time `sim` advanced since `t0` (`done` collisions in), an
+/// error unless it is non-negative and the time finite.
+fn elapsed_time(sim: &Edmd, t0: f64, done: u64) -> Result<f64, End> {
+    let dt = sim.time() - t0;
+    if !(dt >= 0.0 && sim.time().is_finite()) {
+        return Err(End::Fail(format!(
+            "simulated time went from {t0} to {} after {done} collisions",
+            sim.time()
+        )));
+    }
+    Ok(dt)
 }
 
 #[cfg(test)]
