@@ -58,7 +58,7 @@ impl Base {
     }
 
     /// The context of this scene with `overrides` at `quality`, validated
-    /// (see [`context`]).
+    /// (every error a scene file can have is reported here).
     pub fn context(
         &self,
         root: &Path,

@@ -126,6 +126,46 @@ struct Point {
 pub(crate) fn fit_power_law_with_limit(
     points: &[(f64, Estimate)],
 ) -> Result<PowerLawFit, FitError> {
+    let data = fit_data(points)?;
+    let q = profile_minimum(&data)?;
+    let start = linear(&data, q.exp()).ok_or(FitError::Singular)?;
+    let theta = polish(&data, [start.s, start.c, q.exp()]);
+
+    let p = theta[2];
+    let edge = 1e-6;
+    if p.ln() < P_MIN.ln() + edge || p.ln() > P_MAX.ln() - edge {
+        return Err(FitError::ExponentAtLimit(p));
+    }
+    let normal = Normal::at(&data, theta);
+    if !normal.chi2.is_finite() {
+        return Err(FitError::NoConvergence);
+    }
+    let covariance = converged_covariance(&normal)?;
+    let dof = data.len() - 3;
+    let p_value = if dof == 0 {
+        f64::NAN
+    } else {
+        ChiSquared::new(dof as f64).map_or(f64::NAN, |d| d.sf(normal.chi2))
+    };
+    let estimate = |i: usize| Estimate {
+        value: theta[i],
+        stderr: covariance[i][i].sqrt(),
+    };
+    Ok(PowerLawFit {
+        s_inf: estimate(0),
+        c: estimate(1),
+        p: estimate(2),
+        covariance,
+        chi2: normal.chi2,
+        dof,
+        p_value,
+    })
+}
+
+/// `points` as the fit uses them, checked: at least three, each with a
+/// finite positive size, a finite value and a finite positive error with a
+/// finite inverse square, at three distinct sizes or more.
+fn fit_data(points: &[(f64, Estimate)]) -> Result<Vec<Point>, FitError> {
     if points.len() < 3 {
         return Err(FitError::TooFewPoints(points.len()));
     }
@@ -153,15 +193,20 @@ pub(crate) fn fit_power_law_with_limit(
     if sizes.len() < 3 {
         return Err(FitError::Singular);
     }
+    Ok(data)
+}
 
-    // The profile over a grid in q = ln p.
+/// The minimum of the profile `chi2(q)`, `q = ln p`: the best point of a
+/// grid over `[ln P_MIN, ln P_MAX]`, refined by golden-section search
+/// between its neighbours.
+fn profile_minimum(data: &[Point]) -> Result<f64, FitError> {
     let (q_lo, q_hi) = (P_MIN.ln(), P_MAX.ln());
     let q_at = |k: usize| q_lo + (q_hi - q_lo) * k as f64 / (GRID - 1) as f64;
-    let profile: Vec<Option<Linear>> = (0..GRID).map(|k| linear(&data, q_at(k).exp())).collect();
+    let profile: Vec<Option<Linear>> = (0..GRID).map(|k| linear(data, q_at(k).exp())).collect();
     if profile.iter().all(Option::is_none) {
         return Err(FitError::Singular);
     }
-    let chi2_at = |q: f64| linear(&data, q.exp()).map_or(f64::INFINITY, |s| s.chi2);
+    let chi2_at = |q: f64| linear(data, q.exp()).map_or(f64::INFINITY, |s| s.chi2);
     let best = (0..GRID)
         .filter_map(|k| profile[k].map(|s| (k, s.chi2)))
         .filter(|(_, chi2)| chi2.is_finite())
@@ -169,19 +214,12 @@ pub(crate) fn fit_power_law_with_limit(
         .map(|(k, _)| k)
         .ok_or(FitError::NoConvergence)?;
     let (a, b) = (q_at(best.saturating_sub(1)), q_at((best + 1).min(GRID - 1)));
-    let q = golden_section(chi2_at, a, b);
-    let start = linear(&data, q.exp()).ok_or(FitError::Singular)?;
-    let theta = polish(&data, [start.s, start.c, q.exp()]);
+    Ok(golden_section(chi2_at, a, b))
+}
 
-    let p = theta[2];
-    let edge = 1e-6;
-    if p.ln() < q_lo + edge || p.ln() > q_hi - edge {
-        return Err(FitError::ExponentAtLimit(p));
-    }
-    let normal = Normal::at(&data, theta);
-    if !normal.chi2.is_finite() {
-        return Err(FitError::NoConvergence);
-    }
+/// The covariance `(J^T W J)^-1` at the optimum `normal`, once the Newton
+/// decrease of `chi2` still possible there shows it converged.
+fn converged_covariance(normal: &Normal) -> Result<[[f64; 3]; 3], FitError> {
     let covariance = inverse(&normal.a).ok_or(FitError::Singular)?;
     let newton_decrease: f64 = (0..3)
         .map(|i| {
@@ -193,26 +231,7 @@ pub(crate) fn fit_power_law_with_limit(
     if newton_decrease.is_nan() || newton_decrease > CONVERGED {
         return Err(FitError::NoConvergence);
     }
-
-    let dof = data.len() - 3;
-    let p_value = if dof == 0 {
-        f64::NAN
-    } else {
-        ChiSquared::new(dof as f64).map_or(f64::NAN, |d| d.sf(normal.chi2))
-    };
-    let estimate = |i: usize| Estimate {
-        value: theta[i],
-        stderr: covariance[i][i].sqrt(),
-    };
-    Ok(PowerLawFit {
-        s_inf: estimate(0),
-        c: estimate(1),
-        p: estimate(2),
-        covariance,
-        chi2: normal.chi2,
-        dof,
-        p_value,
-    })
+    Ok(covariance)
 }
 
 /// The exact weighted fit of `s + c x` with `x = L^-p` at fixed `p`.
@@ -503,7 +522,7 @@ mod tests {
     }
 
     #[test]
-    fn bad_input_is_an_error_never_a_panic() {
+    fn too_few_points_are_an_error() {
         let good = exact(&SIZES, 1e-3);
         assert_eq!(
             fit_power_law_with_limit(&good[..2]),
@@ -513,6 +532,11 @@ mod tests {
             fit_power_law_with_limit(&[]),
             Err(FitError::TooFewPoints(0))
         );
+    }
+
+    #[test]
+    fn a_bad_size_value_or_error_names_its_point() {
+        let good = exact(&SIZES, 1e-3);
         for (k, l, value, stderr) in [
             (1, 0.0, 0.1, 1e-3),
             (2, -4.0, 0.1, 1e-3),
@@ -532,15 +556,23 @@ mod tests {
                 "{points:?}"
             );
         }
+    }
+
+    #[test]
+    fn fewer_than_three_distinct_sizes_are_singular() {
         // All sizes equal, or only two distinct: p is not determined.
+        let good = exact(&SIZES, 1e-3);
         let same: Vec<_> = (0..4).map(|k| (32.0, good[k].1)).collect();
         assert_eq!(fit_power_law_with_limit(&same), Err(FitError::Singular));
         for sizes in [[16.0, 16.0, 256.0, 256.0], [16.0, 256.0, 16.0, 16.0]] {
             let two = exact(&sizes, 1e-3);
             assert_eq!(fit_power_law_with_limit(&two), Err(FitError::Singular));
         }
-        // No correction at all, or one growing with L: the exponent runs
-        // to a limit.
+    }
+
+    #[test]
+    fn no_correction_or_a_growing_one_is_refused() {
+        // The exponent runs to a limit.
         let flat = exact(&SIZES, 1e-3)
             .into_iter()
             .map(|(l, e)| (l, Estimate { value: 0.5, ..e }))
@@ -562,7 +594,10 @@ mod tests {
             fit_power_law_with_limit(&growing),
             Err(FitError::ExponentAtLimit(_))
         ));
-        // Values so large that chi2 overflows.
+    }
+
+    #[test]
+    fn an_overflowing_chi2_does_not_converge() {
         let huge: Vec<_> = SIZES
             .iter()
             .map(|&l| {
@@ -579,7 +614,10 @@ mod tests {
             fit_power_law_with_limit(&huge),
             Err(FitError::NoConvergence)
         );
-        // Every error prints.
+    }
+
+    #[test]
+    fn every_error_prints() {
         for e in [
             FitError::TooFewPoints(2),
             FitError::BadPoint(1),
