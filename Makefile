@@ -24,15 +24,19 @@ figures: $(REPRO)
 ## whose summaries are seed 0; then the report's seed column.
 calibrate: $(REPRO)
 	$(REPRO) calibrate --all $(JOBSFLAG)
+	if [ -d figures/height_long.parts ]; then $(REPRO) calibrate height_long --from-parts figures/height_long.parts --groups $(LONG_GROUPS); fi
 	$(REPRO) report
 
 ## The height study run to decide whether the boundary is forgotten
 ## (about 3.7 core-hours): the scene's 56 paper replicas in shards of
 ## 4, each written to figures/height_long.parts/ as it finishes (a cut-off
 ## session loses one shard; a shard already there is skipped), then merged
-## into figures/height_long.*, then the report.
+## into figures/height_long.*, its errors calibrated from 7 independent
+## groups of its replicas (calibration/height_long.*), then the report. The
+## shards are kept: they are the calibration's input.
 LONG_REPLICAS := 56
 LONG_SHARD := 4
+LONG_GROUPS := 7
 height-long: $(REPRO)
 	mkdir -p figures/height_long.parts
 	for a in $$(seq 0 $(LONG_SHARD) $$(($(LONG_REPLICAS) - 1))); do \
@@ -41,6 +45,7 @@ height-long: $(REPRO)
 	  $(REPRO) run height_long --replicas $$a..$$b --out figures/height_long.parts $(JOBSFLAG) || exit 1; \
 	done
 	$(REPRO) merge --out figures figures/height_long.parts
+	$(REPRO) calibrate height_long --from-parts figures/height_long.parts --groups $(LONG_GROUPS)
 	$(REPRO) report
 
 ## The same at quick quality into target/quick (nothing committed changes).

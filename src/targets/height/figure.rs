@@ -13,6 +13,9 @@ use crate::stats::Estimate;
 
 const LINES: [Mark; 3] = [Mark::Dotted, Mark::Solid, Mark::Dashed];
 const SYMBOLS: [Mark; 3] = [Mark::Circle, Mark::Cross, Mark::Square];
+/// The controls' symbols in the spread panel: never the cross, which marks
+/// the heights left out of a fit as not stationary.
+const CONTROL_SYMBOLS: [Mark; 2] = [Mark::Square, Mark::Circle];
 
 /// A thin level line at `y` across `x`: a threshold or a reference value.
 fn reference(name: &str, label: String, color: usize, x: (f64, f64), y: f64) -> Series {
@@ -228,8 +231,8 @@ fn spread_series(family: &Family, x: (f64, f64)) -> Vec<Series> {
         b.push(Series::new(
             "abs_spread_fit",
             format!(
-                "|s_inf + c Lz^-p|, s_inf = {:.4} ± {:.4}, p = {:.2}",
-                f.s_inf.value, f.s_inf.stderr, f.p.value
+                "fit |s_inf + c Lz^-p|: s_inf = {:.4} ± {:.4}, exponent p = {:.2} ± {:.2}",
+                f.s_inf.value, f.s_inf.stderr, f.p.value, f.p.stderr
             ),
             0,
             Mark::Dashed,
@@ -241,7 +244,7 @@ fn spread_series(family: &Family, x: (f64, f64)) -> Vec<Series> {
         .enumerate()
         .filter(|(_, s)| !s.spread.is_empty())
     {
-        b.extend(study_spread(s, k + 1, SYMBOLS[(k + 1) % 3]));
+        b.extend(study_spread(s, k + 1, CONTROL_SYMBOLS[k % 2]));
     }
     b
 }
