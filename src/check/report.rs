@@ -275,6 +275,27 @@ pub fn verdicts(dir: &Path, calibration: Option<&Path>) -> Result<String> {
     ))
 }
 
+/// The independent runs each calibration compares, for the table's head:
+/// `8 seeds` of a rerun target, `7 replica groups` of a run by name.
+fn runs_shown(
+    tables: &std::collections::BTreeMap<String, Option<crate::calibration::Calibration>>,
+) -> String {
+    let mut kinds: Vec<String> = tables
+        .iter()
+        .filter_map(|(id, t)| t.as_ref().map(|t| (id, t)))
+        .map(|(id, t)| {
+            let grouped = t.files.iter().any(|f| f.contains(".groups/"));
+            match grouped {
+                true => format!("{} replica groups ({id})", t.seeds.len()),
+                false => format!("{} seeds", t.seeds.len()),
+            }
+        })
+        .collect();
+    kinds.sort();
+    kinds.dedup();
+    kinds.join(", ")
+}
+
 /// How the statistics the verdicts read scatter across the calibration
 /// seeds: for each, the ratio of the seed-to-seed scatter to its quoted
 /// error and the chi-squared p (`calibration/<id>.calibration.yaml`), with
@@ -314,11 +335,11 @@ pub fn verdict_inputs(dir: &Path, calibration: &Path) -> Result<String> {
         .sqrt();
     let small = rows.iter().filter(|(_, r)| r.scatter.p < 0.05).count();
     let mut s = format!(
-        "{} statistics read by the verdicts with a quoted error, calibrated at {} seeds: \
+        "{} statistics read by the verdicts with a quoted error, calibrated at {}: \
          root mean square ratio {rms:.2}; {small} with p < 0.05 where chance gives {:.1}{}.\n\n\
          | target | statistic | ratio | p |\n|---|---|---|---|\n",
         rows.len(),
-        rows[0].1.values.len(),
+        runs_shown(&tables),
         0.05 * n,
         if missing > 0 {
             format!(" ({missing} exact or not calibrated)")

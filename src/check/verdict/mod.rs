@@ -397,19 +397,35 @@ pub(crate) fn table(results: &Results, seeds: &[Vec<Result<Judged, String>>]) ->
             cell(&(claim.rule)())
         ));
         if seeded {
-            let same = seeds
-                .iter()
-                .filter(|other| match (row, &other[k]) {
-                    (Ok(a), Ok(b)) => a.parts == b.parts,
-                    _ => false,
-                })
-                .count()
-                + usize::from(row.is_ok());
-            s.push_str(&format!(" {same} of {} seeds |", seeds.len() + 1));
+            s.push_str(&format!(" {} |", same_at_seeds(row, seeds, k)));
         }
         s.push('\n');
     }
     s
+}
+
+/// The seed column of claim `k`: how many seeds (the committed one
+/// included) give the committed outcome part by part. A claim no rerun can
+/// judge (its target is one long run, calibrated from groups of its own
+/// replicas instead of reruns) says so rather than count a seed that was
+/// never run as a disagreement.
+fn same_at_seeds(
+    row: &Result<Judged, String>,
+    seeds: &[Vec<Result<Judged, String>>],
+    k: usize,
+) -> String {
+    if seeds.iter().all(|other| other[k].is_err()) {
+        return "committed seed only (not rerun at other seeds)".to_string();
+    }
+    let same = seeds
+        .iter()
+        .filter(|other| match (row, &other[k]) {
+            (Ok(a), Ok(b)) => a.parts == b.parts,
+            _ => false,
+        })
+        .count()
+        + usize::from(row.is_ok());
+    format!("{same} of {} seeds", seeds.len() + 1)
 }
 
 #[cfg(test)]
@@ -449,5 +465,25 @@ mod tests {
         assert_eq!(t.matches("not computed").count(), CLAIMS.len() - 1, "{t}");
         assert!(t.contains("needs the fig3 summary, which DIR lacks"), "{t}");
         assert!(t.contains("not testable here"), "{t}");
+    }
+
+    #[test]
+    fn a_claim_no_seed_could_judge_is_not_counted_as_a_disagreement() {
+        let ok = || {
+            Ok(Judged::of(
+                String::new(),
+                vec![(String::new(), Outcome::Holds, String::new())],
+            ))
+        };
+        let never = || -> Vec<Vec<Result<Judged, String>>> {
+            (0..7).map(|_| vec![Err("no summary".into())]).collect()
+        };
+        assert_eq!(
+            same_at_seeds(&ok(), &never(), 0),
+            "committed seed only (not rerun at other seeds)"
+        );
+        let mut some = never();
+        some[2][0] = ok();
+        assert_eq!(same_at_seeds(&ok(), &some, 0), "2 of 8 seeds");
     }
 }
