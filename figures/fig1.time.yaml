@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 13.504157013
+seconds: 9.610068334
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 30.054618857
+seconds: 21.233592815
 threads: 2

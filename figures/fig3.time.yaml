@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 6.847323706
+seconds: 4.787219901
 threads: 2

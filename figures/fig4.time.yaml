@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 14.161888786
+seconds: 8.266426341
 threads: 2

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 114.485140062
+seconds: 79.991818493
 threads: 2

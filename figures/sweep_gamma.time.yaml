@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 79.126788562
+seconds: 54.864095782
 threads: 2

@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.431258109
+seconds: 1.055779314
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 22.682881672
+seconds: 15.125655655
 threads: 2
