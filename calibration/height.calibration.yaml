@@ -1,6 +1,6 @@
 target: height
 quality: paper
-code_version: 0.1.0+2b8f155f8c99.src-abb70ae20a14b773
+code_version: 0.1.0+5fb453012e4a.src-ca9e3ba077e3b127
 replicas: 16
 seeds:
 - 2007103205
