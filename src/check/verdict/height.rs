@@ -39,10 +39,12 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
     let (lo_c, hi_c) = (cs[0], cs[cs.len() - 1]);
     let mut points = Vec::new();
     let mut unsettled = Vec::new();
+    let mut fitted: Vec<Fitted> = Vec::new();
     for &lz in &heights {
-        let (point, worst) = height_point(r, id, lz, &cs)?;
-        if let Some((what, zv)) = worst {
-            unsettled.push(format!("Lz = {lz} ({what}, z = {zv:.1})"));
+        let (point, worst, at) = height_point(r, id, lz, &cs)?;
+        match worst {
+            Some((what, zv)) => unsettled.push(format!("Lz = {lz} ({what}, z = {zv:.1})")),
+            None => fitted.push(at),
         }
         points.push(point);
     }
@@ -52,7 +54,10 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
         points.join(", "),
         fitted_limits(r, id, &cs),
     );
-    let (outcome, detail) = fit_verdict(r, id, &heights);
+    let (outcome, detail) = match one_state(&fitted) {
+        Ok(()) => fit_verdict(r, id, &heights),
+        Err(why) => (Outcome::Undecided, not_one_state(r, id, &why)),
+    };
     let detail = if unsettled.is_empty() {
         detail
     } else {
@@ -67,6 +72,71 @@ fn boundary_remembered(r: &Results, id: &str) -> Result<Judged, String> {
     ))
 }
 
+/// The worst stationarity score of a height not stationary: (observable
+/// and case, z).
+type Worst = Option<(String, f64)>;
+
+/// A height the fit reads: its spread and the regime of every case.
+struct Fitted {
+    lz: f64,
+    spread: crate::stats::Estimate,
+    regimes: Vec<&'static str>,
+}
+
+/// Whether the fitted heights can be one state that `s_inf + c Lz^-p`
+/// describes: every case in one regime at every height (centre gamma of a
+/// band or a cluster is another quantity than a gas's), and |spread| never
+/// growing with Lz by more than `COINCIDE_SIGMA` combined errors (the form
+/// only decays). Else why not.
+fn one_state(fitted: &[Fitted]) -> Result<(), String> {
+    let mut seen: Vec<&str> = fitted.iter().flat_map(|f| f.regimes.clone()).collect();
+    seen.sort_unstable();
+    seen.dedup();
+    if seen.len() > 1 {
+        let at: Vec<String> = fitted
+            .iter()
+            .map(|f| format!("Lz = {}: {}", f.lz, f.regimes.join("/")))
+            .collect();
+        return Err(format!(
+            "the fitted heights are in more than one regime ({}), and s_inf + c Lz^-p \
+             describes one state",
+            at.join(", ")
+        ));
+    }
+    for w in fitted.windows(2) {
+        let rise = w[1].spread.value.abs() - w[0].spread.value.abs();
+        let sigma = w[0].spread.stderr.hypot(w[1].spread.stderr);
+        if rise > COINCIDE_SIGMA * sigma {
+            return Err(format!(
+                "|spread| grows from Lz = {} to {} by {:.1} standard errors, where \
+                 s_inf + c Lz^-p only decays",
+                w[0].lz,
+                w[1].lz,
+                rise / sigma
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The undecided verdict's detail when the heights are not one state: why,
+/// the fit the target made over them anyway, and what would decide.
+fn not_one_state(r: &Results, id: &str, why: &str) -> String {
+    let fit = |name: &str| r.get(id, &format!("spread_fit.main.{name}")).ok();
+    let made = match (fit("limit"), fit("p_value")) {
+        (Some(l), Some(p)) if l.value.is_finite() => format!(
+            " (the fit over them, not read: s_inf = {}, p = {:.3})",
+            fmt(l),
+            p.value
+        ),
+        _ => String::new(),
+    };
+    format!(
+        "{why}{made}; deciding needs more heights in one regime: taller boxes at a lower \
+         area fraction, which stay a gas, or the cluster's own series beyond Lz = 256"
+    )
+}
+
 /// One height's spread with the regime of each case, and, if the target
 /// found a case there not stationary, its worst score by observable.
 fn height_point(
@@ -74,7 +144,7 @@ fn height_point(
     id: &str,
     lz: f64,
     cs: &[f64],
-) -> Result<(String, Option<(String, f64)>), String> {
+) -> Result<(String, Worst, Fitted), String> {
     let (lo_c, hi_c) = (cs[0], cs[cs.len() - 1]);
     let spread = r.get(
         id,
@@ -108,7 +178,12 @@ fn height_point(
         })
         .collect::<Result<_, String>>()?;
     let point = format!("Lz = {lz}: {} ({})", fmt(spread), regimes.join("/"));
-    Ok((point, worst))
+    let at = Fitted {
+        lz,
+        spread,
+        regimes,
+    };
+    Ok((point, worst, at))
 }
 
 /// The limits the target fitted to each case's centre gamma and to the
@@ -210,7 +285,10 @@ pub(super) fn height_rule() -> String {
         "fit spread(Lz) = s_inf + c Lz^-p to the stationary heights (every observable's \
          half-windows within {STATIONARY_SIGMA} sigma); holds (remembered) if the fit is \
          acceptable (chi-square p > {FIT_P}) and |s_inf| exceeds {COINCIDE_SIGMA} standard \
-         errors, does not hold (forgotten) if acceptable and within them, else undecided"
+         errors, does not hold (forgotten) if acceptable and within them, else undecided; \
+         undecided too, the fit not read, if the fitted heights are not one state (a case in \
+         another regime, gas, band or cluster, at some height, or |spread| growing with Lz by \
+         more than {COINCIDE_SIGMA} standard errors)"
     )
 }
 
@@ -319,6 +397,30 @@ mod tests {
         let (o, v) = height_outcome(&height_summary(&none, 0.5));
         assert_eq!(o, Outcome::Undecided);
         assert!(v.contains("2 stationary heights"), "{v}");
+        // A band at one height: not one state, undecided whatever the fit.
+        let mut banded = height_summary(&fit(e(0.05, 0.01), 0.5), 0.5);
+        for st in &mut banded.statistics {
+            if st.name == "regime.main.lz_128.ratio_25" {
+                st.value = 1.0;
+            }
+        }
+        let (o, v) = height_outcome(&banded);
+        assert_eq!(o, Outcome::Undecided);
+        assert!(v.contains("Lz = 128: gas/band"), "{v}");
+        assert!(
+            v.contains("the fit over them, not read: s_inf = 0.050"),
+            "{v}"
+        );
+        // |spread| rising by more than 3 errors: not one state either.
+        let mut rising = height_summary(&fit(e(0.05, 0.01), 0.5), 0.5);
+        for st in &mut rising.statistics {
+            if st.name == "centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1" {
+                st.value = -0.2;
+            }
+        }
+        let (o, v) = height_outcome(&rising);
+        assert_eq!(o, Outcome::Undecided);
+        assert!(v.contains("grows from Lz = 64 to 128"), "{v}");
         // A drifting band at Lz = 64 is named, to be rerun longer.
         let (_, v) = height_outcome(&height_summary(&fit(e(0.02, 0.01), 0.5), 3.2));
         assert!(v.contains("Lz = 64 (peak_area_fraction"), "{v}");
