@@ -23,8 +23,18 @@ impl Calibration {
         md
     }
 
+    /// Whether the runs are groups of one run's replicas (`--from-parts`)
+    /// rather than reruns at further seeds.
+    fn grouped(&self) -> bool {
+        self.files.iter().any(|f| f.contains(".groups/"))
+    }
+
     /// The title and what the table is of.
     fn preamble(&self, md: &mut String) {
+        if self.grouped() {
+            self.groups_preamble(md);
+            return;
+        }
         let _ = writeln!(md, "# Error bars of `{}` across seeds\n", self.target);
         let _ = writeln!(
             md,
@@ -44,6 +54,35 @@ impl Calibration {
             self.seeds.len(),
             self.files.first().map(String::as_str).unwrap_or("?"),
             self.further_seeds(),
+            self.further_seeds(),
+        );
+    }
+
+    /// The title and what the table is of, for groups of one run.
+    fn groups_preamble(&self, md: &mut String) {
+        let _ = writeln!(
+            md,
+            "# Error bars of `{}` across independent groups of its replicas\n",
+            self.target
+        );
+        let _ = writeln!(
+            md,
+            "Written by `repro calibrate {} --from-parts` ({} quality{}; code `{}`). \
+             The replicas of the committed run in {} groups of consecutive replicas, each \
+             aggregated alone as an independent run (CONVENTIONS.md, \"Estimators and \
+             errors\"): {} to {}. For each statistic with a quoted standard error, \
+             `ratio` = sqrt(chi2/dof) of the groups' values about their weighted mean, in \
+             units of the quoted errors (about 1 when they are right), chi2 on dof = {} \
+             and `p` its upper tail.\n",
+            self.target,
+            self.quality,
+            self.replicas
+                .map(|r| format!(", {r} replicas a group"))
+                .unwrap_or_default(),
+            self.code_version,
+            self.seeds.len(),
+            self.files.first().map(String::as_str).unwrap_or("?"),
+            self.files.last().map(String::as_str).unwrap_or("?"),
             self.further_seeds(),
         );
     }

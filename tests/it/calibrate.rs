@@ -195,6 +195,11 @@ fn calibrate_from_parts_splits_one_run_into_independent_groups() {
     );
     let c = calibration::load(&out, "fig4").unwrap();
     assert_eq!((c.files.len(), c.replicas), (2, Some(2)));
+    let md = String::from_utf8(bytes(&out, "fig4.calibration.md")).unwrap();
+    assert!(
+        md.starts_with("# Error bars of `fig4` across independent groups of its replicas"),
+        "{md}"
+    );
     // Group 1 is replicas 2 and 3 alone: the summary a 2-replica run of
     // them gives, whatever the parts' boundaries.
     let g1 = summary(&calibration::group_path(&out, "fig4", 1));
