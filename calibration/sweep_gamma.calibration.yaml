@@ -1,6 +1,6 @@
 target: sweep_gamma
 quality: paper
-code_version: 0.1.0+5fb453012e4a.src-ca9e3ba077e3b127
+code_version: 0.1.0+f8e42e521b19.src-86be3e5a83a5c5e2
 replicas: 16
 seeds:
 - 2007103210

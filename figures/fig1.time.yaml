@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 9.610068334
+seconds: 8.378445895
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 21.233592815
+seconds: 18.507118418
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 4.787219901
+seconds: 4.241411269
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 8.266426341
+seconds: 7.263355452
 threads: 2

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 79.991818493
+seconds: 69.451435969
 threads: 2

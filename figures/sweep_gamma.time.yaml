@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 54.864095782
+seconds: 48.409506785
 threads: 2

@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 1.055779314
+seconds: 0.926039779
 threads: 2

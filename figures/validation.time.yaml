@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 15.125655655
+seconds: 13.695732286
 threads: 2

@@ -2,7 +2,7 @@ target: system
 quality: paper
 seed: 4062676666728764649
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+5fb453012e4a.src-ca9e3ba077e3b127
+code_version: 0.1.0+f8e42e521b19.src-86be3e5a83a5c5e2
 replicas: 16
 scene: paper/scenes/system.yaml
 overrides:
