@@ -48,9 +48,9 @@ pub fn group_path(dir: &Path, id: &str, g: u64) -> PathBuf {
         .join(format!("group_{g}.summary.yaml"))
 }
 
-/// Whether two summaries hold the same statistics bit for bit (names,
-/// values and errors; NaN equal to NaN).
-fn same_statistics(a: &Summary, b: &Summary) -> Option<String> {
+/// The first statistic in which two summaries differ (name, value or error;
+/// NaN equal to NaN), or `None` when they agree bit for bit.
+fn first_difference(a: &Summary, b: &Summary) -> Option<String> {
     if a.statistics.len() != b.statistics.len() {
         return Some(format!(
             "{} statistics against {}",
@@ -87,7 +87,7 @@ pub fn calibrate(g: &Groups<'_>) -> Result<Calibration> {
         );
     }
     let all = g.target.aggregate(g.context, g.records)?;
-    if let Some(diff) = same_statistics(&all.summary, g.committed) {
+    if let Some(diff) = first_difference(&all.summary, g.committed) {
         bail!(
             "{id}: this binary's aggregation of the parts (computed by {}) is not the committed \
              summary ({diff}); calibrate with the binary of that code, or rerun the shards",

@@ -23,12 +23,6 @@ impl Calibration {
         md
     }
 
-    /// Whether the runs are groups of one run's replicas (`--from-parts`)
-    /// rather than reruns at further seeds.
-    fn grouped(&self) -> bool {
-        self.files.iter().any(|f| f.contains(".groups/"))
-    }
-
     /// The title and what the table is of.
     fn preamble(&self, md: &mut String) {
         if self.grouped() {

@@ -155,6 +155,13 @@ impl Calibration {
         })
     }
 
+    /// Whether the runs are groups of one run's replicas (`--from-parts`,
+    /// their summaries under `<id>.groups/`) rather than reruns at further
+    /// seeds.
+    pub fn grouped(&self) -> bool {
+        self.files.iter().any(|f| f.contains(".groups/"))
+    }
+
     /// Further seeds: `K`.
     pub fn further_seeds(&self) -> usize {
         self.seeds.len() - 1

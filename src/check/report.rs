@@ -283,12 +283,9 @@ fn runs_shown(
     let mut kinds: Vec<String> = tables
         .iter()
         .filter_map(|(id, t)| t.as_ref().map(|t| (id, t)))
-        .map(|(id, t)| {
-            let grouped = t.files.iter().any(|f| f.contains(".groups/"));
-            match grouped {
-                true => format!("{} replica groups ({id})", t.seeds.len()),
-                false => format!("{} seeds", t.seeds.len()),
-            }
+        .map(|(id, t)| match t.grouped() {
+            true => format!("{} replica groups ({id})", t.seeds.len()),
+            false => format!("{} seeds", t.seeds.len()),
         })
         .collect();
     kinds.sort();

@@ -164,7 +164,7 @@ fn run_whole(
     ctx.progress.finish_and_clear();
     let result = result?;
     let seconds = start.elapsed().as_secs_f64();
-    write_whole(out, t, ctx, &result, seconds)?;
+    write_keyed(out, t.id, ctx, &result, &stamp, seconds)?;
     report(Event::Written {
         id: t.id,
         quality: ctx.quality,
@@ -205,10 +205,21 @@ pub fn write_whole(
     result: &TargetOutput,
     seconds: f64,
 ) -> Result<()> {
-    let id = target.id;
+    write_keyed(out, target.id, ctx, result, &stamp(target, ctx)?, seconds)
+}
+
+/// [`write_whole`] with the run's key already made.
+fn write_keyed(
+    out: &Path,
+    id: &str,
+    ctx: &RunContext,
+    result: &TargetOutput,
+    stamp: &cache::Stamp,
+    seconds: f64,
+) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     write_scene(out, id, ctx)?;
-    cache::write(out, result, &stamp(target, ctx)?)?;
+    cache::write(out, result, stamp)?;
     let time = RunTime {
         target: id.into(),
         quality: ctx.quality,

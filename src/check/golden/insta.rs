@@ -121,10 +121,13 @@ fn needs_quotes(v: &str) -> bool {
                     | '"'
                     | '\''
                     | '\\'
+                    | '\0'..='\x06'
                     | '\t'
                     | '\n'
                     | '\r'
-            ) || (c as u32) < 0x20
+                    | '\x0e'..='\x1a'
+                    | '\x1c'..='\x1f'
+            )
         })
         || WORDS.contains(&v)
         || v.starts_with('.')
@@ -162,5 +165,7 @@ mod tests {
         assert_eq!(scalar("true"), "\"true\"");
         assert_eq!(scalar("a: b"), "\"a: b\"");
         assert_eq!(scalar("say \"x\"\n"), "\"say \\\"x\\\"\\n\"");
+        // insta leaves a bell or an escape character unquoted.
+        assert_eq!(scalar("a\x07b"), "a\x07b");
     }
 }

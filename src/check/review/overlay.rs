@@ -32,12 +32,13 @@ pub fn overlays(
                 v.iter().filter(|p| p.panel == panel).cloned().collect()
             };
             let (b, h) = (of(base), of(head));
-            (changed_points(&b, &h) > 0).then(|| {
+            let keys = series_keys(&b, &h);
+            (!keys.is_empty()).then(|| {
                 let fig = FigureData {
                     target: format!("{id}.{panel}"),
                     panels: vec![
-                        overlay_panel(id, &panel, &b, &h, sides),
-                        residual_panel(&b, &h),
+                        overlay_panel(id, &panel, [&b, &h], &keys, sides),
+                        residual_panel([&b, &h], &keys),
                     ],
                 };
                 (panel, fig)
@@ -46,17 +47,20 @@ pub fn overlays(
         .collect()
 }
 
+/// A series of a panel: (series name, heating case), as the CSV writes them.
+type SeriesKey = (String, String);
+
 /// The series of one panel that changed, in order of first appearance:
 /// (series, case). An unchanged series would only crowd the overlay.
-fn series_keys(b: &[CsvPoint], h: &[CsvPoint]) -> Vec<(String, String)> {
-    let mut keys: Vec<(String, String)> = Vec::new();
+fn series_keys(b: &[CsvPoint], h: &[CsvPoint]) -> Vec<SeriesKey> {
+    let mut keys: Vec<SeriesKey> = Vec::new();
     for p in b.iter().chain(h) {
         let k = (p.series.clone(), p.e_ratio.clone());
         if !keys.contains(&k) {
             keys.push(k);
         }
     }
-    let of = |v: &[CsvPoint], k: &(String, String)| -> Vec<CsvPoint> {
+    let of = |v: &[CsvPoint], k: &SeriesKey| -> Vec<CsvPoint> {
         v.iter()
             .filter(|p| p.series == k.0 && p.e_ratio == k.1)
             .cloned()
@@ -66,16 +70,23 @@ fn series_keys(b: &[CsvPoint], h: &[CsvPoint]) -> Vec<(String, String)> {
     keys
 }
 
-fn points_of(v: &[CsvPoint], k: &(String, String)) -> Vec<Point> {
+fn points_of(v: &[CsvPoint], k: &SeriesKey) -> Vec<Point> {
     v.iter()
         .filter(|p| p.series == k.0 && p.e_ratio == k.1)
         .map(|p| p.point)
         .collect()
 }
 
-fn overlay_panel(id: &str, panel: &str, b: &[CsvPoint], h: &[CsvPoint], sides: &Sides) -> Panel {
+/// `keys` the series that changed ([`series_keys`]).
+fn overlay_panel(
+    id: &str,
+    panel: &str,
+    [b, h]: [&[CsvPoint]; 2],
+    keys: &[SeriesKey],
+    sides: &Sides,
+) -> Panel {
     let mut series = Vec::new();
-    for (c, k) in series_keys(b, h).iter().enumerate() {
+    for (c, k) in keys.iter().enumerate() {
         let (pb, ph) = (points_of(b, k), points_of(h, k));
         // A series with its x in order is a curve; any other (positions,
         // one point) is drawn as symbols.
@@ -102,7 +113,7 @@ fn overlay_panel(id: &str, panel: &str, b: &[CsvPoint], h: &[CsvPoint], sides: &
             ph,
         ));
     }
-    let all = shown_points(b, h);
+    let all = shown_points(b, h, keys);
     let x_log = log_axis(all.iter().map(|p| p.x));
     Panel {
         id: panel.to_string(),
@@ -127,10 +138,10 @@ fn overlay_panel(id: &str, panel: &str, b: &[CsvPoint], h: &[CsvPoint], sides: &
     }
 }
 
-fn residual_panel(b: &[CsvPoint], h: &[CsvPoint]) -> Panel {
+/// `keys` the series that changed ([`series_keys`]).
+fn residual_panel([b, h]: [&[CsvPoint]; 2], keys: &[SeriesKey]) -> Panel {
     let mut series = Vec::new();
-    let mut xs = Vec::new();
-    for (c, k) in series_keys(b, h).iter().enumerate() {
+    for (c, k) in keys.iter().enumerate() {
         let base: BTreeMap<&str, Point> = b
             .iter()
             .filter(|p| p.series == k.0 && p.e_ratio == k.1)
@@ -146,7 +157,6 @@ fn residual_panel(b: &[CsvPoint], h: &[CsvPoint]) -> Panel {
             })
             .filter(|p| p.y.is_finite())
             .collect();
-        xs.extend(z.iter().map(|p| p.x));
         if !z.is_empty() {
             series.push(Series::new(
                 format!("{}.residual", k.0),
@@ -157,7 +167,7 @@ fn residual_panel(b: &[CsvPoint], h: &[CsvPoint]) -> Panel {
             ));
         }
     }
-    let all = shown_points(b, h);
+    let all = shown_points(b, h, keys);
     let x_log = log_axis(all.iter().map(|p| p.x));
     let x_range = range(all.iter().map(|p| p.x), x_log);
     let bound = series
@@ -186,8 +196,7 @@ fn residual_panel(b: &[CsvPoint], h: &[CsvPoint]) -> Panel {
 
 /// The points of the series an overlay shows, both sides: what its axes
 /// must hold.
-fn shown_points(b: &[CsvPoint], h: &[CsvPoint]) -> Vec<Point> {
-    let keys = series_keys(b, h);
+fn shown_points(b: &[CsvPoint], h: &[CsvPoint], keys: &[SeriesKey]) -> Vec<Point> {
     b.iter()
         .chain(h)
         .filter(|p| keys.iter().any(|k| p.series == k.0 && p.e_ratio == k.1))
