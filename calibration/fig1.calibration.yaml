@@ -1,6 +1,6 @@
 target: fig1
 quality: paper
-code_version: 0.1.0+f8e42e521b19.src-86be3e5a83a5c5e2
+code_version: 0.1.0+751d088f2968.src-8ac7dcb6e0edaf40
 replicas: 16
 seeds:
 - 2007103201

@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 8.378445895
+seconds: 8.721792939
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 18.507118418
+seconds: 19.263007075
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 4.241411269
+seconds: 4.271801273
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 7.263355452
+seconds: 7.366398229
 threads: 2

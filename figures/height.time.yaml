@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 69.451435969
+seconds: 66.207454406
 threads: 2

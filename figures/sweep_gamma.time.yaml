@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 48.409506785
+seconds: 47.521102642
 threads: 2

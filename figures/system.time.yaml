@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 0.926039779
+seconds: 0.915152293
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 13.695732286
+seconds: 12.468928668
 threads: 2

@@ -2,7 +2,7 @@ target: system
 quality: paper
 seed: 14953364122369945552
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+f8e42e521b19.src-86be3e5a83a5c5e2
+code_version: 0.1.0+751d088f2968.src-8ac7dcb6e0edaf40
 replicas: 16
 scene: paper/scenes/system.yaml
 overrides:
