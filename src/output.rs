@@ -91,6 +91,12 @@ pub struct Summary {
     pub seeds: String,
     /// Version of the code that produced it (crate version and git commit).
     pub code_version: String,
+    /// The code versions that computed the replicas' records, where not
+    /// `code_version` alone: a merge of parts from earlier code, each
+    /// vouched for by a replica recomputed by `code_version`
+    /// (`pipeline::partial::merge`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub records_from: Vec<String>,
     /// Independent replicas behind every statistical error (the degrees of
     /// freedom of a golden comparison: see `stats::tolerance`). Stamped by
     /// [`crate::target::Target`] when the replicas are aggregated.
@@ -129,6 +135,7 @@ impl Summary {
             seed,
             seeds: String::new(),
             code_version: String::new(),
+            records_from: Vec::new(),
             replicas: Some(4),
             scene: None,
             overrides: Vec::new(),

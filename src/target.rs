@@ -85,6 +85,8 @@ pub trait Figure: Sync + 'static {
 
     /// The jobs replica index `replica` stands for, in record order. Each
     /// job derives its own seed from the scene seed and its coordinates.
+    /// Neither the jobs nor their outcomes depend on the scene's replica
+    /// count, so that a replica set can grow (`pipeline::partial::merge`).
     fn jobs(scene: &Self::Scene, quality: Quality, replica: u64) -> Vec<Self::Job>;
     /// The work of a job (collisions, say), for progress and cost.
     fn work(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> u64;
@@ -365,6 +367,7 @@ impl Target {
                 seed: set.seed,
                 seeds: crate::seeds::DERIVATION.into(),
                 code_version: provenance::code_version(),
+                records_from: Vec::new(),
                 replicas: Some(set.count),
                 scene: ctx.custom.then(|| ctx.scene_file.display().to_string()),
                 overrides: ctx.overrides.clone(),

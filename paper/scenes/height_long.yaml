@@ -54,11 +54,11 @@ quality:
     replicas: 3
     warmup_collisions_per_disc_per_lz2: 0.02
     sample_collisions_per_disc: 100
-  # 56 replicas for a relative error of centre gamma of 0.35 % at Lz = 128
-  # (32 gave 0.38-0.44 %); a warm-up of 0.5 Lz^2 because at Lz = 256 the
-  # cluster of 0.1 Lz^2 was still forming (paper/ENGINEERING.md, "The cost
-  # of taller boxes").
+  # 112 replicas for a relative error of centre gamma of 0.35 % at
+  # Lz = 128 and 0.6 % in the controls (56 gave up to 0.47 % and 0.78 %);
+  # a warm-up of 0.5 Lz^2 because at Lz = 256 the cluster of 0.1 Lz^2 was
+  # still forming (paper/ENGINEERING.md, "The cost of taller boxes").
   paper:
-    replicas: 56
+    replicas: 112
     warmup_collisions_per_disc_per_lz2: 0.5
     sample_collisions_per_disc: 12000

@@ -6,9 +6,9 @@
 //! the scatter of the groups against their own quoted errors checks the
 //! errors exactly as further seeds would, at no further cost.
 //!
-//! The records may come from an earlier code version (the shards of a
+//! The records may come from earlier code versions (the shards of a
 //! study are kept). So that this binary's aggregation is known to be what
-//! that code's was, the records of every group together must give the
+//! the merge's was, the records of every group together must give the
 //! committed summary bit for bit, or nothing is written.
 //!
 //! Layout below the output directory: `<id>.groups/group_<g>.summary.yaml`
@@ -32,8 +32,8 @@ pub struct Groups<'a> {
     pub context: &'a RunContext,
     /// Every replica's record, replica 0 first.
     pub records: &'a [Value],
-    /// The code version that computed the records.
-    pub recorded: &'a str,
+    /// The code versions that computed the records.
+    pub recorded: &'a [String],
     /// The summary the records must give together (`figures/<id>.summary.yaml`).
     pub committed: &'a Summary,
     /// Groups: at least 2, dividing the replica count, at least 2 replicas each.
@@ -91,7 +91,7 @@ pub fn calibrate(g: &Groups<'_>) -> Result<Calibration> {
         bail!(
             "{id}: this binary's aggregation of the parts (computed by {}) is not the committed \
              summary ({diff}); calibrate with the binary of that code, or rerun the shards",
-            g.recorded
+            g.recorded.join(", ")
         );
     }
     let size = (n / g.groups) as usize;

@@ -217,6 +217,7 @@ mod tests {
     fn summary(seed: u64, code: &str, values: &[(f64, f64)]) -> Summary {
         Summary {
             code_version: code.into(),
+            records_from: Vec::new(),
             ..Summary::for_test(
                 "fig4",
                 seed,

@@ -445,6 +445,7 @@ mod tests {
         let summary = Summary {
             seeds: "s".into(),
             code_version: "v".into(),
+            records_from: Vec::new(),
             ..Summary::for_test(
                 "t",
                 7,

@@ -136,8 +136,8 @@ fn from_parts(root: &Path, a: &CalibrateArgs, dir: &Path, out: &Path) -> Result<
         bail!("--from-parts: name the one target whose parts DIR holds");
     };
     let target = targets::find(id)?;
-    let merged = partial::merge_recorded(partial::read_all(&[dir.to_path_buf()])?)?;
-    let Some((m, recorded)) = merged.into_iter().find(|(m, _)| m.target.id == target.id) else {
+    let merged = partial::merge_recorded(partial::read_all(&[dir.to_path_buf()])?, root)?;
+    let Some(m) = merged.into_iter().find(|m| m.target.id == target.id) else {
         bail!(
             "--from-parts: {} holds no partial results of {id}",
             dir.display()
@@ -155,14 +155,15 @@ fn from_parts(root: &Path, a: &CalibrateArgs, dir: &Path, out: &Path) -> Result<
         target,
         context: &m.context,
         records: &m.records,
-        recorded: &recorded,
+        recorded: &m.code_versions,
         committed: &committed,
         groups: a.groups,
         out,
     })?;
     eprintln!(
-        "{id}: {} replicas (computed by {recorded}) reproduce {} bit for bit; {} groups of {}",
+        "{id}: {} replicas (computed by {}) reproduce {} bit for bit; {} groups of {}",
         m.records.len(),
+        m.code_versions.join(", "),
         committed_path.display(),
         a.groups,
         m.records.len() as u64 / a.groups

@@ -17,12 +17,23 @@ pub(crate) struct MergeArgs {
 }
 
 pub(crate) fn merge(root: &Path, a: &MergeArgs) -> Result<ExitCode> {
-    let merged = partial::merge(partial::read_all(&a.partials)?)?;
+    let progress = super::progress_bar("rechecking");
+    let merged = partial::merge(partial::read_all(&a.partials)?, root, &progress)?;
+    progress.finish_and_clear();
     let out = a.out.create(root)?;
     for m in merged {
+        for c in &m.rechecked {
+            eprintln!(
+                "{}: replica {} of {} (code {}) recomputed by this repro: the same bit for bit",
+                m.target.id,
+                c.replica,
+                c.file.display(),
+                c.code_version
+            );
+        }
         let t = m.target;
         let set = t.replicas(&m.context)?;
-        let result = t.aggregate(&m.context, &m.records)?;
+        let result = m.aggregate()?;
         let stamp = cache::Stamp::new(t.id, m.context.quality, set.seed, &m.context.scene_text);
         cache::write(&out, &result, &stamp)?;
         eprintln!(

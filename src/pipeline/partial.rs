@@ -4,9 +4,12 @@
 //!
 //! A file records everything that decides its numbers: the scene text and
 //! its hash, quality, base seed and code version. Merging checks that the
-//! files agree on all of them and cover the replica set exactly once, then
-//! hands the records to the target's aggregation in replica order, so the
-//! merged outputs are bit-identical to those of a single run. Floats survive
+//! files agree on the quality, the seed and the scene (apart from its
+//! replica count, so that a set can grow) and cover the largest replica set
+//! exactly once, recomputes a replica of every part this binary did not
+//! compute under that scene, then hands the records to the target's
+//! aggregation in replica order, so the merged outputs are bit-identical
+//! to those of a single run. Floats survive
 //! the JSON text exactly: serde_json writes the shortest representation that
 //! reads back to the same value, and the crate enables serde_json's
 //! `float_roundtrip` parser, without which some values read back one unit in
@@ -15,8 +18,8 @@
 use super::fingerprint::Fingerprint;
 use crate::output::write_atomic;
 use crate::provenance;
-use crate::scene::Quality;
-use crate::target::{RunContext, Target};
+use crate::scene::{self, Quality};
+use crate::target::{RunContext, Target, TargetOutput};
 use crate::targets;
 use anyhow::{Context, Result, bail};
 use indicatif::ProgressBar;
@@ -240,31 +243,71 @@ pub fn read_all(paths: &[PathBuf]) -> Result<Vec<(PathBuf, Partial)>> {
 pub struct Merged {
     /// The target.
     pub target: &'static Target,
-    /// The context to aggregate in (the scene the shards ran).
+    /// The context to aggregate in: the scene of the largest replica set
+    /// among the parts, read as the committed scene when it says the same.
     pub context: RunContext,
     /// All records, replica 0 first.
     pub records: Vec<Value>,
+    /// The replicas recomputed here to vouch for parts from another code
+    /// version or another replica count ([`merge`]).
+    pub rechecked: Vec<Recheck>,
+    /// The code versions that computed the records, in part order, each once.
+    pub code_versions: Vec<String>,
 }
 
-/// Groups partial results by target and checks each group: one scene,
-/// quality, seed and code version (this binary's), and every replica of the
-/// set exactly once.
-pub fn merge(parts: Vec<(PathBuf, Partial)>) -> Result<Vec<Merged>> {
-    by_target(parts).map(|g| merge_one(g, Code::This)).collect()
+impl Merged {
+    /// The outputs of the merged set, its summary naming the code versions
+    /// of the records where they are not (only) this binary's.
+    pub fn aggregate(&self) -> Result<TargetOutput> {
+        let mut out = self.target.aggregate(&self.context, &self.records)?;
+        if self.code_versions != [out.summary.code_version.as_str()] {
+            out.summary.records_from = self.code_versions.clone();
+        }
+        Ok(out)
+    }
 }
 
-/// [`merge`] of partial results computed by another code version, which
-/// each group must share and is returned beside it. Only for a reader that
-/// checks what this binary makes of the records against what that code
-/// made of them (`repro calibrate --from-parts`): a merge for outputs must
-/// be made by the code that ran the shards.
-pub fn merge_recorded(parts: Vec<(PathBuf, Partial)>) -> Result<Vec<(Merged, String)>> {
+/// One replica recomputed by this binary under the merged scene and found
+/// equal, bit for bit, to the record a part holds for it.
+#[derive(Clone, Debug)]
+pub struct Recheck {
+    /// The part holding the record.
+    pub file: PathBuf,
+    /// The code version that computed it.
+    pub code_version: String,
+    /// The replica.
+    pub replica: u64,
+}
+
+/// Groups partial results by target and checks each group: one quality,
+/// seed and scene apart from its replica count, and every replica of the
+/// largest set exactly once. A set may so grow: shards of more replicas
+/// are added later, by later code. Each part computed by another code
+/// version than this binary's, or under another replica count than the
+/// merged scene's, is vouched for by recomputing the first replica of the
+/// first part of each such (code version, scene) here, under the merged
+/// scene: its record must come out bit for bit, or nothing is merged.
+/// `root` holds the committed scenes; `progress` shows the recomputations.
+pub fn merge(
+    parts: Vec<(PathBuf, Partial)>,
+    root: &Path,
+    progress: &ProgressBar,
+) -> Result<Vec<Merged>> {
     by_target(parts)
         .map(|g| {
-            let code = g[0].1.code_version.clone();
-            Ok((merge_one(g, Code::Recorded)?, code))
+            let mut m = merge_one(g, root)?;
+            m.rechecked = recheck(&m, progress)?;
+            Ok(m)
         })
         .collect()
+}
+
+/// [`merge`] without the recomputations, whatever code computed the
+/// parts. Only for a reader that checks what this binary makes of the
+/// records against what a checked merge made of them (`repro calibrate
+/// --from-parts` requires the committed summary bit for bit).
+pub fn merge_recorded(parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<Vec<Merged>> {
+    by_target(parts).map(|g| merge_one(g, root)).collect()
 }
 
 fn by_target(parts: Vec<(PathBuf, Partial)>) -> impl Iterator<Item = Vec<(PathBuf, Partial)>> {
@@ -275,88 +318,145 @@ fn by_target(parts: Vec<(PathBuf, Partial)>) -> impl Iterator<Item = Vec<(PathBu
     groups.into_values()
 }
 
-/// Whose code the partial results must come from.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Code {
-    /// This binary's.
-    This,
-    /// Any one version, the same for every part.
-    Recorded,
-}
-
 /// The replicas of one target's partial results, checked to belong
-/// together (one target, scene, seed, quality, code and replica set) and to
-/// cover the set once, in replica order.
-fn merge_one(mut parts: Vec<(PathBuf, Partial)>, code: Code) -> Result<Merged> {
-    let (first_file, first) = &parts[0];
-    let id = first.target.clone();
-    let target = targets::find(&id).with_context(|| format!("{}", first_file.display()))?;
-    check_code(first_file, first, code)?;
+/// together (one target, quality, seed and scene apart from its replica
+/// count) and to cover the largest set once, in replica order.
+fn merge_one(mut parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<Merged> {
+    let id = parts[0].1.target.clone();
+    let target = targets::find(&id).with_context(|| format!("{}", parts[0].0.display()))?;
+    for (f, p) in &parts {
+        if scene_hash(&p.scene_text) != p.scene_hash {
+            bail!("{}: scene text does not match its scene hash", f.display());
+        }
+    }
     check_belong_together(&id, &parts)?;
     check_record_counts(&parts)?;
-    if scene_hash(&first.scene_text) != first.scene_hash {
-        bail!(
-            "{}: scene text does not match its scene hash",
-            first_file.display()
-        );
-    }
     parts.sort_by_key(|(_, p)| p.replicas);
-    check_cover_once(&id, &parts)?;
-    let (_, first) = &parts[0];
-    let context = RunContext {
-        scene_file: first.scene_file.clone(),
-        scene_text: first.scene_text.clone(),
-        quality: first.quality,
-        progress: ProgressBar::hidden(),
-        overrides: first.overrides.clone(),
-        custom: first.custom,
-    };
-    let records = parts.into_iter().flat_map(|(_, p)| p.records).collect();
+    // The first part of the largest set gives the scene.
+    let (_, set) = parts.iter().fold(&parts[0], |best, p| {
+        if p.1.replica_count > best.1.replica_count {
+            p
+        } else {
+            best
+        }
+    });
+    check_cover_once(&id, &parts, set.replica_count)?;
+    let context = context_of(root, &id, set)?;
+    let mut code_versions: Vec<String> = Vec::new();
+    for (_, p) in &parts {
+        if !code_versions.contains(&p.code_version) {
+            code_versions.push(p.code_version.clone());
+        }
+    }
+    let records = parts.iter().flat_map(|(_, p)| p.records.clone()).collect();
     Ok(Merged {
         target,
         context,
         records,
+        rechecked: recheckable(&parts),
+        code_versions,
     })
 }
 
-/// With [`Code::This`], an error unless `first` (read from `first_file`)
-/// was computed by this binary's code.
-fn check_code(first_file: &Path, first: &Partial, code: Code) -> Result<()> {
-    let here = provenance::code_version();
-    if code == Code::This && first.code_version != here {
-        bail!(
-            "{}: computed by code version {}, but this repro is {here}; \
-             merge with the binary that ran the shards, or rerun them",
-            first_file.display(),
-            first.code_version
-        );
+/// The context of part `set`'s scene: the committed scene of `id` below
+/// `root` when the two say the same (overrides that give the committed
+/// scene are none), else the part's own.
+fn context_of(root: &Path, id: &str, set: &Partial) -> Result<RunContext> {
+    let committed = scene::path(root, id);
+    if let Ok(text) = scene::read(&committed)
+        && scene::same_scene(&text, &set.scene_text)
+    {
+        return RunContext::committed(root, id, set.quality, ProgressBar::hidden());
     }
-    Ok(())
+    Ok(RunContext {
+        scene_file: set.scene_file.clone(),
+        scene_text: set.scene_text.clone(),
+        quality: set.quality,
+        progress: ProgressBar::hidden(),
+        overrides: set.overrides.clone(),
+        custom: set.custom,
+    })
 }
 
-/// An error unless every part of target `id` has the first part's quality,
-/// seed, scene hash, code version and replica count.
+/// The first replica of the first part of each (code version, scene) that
+/// is not (this binary's, the merged scene), for [`recheck`] to recompute.
+fn recheckable(parts: &[(PathBuf, Partial)]) -> Vec<Recheck> {
+    let here = provenance::code_version();
+    let largest = parts.iter().map(|(_, p)| p.replica_count).max();
+    let mut seen: Vec<(&str, &str)> = Vec::new();
+    let mut out = Vec::new();
+    for (f, p) in parts {
+        let key = (p.code_version.as_str(), p.scene_hash.as_str());
+        let native = p.code_version == here && Some(p.replica_count) == largest;
+        if native || seen.contains(&key) {
+            continue;
+        }
+        seen.push(key);
+        out.push(Recheck {
+            file: f.clone(),
+            code_version: p.code_version.clone(),
+            replica: p.replicas[0],
+        });
+    }
+    out
+}
+
+/// Recomputes each of `m.rechecked` under the merged scene and returns
+/// them, or an error naming the first whose record differs.
+fn recheck(m: &Merged, progress: &ProgressBar) -> Result<Vec<Recheck>> {
+    let ctx = &m.context;
+    let scene = m.target.load(&ctx.scene_text, &ctx.scene_file)?;
+    for c in &m.rechecked {
+        let r = c.replica;
+        let again = scene.simulate(ctx.quality, r..r + 1, progress)?;
+        let [again] = again.as_slice() else {
+            bail!(
+                "{}: replica {r} recomputed to {} records",
+                m.target.id,
+                again.len()
+            );
+        };
+        let held = &m.records[r as usize];
+        if serde_json::to_string(again)? != serde_json::to_string(held)? {
+            bail!(
+                "{}: replica {r}, computed by code version {}, is not what this repro ({}) \
+                 computes for it under the merged scene; rerun those shards with this binary",
+                c.file.display(),
+                c.code_version,
+                provenance::code_version()
+            );
+        }
+    }
+    Ok(m.rechecked.clone())
+}
+
+/// An error unless every part of target `id` has the first part's quality
+/// and seed, and its scene apart from the replica count.
 fn check_belong_together(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
     type Field = (&'static str, fn(&Partial) -> String);
-    let fields: [Field; 5] = [
+    let fields: [Field; 2] = [
         ("quality", |p| p.quality.to_string()),
         ("seed", |p| p.seed.to_string()),
-        ("scene hash", |p| p.scene_hash.clone()),
-        ("code version", |p| p.code_version.clone()),
-        ("replica count", |p| p.replica_count.to_string()),
     ];
     let (first_file, first) = &parts[0];
     for (f, p) in &parts[1..] {
+        let apart = |what: String| {
+            anyhow::anyhow!(
+                "{id}: partial results do not belong together: {} and {} {what}",
+                first_file.display(),
+                f.display()
+            )
+        };
         for (name, get) in &fields {
             if get(p) != get(first) {
-                bail!(
-                    "{id}: partial results do not belong together: {} has {name} {}, {} has {}",
-                    first_file.display(),
-                    get(first),
-                    f.display(),
-                    get(p)
-                );
+                return Err(apart(format!("have {name} {} and {}", get(first), get(p))));
             }
+        }
+        if !scene::same_apart_from_replicas(&first.scene_text, &p.scene_text) {
+            return Err(apart(format!(
+                "ran different scenes (hashes {} and {}), not only in their replica counts",
+                first.scene_hash, p.scene_hash
+            )));
         }
     }
     Ok(())
@@ -380,9 +480,8 @@ fn check_record_counts(parts: &[(PathBuf, Partial)]) -> Result<()> {
 }
 
 /// An error unless the parts of target `id`, sorted by replica range,
-/// cover the replica set with neither gap nor overlap.
-fn check_cover_once(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
-    let count = parts[0].1.replica_count;
+/// cover the replica set `0..count` with neither gap nor overlap.
+fn check_cover_once(id: &str, parts: &[(PathBuf, Partial)], count: u64) -> Result<()> {
     let mut next = 0;
     let mut previous: Option<&Path> = None;
     for (f, p) in parts {

@@ -211,6 +211,38 @@ pub fn path(root: &Path, id: &str) -> PathBuf {
     root.join("paper").join("scenes").join(format!("{id}.yaml"))
 }
 
+/// What scene `text` says: its YAML tree, comments and layout aside
+/// (`None` if it is not YAML).
+fn tree(text: &str) -> Option<serde_yaml_ng::Value> {
+    serde_yaml_ng::from_str(text).ok()
+}
+
+/// Whether scene texts `a` and `b` say the same, comments and layout aside:
+/// they then parse to the same scene.
+pub fn same_scene(a: &str, b: &str) -> bool {
+    matches!((tree(a), tree(b)), (Some(x), Some(y)) if x == y)
+}
+
+/// Whether scene texts `a` and `b` say the same once every quality's
+/// replica count (`quality.<name>.replicas`) is set aside. The jobs of a
+/// replica do not depend on how many replicas its set has
+/// ([`crate::target::Figure::jobs`]), so that a replica's record under one
+/// is its record under the other: a set can be extended.
+pub fn same_apart_from_replicas(a: &str, b: &str) -> bool {
+    let strip = |text: &str| {
+        let mut t = tree(text)?;
+        if let Some(qualities) = t.get_mut("quality").and_then(|q| q.as_mapping_mut()) {
+            for (_, q) in qualities.iter_mut() {
+                if let Some(q) = q.as_mapping_mut() {
+                    q.remove("replicas");
+                }
+            }
+        }
+        Some(t)
+    };
+    matches!((strip(a), strip(b)), (Some(x), Some(y)) if x == y)
+}
+
 /// The raw text of a scene file.
 pub fn read(path: &Path) -> Result<String, SceneError> {
     std::fs::read_to_string(path).map_err(|e| SceneError::Io(path.into(), e))
@@ -219,6 +251,26 @@ pub fn read(path: &Path) -> Result<String, SceneError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn scenes_compare_by_what_they_say() {
+        let a = "target: t\nseed: 1\nquality:\n  quick:\n    replicas: 3\n    steps: 10\n  paper: {replicas: 56, steps: 99}\n";
+        let commented = "# a comment\ntarget: t\nseed: 1\nquality:\n  quick: {steps: 10, replicas: 3}\n  paper:\n    replicas: 56\n    steps: 99\n";
+        assert!(same_scene(a, commented));
+        let more = a.replace("replicas: 56", "replicas: 112");
+        assert!(!same_scene(a, &more));
+        assert!(same_apart_from_replicas(a, &more));
+        let fewer_quick = a.replace("replicas: 3", "replicas: 1");
+        assert!(same_apart_from_replicas(&more, &fewer_quick));
+        for other in [
+            a.replace("seed: 1", "seed: 2"),
+            a.replace("steps: 99", "steps: 98"),
+            a.replace("steps: 10", "steps: 10\n    replica: 3"),
+        ] {
+            assert!(!same_apart_from_replicas(a, &other), "{other}");
+        }
+        assert!(!same_scene("a: [", "a: ["));
+    }
 
     fn physics() -> Physics {
         Physics {

@@ -154,6 +154,7 @@ fn means_of(x: &[Vec<f64>]) -> Snapshot {
         seed: 0,
         seeds: String::new(),
         code_version: String::new(),
+        records_from: Vec::new(),
         replicas: Some(n as u64),
         scene: None,
         overrides: Vec::new(),

@@ -96,11 +96,126 @@ fn a_bad_merge_names_what_is_wrong() {
     );
     let mismatched = failed_merge(&s, &[&other, &b, &c]);
     assert!(
-        mismatched.contains("do not belong together") && mismatched.contains("has seed"),
+        mismatched.contains("do not belong together") && mismatched.contains("have seed"),
         "{mismatched}"
     );
     let empty = s.join("empty");
     std::fs::create_dir_all(&empty).unwrap();
     let nothing = failed_merge(&s, &[&empty]);
     assert!(nothing.contains("no partial results"), "{nothing}");
+}
+
+/// The shard of replicas `range` of `system` at quick quality, computed
+/// under the committed scene with `sets` overrides, into `s/dir`.
+fn shard_with(s: &Scratch, range: &str, dir: &str, sets: &[&str]) -> PathBuf {
+    let out = s.join(dir);
+    let mut a = vec!["run", "system", "--quality", "quick", "--replicas", range];
+    for set in sets {
+        a.extend(["--set", set]);
+    }
+    a.extend(["--out", out.to_str().unwrap()]);
+    repro_ok(&a);
+    out.join(format!("system.partial-{}.json", range.replace("..", "-")))
+}
+
+/// Rewrites the partial-results file `path` through `edit`.
+fn edit_partial(path: &Path, edit: impl Fn(&mut serde_json::Value)) {
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    edit(&mut v);
+    std::fs::write(path, serde_json::to_string(&v).unwrap()).unwrap();
+}
+
+/// The first number below `v`, depth first.
+fn first_number(v: &mut serde_json::Value) -> Option<&mut serde_json::Value> {
+    match v {
+        serde_json::Value::Number(_) => Some(v),
+        serde_json::Value::Array(a) => a.iter_mut().find_map(first_number),
+        serde_json::Value::Object(o) => o.values_mut().find_map(first_number),
+        _ => None,
+    }
+}
+
+#[test]
+fn a_replica_set_grows_by_later_shards_of_other_code() {
+    let s = Scratch::new("merge-grow");
+    let single = s.join("single");
+    repro_ok(&[
+        "run",
+        "system",
+        "--quality",
+        "quick",
+        "--out",
+        single.to_str().unwrap(),
+    ]);
+    // The first two replicas ran when the scene asked for two, the last two
+    // under the committed four; one part claims other code.
+    let early = shard_with(&s, "0..2", "parts", &["quality.quick.replicas=2"]);
+    let late = shard_with(&s, "2..3", "parts", &[]);
+    let last = shard_with(&s, "3..4", "parts", &[]);
+    let foreign = "0.1.0+000000000000.src-0000000000000000";
+    edit_partial(&last, |v| v["code_version"] = foreign.into());
+    let merged = s.join("merged");
+    let parts = s.join("parts");
+    let o = repro_ok(&[
+        "merge",
+        parts.to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    for (part, replica) in [(&early, 0), (&last, 3)] {
+        let said = format!("replica {replica} of {}", part.display());
+        assert!(o.stderr.contains(&said), "{said}: {}", o.stderr);
+    }
+    assert!(
+        !o.stderr.contains(&late.display().to_string()),
+        "{}",
+        o.stderr
+    );
+    for ext in TargetOutput::FILES
+        .iter()
+        .filter(|e| **e != "summary.yaml")
+        .chain(&["hash"])
+    {
+        let name = format!("system.{ext}");
+        assert!(
+            bytes(&single, &name) == bytes(&merged, &name),
+            "{name} differs"
+        );
+    }
+    // The summary is the single run's, naming the records' code versions.
+    let read = |d: &Path| -> repro::output::Summary {
+        serde_yaml_ng::from_slice(&bytes(d, "system.summary.yaml")).unwrap()
+    };
+    let (one, both) = (read(&single), read(&merged));
+    assert_eq!(both.records_from, [one.code_version.as_str(), foreign]);
+    assert_eq!(
+        repro::output::Summary {
+            records_from: Vec::new(),
+            ..both
+        },
+        one
+    );
+
+    // A record the merging code does not reproduce stops the merge.
+    edit_partial(&last, |v| {
+        // One count one off (this target's records are counts).
+        let x = first_number(&mut v["records"][0]).unwrap();
+        *x = (x.as_u64().unwrap() + 1).into();
+    });
+    let refused = failed_merge(&s, &[&early, &late, &last]);
+    assert!(
+        refused.contains(&last.display().to_string()) && refused.contains("is not what this repro"),
+        "{refused}"
+    );
+    // Nor does a set grow from a scene that differs in more than its count.
+    let other = shard_with(&s, "3..4", "other", &["physics.eta=0.9"]);
+    let mixed = failed_merge(&s, &[&early, &late, &other]);
+    assert!(
+        mixed.contains("do not belong together") && mixed.contains("not only in their replica"),
+        "{mixed}"
+    );
+    let other = shard_with(&s, "3..4", "other2", &["quality.quick.replicas=5"]);
+    let gap = failed_merge(&s, &[&early, &late, &other]);
+    assert!(gap.contains("replicas 4..5 of 0..5 are missing"), "{gap}");
 }
