@@ -123,10 +123,12 @@ fn one_state(fitted: &[Fitted]) -> Result<(), String> {
 /// the fit the target made over them anyway, and what would decide.
 fn not_one_state(r: &Results, id: &str, why: &str) -> String {
     let fit = |name: &str| r.get(id, &format!("spread_fit.main.{name}")).ok();
-    let made = match (fit("limit"), fit("p_value")) {
-        (Some(l), Some(p)) if l.value.is_finite() => format!(
-            " (the fit over them, not read: s_inf = {}, p = {:.3})",
+    let made = match (fit("limit"), fit("exponent"), fit("p_value")) {
+        (Some(l), Some(e), Some(p)) if l.value.is_finite() => format!(
+            " (the fit over them, not read: s_inf = {}, exponent p = {}, chi-square p-value \
+             {:.3})",
             fmt(l),
+            fmt(e),
             p.value
         ),
         _ => String::new(),
@@ -354,6 +356,7 @@ mod tests {
                 ("fitted", e(1.0, 0.0)),
                 ("points", e(4.0, 0.0)),
                 ("limit", limit),
+                ("exponent", e(1.5, 0.1)),
                 ("dof", e(1.0, 0.0)),
                 ("p_value", e(p, 0.0)),
             ]
@@ -408,7 +411,10 @@ mod tests {
         assert_eq!(o, Outcome::Undecided);
         assert!(v.contains("Lz = 128: gas/band"), "{v}");
         assert!(
-            v.contains("the fit over them, not read: s_inf = 0.050"),
+            v.contains(
+                "the fit over them, not read: s_inf = 0.050 ± 0.010, exponent p = 1.50 ± 0.10, \
+                 chi-square p-value 0.500"
+            ),
             "{v}"
         );
         // |spread| rising by more than 3 errors: not one state either.
