@@ -1,6 +1,6 @@
 target: validation
 quality: paper
-code_version: 0.1.0+751d088f2968.src-8ac7dcb6e0edaf40
+code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
 replicas: 32
 seeds:
 - 2007103210

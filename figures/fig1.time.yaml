@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 8.721792939
+seconds: 23.289612822
 threads: 2

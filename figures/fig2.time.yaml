@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 19.263007075
+seconds: 50.041117593
 threads: 2

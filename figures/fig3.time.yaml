@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 4.271801273
+seconds: 10.891853902
 threads: 2

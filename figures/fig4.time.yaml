@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 7.366398229
+seconds: 18.138231497
 threads: 2

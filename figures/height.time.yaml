@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 66.207454406
+seconds: 145.266883294
 threads: 2

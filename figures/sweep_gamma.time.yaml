@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 47.521102642
+seconds: 118.078114082
 threads: 2

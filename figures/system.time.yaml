@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 0.915152293
+seconds: 2.314818782
 threads: 2

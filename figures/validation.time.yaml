@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 12.468928668
+seconds: 27.604282458
 threads: 2
