@@ -2,8 +2,11 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+d55532ec08bd.src-83bbb8e2e9998111
-replicas: 56
+code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
+records_from:
+- 0.1.0+d55532ec08bd.src-83bbb8e2e9998111
+- 0.1.0+5efdf7f4c542.src-8ac7dcb6e0edaf40
+replicas: 112
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +25,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9119146942750274
-  stderr: 0.0006739785936186052
+  value: 0.9111578088593085
+  stderr: 0.0004984897785131792
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9127231908809067
-  stderr: 0.000544435553267848
+  value: 0.9122646211663482
+  stderr: 0.0003915442784146735
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5087856567462661
-  stderr: 0.00012163988004844049
+  value: 0.5088189697088595
+  stderr: 0.0000795498416231469
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.00878565674626608
-  stderr: 0.00012163988004844049
+  value: 0.008818969708859536
+  stderr: 0.0000795498416231469
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10741457583810472
-  stderr: 0.000044083940775798163
+  value: 0.10744995907373568
+  stderr: 0.000030350684642643118
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8344026000409576
-  stderr: 0.002304669623855355
+  value: 0.8304024420216197
+  stderr: 0.0015952170609619897
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08063565476190476
-  stderr: 0.00005442523497725496
+  value: 0.08061236607142858
+  stderr: 0.000035507549493986185
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 33600000.0
+  value: 67200000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +56,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 1.567059310919085
+  value: 0.7910996350032415
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 0.6498738210455203
+  value: -0.30971542279809416
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -0.11166076388706615
+  value: 0.013870943876960687
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: 0.44639212876943113
+  value: -0.5515068462837519
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -1.0482718088426306
+  value: -0.5020317668395552
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -0.009606589131085879
+  value: 0.1302817966207266
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 112.79981067507887
+  value: 152.67917655737537
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7201051636522083
-  stderr: 0.000540871533366237
+  value: 0.7200916092737886
+  stderr: 0.0003965646155397393
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7031341867214581
-  stderr: 0.0004425401154278329
+  value: 0.702856393543074
+  stderr: 0.0003141539921993053
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5377382838760245
-  stderr: 0.0001535445718394577
+  value: 0.5377883306466164
+  stderr: 0.00010325698477740867
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.037738283876024514
-  stderr: 0.0001535445718394577
+  value: 0.03778833064661635
+  stderr: 0.00010325698477740867
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11097078485781375
-  stderr: 0.000058661700127322226
+  value: 0.11097207672087664
+  stderr: 0.0000385809801009186
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9722682963114772
-  stderr: 0.0025051619087819617
+  value: 0.9742751606571295
+  stderr: 0.0017297338625790364
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08410616071428571
-  stderr: 0.00005292439814062813
+  value: 0.08413046130952381
+  stderr: 0.000038811739043941826
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 33600000.0
+  value: 67200000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +108,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -0.0017738064800994736
+  value: 0.09986474645997194
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: 0.030036447755924033
+  value: 0.17186054933607714
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.3061985149988367
+  value: -0.5019545393241445
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.006184151341983109
+  value: 1.1879024964426337
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -0.8529943703181707
+  value: -0.19519461064001353
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.28924542386788993
+  value: -1.0251760536045416
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6046818777666388
-  stderr: 0.0004854006873224917
+  value: 0.6043589909200694
+  stderr: 0.00037731556145462013
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5794883613192187
-  stderr: 0.00037719834485855613
+  value: 0.5792925542075177
+  stderr: 0.00028640500624241326
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5720206979562839
-  stderr: 0.00013597305446483044
+  value: 0.571981867375206
+  stderr: 0.00009789971733641683
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07202069795628385
-  stderr: 0.00013597305446483044
+  value: 0.07198186737520595
+  stderr: 0.00009789971733641683
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12529470168056311
-  stderr: 0.00007121932358699768
+  value: 0.12526206970238676
+  stderr: 0.000045191100512766324
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1444176282278138
-  stderr: 0.0029091867340168298
+  value: 1.1424827772650366
+  stderr: 0.002168824646224589
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08689648809523809
-  stderr: 0.00004679642748254228
+  value: 0.08692638392857142
+  stderr: 0.000036759830847145124
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 33600000.0
+  value: 67200000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +157,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 0.09945758727975079
+  value: -1.19006098797735
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: 0.6398976630865832
+  value: -0.6369165299457686
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.7229244642330268
+  value: -0.9575501341303903
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: -0.38351388712915824
+  value: 0.0331101898903521
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: -0.64964656952961
+  value: 0.574291775133689
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.08511480751633703
+  value: 0.4962365110234355
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8987662907155898
-  stderr: 0.0006595251031962575
+  value: 0.8988657866252325
+  stderr: 0.0004875753318240235
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.906602606628228
-  stderr: 0.0004584302022316187
+  value: 0.9064005897950551
+  stderr: 0.0003210605740205019
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5254176142852405
-  stderr: 0.00013804940436849144
+  value: 0.5253585140543673
+  stderr: 0.00009601892148208224
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025417614285240475
-  stderr: 0.00013804940436849144
+  value: 0.025358514054367287
+  stderr: 0.00009601892148208224
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.1200365225138265
-  stderr: 0.00004559647479113795
+  value: 0.12004978258211851
+  stderr: 0.00004138753219328281
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9227933969718571
-  stderr: 0.002755783851518763
+  value: 0.922795612998465
+  stderr: 0.0019753252569608844
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08697863095238095
-  stderr: 0.00003872092208685423
+  value: 0.08699786458333333
+  stderr: 0.00002792602303328449
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +206,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -0.11927314767954984
+  value: 0.34007975400445706
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 1.037357986784972
+  value: 0.9039293194968835
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 1.3445266044024118
+  value: 0.32085273782706486
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: 0.025034199321772182
+  value: -0.8758509897139842
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.5879640407529889
+  value: 0.29871743814626506
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -1.2017890115997518
+  value: -1.565612674754562
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 127.28062091025797
+  value: 164.157890082855
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8360580906319288
-  stderr: 0.0006621448921592353
+  value: 0.8357925240447834
+  stderr: 0.0004463433136271389
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8199826995439865
-  stderr: 0.00040200150270854046
+  value: 0.8198968532432289
+  stderr: 0.00028874588886464733
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428602391995186
-  stderr: 0.0001391347129363074
+  value: 0.5428411001419312
+  stderr: 0.00009848014541267056
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.042860239199518646
-  stderr: 0.0001391347129363074
+  value: 0.04284110014193121
+  stderr: 0.00009848014541267056
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11367794028602209
-  stderr: 0.00005767930126606843
+  value: 0.11369801791622977
+  stderr: 0.00004342213174390579
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.066648627948105
-  stderr: 0.003138851047717598
+  value: 1.0668098095042848
+  stderr: 0.002336660233841142
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08815876488095238
-  stderr: 0.000043339550581459845
+  value: 0.08818383184523809
+  stderr: 0.000028657091085358697
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +258,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: -0.8486156076510134
+  value: 0.9731551541118019
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: -0.5311317747581783
+  value: 1.1509917962676188
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.19550852496355028
+  value: -0.10594563146423633
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -0.29580565835051603
+  value: -0.32410583814556443
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.763082925348923
+  value: 1.7481061702836067
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.0050022192347093895
+  value: 0.5819419498273982
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7883332146137554
-  stderr: 0.0006517653362894668
+  value: 0.7880922773982931
+  stderr: 0.00045168031520151624
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7599392977008389
-  stderr: 0.0003897464531088945
+  value: 0.7598022683715454
+  stderr: 0.0002652303587070601
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5643302631119865
-  stderr: 0.00015442864768620455
+  value: 0.5642592486524475
+  stderr: 0.00010585799056233843
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06433026311198653
-  stderr: 0.00015442864768620455
+  value: 0.06425924865244748
+  stderr: 0.00010585799056233843
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12399598510942209
-  stderr: 0.00009270680298354758
+  value: 0.12400230138713154
+  stderr: 0.00006130006507129659
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2202480875010375
-  stderr: 0.003198616265668811
+  value: 1.21751546099139
+  stderr: 0.0022276612681556745
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.0893745386904762
-  stderr: 0.00004186916658149002
+  value: 0.08938659970238096
+  stderr: 0.000028193345779870163
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +307,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -1.8904548843184665
+  value: -1.6950149013575357
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -0.8676034949686231
+  value: -1.3937617644173639
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -0.27495634647455847
+  value: -0.5230517508384346
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.13018448546388012
+  value: 0.49855208832064185
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -0.35860457001352325
+  value: -0.35879266963059575
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.6030294008699416
+  value: -0.007144086609709536
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8746281630469931
-  stderr: 0.0006498941426818113
+  value: 0.8744491602633051
+  stderr: 0.0004945664606605145
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9178615605270936
-  stderr: 0.0004218221502259138
+  value: 0.9178121016367793
+  stderr: 0.00031036725085158417
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5560229773944942
-  stderr: 0.0001306430911435309
+  value: 0.5561210905325049
+  stderr: 0.00009744951369546192
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.056022977394494244
-  stderr: 0.0001306430911435309
+  value: 0.056121090532504914
+  stderr: 0.00009744951369546192
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17411641651526105
-  stderr: 0.00009527475332287122
+  value: 0.17410603790384377
+  stderr: 0.00006839962899845371
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6388228643690217
-  stderr: 0.009201899373581563
+  value: 1.6483091456615764
+  stderr: 0.006289104786061722
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10042470982142856
-  stderr: 0.00004198401458913074
+  value: 0.10042292782738095
+  stderr: 0.000026014500233704105
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +356,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.021514815898236
+  value: -1.8092571508768973
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.1808019620737117
+  value: -1.1284894641668937
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.2308798110408464
+  value: 0.015330238839896355
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -1.8677781867890817
+  value: -0.5613622753734294
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.6616865297022758
+  value: -0.07786411114127659
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -0.4381922340352463
+  value: -0.4372501170658257
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 153.4918161732171
+  value: 205.7760333865761
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8517196917240702
-  stderr: 0.0005634278315058176
+  value: 0.8520045554388991
+  stderr: 0.00046338271820924455
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8685834824778447
-  stderr: 0.00041315202727156653
+  value: 0.8689416917096735
+  stderr: 0.0003010307405782363
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.563515876370026
-  stderr: 0.00012650662793635447
+  value: 0.5636325486884987
+  stderr: 0.00010382433936878809
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06351587637002598
-  stderr: 0.00012650662793635447
+  value: 0.06363254868849866
+  stderr: 0.00010382433936878809
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.1608997943399633
-  stderr: 0.00008966656825916708
+  value: 0.16107293667866887
+  stderr: 0.00007219161768823802
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7605965653425668
-  stderr: 0.008168551964296875
+  value: 1.7573513484315109
+  stderr: 0.005921677771272693
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09915705357142857
-  stderr: 0.00003295990238414139
+  value: 0.09914492559523809
+  stderr: 0.000023070660242427978
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +408,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: 0.16344814793063067
+  value: -0.5166227469536486
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.42110056200343976
+  value: -0.04866528183466133
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.3101166765218201
+  value: 0.44973246222847507
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -1.3745853254533988
+  value: -1.628845637890308
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 0.8912017068541821
+  value: -0.5981330314853723
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -1.8254359971723737
+  value: -0.18294292796546224
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8244196347883279
-  stderr: 0.0005702102571692291
+  value: 0.8251193015155536
+  stderr: 0.0004978873855626228
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8192922992919041
-  stderr: 0.000513387784226556
+  value: 0.8195207664889964
+  stderr: 0.00033883075920836716
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5736944946356404
-  stderr: 0.00014596575873075305
+  value: 0.5738114502486358
+  stderr: 0.0000993568340477398
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07369449463564037
-  stderr: 0.00014596575873075305
+  value: 0.07381145024863578
+  stderr: 0.0000993568340477398
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13561962664271146
-  stderr: 0.0000749065457282955
+  value: 0.1355707209134189
+  stderr: 0.000059088817002557954
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6868623968219205
-  stderr: 0.008692316625228163
+  value: 1.6789510296515475
+  stderr: 0.005622944805748957
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09565238095238095
-  stderr: 0.000030047194333960967
+  value: 0.0956152269345238
+  stderr: 0.000022091103734231714
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +457,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 2.0595210267866393
+  value: 1.51356679376003
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 1.759577397697467
+  value: 1.3904592375506595
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 1.5691428587318228
+  value: 0.8644934441605033
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 1.395175823996307
+  value: 0.7819972794648652
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 0.23846549112088336
+  value: 2.0438440225202017
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -1.0309293949341902
+  value: -0.3045975398948104
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9553465410569718
-  stderr: 0.0027837723961666875
+  value: 0.953667800411456
+  stderr: 0.00197462388344209
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0901080163039532
-  stderr: 0.00235727065471974
+  value: 1.0892073142793581
+  stderr: 0.0016718293351086128
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5633827727728741
-  stderr: 0.00012851288243639195
+  value: 0.5634097622912233
+  stderr: 0.00009271337295563434
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06338277277287407
-  stderr: 0.00012851288243639195
+  value: 0.0634097622912233
+  stderr: 0.00009271337295563434
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3497731990808878
-  stderr: 0.0009011974074018121
+  value: 0.35016137011972337
+  stderr: 0.0005944107847790474
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.603110401474604
-  stderr: 0.063735412550712
+  value: 5.587402365326422
+  stderr: 0.043666109411754264
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.1498395238095238
-  stderr: 0.0000687861161191884
+  value: 0.14986001674107144
+  stderr: 0.00004417141987496104
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +506,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -1.4117831389990816
+  value: -1.0408782769707354
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -0.679507105415333
+  value: -0.816996284759731
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -1.356258363873391
+  value: -1.5352806053034806
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -0.1772052080403868
+  value: -0.059116451513518124
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.5797434109597913
+  value: 0.8527476978413528
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 1.1856738565445157
+  value: 0.7840435128832688
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 69.90765087487668
+  value: 89.46676199254296
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9761304362838048
-  stderr: 0.0031273252557656173
+  value: 0.9746464527014972
+  stderr: 0.0021524478436081057
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.095856176564747
-  stderr: 0.002625133740955793
+  value: 1.0944338990884848
+  stderr: 0.0018675813746447188
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5677152349512524
-  stderr: 0.0001288328567760271
+  value: 0.567674732912272
+  stderr: 0.00008550852764619588
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06771523495125242
-  stderr: 0.0001288328567760271
+  value: 0.067674732912272
+  stderr: 0.00008550852764619588
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3120126029258956
-  stderr: 0.0011104369032841701
+  value: 0.3119647933655827
+  stderr: 0.0008694841944919839
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.127377194291397
-  stderr: 0.05796499235256008
+  value: 6.144816518664665
+  stderr: 0.042325337938595255
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.1487126636904762
-  stderr: 0.00006039585207259884
+  value: 0.1487673828125
+  stderr: 0.00004432557840595501
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +558,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: -1.0924337737744074
+  value: 0.37005375407972185
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -1.2709180338020494
+  value: -0.5206827486350306
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -1.9556211856885055
+  value: -1.1068796185567236
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.5351740015091369
+  value: 0.461823591243641
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.7549114449393426
+  value: 0.20106058124745402
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 1.6711668410380214
+  value: 1.525026608052952
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9266463351587142
-  stderr: 0.0044001623339921725
+  value: 0.9283093271976969
+  stderr: 0.002786131300403168
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0499511514067656
-  stderr: 0.0034003976276256644
+  value: 1.0505298737774063
+  stderr: 0.002209947636552403
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5770180180547835
-  stderr: 0.00019127299471541738
+  value: 0.5769165895331038
+  stderr: 0.00012365934768591473
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07701801805478348
-  stderr: 0.00019127299471541738
+  value: 0.07691658953310376
+  stderr: 0.00012365934768591473
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.201747490060594
-  stderr: 0.0011831695663375263
+  value: 0.20176155432265067
+  stderr: 0.0007324343016222287
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.800594123177264
-  stderr: 0.057441456913240596
+  value: 6.8049029888032
+  stderr: 0.04065620798317994
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.1423517299107143
-  stderr: 0.00009083517046073414
+  value: 0.14236178013392858
+  stderr: 0.00006192561259512502
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +607,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -1.7512262787324828
+  value: -0.7673136433175017
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -1.1027109034597926
+  value: -0.15005397869213652
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.943412288256434
+  value: -0.6849577148307651
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -1.165916986081727
+  value: -0.8254211696637536
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 2.276080254002655
+  value: 1.485933290452175
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 1.1651969997529081
+  value: 1.0532427511132239
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.238486648957627
-  stderr: 0.08149680225650445
+  value: 3.239628413118239
+  stderr: 0.04922932403705156
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.613830229953235
-  stderr: 0.06432581419661604
+  value: 2.569072745169989
+  stderr: 0.043666074578094786
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5462066860193469
-  stderr: 0.00009125455466560227
+  value: 0.5460692719648644
+  stderr: 0.00006723145206769536
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.046206686019346854
-  stderr: 0.00009125455466560227
+  value: 0.04606927196486443
+  stderr: 0.00006723145206769536
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.512637780883424
-  stderr: 0.007293655458358731
+  value: 0.5188642656727077
+  stderr: 0.005520068863924618
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.4020349578054527
-  stderr: 0.03842663581872132
+  value: 2.3572837058728866
+  stderr: 0.024702629521412073
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19580733072916667
-  stderr: 0.0003856872942258226
+  value: 0.1956637620907738
+  stderr: 0.00029466149717253046
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 537600000.0
+  value: 1075200000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +656,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 2.011188868741373
+  value: 1.1775160551467438
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 1.668365085502352
+  value: 0.009301511683994734
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 1.9602049767649592
+  value: 1.3786461206168876
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -1.4247977150180553
+  value: -0.5415335653022535
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 0.009738205978456179
+  value: -0.06466330051592285
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.4745866810085665
+  value: -0.7610589906948272
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 39.07452686960465
+  value: 56.3571289630055
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.153031288177076
-  stderr: 0.08179323280134533
+  value: 3.197775131672353
+  stderr: 0.052368561792632856
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.5332791971600894
-  stderr: 0.06578577661373297
+  value: 2.55404986500718
+  stderr: 0.04466275466099817
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5462254327060841
-  stderr: 0.0000911132477523374
+  value: 0.5462139235826843
+  stderr: 0.00006595895908455882
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.046225432706084146
-  stderr: 0.0000911132477523374
+  value: 0.04621392358268428
+  stderr: 0.00006595895908455882
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5176284564224239
-  stderr: 0.008042176710942766
+  value: 0.5194345236673917
+  stderr: 0.005594769408529129
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.385945901235798
-  stderr: 0.03566246657592233
+  value: 2.3782864855090815
+  stderr: 0.026718853518801673
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19542153645833332
-  stderr: 0.0003854212738775065
+  value: 0.19531900111607142
+  stderr: 0.00026353189796791764
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 537600000.0
+  value: 1075200000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +708,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -0.3306083460550617
+  value: -0.5470533650460274
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 0.37526884202049215
+  value: -0.13917027571768484
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 1.8672307360274834
+  value: 1.3856381154385058
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -1.3514090441269453
+  value: -0.3762290338028271
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 0.005833446693333491
+  value: -0.17369606528185685
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.8997208053105185
+  value: 0.8037779168515639
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.076060211263446
-  stderr: 0.0630539687362266
+  value: 3.052055899161909
+  stderr: 0.04838904282751446
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.6264620018170226
-  stderr: 0.134517937548361
+  value: 2.8011778611218143
+  stderr: 0.09569235843898649
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5521910524608016
-  stderr: 0.0006320506342094983
+  value: 0.5516355140438942
+  stderr: 0.00036174657367935936
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.05219105246080158
-  stderr: 0.0006320506342094983
+  value: 0.051635514043894215
+  stderr: 0.00036174657367935936
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3645682549827952
-  stderr: 0.010769653354791619
+  value: 0.36712306610646794
+  stderr: 0.0069564891014273775
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.475870302841282
-  stderr: 0.04501629018733488
+  value: 2.481907919182668
+  stderr: 0.029309076274355698
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20077587611607142
-  stderr: 0.0006961547316397223
+  value: 0.2011407765997024
+  stderr: 0.0004682852931315573
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 537600000.0
+  value: 1075200000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +757,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -0.6900529955027699
+  value: -0.9071816915904429
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -1.0498071625324894
+  value: -1.4620082671933403
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 1.5330302105371216
+  value: 0.828138844195536
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -1.2932228564802106
+  value: -0.7193700450598213
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 1.6655217250081424
+  value: 1.0187123803679634
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.4708104423157426
+  value: 0.37306094836086473
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3072328165083885
-  stderr: 0.0008305786969994237
+  value: -0.30679881793923913
+  stderr: 0.0006251872457095824
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.1104330761018344
-  stderr: 0.0009272385967670651
+  value: -0.1107735092269394
+  stderr: 0.000664638857834725
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.050208528258665175
-  stderr: 0.0008645820574550023
+  value: -0.04932985874775153
+  stderr: 0.0007017747734940691
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.028700205898257614
-  stderr: 0.005206804905039468
+  value: -0.02535847321375917
+  stderr: 0.0034149183158819723
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.1624264376941813
-  stderr: 0.1030414079456644
+  value: -0.1875725139563298
+  stderr: 0.06902916637848129
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -793,38 +796,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.02335638079707364
-  stderr: 0.002073505045401751
+  value: -0.020592624434861817
+  stderr: 0.0016455579318343883
   headline: true
 - name: spread_fit.main.amplitude
-  value: -31.98491069484177
-  stderr: 2.9040651239705237
+  value: -28.90147039580197
+  stderr: 1.8907377769398679
 - name: spread_fit.main.exponent
-  value: 1.7040031474909012
-  stderr: 0.03496490498241684
+  value: 1.6645010231855824
+  stderr: 0.02534721197211275
 - name: spread_fit.main.chi2
-  value: 2.0780518782385515
+  value: 7.338192300205836
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.3537991360699879
+  value: 0.025499507260989082
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8738557724750338
-  stderr: 0.003187714854191779
+  value: 0.8759818231804297
+  stderr: 0.0021523342681106653
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.6709031659609331
-  stderr: 0.25312826566912067
+  value: 0.7310482362089675
+  stderr: 0.22273034265879982
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.0240618809126791
-  stderr: 0.16237610319991916
+  value: 1.0826802088161505
+  stderr: 0.1288715050266293
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 1857.2712367713534
+  value: 4223.679730546142
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
@@ -836,16 +839,16 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8632739283942106
-  stderr: 0.0009631686404287865
+  value: 0.8678214561461414
+  stderr: 0.0008241005060726387
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -77.43891962160848
-  stderr: 12.252208244491896
+  value: -48.73815537264154
+  stderr: 4.921888457646907
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.270184694505557
-  stderr: 0.05898178295758598
+  value: 2.092009095630601
+  stderr: 0.03806275428265976
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 2221.4326654809593
+  value: 4841.597916994055
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
@@ -857,16 +860,16 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8379363070746526
-  stderr: 0.0010207116337550167
+  value: 0.8428905894408549
+  stderr: 0.0008938324127426702
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -104.18591427317209
-  stderr: 9.80923717009513
+  value: -77.45274001073842
+  stderr: 5.0470481587028075
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.2008550601470307
-  stderr: 0.035245616590034
+  value: 2.0859008568758006
+  stderr: 0.024630916391515986
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 1711.1889410916742
+  value: 3187.893256847136
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
@@ -875,28 +878,28 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9738169151356901
-  stderr: 0.0007886992203672925
+  value: 0.97497471056201
+  stderr: 0.0005255673818506823
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9725723728089499
-  stderr: 0.0006040681325807938
+  value: 0.9732909568845733
+  stderr: 0.0004182522645547441
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5017621608946926
-  stderr: 0.00014763085128252808
+  value: 0.5017186849258017
+  stderr: 0.00009602701230005005
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0017621608946926104
-  stderr: 0.00014763085128252808
+  value: 0.001718684925801739
+  stderr: 0.00009602701230005005
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11310868334496729
-  stderr: 0.00005104844706000878
+  value: 0.11311581228125703
+  stderr: 0.00003719334178796336
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7147053755442615
-  stderr: 0.001806533962229464
+  value: 0.7157760611500618
+  stderr: 0.0012087535223961237
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07762761904761904
-  stderr: 0.00005308756714722586
+  value: 0.07761622023809524
+  stderr: 0.000034826308911394574
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 33600000.0
+  value: 67200000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +908,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 1.7965164509584648
+  value: 1.0784660987207153
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: 1.045744118040872
+  value: -0.17876541457160242
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 1.4960608691944208
+  value: 0.6976315262949888
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.04606245745705207
+  value: -0.35336334420195475
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.8346851561374621
+  value: -1.099322735734255
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.051378956721281475
+  value: 0.5223314719160367
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 61.99124344444755
+  value: 83.03242889460101
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6963218696699218
-  stderr: 0.0005773803961527479
+  value: 0.6961335640273059
+  stderr: 0.0004087038229697017
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6674473302225403
-  stderr: 0.00045971365078833587
+  value: 0.6675351951583053
+  stderr: 0.00032543190945974747
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5750501071866526
-  stderr: 0.0001271635189094755
+  value: 0.5751676587686142
+  stderr: 0.00009524235803920655
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07505010718665261
-  stderr: 0.0001271635189094755
+  value: 0.0751676587686142
+  stderr: 0.00009524235803920655
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13042732371291477
-  stderr: 0.00007195814741912278
+  value: 0.13045108856499074
+  stderr: 0.00004996871275776153
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.943217115928219
-  stderr: 0.00224422544369824
+  value: 0.9448018312081586
+  stderr: 0.0016097898426868562
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08340991071428572
-  stderr: 0.00005078648077931207
+  value: 0.0833915625
+  stderr: 0.00003641334115561229
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 33600000.0
+  value: 67200000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +959,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -1.3202142788390663
+  value: -0.871385417891729
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -1.5028207117258925
+  value: -0.8244205599392063
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: -0.41522987393428695
+  value: -0.1019435710081459
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -0.810797181669221
+  value: 0.5329166395677689
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.6701066790004242
+  value: 0.05483449515164602
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -1.1646300663656455
+  value: -0.4170717484940558
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9928077481889475
-  stderr: 0.0008036944169808577
+  value: 0.9931324932995957
+  stderr: 0.0005782753056031643
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.991081548537434
-  stderr: 0.0004908712319966603
+  value: 0.9912332379763475
+  stderr: 0.00034059037640243997
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.501334761990987
-  stderr: 0.0002011540294548617
+  value: 0.5012251857210709
+  stderr: 0.00013097508435441055
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0013347619909870323
-  stderr: 0.0002011540294548617
+  value: 0.0012251857210708872
+  stderr: 0.00013097508435441055
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11437385527715037
-  stderr: 0.000050009748615809285
+  value: 0.11443183660202681
+  stderr: 0.000038101372383391436
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6829733662330003
-  stderr: 0.0014299886670612577
+  value: 0.6845872980215497
+  stderr: 0.0011263852143231859
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08169120535714286
-  stderr: 0.000026165266593045194
+  value: 0.08167723958333334
+  stderr: 0.000021199635365602414
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1007,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -1.8711221902569224
+  value: -0.5250631607546098
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -1.4988121548662996
+  value: -0.8962456139655195
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -1.3833447564474999
+  value: -1.4825283611196627
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.07293408299473773
+  value: -0.5574579542590097
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -0.2600466938996964
+  value: 0.25475025108023447
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -0.3998015389846878
+  value: 0.12661875366410863
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 70.73194516658887
+  value: 96.4278988432311
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9273827366833101
-  stderr: 0.0007894783554462397
+  value: 0.9264236753228956
+  stderr: 0.0005572789835572539
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9025630171196475
-  stderr: 0.0004912039105792995
+  value: 0.9020025742193643
+  stderr: 0.0003279990538431153
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5558540016084238
-  stderr: 0.0001986332845858626
+  value: 0.5557086790986139
+  stderr: 0.00014137412926019672
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.0558540016084238
-  stderr: 0.0001986332845858626
+  value: 0.05570867909861388
+  stderr: 0.00014137412926019672
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.148280498292398
-  stderr: 0.00009965335255769933
+  value: 0.14819286163911585
+  stderr: 0.00006942312894633849
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.833900384286967
-  stderr: 0.001957637556083398
+  value: 0.834201596086063
+  stderr: 0.0014985625710466355
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08520002976190476
-  stderr: 0.00004217105406976912
+  value: 0.08521105654761904
+  stderr: 0.00002947924977049431
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1058,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -1.217650436915592
+  value: -0.6141846182195618
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -0.3496181112387531
+  value: 0.36464597706275365
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 1.0762920480430693
+  value: 1.5700732585664665
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.06110685693902124
+  value: 0.12536948289178432
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.19520716175986869
+  value: 0.5106710366039285
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.6705149304722865
+  value: 0.6312758250453917
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9992251874980311
-  stderr: 0.0006855113382699559
+  value: 0.9987357363397725
+  stderr: 0.000488964518267307
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.998664881609147
-  stderr: 0.0003622042838707785
+  value: 0.9987511338199342
+  stderr: 0.00024395052688227034
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.500757962752915
-  stderr: 0.00020906889763414805
+  value: 0.5009157531131377
+  stderr: 0.00015314116252342
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0007579627529149535
-  stderr: 0.00020906889763414805
+  value: 0.0009157531131377405
+  stderr: 0.00015314116252342
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11526760218612431
-  stderr: 0.000062426545159384
+  value: 0.11524838046847234
+  stderr: 0.00004925289738785747
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6630547275142838
-  stderr: 0.0016611389540987962
+  value: 0.6641196308139462
+  stderr: 0.0012346333136471826
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08369863095238095
-  stderr: 0.00002402180495618339
+  value: 0.08370651041666667
+  stderr: 0.000016577562654993405
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1106,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -0.25474254603273344
+  value: -0.8325393187038921
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.7602583616355575
+  value: -0.692674449500519
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5550447941287769
+  value: -0.05088835058286115
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.23452136708634144
+  value: 0.48413380456776567
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -2.3729805912645747
+  value: -1.0178910983733414
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.5601715568899209
+  value: 2.314351620171692
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 64.03901072999089
+  value: 92.13195399628133
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.99341097363811
-  stderr: 0.0007155123331975113
+  value: 0.993710119446031
+  stderr: 0.0005139879054288454
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9854796236552157
-  stderr: 0.0003612228211893311
+  value: 0.9854863163017323
+  stderr: 0.00026298105471981795
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5315221804908637
-  stderr: 0.00026551593553013976
+  value: 0.5312808097791559
+  stderr: 0.0001707902329530737
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03152218049086375
-  stderr: 0.00026551593553013976
+  value: 0.03128080977915593
+  stderr: 0.0001707902329530737
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16065051031424987
-  stderr: 0.000148444492299102
+  value: 0.1607353159289829
+  stderr: 0.00010568866181292119
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.714941488521357
-  stderr: 0.002137530394610632
+  value: 0.713772099011323
+  stderr: 0.0014686062062810826
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08599750744047618
-  stderr: 0.000025286976828707255
+  value: 0.08601147693452381
+  stderr: 0.000020810059721334187
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1157,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 1.0566759311055045
+  value: 1.1435128931315774
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -1.0585968746400467
+  value: -0.7200522715613711
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.9026329024422689
+  value: -0.658060970452115
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.19956483407706918
+  value: 0.16675553367071724
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.5154711643584141
+  value: -0.8648457284271588
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -1.2991274874094438
+  value: -1.5880266331220287
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0000371830131847
-  stderr: 0.0005742241407659983
+  value: 1.0004847573025542
+  stderr: 0.0004221235229930279
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.999825011459825
-  stderr: 0.00018861377334762389
+  value: 0.9997829139043992
+  stderr: 0.00015217891963834894
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.500411715888253
-  stderr: 0.0002864208583865434
+  value: 0.5003340471430442
+  stderr: 0.0002031517413168121
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.00041171588825295036
-  stderr: 0.0002864208583865434
+  value: 0.0003340471430441916
+  stderr: 0.0002031517413168121
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11578869607976905
-  stderr: 0.00007865483512430502
+  value: 0.11574127808798991
+  stderr: 0.00005224015725180309
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6590263634878794
-  stderr: 0.0020573250801421707
+  value: 0.6583510842827544
+  stderr: 0.0013999628579768985
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08478644717261904
-  stderr: 0.00001672063891842663
+  value: 0.08475696056547619
+  stderr: 0.000012241622071814779
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1205,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 1.4843802998392428
+  value: 1.7986512587826045
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.5510198688553486
+  value: -0.25466184435892036
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.33870050821721
+  value: 0.4674464497022031
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: -0.3347304129303249
+  value: 0.39267351591599536
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -1.260430485357049
+  value: -0.1224563814557991
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -2.282254542191164
+  value: -1.878890102490778
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 68.24110447789319
+  value: 83.37862219530513
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.998258192623428
-  stderr: 0.000852268510027106
+  value: 0.99835404633815
+  stderr: 0.0005797562718981425
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9972230896907904
-  stderr: 0.00024735184593359833
+  value: 0.9972336472872363
+  stderr: 0.00018192955585634874
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5148262747302501
-  stderr: 0.0003231141815223082
+  value: 0.5147261985362968
+  stderr: 0.00021366920296978718
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.01482627473025011
-  stderr: 0.0003231141815223082
+  value: 0.014726198536296753
+  stderr: 0.00021366920296978718
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16781476060655864
-  stderr: 0.00017819088452105395
+  value: 0.16768260085773842
+  stderr: 0.00012983953998713815
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6734713056103614
-  stderr: 0.0019480618571921721
+  value: 0.6723031037672391
+  stderr: 0.0013960895697491939
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08614662946428571
-  stderr: 0.000018568850539571467
+  value: 0.08613412946428571
+  stderr: 0.000012370477226843836
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1256,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 0.3870300282306576
+  value: 0.20191977327135718
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.04165137717577466
+  value: -1.536066493937917
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -2.012822672926486
+  value: -1.5274861209806994
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.46788897458891104
+  value: -0.009623622263722752
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.02641996473495853
+  value: 0.41079264471645277
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -0.2462190754241685
+  value: -1.3306094133516797
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.2774950454657683
-  stderr: 0.0009774531099083369
+  value: -0.27884114653470415
+  stderr: 0.0006657776564104792
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.0654250115056374
-  stderr: 0.0011265881188812085
+  value: -0.06670881797670014
+  stderr: 0.0008030953832422641
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.005814213859921091
-  stderr: 0.0009909004459855754
+  value: -0.00502561689374148
+  stderr: 0.0007094151584590728
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.0017789903897567072
-  stderr: 0.0010276648174488959
+  value: -0.0021307109644042033
+  stderr: 0.0007171510325372741
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1292,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.005936636688358678
-  stderr: 0.0010869003824224158
+  value: 0.006199959658304943
+  stderr: 0.0007688390766990386
 - name: spread_fit.elastic.amplitude
-  value: -81.07606048196261
-  stderr: 7.391707526807281
+  value: -78.34561238596294
+  stderr: 4.982785194001441
 - name: spread_fit.elastic.exponent
-  value: 2.039785307483478
-  stderr: 0.03372917460947521
+  value: 2.0253648061799105
+  stderr: 0.023544362406999166
 - name: spread_fit.elastic.chi2
-  value: 42.746018091535205
+  value: 116.53472780622818
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 6.232862986087935e-11
+  value: 3.629675323338585e-27
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0009248140753115
-  stderr: 0.0007326791015482248
+  value: 1.0012594802602464
+  stderr: 0.0005716562152522555
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -3.9727341468355295
-  stderr: 2.2289651143123472
+  value: -2.8689078854120025
+  stderr: 1.1302423519855829
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.7983160253110198
-  stderr: 0.20746133682949117
+  value: 1.6925400861290725
+  stderr: 0.14672097811408813
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.9621379536141323
+  value: 0.00040692096326199644
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.3266488091030858
+  value: 0.9839059391022301
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.007986658119537
-  stderr: 0.0008724106180906096
+  value: 1.0082130303806305
+  stderr: 0.000608096530484325
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -78.49251106605092
-  stderr: 4.634308266118997
+  value: -75.12001374587263
+  stderr: 3.0653401751590006
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.9939435370286482
-  stderr: 0.022002668771362734
+  value: 1.9776092572011321
+  stderr: 0.015205029576126758
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 90.71716793197844
+  value: 207.34355554065613
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 1.6574884875461886e-21
+  value: 5.217276877077861e-47
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0008540392966707
-  stderr: 0.0006155545458821976
+  value: 1.0002641231224985
+  stderr: 0.0004936860510100317
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9999437227735523
-  stderr: 0.000370800057928615
+  value: 0.9998639229097886
+  stderr: 0.0002860454949952327
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.49991255933288736
-  stderr: 0.0001590949062408807
+  value: 0.49992846121583556
+  stderr: 0.00011463807469143339
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.0000874406671126371
-  stderr: 0.0001590949062408807
+  value: -0.00007153878416443771
+  stderr: 0.00011463807469143339
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10551807218238755
-  stderr: 0.00005578508612500805
+  value: 0.10559111521095707
+  stderr: 0.0000393641909319401
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6531987489118334
-  stderr: 0.0018165839730691117
+  value: 0.6539966087351283
+  stderr: 0.0011589452129811535
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08280666666666667
-  stderr: 0.00003654805441313233
+  value: 0.08282412946428572
+  stderr: 0.00002473285243314555
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1382,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9337157244746251
+  value: -0.6265095348793441
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.1351010730403581
+  value: -1.2402453897395318
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.5133714755810401
+  value: -0.2391381087156494
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.20720347024506694
+  value: 1.7497709075281593
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6336836895157932
+  value: -0.47593838581478076
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -1.537844848358179
+  value: -0.16500457703734528
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 2.1384522020149666
+  value: 1.702331563585575
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0006136773402357
-  stderr: 0.000784824120431274
+  value: 1.001072780171306
+  stderr: 0.0005401584094321824
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9997934582651409
-  stderr: 0.00021997948804386243
+  value: 1.0000021564543173
+  stderr: 0.00016427507377046757
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.4998189602179179
-  stderr: 0.00031169072833406547
+  value: 0.5000031319699784
+  stderr: 0.00023135833880499955
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -0.00018103978208211524
-  stderr: 0.00031169072833406547
+  value: 3.131969978364957e-6
+  stderr: 0.00023135833880499955
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10360438655287295
-  stderr: 0.00007105874037109537
+  value: 0.1035762107766746
+  stderr: 0.00005082869729491315
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6534100950980266
-  stderr: 0.0023188323851071994
+  value: 0.6538877379257197
+  stderr: 0.0015185175502664835
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08508920014880952
-  stderr: 0.000018793966592022112
+  value: 0.08508630394345239
+  stderr: 0.000014240261644080438
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1433,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9042855734408
+  value: 0.09805646469105564
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.5971344077969274
+  value: 1.0119613297427847
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.06497691575659856
+  value: -0.10879142462949903
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 1.1913377540710828
+  value: 0.5909287924675021
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6264461857920431
+  value: -0.27217394233912834
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.5827600264479406
+  value: 0.49799296413017613
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 2.3235435321132862
+  value: 2.449694261201174
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1475,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0582977250474983
-  stderr: 0.004493837621344232
+  value: 1.0608143201534066
+  stderr: 0.003520772901373389
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2251980496739914
-  stderr: 0.004302066369367627
+  value: 1.2278272406661601
+  stderr: 0.0030838548621870735
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5724006624506028
-  stderr: 0.0001665517473076873
+  value: 0.5723785598383412
+  stderr: 0.00010863241789525166
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07240066245060284
-  stderr: 0.0001665517473076873
+  value: 0.07237855983834118
+  stderr: 0.00010863241789525166
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3154919443212392
-  stderr: 0.0013473052663336776
+  value: 0.3145446880739072
+  stderr: 0.0009171104887132795
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.0046263001843514
-  stderr: 0.006150682751128131
+  value: 1.0016569615671445
+  stderr: 0.003812549029284965
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14692293898809525
-  stderr: 0.00007172693546719093
+  value: 0.1469321130952381
+  stderr: 0.00005422621954025539
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1505,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 2.1042322272347826
+  value: 1.7589738387730818
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.1605873059314828
+  value: 1.015916667782325
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.3272683025389561
+  value: 0.04389998978305141
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.2024706063184785
+  value: -0.2889355893993531
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -0.6963064702552572
+  value: 0.07875186576655323
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.04399766730652558
+  value: 0.49291803727506195
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 63.07079723563672
+  value: 94.00442280912641
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9710298876277611
-  stderr: 0.007579630169635917
+  value: 0.9703655655182721
+  stderr: 0.005335818640598755
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1223454015966299
-  stderr: 0.006551283141456457
+  value: 1.1260605798821803
+  stderr: 0.004544291032680832
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5837628655887811
-  stderr: 0.00019422402770674188
+  value: 0.5839498360708116
+  stderr: 0.00014906047857027926
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.0837628655887811
-  stderr: 0.00019422402770674188
+  value: 0.08394983607081163
+  stderr: 0.00014906047857027926
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17723185466436042
-  stderr: 0.0011049391077567641
+  value: 0.17663897400695316
+  stderr: 0.0007402925003729883
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9533736810099556
-  stderr: 0.004465037747124144
+  value: 0.9561652509080659
+  stderr: 0.003320627177469461
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14481988095238096
-  stderr: 0.00012527517992973116
+  value: 0.1448164099702381
+  stderr: 0.00010537625986920251
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 134400000.0
+  value: 268800000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1556,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.8102899752405478
+  value: 0.40149363950154754
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.7311518667295382
+  value: 0.6418180575585953
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.52263200536966
+  value: 0.3298788181213838
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -1.2346078123989586
+  value: 0.14032489215537283
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.7598432141949839
+  value: 0.715985083010948
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.9200645788950971
+  value: -0.5091501459126699
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.0872678374197372
-  stderr: 0.008811661028175323
+  value: -0.09044875463513447
+  stderr: 0.006392714790165938
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1643,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0055374454916435
-  stderr: 0.0029021871705980067
+  value: 1.0063204859246297
+  stderr: 0.0019232082081243461
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0875508004705743
-  stderr: 0.0013043524962720353
+  value: 1.0871153941775533
+  stderr: 0.0009523563295003418
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5577537104343135
-  stderr: 0.00013604561298791152
+  value: 0.5579051183139699
+  stderr: 0.00009049340277391196
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05775371043431354
-  stderr: 0.00013604561298791152
+  value: 0.05790511831396994
+  stderr: 0.00009049340277391196
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.35474287211029115
-  stderr: 0.0005486855051058064
+  value: 0.3552125683147285
+  stderr: 0.0004274373837571439
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 29.32232603074098
-  stderr: 0.42070699596978034
+  value: 28.8621697183697
+  stderr: 0.3144248552607946
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.1565604408482143
-  stderr: 0.00009686844975902554
+  value: 0.1564447665550595
+  stderr: 0.00007420984239398213
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 537600000.0
+  value: 1075200000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1673,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.018848899623957
+  value: 1.6725435137222864
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -1.8330295893659967
+  value: -0.40020633719925625
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 1.6835243686781907
+  value: 1.007177249446177
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 1.554857593033627
+  value: 0.11575153715456744
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.5795641323477653
+  value: 0.47297368404025014
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -0.28194237446500275
+  value: 0.14054997904652555
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 80.77211309881567
+  value: 111.93741541429907
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.986311422449971
-  stderr: 0.0027342033262632796
+  value: 0.9866147882101646
+  stderr: 0.0017787217352138204
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.025498044885503
-  stderr: 0.001993033246721771
+  value: 1.027630657734358
+  stderr: 0.0013187525874743275
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.57074047009981
-  stderr: 0.00014271809251920018
+  value: 0.5707531499510475
+  stderr: 0.0001042269840001159
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07074047009981
-  stderr: 0.00014271809251920018
+  value: 0.07075314995104753
+  stderr: 0.0001042269840001159
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23676470551129133
-  stderr: 0.0008693801462252005
+  value: 0.2351004320350792
+  stderr: 0.0006223531412862046
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.02055067542784
-  stderr: 0.6603182656371971
+  value: 44.81344987693238
+  stderr: 0.4165257907983405
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.1486133984375
-  stderr: 0.0001301729976285576
+  value: 0.14860678199404762
+  stderr: 0.00008901216632135372
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 537600000.0
+  value: 1075200000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1724,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 1.4033447112892272
+  value: 0.9971328808208916
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.3726561157153432
+  value: 1.929842821081819
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 1.0857209034352542
+  value: 0.5061494845788119
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -0.17874117668084197
+  value: -1.4657476598879506
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -0.5816789593446299
+  value: -1.9790465999374538
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -0.9858146711120915
+  value: -1.2580037347802795
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.019226023041672424
-  stderr: 0.003987299612837346
+  value: -0.019705697714465176
+  stderr: 0.002619652805834949
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1811,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9088643212990768
-  stderr: 0.0007132955565774703
+  value: 0.9091864458800769
+  stderr: 0.0004965517198107707
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9210798427213583
-  stderr: 0.0004338066171894723
+  value: 0.9210706297510147
+  stderr: 0.0002982399528710625
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5246196895711026
-  stderr: 0.0001389803251135033
+  value: 0.5245326695439969
+  stderr: 0.000100851773143623
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02461968957110261
-  stderr: 0.0001389803251135033
+  value: 0.02453266954399691
+  stderr: 0.000100851773143623
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.125768766887434
-  stderr: 0.00006356229445524778
+  value: 0.12573566234545785
+  stderr: 0.00004382231845187537
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8770833500364253
-  stderr: 0.002606309365911952
+  value: 0.8779763254963666
+  stderr: 0.0018132452445381374
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08873059523809523
-  stderr: 0.000031354153376086366
+  value: 0.08873715773809523
+  stderr: 0.000024441614995982808
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1841,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.5108003341601918
+  value: 0.5145807087532592
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.02239373673229494
+  value: -0.24551731456297748
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.05575508433098652
+  value: -0.5662952337167765
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.3777232979999363
+  value: -2.605341636814452
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.4269866920457298
+  value: -0.4754941901140345
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.8332370415681845
+  value: 1.5151692325352768
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 111.11829682903648
+  value: 151.66180201035527
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.788948574175185
-  stderr: 0.0005203139520364817
+  value: 0.7891687693530139
+  stderr: 0.00044703172679917523
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7556917686327587
-  stderr: 0.00031316928991091577
+  value: 0.7557365816600747
+  stderr: 0.0002488331108026357
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5670022729351425
-  stderr: 0.0001335073347032859
+  value: 0.5668317400411387
+  stderr: 0.00010150394951880029
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06700227293514249
-  stderr: 0.0001335073347032859
+  value: 0.06683174004113868
+  stderr: 0.00010150394951880029
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11804132181986739
-  stderr: 0.00011222429643498406
+  value: 0.11800838544122742
+  stderr: 0.00007642821613440547
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1725113280462256
-  stderr: 0.0035147442602139816
+  value: 1.1707505833721268
+  stderr: 0.0025709817182174646
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09035778273809524
-  stderr: 0.00003574372968948219
+  value: 0.09033383184523809
+  stderr: 0.000024225119999875423
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 67200000.0
+  value: 134400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1892,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.14986069410575245
+  value: -0.37001638919265517
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.9932379529701778
+  value: -2.015036656190492
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 1.1137895774381719
+  value: 0.9509568972633984
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.12746807613990518
+  value: -0.31995797815089433
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.37982471269316076
+  value: 0.43547829277007216
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.22818039011938454
+  value: 0.37453145858680764
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9443610483357968
-  stderr: 0.0023892410139325342
+  value: 0.9421838729880766
+  stderr: 0.0018264627872342416
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0808899385858834
-  stderr: 0.0018549969750059677
+  value: 1.0798215010378271
+  stderr: 0.0013886850773997194
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5602690718811365
-  stderr: 0.00012336091122521137
+  value: 0.5603054455661091
+  stderr: 0.00008866478876180244
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.060269071881136504
-  stderr: 0.00012336091122521137
+  value: 0.06030544556610906
+  stderr: 0.00008866478876180244
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3657067565165899
-  stderr: 0.0008907581701560975
+  value: 0.3662018796833063
+  stderr: 0.0006037025200683157
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.610811643929267
-  stderr: 0.07327478870156272
+  value: 5.612180835057867
+  stderr: 0.048389823441025284
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15190883556547619
-  stderr: 0.0000520436902096077
+  value: 0.15188697172619048
+  stderr: 0.00004296447208634193
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1940,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9878632625137208
+  value: 1.3629134213864889
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.7256918628862717
+  value: 0.23018584019111873
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 1.404335669201931
+  value: 0.6705023333104666
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.32171562325710806
+  value: 0.2748343750213654
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: -0.010214087799065715
+  value: 1.337084482369214
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -0.6417038733745631
+  value: 0.23890008236013835
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 70.83977568930243
+  value: 98.39814190193756
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9414198409740697
-  stderr: 0.0043669049816756535
+  value: 0.9409497350564516
+  stderr: 0.0026096072178349266
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0565613346728013
-  stderr: 0.00319995770133801
+  value: 1.0540391615141558
+  stderr: 0.002088046422554068
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5764226725096051
-  stderr: 0.00016650091915269757
+  value: 0.5762357023633843
+  stderr: 0.00011831580056964302
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.0764226725096051
-  stderr: 0.00016650091915269757
+  value: 0.07623570236338428
+  stderr: 0.00011831580056964302
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.2088139817872462
-  stderr: 0.0008775212077394762
+  value: 0.20918194761596381
+  stderr: 0.0006053396361618984
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 7.025225069758373
-  stderr: 0.05674153952355488
+  value: 6.969308793443117
+  stderr: 0.040189964176635964
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14281199032738096
-  stderr: 0.00007802371156233314
+  value: 0.14284742001488096
+  stderr: 0.000056229293954345376
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 268800000.0
+  value: 537600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1991,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -1.1589825954146695
+  value: -1.2635380127981055
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -1.1964181324751189
+  value: -1.1891709574557008
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.12700449186219026
+  value: 0.24251998461623034
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -1.4157292302181097
+  value: -1.2922868183624718
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: -0.09693033483408477
+  value: 0.7341857760183494
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.5408643170317119
+  value: 0.3912082829493821
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11991574712389175
-  stderr: 0.0008829026898344943
+  value: -0.12001767652706297
+  stderr: 0.0006681324533444596
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.002941207361727094
-  stderr: 0.004977783818291128
+  value: -0.0012341379316249679
+  stderr: 0.0031852811719733035
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

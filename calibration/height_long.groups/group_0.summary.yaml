@@ -3,7 +3,7 @@ quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
 code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
-replicas: 8
+replicas: 16
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9096518532139554
-  stderr: 0.0016525000048760758
+  value: 0.9126336796503826
+  stderr: 0.0013635193169773587
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9116998259322248
-  stderr: 0.0014316303191688738
+  value: 0.9137364006468373
+  stderr: 0.001120441011445512
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5082144669062497
-  stderr: 0.0004468656449933057
+  value: 0.5085552511767552
+  stderr: 0.0002422075065813413
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008214466906249718
-  stderr: 0.0004468656449933057
+  value: 0.008555251176755152
+  stderr: 0.0002422075065813413
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10739358761833838
-  stderr: 0.00010709229378513372
+  value: 0.10742702969507309
+  stderr: 0.00008818792913235722
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8391371414890046
-  stderr: 0.006574716677925032
+  value: 0.8363980070104347
+  stderr: 0.0037274472501984636
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08079375
-  stderr: 0.00017361948392508457
+  value: 0.08066489583333333
+  stderr: 0.00010975746291487089
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 1.0073901668964105
+  value: 0.35675499484902495
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 1.1592965093961023
+  value: -0.12435715601519073
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.15058475655515502
+  value: -0.004021357383807549
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: 0.016304203776907528
+  value: -0.3387719115073678
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -0.4262751571282888
+  value: -0.9324533772952313
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -0.242887186472816
+  value: -0.27443236227923135
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 54.49217870935637
+  value: 64.7846368896545
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7218243198967894
-  stderr: 0.0010156968054022748
+  value: 0.720409294080929
+  stderr: 0.0010479633888708668
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7041142467036915
-  stderr: 0.0009276603201664227
+  value: 0.7033535958315058
+  stderr: 0.0008497524217241638
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5379374053452124
-  stderr: 0.0003123400004222458
+  value: 0.5377189963320593
+  stderr: 0.0002703669082501351
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.037937405345212394
-  stderr: 0.0003123400004222458
+  value: 0.03771899633205933
+  stderr: 0.0002703669082501351
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.1109400773602631
-  stderr: 0.0001602228891624906
+  value: 0.11094604129234038
+  stderr: 0.00009522810080606248
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9632170916613213
-  stderr: 0.005449039406707739
+  value: 0.9677143448715176
+  stderr: 0.0044570903445683594
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.083949375
-  stderr: 0.00017520507754180121
+  value: 0.0840665625
+  stderr: 0.00010255243337646934
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: 0.11914015547099374
+  value: -0.2728188172408903
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -0.046637502132494575
+  value: -0.4651680139087733
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -0.36781279476403067
+  value: 0.774038442230249
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 1.3344573538822944
+  value: 1.0646125197504095
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -0.8816886247455374
+  value: 0.06647959453818165
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 1.036967732212686
+  value: 1.0464819625656252
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6046658077317817
-  stderr: 0.0013839705794157513
+  value: 0.6052121003235119
+  stderr: 0.0007820359692507142
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5794176543140702
-  stderr: 0.0010564527068715839
+  value: 0.5796119127352626
+  stderr: 0.0006225105724383934
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5720266543799933
-  stderr: 0.0003150299415817278
+  value: 0.5721771085837005
+  stderr: 0.00020721152381403087
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07202665437999334
-  stderr: 0.0003150299415817278
+  value: 0.07217710858370052
+  stderr: 0.00020721152381403087
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.1254747504864885
-  stderr: 0.00015358245738585774
+  value: 0.12524512739534502
+  stderr: 0.00011209627292330743
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1448923165776437
-  stderr: 0.012587655978503661
+  value: 1.1500947992606947
+  stderr: 0.006465616071002911
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.086904375
-  stderr: 0.00009023389882974066
+  value: 0.0869053125
+  stderr: 0.00005603244322075414
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: -0.8826837836446612
+  value: 0.18068914717445433
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.5770376706921492
+  value: 0.5712740765792912
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.09912929358191765
+  value: -0.4446141799377673
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.3907079905956007
+  value: 0.31894707940987066
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: -0.7532294137791327
+  value: -0.6020536363913221
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: -1.195030932756986
+  value: -0.8451529743750819
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8967836384948185
-  stderr: 0.0015317094492826315
+  value: 0.8968642905367239
+  stderr: 0.001003383976765196
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9065519876335336
-  stderr: 0.0011281578171755567
+  value: 0.9061115292701446
+  stderr: 0.0008521177312855618
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5252053971756707
-  stderr: 0.0002816459870723859
+  value: 0.5253327650388464
+  stderr: 0.00022276805296394034
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.02520539717567072
-  stderr: 0.0002816459870723859
+  value: 0.025332765038846405
+  stderr: 0.00022276805296394034
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.11998677995056276
-  stderr: 0.00013509352589275038
+  value: 0.11989502061670104
+  stderr: 0.00006668132825389104
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9179775828455535
-  stderr: 0.006745256397533025
+  value: 0.9150516828907681
+  stderr: 0.0043165257548974855
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08700041666666666
-  stderr: 0.00013654820286751931
+  value: 0.08691833333333333
+  stderr: 0.00008784011279971507
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -1.3466151070931998
+  value: -0.08993524228877103
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: -0.32990746497460227
+  value: 0.8923541068236315
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 1.6430514698215881
+  value: 2.7249933549797576
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.045499753386695915
+  value: 0.9524741843934117
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: -0.7325606742373033
+  value: 0.33361976847212876
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: 0.45680748930648535
+  value: -0.46342371412276506
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 65.23350210415165
+  value: 81.32569919923891
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8351532687622081
-  stderr: 0.0014303695265485124
+  value: 0.834834889645915
+  stderr: 0.0009925277813152696
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8197396978375348
-  stderr: 0.000958236434654186
+  value: 0.8200558982348147
+  stderr: 0.000702073111127205
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428900712015636
-  stderr: 0.0003853776389735237
+  value: 0.5428984165615316
+  stderr: 0.000296552688573439
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.04289007120156363
-  stderr: 0.0003853776389735237
+  value: 0.042898416561531594
+  stderr: 0.000296552688573439
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11378052019301274
-  stderr: 0.0001382907842763989
+  value: 0.113693031077787
+  stderr: 0.00010248257225145813
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0690304855916741
-  stderr: 0.00674957636425643
+  value: 1.065206201043696
+  stderr: 0.005457374891385784
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.0881290625
-  stderr: 0.0001095600687666577
+  value: 0.08814953125
+  stderr: 0.00008085427022489003
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 0.606034068498011
+  value: 0.8189522226219845
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 0.8609105543096219
+  value: 1.359275150087489
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 1.3048913609292638
+  value: 0.841276058837524
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 1.1321837083027624
+  value: 0.22496165126008447
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 0.5111878684110012
+  value: 1.4836093581435061
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: -0.4322152760618368
+  value: 0.18816708907967705
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7906601824734617
-  stderr: 0.0014116259322075268
+  value: 0.7900609487929096
+  stderr: 0.00107075970555642
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7607983413290283
-  stderr: 0.0007523734145607579
+  value: 0.7601153906995998
+  stderr: 0.00063666417897742
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5646909608342489
-  stderr: 0.0004375560123585262
+  value: 0.5643922100229646
+  stderr: 0.0003006466676466904
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06469096083424886
-  stderr: 0.0004375560123585262
+  value: 0.06439221002296458
+  stderr: 0.0003006466676466904
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12411094543373179
-  stderr: 0.00039156885381660153
+  value: 0.1238920698410414
+  stderr: 0.00015877377454038126
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2125896838060746
-  stderr: 0.009077862746178162
+  value: 1.2162832377472752
+  stderr: 0.005750965719963934
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.089268125
-  stderr: 0.00009590444437249415
+  value: 0.08936078125
+  stderr: 0.00008966431961863989
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -1.4868702071833764
+  value: -0.9246741843270039
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -1.3845252711343818
+  value: -0.465195800766265
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.21499713324274444
+  value: 0.6227308149900938
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.7158865336216413
+  value: 0.811707493176234
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 0.8857172625945731
+  value: 0.6026499505361453
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.8717657875491773
+  value: 0.8793523117830112
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8733694735731292
-  stderr: 0.0016698839043639104
+  value: 0.8734861657821225
+  stderr: 0.0010472569047377757
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9179517206602353
-  stderr: 0.0011289737972238457
+  value: 0.9184002563092634
+  stderr: 0.0008137923735469022
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5568395460887231
-  stderr: 0.00026139343218292986
+  value: 0.556325525057243
+  stderr: 0.0002544199468757218
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.0568395460887231
-  stderr: 0.00026139343218292986
+  value: 0.056325525057242976
+  stderr: 0.0002544199468757218
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.1743629988759169
-  stderr: 0.0002580850060211225
+  value: 0.1743268782836518
+  stderr: 0.00018797222174836133
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6518132945022481
-  stderr: 0.018106955130890993
+  value: 1.6572257552509606
+  stderr: 0.01880193276463956
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.1002921875
-  stderr: 0.00007702796233606875
+  value: 0.10044552083333333
+  stderr: 0.00009708205545773198
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.7120066610058287
+  value: -0.2922121875599624
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: 0.6788336128784211
+  value: 1.353258441068726
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5953488478845812
+  value: 0.213292632935135
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: 0.20623060963923773
+  value: 0.25100143263106595
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.173832477149052
+  value: 0.1394427784440978
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.7297417149275988
+  value: 0.015048923075749496
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 71.04811637078707
+  value: 111.11524367255068
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8535375352597974
-  stderr: 0.0016311081109774371
+  value: 0.8517669495220674
+  stderr: 0.0010306074336888116
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8692608756078261
-  stderr: 0.0011391565675043177
+  value: 0.8681946016536116
+  stderr: 0.0008129044632417804
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5636417134579806
-  stderr: 0.0004078864956732929
+  value: 0.5637716796959974
+  stderr: 0.00025426554497729126
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06364171345798064
-  stderr: 0.0004078864956732929
+  value: 0.0637716796959974
+  stderr: 0.00025426554497729126
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16087412932975842
-  stderr: 0.00031451085631895584
+  value: 0.16095886311914323
+  stderr: 0.00019125458846931085
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7720837312477924
-  stderr: 0.0228832580823079
+  value: 1.7799261357606098
+  stderr: 0.015722208047518095
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09914817708333333
-  stderr: 0.0000873770017561137
+  value: 0.09910661458333334
+  stderr: 0.00005215299334638833
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: 0.35765865128488417
+  value: -0.1369605232721135
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.743644909083752
+  value: 0.1348376236037685
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.6585177794228285
+  value: 0.8126594566802217
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -0.8549820384324393
+  value: -2.0422102348086066
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -1.241896074657077
+  value: -0.24879523730501418
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -0.3764381809379944
+  value: -1.9574164286756341
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8274151227504724
-  stderr: 0.0017003688716308247
+  value: 0.8261278647691508
+  stderr: 0.001200547792593642
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8207891711339973
-  stderr: 0.001107164872161691
+  value: 0.8195236829378097
+  stderr: 0.0009921781850859934
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.574027302045628
-  stderr: 0.00037458647194718304
+  value: 0.5742505185474549
+  stderr: 0.0002148458200570629
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07402730204562802
-  stderr: 0.00037458647194718304
+  value: 0.0742505185474549
+  stderr: 0.0002148458200570629
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13573876728506235
-  stderr: 0.00015470334478716994
+  value: 0.1356773977101438
+  stderr: 0.00012106934163465592
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6911263427942134
-  stderr: 0.022447831297653965
+  value: 1.6769394878698436
+  stderr: 0.015736773052283198
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09558848958333334
-  stderr: 0.00004273111598343161
+  value: 0.09564546875
+  stderr: 0.000047036925183616826
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 2.329638161223747
+  value: 2.9583712351896083
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 1.7763594647877534
+  value: 1.5438515468666314
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.1558947157298965
+  value: 1.3818780780267128
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 1.3013632482437183
+  value: 0.9075937495316265
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.3528289138177496
+  value: 0.40350274772989514
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: 0.0028675916336104003
+  value: -0.47518235996591857
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9594912392057913
-  stderr: 0.009156514435990568
+  value: 0.9557217320663005
+  stderr: 0.00637765121551824
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0939431105638788
-  stderr: 0.004688397264618167
+  value: 1.0895534537147362
+  stderr: 0.0043733123607167055
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.562840745456478
-  stderr: 0.0004440375003880858
+  value: 0.5630551337744989
+  stderr: 0.0002841347514986409
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.062840745456478
-  stderr: 0.0004440375003880858
+  value: 0.0630551337744989
+  stderr: 0.0002841347514986409
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.34803999576370503
-  stderr: 0.0017128106163860819
+  value: 0.34979106089258755
+  stderr: 0.0016799319847153257
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.861730404631683
-  stderr: 0.10859055078868626
+  value: 5.649334106740065
+  stderr: 0.09770809976183659
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.15025901041666667
-  stderr: 0.00022834318275675132
+  value: 0.1500498828125
+  stderr: 0.0001592987358025183
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.8472332810160415
+  value: -0.60352431097239
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -0.10861408364222488
+  value: 0.4709670148320466
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -0.4776721717236332
+  value: -0.8880528890915428
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: 1.2592771524127377
+  value: -1.3489212137521507
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.7638437648224963
+  value: 1.005714427070715
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 1.086329071010055
+  value: 1.0481752247220346
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 49.37551982491638
+  value: 49.94999619623736
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9688186426967302
-  stderr: 0.004817910120667741
+  value: 0.9674507657875089
+  stderr: 0.007114436623632611
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0950396840891023
-  stderr: 0.005714610772950588
+  value: 1.0963454830923949
+  stderr: 0.00531977710967226
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5675708475986648
-  stderr: 0.00037553878585530506
+  value: 0.5677583435811162
+  stderr: 0.000234689363511922
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06757084759866483
-  stderr: 0.00037553878585530506
+  value: 0.06775834358111621
+  stderr: 0.000234689363511922
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3088525406349904
-  stderr: 0.002960489788772973
+  value: 0.3095304440578944
+  stderr: 0.0022638689820429977
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.145899148947243
-  stderr: 0.11264210079092328
+  value: 6.028525520389672
+  stderr: 0.08914405625027087
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.149003359375
-  stderr: 0.0001919579681629904
+  value: 0.1487639453125
+  stderr: 0.0001342360210301088
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 1.3940185404133685
+  value: 0.6216446378867216
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -1.858309566558714
+  value: -0.507787233661022
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -1.7803784463355992
+  value: -1.0802595292381931
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 1.7578667006592845
+  value: 0.7045812915951921
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.8849418636913075
+  value: 0.48991709938911554
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.5534754800293642
+  value: 0.9965800356464631
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9179763579424202
-  stderr: 0.014499196478338494
+  value: 0.9311148740153711
+  stderr: 0.01003055673849062
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0448860289296524
-  stderr: 0.00931471029082563
+  value: 1.0551633998249457
+  stderr: 0.007484317690139977
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5766514335949117
-  stderr: 0.0004098362655432386
+  value: 0.5773122959145732
+  stderr: 0.0003811165597200894
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07665143359491167
-  stderr: 0.0004098362655432386
+  value: 0.07731229591457323
+  stderr: 0.0003811165597200894
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20228045950404205
-  stderr: 0.002122351106464183
+  value: 0.20335335152700892
+  stderr: 0.0018950110665691727
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.6820258967738
-  stderr: 0.13622581866144504
+  value: 6.7087514786751
+  stderr: 0.07364109957832882
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.142162890625
-  stderr: 0.00019409661391131747
+  value: 0.14217743489583334
+  stderr: 0.00017942367177327368
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -0.8013305034390824
+  value: -0.9578355509953924
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -0.722435332189729
+  value: -0.19523534622654348
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.004810646022241601
+  value: 0.47340986836009846
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: 1.8968214788546252
+  value: 0.8533402302323508
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 0.7455665486724432
+  value: 0.9020427114435503
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: -2.656131561588281
+  value: -1.2621980305167066
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.0052836004026537
-  stderr: 0.3006855213031509
+  value: 3.1374706037428823
+  stderr: 0.16755099771689794
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.4660900536506776
-  stderr: 0.15444568843782897
+  value: 2.5606145792462898
+  stderr: 0.13458392525414156
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5462057966143605
-  stderr: 0.0002390366287933286
+  value: 0.546454247648473
+  stderr: 0.00019333647595624708
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04620579661436053
-  stderr: 0.0002390366287933286
+  value: 0.046454247648472946
+  stderr: 0.00019333647595624708
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5335459223059191
-  stderr: 0.016305412064219656
+  value: 0.514237509683449
+  stderr: 0.015028775275754518
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.4520838825431195
-  stderr: 0.04856230256080045
+  value: 2.3934225868933487
+  stderr: 0.04486430206897087
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19497305989583333
-  stderr: 0.0009163756633892533
+  value: 0.19522720052083334
+  stderr: 0.0007516315436924573
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 1.468985257619229
+  value: 0.7820849138990377
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 1.6411342609390376
+  value: 1.6488333933317758
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 1.3992020261543403
+  value: 0.7549755394638208
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -0.8606335567518929
+  value: -1.0691928762118397
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -2.1668110960139537
+  value: -1.1727799052518109
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.143843792787173
+  value: -0.15851753223169013
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 20.598205433678157
+  value: 19.13910503365349
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 2.7475183281732107
-  stderr: 0.29305504793942966
+  value: 3.076398609268325
+  stderr: 0.18912916247505773
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.2070355164398894
-  stderr: 0.11751538629240305
+  value: 2.479866075416846
+  stderr: 0.12238904606191509
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5460009224357029
-  stderr: 0.00018431273712397658
+  value: 0.5461985758369875
+  stderr: 0.0001414555978438649
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04600092243570286
-  stderr: 0.00018431273712397658
+  value: 0.0461985758369875
+  stderr: 0.0001414555978438649
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5489066590994084
-  stderr: 0.017587388005920735
+  value: 0.5170247943608123
+  stderr: 0.015339579848298989
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.4348851086882126
-  stderr: 0.10479013329251348
+  value: 2.4262709821672765
+  stderr: 0.07244424269498219
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19570930989583332
-  stderr: 0.0005832625328850177
+  value: 0.19557384765625
+  stderr: 0.0005914794882140924
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: 0.02204206666377745
+  value: 0.6152641133609651
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 0.2793944435378475
+  value: 0.7934632695444804
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.9903855291987926
+  value: 1.9306463833306533
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -1.5114252280741143
+  value: -2.0052235508214635
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.23573293889349517
+  value: -0.34522263649654966
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 2.6715146682017243
+  value: 1.3746104552703873
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 2.797357310088136
-  stderr: 0.07675918514013759
+  value: 2.9140640039596066
+  stderr: 0.09282578132383827
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.5900905159084546
-  stderr: 0.25734516523133144
+  value: 2.7700530258613205
+  stderr: 0.21840512739839327
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5565568690325031
-  stderr: 0.0031513499173433904
+  value: 0.5541831796630222
+  stderr: 0.0016380737102234199
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.05655686903250312
-  stderr: 0.0031513499173433904
+  value: 0.05418317966302222
+  stderr: 0.0016380737102234199
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.31945639039283713
-  stderr: 0.023967732442818752
+  value: 0.341602377544264
+  stderr: 0.015801721760076836
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.435356170594955
-  stderr: 0.12316890352172595
+  value: 2.3173253308348416
+  stderr: 0.07242642184751064
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20119904947916667
-  stderr: 0.0012953045153657626
+  value: 0.20134867838541667
+  stderr: 0.001107928691518047
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +754,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -1.0215602033327704
+  value: -1.2108089632808967
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -0.5600632977862917
+  value: -0.15974764475965608
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 1.0665219044977368
+  value: 1.0227504836607093
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -1.4788323923044695
+  value: -1.1161130741845462
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 0.27502113170062925
+  value: 1.3485615373147508
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.5808007011141746
+  value: 0.40003222427633306
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3049860454821737
-  stderr: 0.0021554885364584524
+  value: -0.30742157932687064
+  stderr: 0.0015718667834687223
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.10612345602135675
-  stderr: 0.0020829838236295717
+  value: -0.10680334174381434
+  stderr: 0.0014674146489225227
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.045954350822656864
-  stderr: 0.0023832260811061843
+  value: -0.04735830101297167
+  stderr: 0.001593129632773935
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.041514881263371106
-  stderr: 0.017148424275541092
+  value: -0.024606858050929437
+  stderr: 0.011886399939042976
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.20792629031451781
-  stderr: 0.31032846344595194
+  value: -0.2234065997832757
+  stderr: 0.19154624119076047
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -793,110 +793,110 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.02089092170375869
-  stderr: 0.005348932652998722
+  value: -0.022045313749359446
+  stderr: 0.0035944543615151407
   headline: true
 - name: spread_fit.main.amplitude
-  value: -35.31118535374465
-  stderr: 7.943046221710701
+  value: -36.602586696246966
+  stderr: 5.703856247227068
 - name: spread_fit.main.exponent
-  value: 1.7393768467529622
-  stderr: 0.08682727631657693
+  value: 1.7507413382804333
+  stderr: 0.05995385938855218
 - name: spread_fit.main.chi2
-  value: 0.9642634722698245
+  value: 1.2585524986992669
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.6174657138599835
+  value: 0.5329774041927017
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8576260925713817
-  stderr: 0.019990936864793665
+  value: 0.8537677677185409
+  stderr: 0.012844273771994012
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.29497930352321305
-  stderr: 0.1799515600363337
+  value: 0.347776987897814
+  stderr: 0.12989520535172377
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 0.6171369115583355
-  stderr: 0.3484639103696036
+  value: 0.6299332558491403
+  stderr: 0.20576043754561973
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 167.04272951515793
+  value: 409.6797390352593
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 5.33497224978693e-37
+  value: 1.0943972541038084e-89
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.89858784355404
-  stderr: 0.004629018199592507
+  value: 0.859777568321628
+  stderr: 0.001616324418390237
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -6.91504976263751
-  stderr: 1.3176562210147573
+  value: -117.74729569291554
+  stderr: 33.72069702864387
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 1.3236560041133065
-  stderr: 0.07724089293626218
+  value: 2.43086203634791
+  stderr: 0.10651490136374188
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 457.59135339068064
+  value: 380.79962348929837
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 4.3181738978750987e-100
+  value: 2.04367768971153e-83
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8419108056770893
-  stderr: 0.0029259945329211112
+  value: 0.8392030410697252
+  stderr: 0.002041653190543109
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -102.26967569160273
-  stderr: 23.225764621990923
+  value: -113.76846208303759
+  stderr: 19.541283528202925
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.1880656720150324
-  stderr: 0.08558493467635456
+  value: 2.2314127704537494
+  stderr: 0.0646097737448205
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 682.3005869506251
+  value: 592.6177359454416
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 6.923250472470575e-149
+  value: 2.063923996440052e-129
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9716118098154306
-  stderr: 0.0014852504455679673
+  value: 0.9738012415674558
+  stderr: 0.0011493749386189867
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9712632888963464
-  stderr: 0.001324956695469179
+  value: 0.9727057117442784
+  stderr: 0.0009749986289396316
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5012239120190046
-  stderr: 0.0003095312247015957
+  value: 0.5017719017368362
+  stderr: 0.0002718380923719664
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0012239120190046249
-  stderr: 0.0003095312247015957
+  value: 0.0017719017368361678
+  stderr: 0.0002718380923719664
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11328348457329228
-  stderr: 0.0001778291059084095
+  value: 0.11314585487578416
+  stderr: 0.00010628855741065328
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7233140705691613
-  stderr: 0.0048405747460666376
+  value: 0.7222261812299513
+  stderr: 0.003692712654246702
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07764104166666666
-  stderr: 0.0001960404015444225
+  value: 0.07762541666666667
+  stderr: 0.00010648699059822598
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 2.8830952606688167
+  value: 1.9628175590142956
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: 2.4958208946239475
+  value: 1.1193615723420187
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 1.7035259986662892
+  value: 1.4895484581684175
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.7706608729348071
+  value: 0.03418176566494022
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.10439828203193324
+  value: -0.6564874050499669
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: -0.8389907631212637
+  value: 0.4673235253048966
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 24.713371999639577
+  value: 36.86320826039729
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6948364529410369
-  stderr: 0.0015464232024011756
+  value: 0.6956569758216029
+  stderr: 0.00132588192970946
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6668187101561001
-  stderr: 0.0012786716674632994
+  value: 0.6675246548575924
+  stderr: 0.0009745382456256418
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.575661995149001
-  stderr: 0.000323129290010812
+  value: 0.5752693824268228
+  stderr: 0.00023460194508031538
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07566199514900096
-  stderr: 0.000323129290010812
+  value: 0.0752693824268228
+  stderr: 0.00023460194508031538
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13050797407707937
-  stderr: 0.00015805723409408924
+  value: 0.13033069781202405
+  stderr: 0.00010980271657960528
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9478448804004638
-  stderr: 0.0042006285947360665
+  value: 0.9502286204169458
+  stderr: 0.0031956454760128155
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08355583333333333
-  stderr: 0.00012782987205843627
+  value: 0.08356666666666666
+  stderr: 0.00010147374683284488
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: 0.07731912326739107
+  value: -0.6887905284211766
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.19027977232733703
+  value: -0.4986096448564021
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.28447244483260337
+  value: 0.7549773773140869
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -0.7105483220041185
+  value: 0.22084698623008167
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.25359800886812084
+  value: -0.664633062281246
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -1.6893503631655078
+  value: -1.4088627545077015
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9913450731867013
-  stderr: 0.001619521677309338
+  value: 0.9920851229647424
+  stderr: 0.0014698611076217408
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9915131335281548
-  stderr: 0.0013624956195822761
+  value: 0.9907872639053046
+  stderr: 0.001009293009468397
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.501538763021108
-  stderr: 0.0006150091092395665
+  value: 0.5011339343066447
+  stderr: 0.0003959916267043374
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0015387630211080028
-  stderr: 0.0006150091092395665
+  value: 0.0011339343066446572
+  stderr: 0.0003959916267043374
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11433585905445058
-  stderr: 0.00014265680496826924
+  value: 0.11430163948324629
+  stderr: 0.00010248021336454205
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6806004356442786
-  stderr: 0.002765763478897445
+  value: 0.682687566983402
+  stderr: 0.002272704630567725
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08159333333333334
-  stderr: 0.0000758712621003395
+  value: 0.08165427083333333
+  stderr: 0.00004685921802225692
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -3.0291607751855834
+  value: -3.9781367351754495
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -1.777220361608955
+  value: -3.058203445778104
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.14509878288057962
+  value: -1.6441309649959464
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.5198976233374806
+  value: -0.23336953255558682
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.7209678930576859
+  value: 0.20801901371633935
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.16390798168872794
+  value: -0.7879241189227323
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 30.26983837312755
+  value: 40.50072103653891
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9245999825607418
-  stderr: 0.0024375612661462448
+  value: 0.9262835765137434
+  stderr: 0.0014469648051637085
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9013843322150463
-  stderr: 0.0016938315458727175
+  value: 0.9022962782639138
+  stderr: 0.0009768229220072418
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5559787202008836
-  stderr: 0.0005082490514607801
+  value: 0.5560636386629483
+  stderr: 0.0003737630743341323
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05597872020088357
-  stderr: 0.0005082490514607801
+  value: 0.05606363866294828
+  stderr: 0.0003737630743341323
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.1484225727591441
-  stderr: 0.00018654658522038477
+  value: 0.1484756598174968
+  stderr: 0.00011630725175962523
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8321339597523217
-  stderr: 0.004098681189982321
+  value: 0.8286923524162205
+  stderr: 0.003248586130681329
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08523708333333334
-  stderr: 0.0001234780360907372
+  value: 0.08519859375
+  stderr: 0.00008886217215955478
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.0843893737106453
+  value: 0.5289229321537627
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -0.14149590246417798
+  value: 0.9231755356373789
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: -0.1527085839508865
+  value: -0.9742655720559177
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: -0.04340267626378307
+  value: 1.0633802933550174
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.5310692082520213
+  value: 0.4739032681859609
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.8987316155532711
+  value: 0.6900431431753944
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9995298740845848
-  stderr: 0.001785307406476556
+  value: 1.0001212638916674
+  stderr: 0.0011646797558835368
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9990038268685578
-  stderr: 0.00043327899089142137
+  value: 0.9987934529539703
+  stderr: 0.0005016430425364942
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5005620774310157
-  stderr: 0.0005310352698148964
+  value: 0.5007054583853581
+  stderr: 0.00033937736597815243
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0005620774310156618
-  stderr: 0.0005310352698148964
+  value: 0.0007054583853580709
+  stderr: 0.00033937736597815243
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11515583848094463
-  stderr: 0.00017573779618728602
+  value: 0.11517203143624054
+  stderr: 0.00011648073348578017
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6639330077366564
-  stderr: 0.0032852982112327378
+  value: 0.6678671909965044
+  stderr: 0.003014346100233615
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08369239583333334
-  stderr: 0.00006019158349562102
+  value: 0.08372981770833333
+  stderr: 0.000036427109024988556
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -0.4074247294293618
+  value: -0.008238071469233072
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -1.2500249689228133
+  value: -0.9880087727767727
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.10673667178812214
+  value: 1.194775105682682
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 1.6955352563614017
+  value: 0.8485926306852474
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.5736365030570967
+  value: -1.088317845635971
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.9900061554509991
+  value: 0.39560489770826734
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 25.10656364815429
+  value: 38.63168565283571
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9929464928417199
-  stderr: 0.0016659149681276446
+  value: 0.994241255464964
+  stderr: 0.0012784679087862658
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9866064651488775
-  stderr: 0.0008520568379423018
+  value: 0.9859711320916134
+  stderr: 0.0007153509657041916
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5319379562742447
-  stderr: 0.000763349570369653
+  value: 0.5325461218787548
+  stderr: 0.0004175198811042588
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03193795627424467
-  stderr: 0.000763349570369653
+  value: 0.03254612187875483
+  stderr: 0.0004175198811042588
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16087105737425028
-  stderr: 0.0004210428567702556
+  value: 0.1610682406087166
+  stderr: 0.00030793518976632636
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7145855167529597
-  stderr: 0.0053830962129029465
+  value: 0.7174893202819262
+  stderr: 0.0037878360504824335
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.086060625
-  stderr: 0.00008089486642972186
+  value: 0.086013359375
+  stderr: 0.00005217270760569307
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.31728477105996084
+  value: 0.7953757513704092
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -0.7847827342575927
+  value: 0.28393251064496206
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 1.0835608039312494
+  value: 0.6031235910744148
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: -0.07226728239195442
+  value: 0.5595039001592395
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 1.2239569459765622
+  value: 0.13652789633377063
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -1.6061442049224617
+  value: -0.09921971367950129
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 0.9992879706316609
-  stderr: 0.0006010796188654803
+  value: 0.9982646885647959
+  stderr: 0.0007640892173008629
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9991327297661946
-  stderr: 0.0003206474113077848
+  value: 0.9996200987083171
+  stderr: 0.0004326954306853185
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.49928773973787244
-  stderr: 0.000699675879300071
+  value: 0.5001094027730436
+  stderr: 0.0004637792799380718
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: -0.000712260262127562
-  stderr: 0.000699675879300071
+  value: 0.00010940277304360979
+  stderr: 0.0004637792799380718
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11588224801318026
-  stderr: 0.000208845931743037
+  value: 0.11588186237974053
+  stderr: 0.00015787353420547272
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6625592243845948
-  stderr: 0.007268204910985455
+  value: 0.6589967549959627
+  stderr: 0.003940373561733691
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.084783671875
-  stderr: 0.000042256079207656266
+  value: 0.08476436197916666
+  stderr: 0.000032697652121587
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 0.03688837884826826
+  value: -0.07842605105016738
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: -2.6268154567356508
+  value: -1.2843168327738896
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.7105261055915221
+  value: -0.6333457465238205
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: -0.42857281071258324
+  value: -0.3826156133462463
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.11706289057143122
+  value: -0.4869069597320546
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.9260881237536358
+  value: -2.5348150644640954
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 24.167059968897394
+  value: 36.25826907293689
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9996582811055704
-  stderr: 0.002534208002017894
+  value: 1.0005733128639005
+  stderr: 0.0015116044409402203
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9966060194447033
-  stderr: 0.0004045356274918439
+  value: 0.9968030078402819
+  stderr: 0.00034453321106375675
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5142577757806415
-  stderr: 0.0009934486940217583
+  value: 0.5147242828010229
+  stderr: 0.0006048688551318098
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014257775780641468
-  stderr: 0.0009934486940217583
+  value: 0.014724282801022892
+  stderr: 0.0006048688551318098
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16799000200913217
-  stderr: 0.0005568323012545945
+  value: 0.16790099777444606
+  stderr: 0.00037124668898180834
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6711951809350318
-  stderr: 0.004408541196497825
+  value: 0.6709570279257532
+  stderr: 0.003040321774771022
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08608700520833333
-  stderr: 0.00004192429537277544
+  value: 0.0861607421875
+  stderr: 0.00003819826354998654
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: -1.8654242131973813
+  value: -0.5071675699444551
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.28376247428668033
+  value: 0.15752355782937877
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -1.29061995235128
+  value: -2.299032134700376
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.7300075800853468
+  value: -0.8375672908611558
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: -2.555492421568239
+  value: -1.2267646473242266
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.9831078596927055
+  value: 0.25431016080571905
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.2767753568743937
-  stderr: 0.0021441533543533104
+  value: -0.27814426574585294
+  stderr: 0.0017547152592530448
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06674509062595946
-  stderr: 0.002926526164156291
+  value: -0.065801546450999
+  stderr: 0.0020625709255881262
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.00658338124286495
-  stderr: 0.002441842586378528
+  value: -0.0058800084267034425
+  stderr: 0.001729438963236709
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: 0.00037031047390956306
-  stderr: 0.0026045166357132367
+  value: 0.0023086242991046113
+  stderr: 0.0016937474185561557
 - name: spread_fit.elastic.points
   value: 3.0
   stderr: 0.0
@@ -1289,16 +1289,16 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.0018331765000998547
-  stderr: 0.003613897072846167
+  value: 0.004218359658917155
+  stderr: 0.0024501136085672394
 - name: spread_fit.elastic.amplitude
-  value: -305.2911590315419
-  stderr: 339.3198716862155
+  value: -220.7594180562937
+  stderr: 142.40693219544406
 - name: spread_fit.elastic.exponent
-  value: 2.52443266233504
-  stderr: 0.40486167952754193
+  value: 2.4026775329000736
+  stderr: 0.2352997215471878
 - name: spread_fit.elastic.chi2
-  value: 1.562343580213646e-29
+  value: 3.902787505298674e-28
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 0.0
@@ -1331,46 +1331,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0111623661907856
-  stderr: 0.0025719680830157384
+  value: 1.010617882116356
+  stderr: 0.0015958392440903776
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -65.58417116205403
-  stderr: 11.149756451743132
+  value: -69.12713136832394
+  stderr: 7.192625094857959
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.92377966208637
-  stderr: 0.06353467095664128
+  value: 1.9442154301881787
+  stderr: 0.03869828654878205
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 11.87360656036682
+  value: 26.497778037097
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 0.0005693505151569463
+  value: 2.6384141216950876e-7
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9986225813874126
-  stderr: 0.0013509069296224925
+  value: 0.9980188703256394
+  stderr: 0.0009535590388217841
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9994749518601205
-  stderr: 0.0007800074614993655
+  value: 0.9988980168451174
+  stderr: 0.00046254992861030766
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.4995291218736117
-  stderr: 0.00045612865719888015
+  value: 0.49943505380333614
+  stderr: 0.00025266011626123044
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.0004708781263882966
-  stderr: 0.00045612865719888015
+  value: -0.0005649461966638625
+  stderr: 0.00025266011626123044
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10562307014192586
-  stderr: 0.00015261942327854275
+  value: 0.1055682675574175
+  stderr: 0.00007704779560336271
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6460061644738447
-  stderr: 0.004022049835141233
+  value: 0.6509988142539064
+  stderr: 0.0039037154306536537
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08274125
-  stderr: 0.00006985333984357217
+  value: 0.08275338541666667
+  stderr: 0.00007806475339058512
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.022586459924670378
+  value: 0.5282784197719618
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.6016872469825748
+  value: 0.777899938011081
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.38272104101648646
+  value: -0.3498002993165487
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.12391492043849221
+  value: -0.9136036920500622
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -0.26139772927744215
+  value: -0.7120317817952003
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.05979352013153192
+  value: 0.03511935918728477
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 3.396061074828559
+  value: 2.471510450559008
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0006483190294735
-  stderr: 0.0025369398068757726
+  value: 1.0019630439677856
+  stderr: 0.0016378297209363386
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0000254568589662
-  stderr: 0.0005002033925569418
+  value: 0.9999704874163026
+  stderr: 0.00040605196870182215
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.49859428120575083
-  stderr: 0.0006260075901360453
+  value: 0.49942588805534666
+  stderr: 0.0004684210746788539
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -0.0014057187942491667
-  stderr: 0.0006260075901360453
+  value: -0.0005741119446533438
+  stderr: 0.0004684210746788539
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10390932026026896
-  stderr: 0.00019603364077534587
+  value: 0.10379876470615604
+  stderr: 0.00012326649616173696
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6451541873884082
-  stderr: 0.00365022262986537
+  value: 0.6536315678761863
+  stderr: 0.00434237355961986
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.085040859375
-  stderr: 0.00004169848928944042
+  value: 0.08505455729166667
+  stderr: 0.000029215614155106675
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 2.5662339659682267
+  value: 1.597829650557015
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.2945884889974613
+  value: 0.6578643176644634
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 1.9653217144691337
+  value: 0.66090156935907
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 1.1184464197788595
+  value: 0.5953103722426313
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.9601594769518107
+  value: 1.037729226950873
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -0.20054511606679323
+  value: 1.162739510003038
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 4.175351893880322
+  value: 4.36417853122399
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,79 +1472,79 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0521954255809167
-  stderr: 0.006938839605482889
+  value: 1.0585014025292672
+  stderr: 0.008728466554445483
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2060560294784322
-  stderr: 0.006623498691724557
+  value: 1.2227692452295957
+  stderr: 0.009338323667880986
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5715557681141439
-  stderr: 0.0003494744970479331
+  value: 0.5722189626222914
+  stderr: 0.00033453997870359643
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07155576811414388
-  stderr: 0.0003494744970479331
+  value: 0.07221896262229144
+  stderr: 0.00033453997870359643
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.32410654083772683
-  stderr: 0.0035291747800588968
+  value: 0.31650676999795635
+  stderr: 0.0032630838605794085
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9961482107937784
-  stderr: 0.008174992564415024
+  value: 1.005281342705088
+  stderr: 0.008040538474452685
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14713177083333334
-  stderr: 0.0002060179031688539
+  value: 0.14697671875
+  stderr: 0.00012465093550364102
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationary.lx_24.lz_128.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 0.955843634204453
+  value: 1.1279861178840391
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 0.543655065466296
+  value: 0.593040560232616
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -0.6350968050914273
+  value: -1.3232047365102357
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.1309983338430939
+  value: -0.1743031318511984
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -3.1426405011662686
+  value: -2.3788522300984147
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: -1.178293129734164
+  value: 0.4525045984500863
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 30.795928116557544
+  value: 35.62905207649257
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9681889308677976
-  stderr: 0.02011403955537734
+  value: 0.9659996076529347
+  stderr: 0.014921848837133312
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1214548645991764
-  stderr: 0.02212127613365285
+  value: 1.1151638487376112
+  stderr: 0.013541631844078904
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5844744842962631
-  stderr: 0.0005556488952028831
+  value: 0.583673134484875
+  stderr: 0.00041959322993109983
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08447448429626314
-  stderr: 0.0005556488952028831
+  value: 0.08367313448487501
+  stderr: 0.00041959322993109983
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17566630104187106
-  stderr: 0.00391557691948352
+  value: 0.17629069609763243
+  stderr: 0.0026779784642496055
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.938512899303402
-  stderr: 0.011699260257568038
+  value: 0.9483352666964411
+  stderr: 0.00872263511219876
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14453625
-  stderr: 0.00035927853260123296
+  value: 0.14469015625
+  stderr: 0.0002067898968786907
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,28 +1553,28 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: -0.5729201376585862
+  value: -0.26642467513782525
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: -0.38159075545073823
+  value: 0.035928985977636184
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: -0.04421974601785615
+  value: -0.17691050447314563
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -1.5606289566383738
+  value: -1.5041367565356973
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.1996881562499997
+  value: -0.6452454110338898
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.17804272226244378
+  value: 0.644863947781654
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.08400649471311916
-  stderr: 0.02127726679594685
+  value: -0.09250179487633248
+  stderr: 0.01728721206876141
 - name: spread_fit.lx_24.points
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.lx_24.fitted
   value: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.02352364575724
-  stderr: 0.00950014444147584
+  value: 1.0156409134712425
+  stderr: 0.00571814392279941
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0940218720885029
-  stderr: 0.002933923387946142
+  value: 1.0890019922432759
+  stderr: 0.002582478587064842
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5581217977968222
-  stderr: 0.0003482327357377472
+  value: 0.5579795067092541
+  stderr: 0.00025249945923350853
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05812179779682225
-  stderr: 0.0003482327357377472
+  value: 0.057979506709254114
+  stderr: 0.00025249945923350853
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3548067670628445
-  stderr: 0.0010701891693868652
+  value: 0.35583537480237404
+  stderr: 0.0012031170340391286
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 31.83865425661929
-  stderr: 1.073621758893772
+  value: 30.047789252554306
+  stderr: 0.7942326257764201
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15672397135416666
-  stderr: 0.0002256507726308229
+  value: 0.15654248697916667
+  stderr: 0.00016130384126238417
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.9029438768396679
+  value: 0.804817206099362
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.8559888915371198
+  value: -0.9988348888465014
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.9104557264968807
+  value: 1.1715631395884576
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.7699772640658257
+  value: 0.9685149225064769
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 1.2174608284106045
+  value: 2.11914822537272
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.4650402830650049
+  value: 1.486205196481496
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 37.49844350542387
+  value: 42.6805111747815
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9974954398378537
-  stderr: 0.010643438417325271
+  value: 0.9875836107023748
+  stderr: 0.0067082902279208935
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0300850277661655
-  stderr: 0.004018914843946958
+  value: 1.0249978674321278
+  stderr: 0.0028290620941343087
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5704553412901712
-  stderr: 0.0003907884745471875
+  value: 0.5703583238388911
+  stderr: 0.00022026535792141273
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07045534129017117
-  stderr: 0.0003907884745471875
+  value: 0.07035832383889107
+  stderr: 0.00022026535792141273
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23806958373873063
-  stderr: 0.0023612389635933517
+  value: 0.2365136937184235
+  stderr: 0.0013736865027040737
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.82008085232188
-  stderr: 1.800045251808533
+  value: 45.47315361406645
+  stderr: 1.144257011441166
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14892270833333332
-  stderr: 0.00018723400858480313
+  value: 0.14878266927083333
+  stderr: 0.00023568635779691057
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.7319194666538955
+  value: -0.04090389125149438
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 2.3432686487325687
+  value: 0.3711230857087143
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.7446301763702055
+  value: -0.710033459333556
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -2.108016884024383
+  value: -0.8438976987287075
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 0.6366169371453185
+  value: 0.4831374571426383
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: 1.023000202059905
+  value: 0.36527494430185103
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.02602820591938637
-  stderr: 0.014266587740321782
+  value: -0.028057302768867753
+  stderr: 0.008814665490185477
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9096125946910146
-  stderr: 0.001529479466748057
+  value: 0.9097895130737184
+  stderr: 0.0013377280680675967
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9206467460423694
-  stderr: 0.0011156689452267764
+  value: 0.9209818137977878
+  stderr: 0.0008206944220763448
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5242016139828549
-  stderr: 0.0004258060280354671
+  value: 0.5247354700229694
+  stderr: 0.00030207139201388034
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02420161398285492
-  stderr: 0.0004258060280354671
+  value: 0.024735470022969386
+  stderr: 0.00030207139201388034
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12607732608625608
-  stderr: 0.00012476315128026448
+  value: 0.1259091327748577
+  stderr: 0.0001518153278105673
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8760876904660716
-  stderr: 0.0060051470870322796
+  value: 0.872347191842076
+  stderr: 0.003952448738030157
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08879083333333333
-  stderr: 0.00011322112354795071
+  value: 0.08878427083333333
+  stderr: 0.00006464038139004131
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.2062747036985415
+  value: 0.19353806178957517
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.1923130589861809
+  value: 0.029695910973612363
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 1.3324831939350041
+  value: 1.1046107035619657
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.220989750202364
+  value: -0.8114163955719697
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.2590265810475577
+  value: -1.4908159833940386
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 1.0875614823256394
+  value: 0.025362099371114652
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 62.53270125043059
+  value: 78.38612031843174
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7898553210638289
-  stderr: 0.0010104478526157265
+  value: 0.789457218471317
+  stderr: 0.0007706334220951606
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7567336490136201
-  stderr: 0.0011584453062006518
+  value: 0.7557923504709468
+  stderr: 0.0006827788667050349
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5672787186521286
-  stderr: 0.0003823050279231951
+  value: 0.5670907910779935
+  stderr: 0.00025079483260890954
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06727871865212864
-  stderr: 0.0003823050279231951
+  value: 0.06709079107799354
+  stderr: 0.00025079483260890954
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11816669887617763
-  stderr: 0.0002959334560566128
+  value: 0.11831032491104113
+  stderr: 0.00019172383805255992
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1778284458322783
-  stderr: 0.0088559827279197
+  value: 1.1765390186039004
+  stderr: 0.0060134454099378745
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.0904075
-  stderr: 0.00006444051027947688
+  value: 0.09042473958333333
+  stderr: 0.000042725350183723004
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 1.975941964193735
+  value: 2.869764411587144
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 1.6806629946718936
+  value: 1.8085667941704735
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 2.1792567353478756
+  value: 2.0322674415526274
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.6193186394250543
+  value: -1.2856299991877327
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.2841021017623609
+  value: -0.6802851744649566
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.5011846162795783
+  value: 0.5367771263848151
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9459814480101134
-  stderr: 0.00647412342562747
+  value: 0.948101452911886
+  stderr: 0.004462463671633709
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.086917137927864
-  stderr: 0.0064991624961165916
+  value: 1.0851587384931687
+  stderr: 0.00408787037449266
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5604851647742677
-  stderr: 0.00037902909996406406
+  value: 0.5604077585557238
+  stderr: 0.00022899507622449586
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.060485164774267686
-  stderr: 0.00037902909996406406
+  value: 0.06040775855572378
+  stderr: 0.00022899507622449586
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36198680571520475
-  stderr: 0.0031270816310844042
+  value: 0.3630976543397573
+  stderr: 0.0017968722784884028
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.445692745419448
-  stderr: 0.20230004797850923
+  value: 5.317994333104189
+  stderr: 0.1338320843990887
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.151951484375
-  stderr: 0.00009640573296390257
+  value: 0.15187265625
+  stderr: 0.00008100292851823378
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 2.1042673568177523
+  value: 1.6703368974830461
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0447556160412124
+  value: 0.18999640941358126
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: -1.0380039232545215
+  value: 0.46378891364761193
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: -0.2902776024170979
+  value: 1.070550752817533
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 0.7374984648471448
+  value: -0.10613503531094076
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -0.32912091717921166
+  value: -1.3281692669401415
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 27.961427945059956
+  value: 33.244351684562595
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9541615586461809
-  stderr: 0.009932277477052335
+  value: 0.9472969052836198
+  stderr: 0.007554287235402731
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.068474046721332
-  stderr: 0.008343615573796547
+  value: 1.0633122756359192
+  stderr: 0.0048290634753145704
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5767211347145282
-  stderr: 0.0005682979401787631
+  value: 0.5764473845831892
+  stderr: 0.0003778447756130444
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07672113471452824
-  stderr: 0.0005682979401787631
+  value: 0.07644738458318923
+  stderr: 0.0003778447756130444
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20846411192645603
-  stderr: 0.0022940970168197658
+  value: 0.20911053430229237
+  stderr: 0.001452833144330628
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.920037514243997
-  stderr: 0.10669042280976222
+  value: 6.956564949333578
+  stderr: 0.07875488838094832
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14267015625
-  stderr: 0.00028963784641816573
+  value: 0.14283188802083333
+  stderr: 0.00019721050508225146
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -1.6706112718787853
+  value: -2.1292851647410056
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -1.138390157307505
+  value: -1.3536271903506762
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5737492573121894
+  value: 0.4720903001573892
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -0.9078573786718285
+  value: -0.5552998442123595
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.610003362419747
+  value: 0.7455511775965282
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.032654553534893674
+  value: -0.3731438916621083
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11975727362718569
-  stderr: 0.0018331154633736669
+  value: -0.12033229460240136
+  stderr: 0.0015438239068449363
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: 0.008180110636067495
-  stderr: 0.01185598625216053
+  value: -0.0008045476282662056
+  stderr: 0.008773872443546193
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

@@ -3,7 +3,7 @@ quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
 code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
-replicas: 8
+replicas: 16
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9156408902017982
-  stderr: 0.0016363796151867283
+  value: 0.9125961026165375
+  stderr: 0.0011364718215795943
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9157886925885005
-  stderr: 0.001461459591756584
+  value: 0.913521763416029
+  stderr: 0.0008477782432144676
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5088950059826216
-  stderr: 0.0001384477482948496
+  value: 0.509274393260306
+  stderr: 0.00024761814937851315
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008895005982621607
-  stderr: 0.0001384477482948496
+  value: 0.009274393260305991
+  stderr: 0.00024761814937851315
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.1074986443629675
-  stderr: 0.00009995400783037896
+  value: 0.10746933330151676
+  stderr: 0.00006127409125630252
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8336669889653407
-  stderr: 0.0037770137716927206
+  value: 0.8349694929284408
+  stderr: 0.0051020886981046525
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08053604166666667
-  stderr: 0.00012938765178533774
+  value: 0.0805784375
+  stderr: 0.00007873897170721281
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: -0.774912463351956
+  value: 1.2352543600600734
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -1.7297857172322249
+  value: 0.2599027832500846
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -0.25289795868145326
+  value: 0.41587368395894453
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.3917825531581792
+  value: -0.4407827424565344
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -1.0935750843625178
+  value: 0.6916010987604735
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -0.1275898441649173
+  value: 0.2566909449880473
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 63.420081487706355
+  value: 82.7433100397592
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7190033165889921
-  stderr: 0.0017587391792191157
+  value: 0.7190962784708124
+  stderr: 0.0008419785879902374
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7025979168766017
-  stderr: 0.0014373456805378457
+  value: 0.702451484562188
+  stderr: 0.000734967344295937
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5375005315078507
-  stderr: 0.0004497769622253561
+  value: 0.5371410435459576
+  stderr: 0.00024932402593292723
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03750053150785071
-  stderr: 0.0004497769622253561
+  value: 0.0371410435459576
+  stderr: 0.00024932402593292723
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11104490643733499
-  stderr: 0.00013188115922247768
+  value: 0.11104717234764482
+  stderr: 0.00011667940281949518
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9722127878287803
-  stderr: 0.007050133032051088
+  value: 0.9690738606949428
+  stderr: 0.005053640907346962
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08418375
-  stderr: 0.00010223676516201817
+  value: 0.08405552083333333
+  stderr: 0.00009727820436839327
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -0.5007192376794766
+  value: -1.0495456279663302
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -0.5477226328176925
+  value: -1.1352062122042719
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 1.0834632147567735
+  value: -2.4024624816293967
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.35293286096795934
+  value: 0.36595941260707954
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 1.0155976442080934
+  value: -1.9638788124449609
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.34191285962476026
+  value: -1.0739938014881343
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6057661241335507
-  stderr: 0.0007762038466557749
+  value: 0.6044456426145748
+  stderr: 0.0008227503654665684
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5798097471984388
-  stderr: 0.0007254593582058841
+  value: 0.5789785107256028
+  stderr: 0.0006396006240068951
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5723271608177865
-  stderr: 0.0002799420905766901
+  value: 0.5719648731124661
+  stderr: 0.00021471518869630354
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07232716081778645
-  stderr: 0.0002799420905766901
+  value: 0.07196487311246613
+  stderr: 0.00021471518869630354
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12525959476205417
-  stderr: 0.00014860508674699005
+  value: 0.1253269039047826
+  stderr: 0.00013984773020776317
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1552840977351904
-  stderr: 0.003662613115492931
+  value: 1.1393839057295225
+  stderr: 0.006125365334149379
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08690625
-  stderr: 0.00007289149225291758
+  value: 0.0868490625
+  stderr: 0.00012318825633493883
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 2.0137796950985694
+  value: 0.011327331047518225
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: 1.861742151115579
+  value: 0.9280517454608814
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.5270219529953114
+  value: 1.3686685835200765
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: -0.1520459417788535
+  value: 0.010112286766916063
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 0.08162168861931897
+  value: 0.5566120353769488
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: -0.018479110562699158
+  value: 0.7191556949874286
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8969486620520822
-  stderr: 0.0014057603702092906
+  value: 0.8987340249926732
+  stderr: 0.0014191900142186454
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9056780791021681
-  stderr: 0.001336949783665094
+  value: 0.9063447883021244
+  stderr: 0.0007626082826141334
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5254603495415745
-  stderr: 0.0003589105005754983
+  value: 0.5253282887151123
+  stderr: 0.00032396302765503335
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.0254603495415745
-  stderr: 0.0003589105005754983
+  value: 0.02532828871511228
+  stderr: 0.00032396302765503335
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12001648477576107
-  stderr: 0.00011391333067612677
+  value: 0.12010270379842743
+  stderr: 0.00009430328699937833
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9121207901632803
-  stderr: 0.005645673105756485
+  value: 0.9266016970183535
+  stderr: 0.0068558349045966735
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08683625
-  stderr: 0.0001117927504251463
+  value: 0.08701479166666666
+  stderr: 0.00008093845183910497
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 0.8629252410681247
+  value: -1.097763117031282
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 1.505177073229612
+  value: -0.11655025723074568
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 2.102804631429127
+  value: -0.14446661230440722
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: 2.9294575998290036
+  value: -0.13856162382878948
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 1.5354971309673482
+  value: -0.24441460365954307
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -1.172028834791228
+  value: -1.1254103689138777
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 74.07386281076977
+  value: 70.2017476873145
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8345172791897817
-  stderr: 0.0014651516361491052
+  value: 0.834975397658805
+  stderr: 0.0015570260265042057
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.820374816244415
-  stderr: 0.001079257851293079
+  value: 0.8195043449103816
+  stderr: 0.0009107005702822167
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5429067571512237
-  stderr: 0.00047782360007919754
+  value: 0.5430538818257336
+  stderr: 0.00019449441238853743
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.04290675715122372
-  stderr: 0.00047782360007919754
+  value: 0.04305388182573355
+  stderr: 0.00019449441238853743
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11361733384223568
-  stderr: 0.0001442049686885961
+  value: 0.11365740429385651
+  stderr: 0.00011486291986353272
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.061384158455306
-  stderr: 0.008822697097730654
+  value: 1.0682962007800116
+  stderr: 0.004884589548150096
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08817
-  stderr: 0.00012607287590787536
+  value: 0.088266875
+  stderr: 0.00009404852163269924
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 0.5235653744649402
+  value: -1.072599154314809
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 1.001267099451408
+  value: 0.15912954876736948
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.10373158040502482
+  value: -0.14473342056754857
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -0.6985682890718846
+  value: -1.274251308672108
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.4118605541834879
+  value: 0.3557224209170746
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.6802876607757443
+  value: 0.6052548104346542
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7894621289419247
-  stderr: 0.0016817476669711308
+  value: 0.7863842318515888
+  stderr: 0.0015787071817234995
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7594365599038171
-  stderr: 0.0010212162450320965
+  value: 0.7591553945231114
+  stderr: 0.0009284296247189984
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.564093490104749
-  stderr: 0.0004130236304037073
+  value: 0.5640404263631192
+  stderr: 0.0003036692321560292
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06409349010474896
-  stderr: 0.0004130236304037073
+  value: 0.06404042636311924
+  stderr: 0.0003036692321560292
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12404294253113222
-  stderr: 0.00020965786454053956
+  value: 0.12400713476683338
+  stderr: 0.00018224389369885012
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.219976012813945
-  stderr: 0.007446726818587259
+  value: 1.2203326512320254
+  stderr: 0.006561725373732431
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.0894534375
-  stderr: 0.00015101405227863757
+  value: 0.08942114583333333
+  stderr: 0.00007624893271110969
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: 0.22753731026412308
+  value: -0.44716663248536237
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: 0.7840029722528271
+  value: -0.4512334565868609
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.6244319891009882
+  value: -1.2433696857327814
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 1.7903219789843583
+  value: 0.030360750357855116
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -0.08826267279452715
+  value: -0.3995030576473098
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.3963223665201609
+  value: 0.7817612979367544
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8736037190066751
-  stderr: 0.0013788536517054975
+  value: 0.8750751896749132
+  stderr: 0.0011656626169190248
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9188564227684999
-  stderr: 0.0012270343749474376
+  value: 0.9171593017400752
+  stderr: 0.0007162813548980423
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5558118923561499
-  stderr: 0.0003652311377582507
+  value: 0.5559884323470691
+  stderr: 0.00025037836529504204
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.05581189235614992
-  stderr: 0.0003652311377582507
+  value: 0.05598843234706907
+  stderr: 0.00025037836529504204
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17429077455805003
-  stderr: 0.0002905750864475927
+  value: 0.17429512903975405
+  stderr: 0.0001627637625740086
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6626341450969966
-  stderr: 0.03432362419564924
+  value: 1.6536743971118495
+  stderr: 0.0178799678294848
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10059885416666667
-  stderr: 0.00016655860987446278
+  value: 0.10041307291666667
+  stderr: 0.00007591955449250396
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: 1.9387751085778853
+  value: 0.18829615239196637
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: 1.1711708762977229
+  value: -1.2839988197269028
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: -0.19061603960251533
+  value: -0.034871651681779255
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: 0.2229725814772911
+  value: -2.0862037700225295
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.8613519120752626
+  value: -0.7456819863754927
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -0.43018870640715684
+  value: 0.2045195442485926
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 99.62897727918386
+  value: 106.19290559543951
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8500051405478413
-  stderr: 0.0010036960501216654
+  value: 0.8521752582522899
+  stderr: 0.0011168336371973554
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.867138236163368
-  stderr: 0.001099969868202473
+  value: 0.8682021449273767
+  stderr: 0.0008232644366668223
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5639018890485313
-  stderr: 0.00032514754405667425
+  value: 0.563174561210385
+  stderr: 0.0002893303364230089
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06390188904853134
-  stderr: 0.00032514754405667425
+  value: 0.063174561210385
+  stderr: 0.0002893303364230089
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16104373059367075
-  stderr: 0.0002361447139006755
+  value: 0.16074321614440656
+  stderr: 0.00015704311525756046
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7877831897305654
-  stderr: 0.02275921235828195
+  value: 1.7723564015820024
+  stderr: 0.011706465553183748
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09906505208333333
-  stderr: 0.0000594017503180522
+  value: 0.099146328125
+  stderr: 0.00005684645471531897
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.6411344896375311
+  value: 0.8863271985927981
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: -0.7861393321355495
+  value: 0.1087267843366846
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.43823185034679096
+  value: 0.2990523055651842
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -1.8573691221025854
+  value: -0.28060191829910613
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 0.7557753298283529
+  value: 0.4494477340930048
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -2.72616797123702
+  value: -1.4090717848536443
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8248563193246141
-  stderr: 0.0016797998567412466
+  value: 0.8238954027918527
+  stderr: 0.0008451263685510076
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8182708547793671
-  stderr: 0.0015882839973668141
+  value: 0.819183103495981
+  stderr: 0.0009781819292345503
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5744747250355343
-  stderr: 0.00020643058752974796
+  value: 0.5729282587841193
+  stderr: 0.000284887098684294
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07447472503553432
-  stderr: 0.00020643058752974796
+  value: 0.07292825878411935
+  stderr: 0.000284887098684294
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1356158115734077
-  stderr: 0.0001945702849813199
+  value: 0.13583729995100524
+  stderr: 0.00017273243195957148
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.662689528982654
-  stderr: 0.022313384573179385
+  value: 1.7131530719209642
+  stderr: 0.012311575175875509
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09570244791666667
-  stderr: 0.00008202724385531315
+  value: 0.09563770833333333
+  stderr: 0.00006448610512838894
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 1.8051931950146363
+  value: -1.2673289559443006
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 0.584853997896053
+  value: -1.127301898435343
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 2.763797306197716
+  value: 0.9436085294348028
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: -0.3906732344145665
+  value: 0.04685625772700972
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: -0.6298572284150579
+  value: 0.24635152580763559
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -0.7407126995633307
+  value: 0.1067222211288328
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9518973420268154
-  stderr: 0.009298726804639505
+  value: 0.9543894933851533
+  stderr: 0.005089919824244632
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0853480044288062
-  stderr: 0.007325093932944726
+  value: 1.0888913280331722
+  stderr: 0.004792543976908346
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5632692296414443
-  stderr: 0.0003683435740257998
+  value: 0.5634484189990355
+  stderr: 0.00018164860291361331
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06326922964144432
-  stderr: 0.0003683435740257998
+  value: 0.06344841899903553
+  stderr: 0.00018164860291361331
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3515394051559644
-  stderr: 0.0028754457488976526
+  value: 0.35044235588655004
+  stderr: 0.0018576636546775323
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.437227320873104
-  stderr: 0.12725541592759237
+  value: 5.558881238747547
+  stderr: 0.14131320162839783
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14984075520833334
-  stderr: 0.00021004409177226638
+  value: 0.14973139322916668
+  stderr: 0.00009705244299993803
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: 0.02622842920704081
+  value: -0.7471420959588981
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: 0.6076873353389998
+  value: -0.499292323525825
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -0.8053737909861821
+  value: -0.1904741582290829
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -2.5147100992211238
+  value: 0.4183468835265896
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.726233415523568
+  value: -0.11483098885785259
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.4127635271876499
+  value: 0.18002965804609433
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 32.66306791512433
+  value: 39.7284280566551
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9660756936050959
-  stderr: 0.013931214342213621
+  value: 0.9797866408675598
+  stderr: 0.00424836277911643
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.09768660414083
-  stderr: 0.009433899177387435
+  value: 1.0961794003817231
+  stderr: 0.0035950714689602105
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5679448370260288
-  stderr: 0.00029193769828260983
+  value: 0.5679289929407665
+  stderr: 0.0002425378617567192
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06794483702602883
-  stderr: 0.00029193769828260983
+  value: 0.06792899294076649
+  stderr: 0.0002425378617567192
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.31020445732701435
-  stderr: 0.003611149648184863
+  value: 0.3119788748894466
+  stderr: 0.0021798091149503535
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 5.911778821632583
-  stderr: 0.13177398820543518
+  value: 6.027617833557853
+  stderr: 0.09228063400459448
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.14852453125
-  stderr: 0.00015492212920668096
+  value: 0.14865424479166667
+  stderr: 0.00009297412716903734
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,197 +555,197 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 0.025084495500775024
+  value: -1.1597402371934191
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: 0.7088182896888918
+  value: -0.3484427401707445
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.22927979131875814
+  value: -0.8300495341681584
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: -0.6907888535916622
+  value: 0.6858010880071945
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: -0.22380816083126204
+  value: 0.6328202584119517
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.997935717623024
+  value: 1.5097255915986783
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9452719606385651
-  stderr: 0.012794341883786456
+  value: 0.9233092883275001
+  stderr: 0.008661455231400161
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0660659967828454
-  stderr: 0.011090944211098724
+  value: 1.0471948700855553
+  stderr: 0.006408639124037737
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5779595541408308
-  stderr: 0.0005716402346294948
+  value: 0.5769562730904892
+  stderr: 0.0004475459581000944
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07795955414083078
-  stderr: 0.0005716402346294948
+  value: 0.07695627309048925
+  stderr: 0.0004475459581000944
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20440691716447043
-  stderr: 0.003231954019522061
+  value: 0.19880118314982945
+  stderr: 0.0019438133129854875
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.734926867596041
-  stderr: 0.06950328608939665
+  value: 6.779135039959292
+  stderr: 0.11074837199864908
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14219197916666668
-  stderr: 0.00031659981035710486
+  value: 0.14240510416666666
+  stderr: 0.00013024267741510318
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
 - name: stationary.main.lz_128.ratio_25
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -0.5586183604909012
+  value: -1.2523375187100285
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: 0.34546247268261254
+  value: -1.6899819648816912
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.624642239135642
+  value: -0.6265841858365426
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.19762596422734702
+  value: -2.0518446266379526
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 0.49249043167595574
+  value: 3.627672128829792
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 0.06034647011952097
+  value: 1.0155072932482425
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.251549618458256
-  stderr: 0.17143730306599897
+  value: 3.1267434225183353
+  stderr: 0.1588205556378628
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.70930116700084
-  stderr: 0.2695686610932453
+  value: 2.5787456819005787
+  stderr: 0.08097524980972405
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5467042058660526
-  stderr: 0.00029319837321043103
+  value: 0.5459266891550859
+  stderr: 0.00013868601327825377
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04670420586605262
-  stderr: 0.00029319837321043103
+  value: 0.04592668915508591
+  stderr: 0.00013868601327825377
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.4958579877904427
-  stderr: 0.024124305967549237
+  value: 0.5238480808719631
+  stderr: 0.006297776269414549
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.334405489123805
-  stderr: 0.07297217591471554
+  value: 2.461576972304628
+  stderr: 0.07294950364493472
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19548134114583332
-  stderr: 0.0012502064923437788
+  value: 0.19603201171875
+  stderr: 0.0006350244304466287
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: stationary.main.lz_256.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: -0.49625379119998103
+  value: 1.4854722375977292
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 0.8069283109020812
+  value: 2.000760881515742
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.02941631721691109
+  value: 1.4118143462638162
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -0.7700735266515968
+  value: -1.5988992060931173
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 0.1784461261845767
+  value: 0.8616440259533615
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.08022611863054749
+  value: 0.6510111863946566
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 15.108618463843584
+  value: 27.111157654131677
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.3732637321145917
-  stderr: 0.12726514517561344
+  value: 3.192345040507472
+  stderr: 0.12054940341495622
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.8416856530034114
-  stderr: 0.16849608485529127
+  value: 2.5171111222287808
+  stderr: 0.1074118232317281
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5463981655124783
-  stderr: 0.000200315734736141
+  value: 0.54634062340533
+  stderr: 0.00021170953384292438
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04639816551247833
-  stderr: 0.000200315734736141
+  value: 0.04634062340532996
+  stderr: 0.00021170953384292438
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.48565164794609794
-  stderr: 0.019774536224139355
+  value: 0.5224412218390456
+  stderr: 0.01671946387902731
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.417572460876432
-  stderr: 0.10718811722762402
+  value: 2.405469942079311
+  stderr: 0.0735283773667062
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19543838541666667
-  stderr: 0.0010742022446423175
+  value: 0.195767265625
+  stderr: 0.0007210233992394391
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: stationary.main.lz_256.ratio_5
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: 1.5809366358578305
+  value: -1.1100183545413775
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 1.3020744844705598
+  value: -0.6069524636490756
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 1.697782160415654
+  value: 0.9666691335211283
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -1.3694819037926653
+  value: 0.34883042428861066
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.23747013336982317
+  value: -0.3973156873464332
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.08933472945222194
+  value: 0.14738561042880569
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.112732857288604
-  stderr: 0.20244868463764887
+  value: 3.1932381285529603
+  stderr: 0.10983922196908527
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 3.1497828557092133
-  stderr: 0.22137924669160702
+  value: 2.65684824655237
+  stderr: 0.23254602360949708
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5519007703162965
-  stderr: 0.0009135494638030912
+  value: 0.5522560560077949
+  stderr: 0.0009678395724613567
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.051900770316296474
-  stderr: 0.0009135494638030912
+  value: 0.05225605600779493
+  stderr: 0.0009678395724613567
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.36527374964514514
-  stderr: 0.01652889145701296
+  value: 0.3581238097474132
+  stderr: 0.01889510412566117
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.2038329611666216
-  stderr: 0.06823982256673211
+  value: 2.58675312825582
+  stderr: 0.07880703785177061
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20149830729166668
-  stderr: 0.001891171422040812
+  value: 0.20121856119791667
+  stderr: 0.0013694135707526009
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,149 +754,149 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -0.6169814945529523
+  value: -0.3853561534868191
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: 0.6939652846899378
+  value: -0.623761324863948
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.18249211617280153
+  value: 0.3613340535069712
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -0.3284554059475482
+  value: 0.760407190754223
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.312806953075998
+  value: 0.36451560308219066
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.021373406361760293
+  value: 0.21513523065032775
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3098747660682475
-  stderr: 0.001811140705898326
+  value: -0.30815046000196267
+  stderr: 0.0014030275710476302
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.10748653311015754
-  stderr: 0.002191902697159206
+  value: -0.1123497931410844
+  stderr: 0.0021228322265509523
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.04874739968206099
-  stderr: 0.0021732383558941476
+  value: -0.05117978688306046
+  stderr: 0.0014397944003581632
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.0066253813882503065
-  stderr: 0.015816494694670294
+  value: -0.031080205057653187
+  stderr: 0.010046297354885915
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.13881676116965203
-  stderr: 0.2652851650470817
+  value: 0.06649470603462504
+  stderr: 0.1931026244666122
 - name: spread_fit.main.points
-  value: 5.0
+  value: 4.0
   stderr: 0.0
 - name: spread_fit.main.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.02297047704723343
-  stderr: 0.004973220804171661
+  value: -0.02334996923868146
+  stderr: 0.00415249145522786
   headline: true
 - name: spread_fit.main.amplitude
-  value: -37.543193299471646
-  stderr: 8.346010932511463
+  value: -29.847368581053704
+  stderr: 5.794417287530129
 - name: spread_fit.main.exponent
-  value: 1.7579928160462075
-  stderr: 0.08552775794439617
+  value: 1.6778780580590311
+  stderr: 0.07465201993327959
 - name: spread_fit.main.chi2
-  value: 2.562979005132698
+  value: 0.22984825214790755
   stderr: 0.0
 - name: spread_fit.main.dof
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.27762347145681526
+  value: 0.6316363700590871
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8524629130602989
-  stderr: 0.016134831616842288
+  value: 0.8755576373341819
+  stderr: 0.00485126212016977
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.40085152332376245
-  stderr: 0.19290766806042606
+  value: 1.0250880966716656
+  stderr: 0.8434257722091802
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 0.6594440369060771
-  stderr: 0.25846903888567246
+  value: 1.1902640076727153
+  stderr: 0.33852571749531474
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 293.01335416548557
+  value: 487.82881524629056
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 2.3602531231926294e-64
+  value: 1.17305591185226e-106
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8539202536622861
-  stderr: 0.0014985392723795726
+  value: 0.9005906907970415
+  stderr: 0.004902182555292484
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -282.8848955406731
-  stderr: 129.26177515466864
+  value: -4.671895457913999
+  stderr: 0.8106479881380139
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.7586231442212603
-  stderr: 0.16732833872275948
+  value: 1.1730465552555154
+  stderr: 0.07171306759181435
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 458.283622266548
+  value: 1084.0055794562668
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 3.0547512521914473e-100
+  value: 4.084879454038891e-236
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8385790286009501
-  stderr: 0.002914637001877204
+  value: 0.8341811322948905
+  stderr: 0.0017171736437272711
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -108.38549504923148
-  stderr: 27.65586371525506
+  value: -119.57725618852811
+  stderr: 25.6045967104277
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.215728482425838
-  stderr: 0.0959159807523489
+  value: 2.2559513131646383
+  stderr: 0.07947680885385126
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 202.2455387720707
+  value: 461.55129367299725
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 1.210428834747231e-44
+  value: 2.2095518343765103e-102
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9759965401893724
-  stderr: 0.0014415747728560636
+  value: 0.9722806176666143
+  stderr: 0.0015506759967631005
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9741524721647529
-  stderr: 0.0013123175951171753
+  value: 0.9715112272064595
+  stderr: 0.00109121005910223
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5023203935694397
-  stderr: 0.0003676102009033408
+  value: 0.5017671806611369
+  stderr: 0.00030889662248987043
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0023203935694396938
-  stderr: 0.0003676102009033408
+  value: 0.0017671806611369023
+  stderr: 0.00030889662248987043
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11316409177681888
-  stderr: 0.00011742449316332092
+  value: 0.11316212973871498
+  stderr: 0.00010831696573239081
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7211371938414021
-  stderr: 0.005888221786023624
+  value: 0.7136351406815342
+  stderr: 0.0030020821021370225
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07760979166666666
-  stderr: 0.00010047972111405729
+  value: 0.077629375
+  stderr: 0.00010193144880079764
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 0.13859869498230615
+  value: 1.7430677840397362
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -0.8988950600953528
+  value: 1.701043787784607
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.49948679204174257
+  value: 0.6171934290218206
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.36969581842413296
+  value: 1.1173128476364347
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.8803090859065948
+  value: -0.7936383816815903
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 1.718796244891596
+  value: -1.1432684263251625
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 37.88225494224419
+  value: 35.146491528618014
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6964784629416054
-  stderr: 0.00222553895215196
+  value: 0.696661783288328
+  stderr: 0.0009895397812117056
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6682328640008028
-  stderr: 0.0015141447935055072
+  value: 0.6670995020533226
+  stderr: 0.0009722222812454267
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5748773239610754
-  stderr: 0.00029615622026958784
+  value: 0.5749117068572078
+  stderr: 0.0002484857498271832
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07487732396107538
-  stderr: 0.00029615622026958784
+  value: 0.07491170685720783
+  stderr: 0.0002484857498271832
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13033949066675946
-  stderr: 0.0001700165748391237
+  value: 0.13066272745234173
+  stderr: 0.00013286004814790306
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9526092355824364
-  stderr: 0.004947852810205921
+  value: 0.9443822398575626
+  stderr: 0.004086784988290706
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.0835775
-  stderr: 0.00016660028439923134
+  value: 0.08335208333333333
+  stderr: 0.00009673770139077302
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -0.9262509819211784
+  value: -0.24578084977121986
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -0.8943218720260909
+  value: -0.4800298565400212
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.7903459684949354
+  value: 0.7241385761356772
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.7529635991072916
+  value: -1.452349323707459
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.9008716466953416
+  value: -0.06741722085648384
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -0.2525909399992539
+  value: 0.2067812790250728
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9928289864629154
-  stderr: 0.002545160406596593
+  value: 0.992727697908601
+  stderr: 0.0018017061271690953
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9900649629271611
-  stderr: 0.0015373659572203982
+  value: 0.9907882226819811
+  stderr: 0.0009412109898767833
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5007285692555745
-  stderr: 0.0004973157236452945
+  value: 0.5011646964733416
+  stderr: 0.0003302776466317709
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0007285692555745182
-  stderr: 0.0004973157236452945
+  value: 0.0011646964733416088
+  stderr: 0.0003302776466317709
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11431289042457322
-  stderr: 0.00015154417035878343
+  value: 0.1144988042688374
+  stderr: 0.00011388479761823438
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6847774046328327
-  stderr: 0.0036424069231352604
+  value: 0.6833234206523984
+  stderr: 0.0025293812761630276
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08171520833333333
-  stderr: 0.000050922479891825115
+  value: 0.08169010416666667
+  stderr: 0.00005053801254309033
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -2.53655278869382
+  value: -0.7634419569698832
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -2.4727300470983615
+  value: 0.2973880430324657
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -2.8683206067469285
+  value: 0.21609948121361974
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.5986273050869034
+  value: -0.5287345577487802
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -0.7916822053472511
+  value: -2.2306497375288665
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -1.4168540562586494
+  value: 0.5731480075609063
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 32.203415473933134
+  value: 40.85189759635073
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9279686422442437
-  stderr: 0.001493837433701904
+  value: 0.9296315030849711
+  stderr: 0.0017342110557667823
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9032086263668992
-  stderr: 0.0009931889673604334
+  value: 0.9034458935010578
+  stderr: 0.0010957853824140385
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.556148719441132
-  stderr: 0.0005817787321215665
+  value: 0.5559195507259105
+  stderr: 0.0002949751045869926
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05614871944113198
-  stderr: 0.0005817787321215665
+  value: 0.05591955072591048
+  stderr: 0.0002949751045869926
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14852885808893262
-  stderr: 0.00014944232693582868
+  value: 0.1481921588317123
+  stderr: 0.0002639517382609421
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8252444687413398
-  stderr: 0.005002978621010695
+  value: 0.8370254384022175
+  stderr: 0.004378037571276468
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08516010416666667
-  stderr: 0.00013480350535888765
+  value: 0.08515411458333333
+  stderr: 0.00008932830199185299
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: 0.851553199148506
+  value: -0.4449251808369505
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: 1.6212367045837688
+  value: -0.24354619289362742
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: -1.0269525600995433
+  value: -0.25772780666957923
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.9011765807734771
+  value: -0.17539853074651648
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.20478727573554367
+  value: 1.7798960144174076
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.012473376357253523
+  value: -0.5931974644430442
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 1.0007153363545118
-  stderr: 0.0015877565429109047
+  value: 0.9991710079858341
+  stderr: 0.0013370168718838309
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9985847328813559
-  stderr: 0.0009370412009513223
+  value: 0.9979690717053439
+  stderr: 0.0005183413413454896
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5008487516563831
-  stderr: 0.0004535357064835191
+  value: 0.5000236785238875
+  stderr: 0.0003732289788955149
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0008487516563830955
-  stderr: 0.0004535357064835191
+  value: 0.0000236785238875159
+  stderr: 0.0003732289788955149
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11524078032924719
-  stderr: 0.00020870769677202458
+  value: 0.11534479319689271
+  stderr: 0.00011231822164240813
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6717989445441589
-  stderr: 0.004869662953101442
+  value: 0.6644387247150534
+  stderr: 0.0030781658413495485
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08376723958333333
-  stderr: 0.00004078873730148804
+  value: 0.08370260416666667
+  stderr: 0.00005545525885751237
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: 0.37012945752436777
+  value: -1.185943819621805
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.2126451470345674
+  value: -1.0648986505787092
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 1.526975952310555
+  value: 0.11430060538678868
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.6031858507023413
+  value: 1.1190816798965941
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -2.7628543135737673
+  value: -2.3348463221415816
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: -0.6560011212641764
+  value: 0.5799087132198861
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 62.14047915765824
+  value: 53.066788753548764
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.995543090632108
-  stderr: 0.0019363499231720386
+  value: 0.9943554404733933
+  stderr: 0.0014333175530731094
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9853403147163902
-  stderr: 0.0011619383841636993
+  value: 0.9854172594375895
+  stderr: 0.0005680386594661563
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5331534509390926
-  stderr: 0.0002452627454666411
+  value: 0.5310817921036041
+  stderr: 0.0005399856394149887
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03315345093909261
-  stderr: 0.0002452627454666411
+  value: 0.031081792103604067
+  stderr: 0.0005399856394149887
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16126509874836653
-  stderr: 0.0004669929085800444
+  value: 0.16059464565800524
+  stderr: 0.00015311006237949776
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.720389041220006
-  stderr: 0.0054851656251997324
+  value: 0.7126467074766499
+  stderr: 0.0032642591004316264
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08596609375
-  stderr: 0.00006695820450231331
+  value: 0.08600848958333333
+  stderr: 0.000045127902642742774
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.8262574807612953
+  value: -0.5045050967397117
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: 1.3234115756619513
+  value: -2.774431966637017
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.6478726866174128
+  value: -1.8027493560621388
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.8512690997309993
+  value: -0.2772717408549526
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.8307961585391491
+  value: -0.95472276246083
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: 1.6674826506438634
+  value: -1.233858724211088
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 0.9972476110741624
-  stderr: 0.0013543092701951828
+  value: 1.0018192577513683
+  stderr: 0.001132770875868719
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 1.0001115992925118
-  stderr: 0.0007942558125464735
+  value: 0.9998689915358236
+  stderr: 0.0003502370501127552
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.500931949921061
-  stderr: 0.0004886833266191171
+  value: 0.5000387703679565
+  stderr: 0.0005904349667145015
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.0009319499210610482
-  stderr: 0.0004886833266191171
+  value: 0.00003877036795651989
+  stderr: 0.0005904349667145015
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11600997265288664
-  stderr: 0.0001443073292561054
+  value: 0.11553703650524023
+  stderr: 0.00012452394354634856
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.65543053857344
-  stderr: 0.003178364178288626
+  value: 0.656138280297106
+  stderr: 0.003588239978447164
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08474505208333333
-  stderr: 0.000051864267721091366
+  value: 0.08479618489583333
+  stderr: 0.000032822213722847185
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: -0.1083981461793886
+  value: -0.612011513216388
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.32972460179713065
+  value: 0.6130255515089872
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: -1.514597063564516
+  value: 0.10318559267580085
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.781103876425495
+  value: 0.20756002494210835
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.6665472661510619
+  value: -1.0765126029065872
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.618672606248862
+  value: -1.1906313615581994
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 41.38616030493707
+  value: 46.74386523319946
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 1.0015011456179705
-  stderr: 0.0017534431471076298
+  value: 0.9978054615394923
+  stderr: 0.0017611873961499618
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9970044762092828
-  stderr: 0.0005779591304309367
+  value: 0.9973713422441585
+  stderr: 0.000435989727903032
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5151888119919313
-  stderr: 0.0007227648822029832
+  value: 0.5140104553608377
+  stderr: 0.0006802432203324814
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.015188811991931339
-  stderr: 0.0007227648822029832
+  value: 0.01401045536083767
+  stderr: 0.0006802432203324814
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16781234105627682
-  stderr: 0.0005279161477864178
+  value: 0.16793681493369822
+  stderr: 0.00034368589771051843
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6707198894108963
-  stderr: 0.00448964645860897
+  value: 0.6757393745483935
+  stderr: 0.00284688628158156
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08623447916666667
-  stderr: 0.00005424206348299129
+  value: 0.08615078125
+  stderr: 0.0000318370808630745
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 1.0388058455986215
+  value: 0.18013531379964606
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -0.042993476572785835
+  value: 0.5629635162594651
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -1.939894641183996
+  value: -1.070923694903499
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.434076706615695
+  value: 0.30095512680762465
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.13999823378358417
+  value: 1.0623926717500387
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -0.3579505766690724
+  value: 0.6090897533183106
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.279518077247767
-  stderr: 0.002651633732867467
+  value: -0.2756188343782864
+  stderr: 0.0018395067343007325
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.0648603442186717
-  stderr: 0.002951167866055068
+  value: -0.06309619482362994
+  stderr: 0.0025007264853682816
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.005172245722403823
-  stderr: 0.0025040810419243117
+  value: -0.004815567512440833
+  stderr: 0.001960105436870555
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: 0.004253534543808168
-  stderr: 0.0022155623370772753
+  value: -0.00401379621187592
+  stderr: 0.002094027435726158
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1289,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.010605176023958718
-  stderr: 0.0025429124215768074
+  value: 0.0038478376588801794
+  stderr: 0.0021451013878423675
 - name: spread_fit.elastic.amplitude
-  value: -69.20424076253684
-  stderr: 14.794844310517488
+  value: -104.24533286451629
+  stderr: 21.974310186070056
 - name: spread_fit.elastic.exponent
-  value: 1.9743319450419128
-  stderr: 0.0788570342659758
+  value: 2.135537296861799
+  stderr: 0.07779496875778454
 - name: spread_fit.elastic.chi2
-  value: 2.251935068014547
+  value: 15.323527110988625
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.13344743565568173
+  value: 0.00009058133916516387
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 0.9987913608915558
-  stderr: 0.0013552960008792864
+  value: 1.0029170385511927
+  stderr: 0.0017617812977723413
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -23.436591339311047
-  stderr: 68.91428443680039
+  value: -2.3147716131389844
+  stderr: 2.16953410528801
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 2.5006675991790637
-  stderr: 1.0727337951765246
+  value: 1.560113893082022
+  stderr: 0.35092249684285315
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 4.4283932070819
+  value: 0.04723331451945334
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.035345767745987036
+  value: 0.8279494121303557
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0101826504783622
-  stderr: 0.001906126395038653
+  value: 1.0073635663605578
+  stderr: 0.0017623097827895182
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -71.64854928022521
-  stderr: 8.376906872150517
+  value: -91.60023811919346
+  stderr: 12.022705119978973
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.958438942581191
-  stderr: 0.043102798558899896
+  value: 2.0508085113242247
+  stderr: 0.048838312854411606
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 14.617228348432665
+  value: 23.790796129348134
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 0.0001317049754002468
+  value: 1.0739476739142412e-6
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9974203542461911
-  stderr: 0.001406920454131376
+  value: 1.0013808472539147
+  stderr: 0.0013657748496707961
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9983231597604028
-  stderr: 0.0004651643700100444
+  value: 1.000309243546543
+  stderr: 0.0009717399890375889
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.4993410357012946
-  stderr: 0.00025117119574775477
+  value: 0.4999448918926884
+  stderr: 0.00027071783868142706
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.0006589642987053779
-  stderr: 0.00025117119574775477
+  value: -0.00005510810731157445
+  stderr: 0.00027071783868142706
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10551345384580159
-  stderr: 0.00003591423310402794
+  value: 0.10558487459636956
+  stderr: 0.00008581397689605519
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6559887205196158
-  stderr: 0.006479949038307006
+  value: 0.6536557708265555
+  stderr: 0.0034351983376655418
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08276552083333333
-  stderr: 0.00014558856478423207
+  value: 0.08284427083333333
+  stderr: 0.00006242114817578522
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.7951136367283692
+  value: 0.07818563550050862
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.4814969062747236
+  value: -0.6936383045159369
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.09800673021683397
+  value: -0.5966349881024086
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -1.0021689139480012
+  value: 1.7152524632569526
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -0.7002961056629864
+  value: 0.07723711747816035
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08092990658235695
+  value: -0.8277573339555645
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 3.4768194919815847
+  value: 3.8202697321667833
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0032766653902119
-  stderr: 0.0021363114280096994
+  value: 1.000293476320749
+  stderr: 0.0013380327672960508
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9999176439644356
-  stderr: 0.0006751862441479922
+  value: 0.9997970045226984
+  stderr: 0.0004642564026195632
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5002579896007195
-  stderr: 0.0005920400578076473
+  value: 0.5002922877172715
+  stderr: 0.0005247182714251648
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 0.0002579896007195437
-  stderr: 0.0005920400578076473
+  value: 0.00029228771727152214
+  stderr: 0.0005247182714251648
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10368811749788372
-  stderr: 0.00015226307387427492
+  value: 0.10352922483247656
+  stderr: 0.00012056524441235988
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6621139029120751
-  stderr: 0.006859094426462661
+  value: 0.6568747273701747
+  stderr: 0.004250694736298741
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08506825520833333
-  stderr: 0.000043193831253741965
+  value: 0.0850975390625
+  stderr: 0.000028550005236900648
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -0.14155070735070704
+  value: 1.0278278943155912
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.5744137322049169
+  value: 1.0709985728440021
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -1.2280179054459204
+  value: 0.6460261331875664
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -0.5500025354232593
+  value: 0.8067340532915607
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6296515496774399
+  value: 0.03780696517849239
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 1.777181293272977
+  value: 0.42539674499558394
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 4.7883802031692255
+  value: 3.98716476703262
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,79 +1472,79 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0642657987602369
-  stderr: 0.01568806940296263
+  value: 1.0584486583655457
+  stderr: 0.008473899071292888
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2400635318135684
-  stderr: 0.016017132076355252
+  value: 1.22839988597568
+  stderr: 0.007140898736602233
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5728822528526666
-  stderr: 0.0004821428692800398
+  value: 0.5726956154216526
+  stderr: 0.0003338741567625018
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07288225285266658
-  stderr: 0.0004821428692800398
+  value: 0.07269561542165259
+  stderr: 0.0003338741567625018
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3089201855666826
-  stderr: 0.004088016415999738
+  value: 0.3141255933733383
+  stderr: 0.001690070515810965
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.014415757091936
-  stderr: 0.01365695415704905
+  value: 0.9992392987384214
+  stderr: 0.008695864658930602
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14682166666666666
-  stderr: 0.0001314478384234236
+  value: 0.14698065104166666
+  stderr: 0.00014095401823188545
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationary.lx_24.lz_128.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 0.6642794986591933
+  value: 1.7103544227100225
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 0.354084307883083
+  value: 0.5014051869391324
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -1.2810705938380966
+  value: 0.29316158775151013
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -0.4951215121632915
+  value: 0.23860190722316188
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -0.6286535074443745
+  value: -1.5101144003757516
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 3.312209624613906
+  value: 0.13448970298850876
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 28.288836350041425
+  value: 43.20334240511279
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9637777713071866
-  stderr: 0.02340876092382524
+  value: 0.9845518148484602
+  stderr: 0.013142065405587494
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1090975827529492
-  stderr: 0.017171004805084652
+  value: 1.1377479737174157
+  stderr: 0.01019890150213971
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5828688253476154
-  stderr: 0.0005066608637326767
+  value: 0.5842483542819159
+  stderr: 0.0002883468207092972
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08286882534761542
-  stderr: 0.0005066608637326767
+  value: 0.0842483542819159
+  stderr: 0.0002883468207092972
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17705719940506318
-  stderr: 0.0036512931771489144
+  value: 0.17720685172779752
+  stderr: 0.002173408498020349
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9581939406229176
-  stderr: 0.012728124158003179
+  value: 0.9547654381748144
+  stderr: 0.009195973558638208
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.1448440625
-  stderr: 0.0002177548188865484
+  value: 0.14461080729166667
+  stderr: 0.00025761625238068423
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,28 +1553,28 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.29426492504658064
+  value: 0.7935473018625873
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.6770092296035711
+  value: 0.9284317758621837
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: -0.1895669458004927
+  value: 0.38639081391805885
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -0.6250789840022354
+  value: -0.07032383651007869
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: -1.0226832920955669
+  value: 1.174945614538526
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.7162867920715729
+  value: 0.5109338205267764
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.1004880274530503
-  stderr: 0.028179524651437606
+  value: -0.07389684351708548
+  stderr: 0.015637162421462472
 - name: spread_fit.lx_24.points
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.lx_24.fitted
   value: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0076627123701523
-  stderr: 0.0055859669238666415
+  value: 1.003388365220151
+  stderr: 0.005184271209656545
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0841660144813545
-  stderr: 0.003637992038801412
+  value: 1.0888331629183359
+  stderr: 0.0023985958322007912
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5578379286491816
-  stderr: 0.0003825188494670545
+  value: 0.5574831411521006
+  stderr: 0.0002653229776739792
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05783792864918158
-  stderr: 0.0003825188494670545
+  value: 0.057483141152100625
+  stderr: 0.0002653229776739792
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.35753083816473424
-  stderr: 0.002128565489274223
+  value: 0.3540671903043569
+  stderr: 0.001086775637910667
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 28.26590073983055
-  stderr: 0.8024632926320729
+  value: 29.031724696315408
+  stderr: 0.629794847973569
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15636100260416666
-  stderr: 0.0002262321251406302
+  value: 0.15664649088541666
+  stderr: 0.0001736489266242925
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.11973554231222448
+  value: -0.10213388767577801
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.6290091074019803
+  value: -1.5829211328288233
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.7711316330245431
+  value: 1.5691413310436784
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.33609015041504375
+  value: 1.4838214040869369
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 1.9651650979581345
+  value: -1.57905079098667
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 1.5926462464237792
+  value: -1.7028121211929848
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 34.94381499650806
+  value: 65.2237647193757
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.97802509169539
-  stderr: 0.007496991032956261
+  value: 0.9855140045337363
+  stderr: 0.0049425776156999555
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.020131775670659
-  stderr: 0.0033954110154931407
+  value: 1.0258833387737114
+  stderr: 0.0043223602525610414
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5702611848035233
-  stderr: 0.00022820235165381362
+  value: 0.5708675298509528
+  stderr: 0.0002958130521505497
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07026118480352328
-  stderr: 0.00022820235165381362
+  value: 0.07086752985095279
+  stderr: 0.0002958130521505497
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.2358019240460712
-  stderr: 0.0013182562568626204
+  value: 0.2379457673749895
+  stderr: 0.0015716753818987804
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.125792881073025
-  stderr: 1.5285912966656883
+  value: 43.770758451903234
+  stderr: 1.044361506422212
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14864263020833332
-  stderr: 0.00044430103721629095
+  value: 0.14832173828125
+  stderr: 0.00019868125811165255
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: -0.9351391145781894
+  value: 1.680763860771308
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: -1.298668867449077
+  value: 0.9823682387870293
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.2716664232067449
+  value: 1.5106341628582136
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 1.3270214286415776
+  value: 0.14062096513080577
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 0.06537778081519063
+  value: -0.9968796298849983
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -0.13876317764388846
+  value: -2.174295227679667
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.029637620674762277
-  stderr: 0.009349219273434479
+  value: -0.01787436068641468
+  stderr: 0.00716280262624149
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9099663105990985
-  stderr: 0.002303077692965328
+  value: 0.9090126962952452
+  stderr: 0.0009025071552065068
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9213169940509303
-  stderr: 0.0012670654848868103
+  value: 0.9218728588024901
+  stderr: 0.0006962286964256412
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5252704284637645
-  stderr: 0.0003579849949695909
+  value: 0.5245640475843348
+  stderr: 0.00019987723467917515
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.025270428463764483
-  stderr: 0.0003579849949695909
+  value: 0.024564047584334836
+  stderr: 0.00019987723467917515
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12574079692628734
-  stderr: 0.00027420333564577717
+  value: 0.12565008976882844
+  stderr: 0.00008476481346407582
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8685990064827709
-  stderr: 0.0051816855766717755
+  value: 0.876184854588726
+  stderr: 0.004624410346600397
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08877770833333333
-  stderr: 0.00007124612736621226
+  value: 0.08873119791666667
+  stderr: 0.00005902967164037004
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.09597058179827989
+  value: -0.34526927074492725
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.11593258321299203
+  value: -0.07733177467969983
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.27046915460757015
+  value: -1.2567647664089299
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.20230925786624773
+  value: 0.6236994520362962
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -1.9955975293820174
+  value: 1.8416152621341977
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -1.4295955874866384
+  value: 2.232394230019885
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 59.09076293743719
+  value: 83.01597021076346
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7890663981007189
-  stderr: 0.0012135955079733021
+  value: 0.7897862795417434
+  stderr: 0.0011186486141248186
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.75485923652261
-  stderr: 0.0006441416683391209
+  value: 0.756111250392785
+  stderr: 0.0005669042045058245
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5669024125447094
-  stderr: 0.00033648560193490375
+  value: 0.567125034548649
+  stderr: 0.00024979734643492356
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06690241254470941
-  stderr: 0.00033648560193490375
+  value: 0.06712503454864904
+  stderr: 0.00024979734643492356
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11845413104056145
-  stderr: 0.00025296523070823346
+  value: 0.11821685682573108
+  stderr: 0.00015958664117653117
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1752464432702214
-  stderr: 0.008722565702697666
+  value: 1.1696707910135242
+  stderr: 0.004733136503779584
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09044197916666667
-  stderr: 0.000059882270721192514
+  value: 0.09027067708333333
+  stderr: 0.00006773408564753011
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 1.972697200767218
+  value: -1.4793926725924713
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7981682439061456
+  value: -2.768624865035414
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.77400996086802
+  value: -0.6124127281581035
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.6200185361351738
+  value: -0.5566482723793343
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.6269954409498976
+  value: 1.5258043240921575
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.21683600869302447
+  value: -0.7679506267725069
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9502569299635966
-  stderr: 0.006500432034553097
+  value: 0.945656285484862
+  stderr: 0.004608881817195416
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0833924771569878
-  stderr: 0.005328400201613561
+  value: 1.080114556317685
+  stderr: 0.0027172642025029797
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5603305561577624
-  stderr: 0.0002820461390910257
+  value: 0.5601699070183852
+  stderr: 0.00024575867126254165
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.060330556157762394
-  stderr: 0.0002820461390910257
+  value: 0.060169907018385205
+  stderr: 0.00024575867126254165
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3644382264603717
-  stderr: 0.0019647360003228337
+  value: 0.36687746280604827
+  stderr: 0.0017655229403177306
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.190632181513914
-  stderr: 0.17664174378942837
+  value: 5.640086247338593
+  stderr: 0.1392596069453779
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.151793828125
-  stderr: 0.00013058004049827638
+  value: 0.15191829427083334
+  stderr: 0.00010821804632667864
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.3996995537443869
+  value: 0.009583301613110965
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: -0.7859964685459536
+  value: 0.5047730714135326
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 2.4033352044365532
+  value: 1.0102303020734635
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 2.20093715447151
+  value: 0.023390369513927447
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: -0.9118953392234386
+  value: 0.42608416418247336
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -1.5529986040026298
+  value: 1.0301964511420518
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 28.91179357188798
+  value: 48.29866020440161
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9404202624635004
-  stderr: 0.01143102971779006
+  value: 0.938549525592979
+  stderr: 0.008442331008835232
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.058240714949931
-  stderr: 0.0049087782094609555
+  value: 1.054019266423687
+  stderr: 0.005954662591042406
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5761733108744598
-  stderr: 0.0005155344900337469
+  value: 0.5764729667194173
+  stderr: 0.00032214611972672543
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07617331087445978
-  stderr: 0.0005155344900337469
+  value: 0.07647296671941728
+  stderr: 0.00032214611972672543
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20976564214478927
-  stderr: 0.0020365340006014334
+  value: 0.21017431964020516
+  stderr: 0.001734753221741541
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.993136002017468
-  stderr: 0.12175372000866189
+  value: 7.204886381685218
+  stderr: 0.11383756452062394
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14299361979166667
-  stderr: 0.0002744382817699401
+  value: 0.1427323828125
+  stderr: 0.00011824939708333481
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -1.3469723521846881
+  value: 0.12802563137738715
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -0.7798999839529072
+  value: -0.30689104085688246
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.1325627370687812
+  value: -0.25061321412471765
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.4758740517357751
+  value: -1.76145008693003
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.43020498992628625
+  value: -0.23675934174679433
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.5011488607028678
+  value: -0.31591031034851685
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12089991249837961
-  stderr: 0.0026032635127484645
+  value: -0.11922641675350176
+  stderr: 0.0014373217757629357
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.009836667500096152
-  stderr: 0.013150059203092724
+  value: -0.00710675989188303
+  stderr: 0.009618458528663281
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

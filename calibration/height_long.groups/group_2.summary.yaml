@@ -3,7 +3,7 @@ quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
 code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
-replicas: 8
+replicas: 16
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9120532225261782
-  stderr: 0.0019985591864551734
+  value: 0.9104883941880213
+  stderr: 0.0012792794829549561
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9129287692415649
-  stderr: 0.0014846722020797265
+  value: 0.9113373835194498
+  stderr: 0.0009916133125532607
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5091467352560745
-  stderr: 0.0004173267762721906
+  value: 0.5086070836240117
+  stderr: 0.00015737543145829597
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.009146735256074456
-  stderr: 0.0004173267762721906
+  value: 0.008607083624011747
+  stderr: 0.00015737543145829597
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10749804687985519
-  stderr: 0.00012233272173094262
+  value: 0.10743660716455161
+  stderr: 0.00008091513199017827
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8316665851663101
-  stderr: 0.00676415574889206
+  value: 0.8349884934270212
+  stderr: 0.004565987736508912
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08067208333333334
-  stderr: 0.0001247003352485915
+  value: 0.08073958333333334
+  stderr: 0.00012545957184155647
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 0.6696676567965038
+  value: 1.2136773125633713
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 0.338177883523667
+  value: 1.1120303973779693
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -0.6079759316550468
+  value: -0.5027904272493772
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.21526659748043547
+  value: -0.5581870424946438
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 1.1779243637098216
+  value: -1.5901697553668377
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: 1.3273822465828875
+  value: -0.15002981855988673
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 50.28106719827356
+  value: 63.33965872947729
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7211234287340399
-  stderr: 0.0009983813806121095
+  value: 0.7205997478274848
+  stderr: 0.0011691201165463692
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7045036410355381
-  stderr: 0.000865200874320715
+  value: 0.7034418407815979
+  stderr: 0.0009443158770970682
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5371601534326857
-  stderr: 0.00026702124107947717
+  value: 0.5381916559219844
+  stderr: 0.00026225462675700227
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03716015343268575
-  stderr: 0.00026702124107947717
+  value: 0.03819165592198437
+  stderr: 0.00026225462675700227
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11111284589779977
-  stderr: 0.0001342193786821924
+  value: 0.11110217097010455
+  stderr: 0.00011460788995395575
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9639648678782012
-  stderr: 0.007100343342174166
+  value: 0.9723371976403029
+  stderr: 0.003978445311600479
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08397125
-  stderr: 0.00010644123779426188
+  value: 0.08418958333333333
+  stderr: 0.00009913754240858916
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -1.2378689761622428
+  value: 0.0880165566042264
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -0.29027861301908353
+  value: 0.756847451029038
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -2.209924829666812
+  value: 2.167166913775143
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.8703965013878628
+  value: -0.7685824965508313
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -2.065467273889523
+  value: 0.7536750090480394
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.27212324534271953
+  value: 0.5194604539358356
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6036746561824315
-  stderr: 0.0007215330275941605
+  value: 0.6037671810053942
+  stderr: 0.0008363450658772926
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5778940396307356
-  stderr: 0.0006107872337890842
+  value: 0.5792314699320881
+  stderr: 0.000685456889310946
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5716694299026862
-  stderr: 0.0003805326227227501
+  value: 0.571938533207825
+  stderr: 0.0002691652501614581
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07166942990268621
-  stderr: 0.0003805326227227501
+  value: 0.07193853320782495
+  stderr: 0.0002691652501614581
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12525393991218328
-  stderr: 0.000208881949026217
+  value: 0.12528774540879759
+  stderr: 0.00015342982087485134
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1349349818466026
-  stderr: 0.009482012647814874
+  value: 1.1464466011495729
+  stderr: 0.0037998541323827706
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08676770833333333
-  stderr: 0.00015350725691832065
+  value: 0.0869875
+  stderr: 0.00007674558136635138
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 1.6974565095286922
+  value: 0.10234402511344186
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: 2.3868561673070863
+  value: -0.5805152930277143
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 1.1665150085963976
+  value: -1.8577121473182217
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: -0.13743194460737157
+  value: -0.2199160088673903
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 0.711956877124733
+  value: -0.9537586672561634
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.5741115967345424
+  value: 0.4531207547440759
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8998351936418614
-  stderr: 0.0016451713477497402
+  value: 0.9000419965466858
+  stderr: 0.001164555626206443
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9073929738371814
-  stderr: 0.0009753588749126435
+  value: 0.9069382116712381
+  stderr: 0.0008277215793335606
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5255608834622889
-  stderr: 0.0004714752432517086
+  value: 0.5254606971557045
+  stderr: 0.00018452600259652997
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025560883462288908
-  stderr: 0.0004714752432517086
+  value: 0.025460697155704537
+  stderr: 0.00018452600259652997
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12009994230289751
-  stderr: 0.00014594533954247243
+  value: 0.12009333723582206
+  stderr: 0.00010807843549743507
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9301751983030264
-  stderr: 0.009372841121984256
+  value: 0.9276537183475492
+  stderr: 0.0038732900035724493
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08690333333333333
-  stderr: 0.00012235353245722782
+  value: 0.08700708333333333
+  stderr: 0.00005797144691490292
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -1.9681687177658773
+  value: 0.606212882269046
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: -1.3214568299365608
+  value: 1.1577555775133912
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5254894461142919
+  value: -0.3590308063111528
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.007233900667393532
+  value: -0.8775076693593962
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.5140127357182569
+  value: 1.2160525601390524
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -1.0170592413453645
+  value: -0.1663558269661138
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 63.53272545053186
+  value: 83.34337751343777
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8343465253440765
-  stderr: 0.002728685822837995
+  value: 0.8374366102678739
+  stderr: 0.0011741459884106512
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8192861884679776
-  stderr: 0.001506460016476539
+  value: 0.8202468192060894
+  stderr: 0.0007755031621732517
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428842769507018
-  stderr: 0.0002202447516484668
+  value: 0.5427587892867612
+  stderr: 0.0003015595937292721
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.04288427695070185
-  stderr: 0.0002202447516484668
+  value: 0.042758789286761245
+  stderr: 0.0003015595937292721
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11374099404518138
-  stderr: 0.00022605581665829548
+  value: 0.11370136336287057
+  stderr: 0.00010202700110980926
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0667962718677029
-  stderr: 0.00783011609687068
+  value: 1.0684663159207866
+  stderr: 0.007042227075632224
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08817979166666666
-  stderr: 0.0001578191643650194
+  value: 0.08810578125
+  stderr: 0.00006970392364804774
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: -0.6115278946380147
+  value: -0.19980107378258302
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: -0.2687673244514094
+  value: -0.9394948062955817
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.18420511946550158
+  value: 0.008282162600067927
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 0.20246658863086714
+  value: 0.0777686506389372
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: -0.3269686769387692
+  value: 1.0480886929908164
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.5949453196785608
+  value: -0.5765035566294776
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7863605216810332
-  stderr: 0.0019390042380578113
+  value: 0.7884379403486788
+  stderr: 0.0009317669571325063
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7588287156888861
-  stderr: 0.0010908849911209456
+  value: 0.7602799127282805
+  stderr: 0.0007026860263573124
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5646085604769998
-  stderr: 0.0003001143678468667
+  value: 0.5646984366705933
+  stderr: 0.0002748948641696192
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06460856047699981
-  stderr: 0.0003001143678468667
+  value: 0.06469843667059327
+  stderr: 0.0002748948641696192
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12419702089001852
-  stderr: 0.0002458962183241901
+  value: 0.12423875725729555
+  stderr: 0.00016630263939517028
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2281355446423776
-  stderr: 0.009744063395594079
+  value: 1.214947122301044
+  stderr: 0.004698682623705905
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.0894128125
-  stderr: 0.00012341846095887093
+  value: 0.08931484375
+  stderr: 0.0000863758883600535
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -1.305565787589032
+  value: -1.363082245347216
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -1.0534480382367133
+  value: -0.3201989199525318
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -1.9422831701752288
+  value: 0.24535185386502628
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.7682841134456879
+  value: 0.21942487851691092
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 0.49921447566862853
+  value: 0.253495082339965
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: -0.8683521258586328
+  value: -0.24006068492441363
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.873143395337787
-  stderr: 0.0017317550016076185
+  value: 0.8740922825284644
+  stderr: 0.001429084855215133
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9169935241033499
-  stderr: 0.0012975035503920392
+  value: 0.917444771795804
+  stderr: 0.0008114853885594052
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5560959269828567
-  stderr: 0.0004435630797073541
+  value: 0.5558016637933594
+  stderr: 0.00019078365025142536
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.0560959269828567
-  stderr: 0.0004435630797073541
+  value: 0.05580166379335938
+  stderr: 0.00019078365025142536
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.1741709260388349
-  stderr: 0.00026712919503103533
+  value: 0.17410950120840013
+  stderr: 0.00019715592330889832
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.636737745759114
-  stderr: 0.03338729484691031
+  value: 1.6291170454004926
+  stderr: 0.012744492692430734
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10033260416666667
-  stderr: 0.00012857578341528072
+  value: 0.10045638020833333
+  stderr: 0.00007898498632854969
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: 0.28291689136861814
+  value: -1.1154662601752434
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -1.1053379026871695
+  value: -0.11563930895263319
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.22695003587094906
+  value: 0.8473608002868664
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -1.8533245109649674
+  value: -0.4827271216313116
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.3613725337379912
+  value: -0.55203807468018
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -0.1407396043313324
+  value: -1.1006182859865963
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 89.85909048716643
+  value: 120.40823946905373
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8535803735618471
-  stderr: 0.0018163689443482622
+  value: 0.852471440115631
+  stderr: 0.0008610420006105727
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8689904873759272
-  stderr: 0.0010787907268278534
+  value: 0.8698039643522154
+  stderr: 0.0006765579956861767
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5630296792396676
-  stderr: 0.000491903037053418
+  value: 0.5635557088792627
+  stderr: 0.00018936171652742515
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06302967923966762
-  stderr: 0.000491903037053418
+  value: 0.06355570887926265
+  stderr: 0.00018936171652742515
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16109061527076787
-  stderr: 0.00014332434395442143
+  value: 0.16111376140177058
+  stderr: 0.00012167890315853862
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7801030510160525
-  stderr: 0.015969932022652258
+  value: 1.7373014923197196
+  stderr: 0.018199747071316406
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.0992140625
-  stderr: 0.00007996929245413566
+  value: 0.09924908854166667
+  stderr: 0.00007085221581192835
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: 0.6891554995012411
+  value: -0.8771069523532156
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: -0.2286463769237275
+  value: 0.8680221381116384
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: -0.0776702440411735
+  value: -0.5482224238180027
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: 0.6176541647995571
+  value: 0.7845449625971146
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.2535635864741939
+  value: 0.48450744166403725
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -0.8642826361189591
+  value: 0.2404697844037421
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8230838841438994
-  stderr: 0.0013439715131533096
+  value: 0.8243281208401206
+  stderr: 0.0011977293125973348
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8188116191303169
-  stderr: 0.0014496251177347312
+  value: 0.8193007667255995
+  stderr: 0.000859522102655843
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5728188601669228
-  stderr: 0.00025024726282720845
+  value: 0.5740033679032406
+  stderr: 0.00020011742193975167
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07281886016692285
-  stderr: 0.00025024726282720845
+  value: 0.07400336790324058
+  stderr: 0.00020011742193975167
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13597894476987035
-  stderr: 0.00024950159498711915
+  value: 0.13558691108534385
+  stderr: 0.00010260886632814548
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.7352456191085253
-  stderr: 0.016511569920474655
+  value: 1.6628852650446655
+  stderr: 0.018793924894567774
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09565286458333333
-  stderr: 0.00010889920427095974
+  value: 0.09565611979166666
+  stderr: 0.00006411604829256489
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: -0.9765324462460742
+  value: 0.9631492114307001
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: -0.6268248310115292
+  value: 2.2387134745692556
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: -0.36031920236708503
+  value: 1.0322895866118251
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.7320237986571018
+  value: 0.2755125821430308
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: -0.4256595245861271
+  value: -0.23457957212347463
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -0.1770938395728052
+  value: -2.41202581083188
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9557154744010358
-  stderr: 0.00705607789376625
+  value: 0.9533048579585006
+  stderr: 0.004175796303552115
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.085891935662034
-  stderr: 0.008140410419519092
+  value: 1.087379497475675
+  stderr: 0.00340147321362536
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5635943246293394
-  stderr: 0.000311550366797077
+  value: 0.5635687306244701
+  stderr: 0.00025544104071204297
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06359432462933945
-  stderr: 0.000311550366797077
+  value: 0.0635687306244701
+  stderr: 0.00025544104071204297
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3499188475845138
-  stderr: 0.003276677992661919
+  value: 0.3519785713195876
+  stderr: 0.0011680496611987095
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.4873259723695345
-  stderr: 0.23304911475396572
+  value: 5.575341338218457
+  stderr: 0.11069499636105393
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14966549479166666
-  stderr: 0.00016140917520427012
+  value: 0.1497737109375
+  stderr: 0.00009714956651248677
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.8016250534993155
+  value: 0.15730570763357038
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -0.03753339993240097
+  value: 0.9717948938131099
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -0.5495086653713382
+  value: 0.5153744304376329
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -0.08096236600901882
+  value: -1.039638729439473
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: -0.4606062220142274
+  value: 0.9562334431713412
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.34179296829637357
+  value: -0.4173585288814993
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 27.617100409098054
+  value: 45.887023904852825
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9850923927579389
-  stderr: 0.005803540331215651
+  value: 0.9859343159186538
+  stderr: 0.005494788075452395
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0999070788788374
-  stderr: 0.00329889433020199
+  value: 1.0986036875112228
+  stderr: 0.005943751158753399
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5682236368063893
-  stderr: 0.00029574541947470327
+  value: 0.5676357411036687
+  stderr: 0.00020853427701359714
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06822363680638932
-  stderr: 0.00029574541947470327
+  value: 0.06763574110366866
+  stderr: 0.00020853427701359714
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.31045646647270503
-  stderr: 0.0022453463582009846
+  value: 0.31297702380158404
+  stderr: 0.0021386903631250907
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.132430295060485
-  stderr: 0.08090664431727508
+  value: 6.122966802673148
+  stderr: 0.11934950066104104
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.14856825520833333
-  stderr: 0.0001510727284229635
+  value: 0.1486525390625
+  stderr: 0.00011933008174621964
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: -0.33498793648999786
+  value: -0.5060035649012958
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: 1.0027883985041028
+  value: -0.44524808199886123
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 1.0541212571548761
+  value: -0.989758268299393
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.5074097374516296
+  value: -0.09657922222740242
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.9935447868288141
+  value: -0.552475395081677
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.2224374884624362
+  value: -0.24294072812069592
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9320167292022523
-  stderr: 0.00793148109605129
+  value: 0.9303853271279987
+  stderr: 0.0066926817408175295
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.052032961807625
-  stderr: 0.008544596469133268
+  value: 1.0527094220182776
+  stderr: 0.005088691271760168
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5773334036925738
-  stderr: 0.0006528586922335584
+  value: 0.5769445030587502
+  stderr: 0.0002532820272841402
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.0773334036925738
-  stderr: 0.0006528586922335584
+  value: 0.07694450305875022
+  stderr: 0.0002532820272841402
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.1981096025550044
-  stderr: 0.002688833303386431
+  value: 0.20208870659740144
+  stderr: 0.0025657706282661433
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.797449053460606
-  stderr: 0.14094600412039973
+  value: 6.849887219186388
+  stderr: 0.10499199208958943
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.142397578125
-  stderr: 0.00019596505645277535
+  value: 0.14244475260416667
+  stderr: 0.000192708993259709
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,99 +604,99 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -0.48270823487980413
+  value: -1.1632183728624272
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -0.770900648879299
+  value: -0.3315412157664386
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.7215293521376548
+  value: -0.33220412616393413
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.6576185545743481
+  value: -0.6859020915959495
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 2.3748108011137927
+  value: 0.11071876267364045
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 1.114316448504825
+  value: 2.276044463386137
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.3141694712365144
-  stderr: 0.2104570598678694
+  value: 3.3574400363310812
+  stderr: 0.13438556855541386
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.677063749633297
-  stderr: 0.17063950396592423
+  value: 2.723731613689208
+  stderr: 0.14139053405926022
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5459785454905033
-  stderr: 0.00023980931955317042
+  value: 0.5462619907205469
+  stderr: 0.00017442787770167442
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.045978545490503286
-  stderr: 0.00023980931955317042
+  value: 0.04626199072054693
+  stderr: 0.00017442787770167442
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5153690291368601
-  stderr: 0.010946063326529526
+  value: 0.49902601971925237
+  stderr: 0.017337262522477862
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.4621352761621624
-  stderr: 0.06856980043452841
+  value: 2.3338739145530356
+  stderr: 0.0820814655304306
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.196916328125
-  stderr: 0.0007374760013808533
+  value: 0.1960069140625
+  stderr: 0.0008489291548685341
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: stationary.main.lz_256.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 1.2038386988050602
+  value: 1.0697823332308882
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 2.4157708251004677
+  value: -0.4432628154561649
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 2.0924386406030453
+  value: 0.4402543111519959
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -2.5753897805995214
+  value: 0.446324951042683
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -1.0679940005186082
+  value: 1.4917446721192156
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.1257611041077249
+  value: -0.6662854482784389
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 25.297657546705388
+  value: 26.745385562915896
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.2214846978347396
-  stderr: 0.1747420273328498
+  value: 3.278025766313657
+  stderr: 0.11619774933699817
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.489768056040811
-  stderr: 0.16814986866778947
+  value: 2.613394296656318
+  stderr: 0.1367006399371741
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5461809245818545
-  stderr: 0.00015574643215074898
+  value: 0.5461701678624469
+  stderr: 0.00016921161924135972
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04618092458185452
-  stderr: 0.00015574643215074898
+  value: 0.046170167862446876
+  stderr: 0.00016921161924135972
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5275458077809342
-  stderr: 0.020492098362213756
+  value: 0.5195585172542598
+  stderr: 0.01435653627396478
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.3102090361844576
-  stderr: 0.10896688576494937
+  value: 2.3200185685414967
+  stderr: 0.06194669577159602
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19604001302083332
-  stderr: 0.0010619859127811366
+  value: 0.19482472005208334
+  stderr: 0.0008444089310551271
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: 0.581779244601683
+  value: 0.5760012338726789
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 0.3836026666757282
+  value: 1.02869413594136
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 1.7229867279929079
+  value: 0.6955217762394551
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: 0.44195865930138084
+  value: -0.7746546575208704
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.5715197081361538
+  value: 1.2129451632678234
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.1989108722542275
+  value: 0.3708111059017952
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.2504089636976006
-  stderr: 0.21149244247191723
+  value: 3.1691100819005604
+  stderr: 0.13276668468451322
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.484600322371695
-  stderr: 0.30416203338337233
+  value: 2.787309980921108
+  stderr: 0.20699704246735479
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.552663984220805
-  stderr: 0.001187064910514872
+  value: 0.5510528394088884
+  stderr: 0.0010085584231206862
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.05266398422080498
-  stderr: 0.001187064910514872
+  value: 0.051052839408888384
+  stderr: 0.0010085584231206862
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3524016865383042
-  stderr: 0.0277122809084968
+  value: 0.3774356971796768
+  stderr: 0.021047465285523547
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.581579253232041
-  stderr: 0.1373921455797003
+  value: 2.497534467663782
+  stderr: 0.0914396883300701
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20106171875
-  stderr: 0.002076031833585564
+  value: 0.20013491536458333
+  stderr: 0.0015863842290175557
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +754,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: 0.9589744722586031
+  value: 1.0657087641435077
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: 0.8400640986542406
+  value: -0.9050898539396207
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: -0.45971375882523424
+  value: 0.9486614856207044
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: 0.8824433604632086
+  value: -0.6870334206830317
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 0.8191122415023475
+  value: 0.9781360729061079
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: -0.4690108237958576
+  value: 0.08973563803516622
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3083785663437466
-  stderr: 0.0021248173407786277
+  value: -0.30672121318262713
+  stderr: 0.0015284073621671655
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11347467196082817
-  stderr: 0.0025428972056815136
+  value: -0.11160405619800706
+  stderr: 0.0014914353720269112
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.05005951119388752
-  stderr: 0.0021920845817989323
+  value: -0.049764161688343744
+  stderr: 0.0018646283891596582
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.023698745198783455
-  stderr: 0.010615866786085617
+  value: -0.02291953083050191
+  stderr: 0.007888552696954737
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.06376050753891382
-  stderr: 0.29836425266939265
+  value: -0.1883299544305208
+  stderr: 0.18890863823043877
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -793,110 +793,110 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.018391167976920204
-  stderr: 0.005730666124578271
+  value: -0.019687158269604255
+  stderr: 0.004215607424758981
   headline: true
 - name: spread_fit.main.amplitude
-  value: -24.853355612338508
-  stderr: 5.606795017672281
+  value: -27.101804656878475
+  stderr: 4.157006168490568
 - name: spread_fit.main.exponent
-  value: 1.6053530207334472
-  stderr: 0.08744878607399112
+  value: 1.6402838015358507
+  stderr: 0.05981855510494078
 - name: spread_fit.main.chi2
-  value: 0.2728592192008595
+  value: 1.4898685003257803
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.8724677314504465
+  value: 0.4747655146689742
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8715259357347312
-  stderr: 0.009705207792372305
+  value: 0.8846504887248925
+  stderr: 0.0037668096156107922
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.552622653831264
-  stderr: 0.486326706011726
+  value: 1.22293361092494
+  stderr: 1.3378874355973704
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 0.9261622061241821
-  stderr: 0.3907040856283815
+  value: 1.3775920009105604
+  stderr: 0.43717360287631213
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 304.92314914418523
+  value: 719.7521639217159
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 6.120395132098516e-67
+  value: 5.102739943077523e-157
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 1.4461185458657426
-  stderr: 0.27243679866775417
+  value: 0.8621898098259906
+  stderr: 0.001456686360977835
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -1.1393139847788778
-  stderr: 0.2092728222498764
+  value: -101.61946570178618
+  stderr: 29.337536450286358
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 0.16374226080674437
-  stderr: 0.06955922870216912
+  value: 2.3723795494644797
+  stderr: 0.10681701030294677
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 484.79854316512956
+  value: 979.2775528463798
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 5.337451408951904e-106
+  value: 2.2520668274349497e-213
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8416963626540279
-  stderr: 0.0027917380864930274
+  value: 0.8410003373083035
+  stderr: 0.002046275425098471
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -64.74834740587798
-  stderr: 15.142189854913136
+  value: -91.30976398637961
+  stderr: 13.625720189853517
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.0219768221354264
-  stderr: 0.08803942650651071
+  value: 2.147201782962759
+  stderr: 0.05645131383497416
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 282.41032379965543
+  value: 512.8451910517786
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 4.735625720286824e-62
+  value: 4.335924663983452e-112
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9720179697427307
-  stderr: 0.0018234029866591932
+  value: 0.9749302779043026
+  stderr: 0.0014821283199302803
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9705937624409425
-  stderr: 0.0009217730306885719
+  value: 0.9728992393142597
+  stderr: 0.0011784433421411149
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5016621152849695
-  stderr: 0.00043156833082085813
+  value: 0.5020429653370408
+  stderr: 0.00027190259021617967
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.001662115284969512
-  stderr: 0.00043156833082085813
+  value: 0.0020429653370408474
+  stderr: 0.00027190259021617967
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.1131878953381007
-  stderr: 0.00021050397574230825
+  value: 0.11310002460560133
+  stderr: 0.0000810052221527327
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7143199689789589
-  stderr: 0.003287943551182958
+  value: 0.7095564228367964
+  stderr: 0.0035733340128081452
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.077500625
-  stderr: 0.0001410852696896905
+  value: 0.07765197916666666
+  stderr: 0.00010387227497317006
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 0.8229545387733571
+  value: 0.17575884247456106
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: 1.1315756279609037
+  value: -0.15733797958334353
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.8935178759354295
+  value: 0.699945484864433
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.5044911891353928
+  value: 0.19838190021304078
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -1.1930320054578876
+  value: -0.006088461549296091
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: -1.0460961230792287
+  value: 0.7286866400841214
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 32.134620371060024
+  value: 41.247386187759474
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6978957862993468
-  stderr: 0.0013872995208332997
+  value: 0.696752764221753
+  stderr: 0.000849163848192775
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6689527765928996
-  stderr: 0.0012838425031673675
+  value: 0.6673970597598542
+  stderr: 0.0005624044753672781
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5746851848335833
-  stderr: 0.0003377713766561231
+  value: 0.57480234190169
+  stderr: 0.0002755223868243102
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07468518483358333
-  stderr: 0.0003377713766561231
+  value: 0.07480234190169
+  stderr: 0.0002755223868243102
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13068537260956595
-  stderr: 0.000176975227619577
+  value: 0.13041725844191862
+  stderr: 0.00015747299990060857
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9449515711937067
-  stderr: 0.00651064426876247
+  value: 0.9364823775649725
+  stderr: 0.0038937210214860275
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08326375
-  stderr: 0.0001278464597159607
+  value: 0.08336177083333333
+  stderr: 0.00008571856792860857
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: 1.0983318860811278
+  value: -1.8581850874362533
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.2864415812127837
+  value: -2.127215656492398
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.9066830119399539
+  value: -1.2546989915738735
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -1.2782995905831218
+  value: -0.7178921795486899
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.6893251207893617
+  value: 0.2792482426274543
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.2887093121976961
+  value: -0.49857019511347583
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9954827680515014
-  stderr: 0.0026228933332229656
+  value: 0.9933850181205959
+  stderr: 0.0007596706407268852
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9918393355313089
-  stderr: 0.001606234871435495
+  value: 0.9917300401617446
+  stderr: 0.0006125590518011505
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5011160729609954
-  stderr: 0.0004134356853610135
+  value: 0.5012809960441572
+  stderr: 0.0004087993664933937
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0011160729609953624
-  stderr: 0.0004134356853610135
+  value: 0.0012809960441572121
+  stderr: 0.0004087993664933937
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11454419154677382
-  stderr: 0.00014503919479164613
+  value: 0.114417037752003
+  stderr: 0.0000804585906579988
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6832900756684764
-  stderr: 0.004410931627683112
+  value: 0.6858527011944913
+  stderr: 0.0031175743370068214
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08170520833333333
-  stderr: 0.00008567958230181038
+  value: 0.08171020833333334
+  stderr: 0.000051453159883888935
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -0.5238897260332931
+  value: 0.9167993322896063
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.24554455265547998
+  value: -1.278317660427046
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -0.1946170315700114
+  value: -0.6528600791618788
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.15650419480167785
+  value: -0.7062994142430461
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -1.2015580635692014
+  value: 1.0173073626492826
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -0.4427760175283914
+  value: -1.1918569733823086
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 28.05197736448657
+  value: 41.084713444469244
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9309802087951283
-  stderr: 0.002250079293093666
+  value: 0.9267718141947512
+  stderr: 0.0013328018546573974
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9038058096270608
-  stderr: 0.0012305319250963886
+  value: 0.9020987143997379
+  stderr: 0.0007294212429606583
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5560493522223455
-  stderr: 0.00036000731816537813
+  value: 0.5552969557380454
+  stderr: 0.00047328624675571645
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05604935222234553
-  stderr: 0.00036000731816537813
+  value: 0.055296955738045384
+  stderr: 0.00047328624675571645
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14852612849728533
-  stderr: 0.0003399128346682912
+  value: 0.14813169271719684
+  stderr: 0.00017522415973674182
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8423956123370526
-  stderr: 0.007219001172710027
+  value: 0.8334984123393323
+  stderr: 0.0033609183384703243
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.0849640625
-  stderr: 0.00009946676250264676
+  value: 0.08525848958333333
+  stderr: 0.00006595010822715616
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.23072085840776604
+  value: -1.5360040811039595
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -1.13722520943732
+  value: -1.155856898171806
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.6619094392615966
+  value: 1.5488360419507672
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.5044598784406276
+  value: -0.02039159920692104
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 1.185610155871718
+  value: -0.5567435853350254
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.2599284121431016
+  value: 0.42252839560315963
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9979971859130772
-  stderr: 0.002293164264711185
+  value: 0.9980587660194876
+  stderr: 0.0014526365495093228
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9978330433568664
-  stderr: 0.0008509569110939996
+  value: 0.998478332704182
+  stderr: 0.000921740717831985
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5000149542276906
-  stderr: 0.0006564536449810518
+  value: 0.5016475400876305
+  stderr: 0.0003396032585379418
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.000014954227690600064
-  stderr: 0.0006564536449810518
+  value: 0.0016475400876304613
+  stderr: 0.0003396032585379418
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11531729047093116
-  stderr: 0.0001873634101867656
+  value: 0.11516247243105966
+  stderr: 0.00011315857845016261
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6669395915094429
-  stderr: 0.0034905407276386636
+  value: 0.6570278473898079
+  stderr: 0.0028731352860322974
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08370296875
-  stderr: 0.00010118826618078605
+  value: 0.08365052083333334
+  stderr: 0.00003104494063644462
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: 0.05313987201560835
+  value: 0.4870812018918419
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.06857386598560423
+  value: 0.14173495934399252
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.07908183300978171
+  value: -0.45397308955806853
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: -0.10760298596198609
+  value: -0.3952728707845228
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -1.1545733278436487
+  value: -0.12687318987609073
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.7671708989588139
+  value: 1.0309512050365173
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 33.88184646548552
+  value: 34.20466896260611
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9931356838867192
-  stderr: 0.0023745530914695604
+  value: 0.9909340187313977
+  stderr: 0.001250356072289581
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.98498622521963
-  stderr: 0.0009643344717685929
+  value: 0.984856950943159
+  stderr: 0.0008026694202658667
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5313502658221054
-  stderr: 0.0007642742232771875
+  value: 0.5307958230626257
+  stderr: 0.0004855916140071332
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03135026582210543
-  stderr: 0.0007642742232771875
+  value: 0.030795823062625738
+  stderr: 0.0004855916140071332
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16069490679354242
-  stderr: 0.0005185426487464691
+  value: 0.16105190491222432
+  stderr: 0.00025979650702024075
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7123988316790745
-  stderr: 0.0037586447239869795
+  value: 0.7157996615017631
+  stderr: 0.0045216550053354355
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08597010416666667
-  stderr: 0.00004100507115729809
+  value: 0.0859340625
+  stderr: 0.000042186625505339696
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: -1.1521146597692136
+  value: 1.025981268075855
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -2.6042637412703846
+  value: -0.21556944285691765
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -1.4964435832251886
+  value: -0.05367936531535278
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: -0.4283639536785796
+  value: -0.14943482356256696
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -1.6715613707819654
+  value: -0.16428508055698307
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -1.6451776528995594
+  value: 0.4713159196968415
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0024478716216145
-  stderr: 0.0019996230609976152
+  value: 0.9980522368956195
+  stderr: 0.000905615055524042
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9997950706949389
-  stderr: 0.0005858913809152949
+  value: 0.9999507674736049
+  stderr: 0.0003083515062190605
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5005492053653778
-  stderr: 0.0009267217105601564
+  value: 0.5018764496242097
+  stderr: 0.0004222814774024671
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.0005492053653778362
-  stderr: 0.0009267217105601564
+  value: 0.0018764496242097417
+  stderr: 0.0004222814774024671
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11570702611053345
-  stderr: 0.00014256809098026928
+  value: 0.11581586482351859
+  stderr: 0.00015393394350707225
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.659611248727958
-  stderr: 0.0049403243269491495
+  value: 0.6572057522031128
+  stderr: 0.00395695533468392
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.084792265625
-  stderr: 0.00005062052078061764
+  value: 0.08478591145833334
+  stderr: 0.00003378093508414389
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 0.07241500240029282
+  value: 2.5926161945015305
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.7041631075870424
+  value: 1.3001702729603186
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 1.0968260782840789
+  value: 0.9269960393794889
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.36934716723862837
+  value: -0.6977056972293254
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.17009430296568523
+  value: -0.6005116395605061
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.1136475973087663
+  value: -1.1760967470746935
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 36.33842527781826
+  value: 37.899450895024955
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 1.0002498223095206
-  stderr: 0.0023245231192144445
+  value: 0.9963854530869871
+  stderr: 0.0013635506416369108
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9968232438446896
-  stderr: 0.0004981289088117033
+  value: 0.9969902097032854
+  stderr: 0.0005462641473680163
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5131290987284866
-  stderr: 0.0010062068336476487
+  value: 0.5150772252071918
+  stderr: 0.00048684052230763464
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.013129098728486555
-  stderr: 0.0010062068336476487
+  value: 0.015077225207191791
+  stderr: 0.00048684052230763464
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.1679852823316055
-  stderr: 0.00040475948071539737
+  value: 0.16796538346446754
+  stderr: 0.0002352473438806982
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6702867702599343
-  stderr: 0.003452685713016777
+  value: 0.672854497251841
+  stderr: 0.0036171955172608393
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08619403645833333
-  stderr: 0.00005138462792941286
+  value: 0.08613825520833333
+  stderr: 0.00004222324392409894
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: -0.10385865112000238
+  value: 1.512281427701877
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: 1.073147401291635
+  value: -0.283650648000777
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -0.25880381108345896
+  value: -0.418722607720581
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.1371344082268587
+  value: -0.5720469863319516
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 1.6298175413759461
+  value: -0.3747732725756254
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -0.8815706893502028
+  value: -1.6901334324908328
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.2741221834433839
-  stderr: 0.0022911565665100168
+  value: -0.2781775136825496
+  stderr: 0.0017081521003168652
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06450255925637305
-  stderr: 0.003455781570451809
+  value: -0.06661320392584469
+  stderr: 0.0015340991709014754
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.004861502026357933
-  stderr: 0.003301076298596571
+  value: -0.007124747288089872
+  stderr: 0.0019166489643337873
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.002198049312093886
-  stderr: 0.0030662518027448305
+  value: -0.0016667838086323883
+  stderr: 0.0016368900332949202
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1289,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.005259210684310585
-  stderr: 0.003293814388070408
+  value: 0.005247661052226876
+  stderr: 0.001778639267542236
 - name: spread_fit.elastic.amplitude
-  value: -83.00710539544203
-  stderr: 23.35926330353627
+  value: -73.78369312805644
+  stderr: 9.53157032616715
 - name: spread_fit.elastic.exponent
-  value: 2.0535653011915898
-  stderr: 0.10433428924085851
+  value: 2.0058297053115344
+  stderr: 0.04783515792926661
 - name: spread_fit.elastic.chi2
-  value: 5.251558964700893
+  value: 10.46120866873296
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.021927117399450958
+  value: 0.0012190748835098572
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.001861513142485
-  stderr: 0.0022500925578234784
+  value: 0.9984612134073744
+  stderr: 0.0009575119631869616
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -7.945727514342257
-  stderr: 14.964702738931686
+  value: -11.449718224030391
+  stderr: 10.928389660030243
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 2.014793282023414
-  stderr: 0.6965821836512717
+  value: 2.2312966725615047
+  stderr: 0.3477836576300186
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 1.2050291848419934
+  value: 0.2567269440090232
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.2723188183087538
+  value: 0.6123777580967893
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0072529476562673
-  stderr: 0.0024359068972497357
+  value: 1.0048670421432904
+  stderr: 0.0014169276139443445
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -89.88229340892543
-  stderr: 15.445011528017142
+  value: -83.11346131493583
+  stderr: 8.340192845124468
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 2.0455914388467797
-  stderr: 0.06398259413068239
+  value: 2.018761778555778
+  stderr: 0.0373714578878211
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 4.495302372445629
+  value: 25.28025808287078
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 0.03398810235114413
+  value: 4.957570335051886e-7
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9996924845290922
-  stderr: 0.002036597329928913
+  value: 1.0025362621318283
+  stderr: 0.0008983096348475751
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9988433029727
-  stderr: 0.0009213569866098535
+  value: 0.9999051878694071
+  stderr: 0.0005576439773587677
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.5000799737339204
-  stderr: 0.00044613801275333995
+  value: 0.5002073034316564
+  stderr: 0.0003157737205099862
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: 0.00007997373392043539
-  stderr: 0.00044613801275333995
+  value: 0.00020730343165642484
+  stderr: 0.0003157737205099862
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10559951154945561
-  stderr: 0.0000902227856280103
+  value: 0.10555628348488405
+  stderr: 0.00009337480918303494
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6548317739941929
-  stderr: 0.005577158933699446
+  value: 0.653048958690991
+  stderr: 0.003340270496154958
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08294333333333333
-  stderr: 0.0000814668960911741
+  value: 0.08284307291666666
+  stderr: 0.00007482408840560082
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.738224102285473
+  value: 0.6259062194636353
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -1.2236058743624842
+  value: 0.28376451868322417
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.12185626187311815
+  value: 0.5879344751234604
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.26554717814893314
+  value: -0.7123032174757228
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -0.28454094283236925
+  value: 0.4201777221145529
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.18088140726285604
+  value: -1.065554642858083
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 2.7760333982980554
+  value: 3.4463633645062393
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.000082220715407
-  stderr: 0.0018171298877422714
+  value: 1.001377538431355
+  stderr: 0.0013966832862852185
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.999282961278379
-  stderr: 0.0007125665192508429
+  value: 0.9993356219776957
+  stderr: 0.00038116166089567226
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5003493060769271
-  stderr: 0.0007763635842260111
+  value: 0.5001935638233451
+  stderr: 0.0005289190530586264
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 0.0003493060769270695
-  stderr: 0.0007763635842260111
+  value: 0.000193563823345122
+  stderr: 0.0005289190530586264
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10354777854337817
-  stderr: 0.00013057036788961175
+  value: 0.10364529231357136
+  stderr: 0.00014709411502798262
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6587020024518313
-  stderr: 0.006920681851024615
+  value: 0.657612867472152
+  stderr: 0.0038758911813265586
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08509104166666667
-  stderr: 0.00004751815716562109
+  value: 0.08513548177083333
+  stderr: 0.0000486532780362049
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.825852880864037
+  value: -0.1400229812294666
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9870118561488788
+  value: 0.7762702354482537
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 1.1651425905792847
+  value: -1.2696035635029859
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.5221786513377968
+  value: 1.579965937325247
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: -0.19817360671835493
+  value: 0.48640803405592625
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.39373958266177544
+  value: 0.020292652302116212
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 5.681476504170263
+  value: 3.1427346522529573
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0564078947775115
-  stderr: 0.009324796857378257
+  value: 1.0637916017597633
+  stderr: 0.00728264109602101
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.226196030077886
-  stderr: 0.008855917803631775
+  value: 1.2304184143006285
+  stderr: 0.007930201149785673
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5727565061896717
-  stderr: 0.0005746868330363667
+  value: 0.5723341335056596
+  stderr: 0.00025015788263567775
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07275650618967167
-  stderr: 0.0005746868330363667
+  value: 0.07233413350565965
+  stderr: 0.00025015788263567775
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3156922552987251
-  stderr: 0.002429968454516815
+  value: 0.3152742811810523
+  stderr: 0.0026215208490012027
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9899383283060729
-  stderr: 0.013461613938298273
+  value: 1.0065118266592477
+  stderr: 0.01742859334760649
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14694833333333332
-  stderr: 0.0002087003612210806
+  value: 0.146864375
+  stderr: 0.00014397141763982955
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 2.158700815714483
+  value: 2.1979029103580747
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2240782021228307
+  value: 1.2117975826294074
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.6321407011446414
+  value: 1.448946855454207
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -0.6591949212161483
+  value: 0.023186316939154208
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -0.47737013361158714
+  value: 0.5890361347734149
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.8412563487192214
+  value: -0.7153477859408193
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 34.427063691154515
+  value: 43.45025488791611
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 1.0077078390210692
-  stderr: 0.017311543779202573
+  value: 0.9747199201973196
+  stderr: 0.013442930680038444
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1569147502555626
-  stderr: 0.012930510902614408
+  value: 1.126060919526304
+  stderr: 0.01136996186427309
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5842610685168218
-  stderr: 0.0004528254190190015
+  value: 0.5838802412776142
+  stderr: 0.00035143523144953796
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.0842610685168218
-  stderr: 0.0004528254190190015
+  value: 0.08388024127761418
+  stderr: 0.00035143523144953796
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17818534162080446
-  stderr: 0.0036050750499909555
+  value: 0.1795620727815399
+  stderr: 0.0013984582828798383
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9475805575920891
-  stderr: 0.01086412563232839
+  value: 0.9446976657743996
+  stderr: 0.006439431601045791
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14443463541666668
-  stderr: 0.000407302432855361
+  value: 0.14469190104166665
+  stderr: 0.00021610718017420043
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.8541111472543405
+  value: 1.6038752569474648
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.6562966741637377
+  value: 1.2656651224266289
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: -0.3852566610552817
+  value: 1.3442458375247637
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.05606912275797637
+  value: -1.555208454091726
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 1.8403643441298818
+  value: 0.41794120233878873
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 1.120537173690265
+  value: 1.1038539748577432
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.04870005575644232
-  stderr: 0.01966319873394506
+  value: -0.08907168156244372
+  stderr: 0.015288860212644138
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,79 +1640,79 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0050444702014771
-  stderr: 0.006857079698661938
+  value: 1.0046885771742178
+  stderr: 0.0050481788921216495
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0882847579050907
-  stderr: 0.00403564027122879
+  value: 1.0862750207270624
+  stderr: 0.002698863977127169
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5569635080207073
-  stderr: 0.000228660050877394
+  value: 0.5576973740555901
+  stderr: 0.00024557360322685303
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.056963508020707265
-  stderr: 0.000228660050877394
+  value: 0.057697374055590056
+  stderr: 0.00024557360322685303
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3535644606573251
-  stderr: 0.0017637278918618776
+  value: 0.3547859171128517
+  stderr: 0.0008833376369447373
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 28.80863491089145
-  stderr: 1.0263131135728631
+  value: 29.240880161151715
+  stderr: 0.9283113677810064
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15670990885416666
-  stderr: 0.0002955867591927837
+  value: 0.15652884765625
+  stderr: 0.00019272181645510684
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
   stderr: 0.0
 - name: stationary.lx_96.lz_128.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.017624892935505735
+  value: 1.805742232434042
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -1.5820040783737797
+  value: -0.13735016604171896
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 3.8818113034960255
+  value: -0.019020599510292942
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 1.6159930624086234
+  value: -0.08882554598888306
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: -1.8077361776564402
+  value: 0.2247145636092229
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -1.5012577865475567
+  value: -0.524715890134164
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 55.020865500559424
+  value: 46.80407086783205
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9782029719068942
-  stderr: 0.004702760125750371
+  value: 0.987294925786642
+  stderr: 0.004650403377508029
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.014384826232265
-  stderr: 0.005276139862925413
+  value: 1.0234038175187392
+  stderr: 0.004144104495899361
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5704581879089006
-  stderr: 0.0004177988293094898
+  value: 0.5708017820311134
+  stderr: 0.0002612953164899048
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07045818790890057
-  stderr: 0.0004177988293094898
+  value: 0.07080178203111342
+  stderr: 0.0002612953164899048
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.2398649440210512
-  stderr: 0.0024386262862097865
+  value: 0.23910797429440117
+  stderr: 0.0012807956815301625
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 43.065525418624176
-  stderr: 1.2713555559728646
+  value: 45.70761263580911
+  stderr: 1.689605085997081
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.1483657421875
-  stderr: 0.0002580820901659163
+  value: 0.14869337239583333
+  stderr: 0.00032923885019056956
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,28 +1721,28 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 2.7085934863834145
+  value: 0.7069331252659384
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 2.3772801652961952
+  value: 1.3046629600089392
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 2.5752866426863603
+  value: 1.1091346029473328
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -0.4387049394074468
+  value: -0.402351733283252
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -1.6907152688223501
+  value: -0.35189849144750973
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -2.0431020817261
+  value: -0.16957457929372713
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.026841498294582933
-  stderr: 0.008314775691150625
+  value: -0.01739365138757576
+  stderr: 0.00686369883520545
 - name: spread_fit.lx_96.points
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.lx_96.fitted
   value: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9095266434654325
-  stderr: 0.001418487264578532
+  value: 0.9067734963382827
+  stderr: 0.0015512935721718954
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9224888431684504
-  stderr: 0.001187249244227006
+  value: 0.9196508372809407
+  stderr: 0.0008410130863167464
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5247496810491189
-  stderr: 0.0003721589198390631
+  value: 0.5243161956782734
+  stderr: 0.00027692936574813363
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.0247496810491189
-  stderr: 0.0003721589198390631
+  value: 0.024316195678273367
+  stderr: 0.00027692936574813363
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.1256302523937874
-  stderr: 0.00013488056399801394
+  value: 0.12573309798592214
+  stderr: 0.0000976629331293002
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8805059718070841
-  stderr: 0.007635184218470047
+  value: 0.8785402995895573
+  stderr: 0.0051599960268968
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.088761875
-  stderr: 0.00010887145995010201
+  value: 0.08869536458333334
+  stderr: 0.00006056041179320448
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,97 +1838,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 1.52023714159883
+  value: 0.9513458083277964
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 1.6390692509565852
+  value: 0.44767872986253704
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.44746158385824797
+  value: 0.4899133750828818
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 1.2216116480823467
+  value: -0.6495320788641061
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.7187960206023343
+  value: -0.15014748051998655
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 1.0423027847564048
+  value: -1.7828607673299526
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 67.66762313872272
+  value: 77.83167831437045
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7895260412159189
-  stderr: 0.0017977961513456011
+  value: 0.7887950692880971
+  stderr: 0.001005737790647957
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7567626324601602
-  stderr: 0.0007289466353757008
+  value: 0.7556846897457326
+  stderr: 0.0005273759970117604
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5673234728267786
-  stderr: 0.00040851677377184764
+  value: 0.5668319046107363
+  stderr: 0.0002409269743739862
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06732347282677864
-  stderr: 0.00040851677377184764
+  value: 0.06683190461073629
+  stderr: 0.0002409269743739862
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11836190456785022
-  stderr: 0.00023274831405631496
+  value: 0.11799690680007
+  stderr: 0.00019515998461045893
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1711463965186033
-  stderr: 0.007246042010232688
+  value: 1.1732289270528544
+  stderr: 0.007864984801896277
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09025020833333333
-  stderr: 0.0000701924349669343
+  value: 0.09043083333333334
+  stderr: 0.000060805311278124626
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
 - name: stationary.maxwell.lz_32.ratio_25
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -2.1720539459218022
+  value: -0.4977217903219165
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -5.3454545049754225
+  value: -2.476063096635812
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -0.9291298793375479
+  value: -0.22991550104537883
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.9606778349125431
+  value: 0.1618560837545134
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 2.5212524696882914
+  value: -0.2098319313410475
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.6262973171589109
+  value: 0.5767769923119805
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9447471876881578
-  stderr: 0.005557563221085481
+  value: 0.9381394932678868
+  stderr: 0.004732523969774122
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0772492735458465
-  stderr: 0.0032826884504077915
+  value: 1.0777414373705771
+  stderr: 0.0032472939893675628
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5606600234956969
-  stderr: 0.00024745517609358296
+  value: 0.5605755284532149
+  stderr: 0.00018818150484964187
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06066002349569688
-  stderr: 0.00024745517609358296
+  value: 0.0605755284532149
+  stderr: 0.00018818150484964187
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36938839865682865
-  stderr: 0.0020828277141069717
+  value: 0.36733404118984647
+  stderr: 0.0014192316804867828
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.690840430840435
-  stderr: 0.25140847777347325
+  value: 5.61546199665507
+  stderr: 0.0910610324983034
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15182
-  stderr: 0.00017046289958934973
+  value: 0.151796875
+  stderr: 0.00006239119580243199
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: -0.14753454958558918
+  value: 0.3672113941482245
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.031019685154508075
+  value: 0.4902430894938995
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.8521754849437241
+  value: 0.4373053193946449
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.689391214507828
+  value: 0.05655508228611292
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: -0.4000236233732028
+  value: -0.48888345739729716
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.6963853372536281
+  value: -0.18578834193439234
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 49.07599246132206
+  value: 47.98331300708117
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9480340807222365
-  stderr: 0.014430508652726815
+  value: 0.9336567509577307
+  stderr: 0.007670844084806457
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.058685681931847
-  stderr: 0.01078916945600723
+  value: 1.049968803306562
+  stderr: 0.006851861657761102
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5763888884135323
-  stderr: 0.0005986956534850622
+  value: 0.5761487330064274
+  stderr: 0.0002557955179611056
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07638888841353231
-  stderr: 0.0005986956534850622
+  value: 0.07614873300642744
+  stderr: 0.0002557955179611056
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.21009648773236428
-  stderr: 0.002034381682140473
+  value: 0.2067237666510198
+  stderr: 0.001804584800671531
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 7.1056014070813776
-  stderr: 0.17845454459680735
+  value: 6.876070699941657
+  stderr: 0.10631717474586018
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.142634375
-  stderr: 0.00014646679491068523
+  value: 0.1428355078125
+  stderr: 0.0001059532040159404
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,31 +1988,31 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -0.01845060357786104
+  value: -0.8655374581848801
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -0.41917633532163673
+  value: -0.6747054019892129
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.005520445381458721
+  value: -0.09500352058956321
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -1.1534907966436383
+  value: -0.9875827924105788
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: -0.40717785074576585
+  value: -0.026338485017438032
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -1.4385595299735014
+  value: -0.05078947797587635
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.1200006022495137
-  stderr: 0.0022900168387076417
+  value: -0.11797842705018569
+  stderr: 0.001848788860470355
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: 0.0032868930340786973
-  stderr: 0.015463702303548963
+  value: -0.004482742310156107
+  stderr: 0.00901324758884925
 - name: spread_fit.maxwell.points
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0

@@ -3,7 +3,7 @@ quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
 code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
-replicas: 8
+replicas: 16
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9131396630581912
-  stderr: 0.001206552535651688
+  value: 0.9132200578607261
+  stderr: 0.0014179567749465264
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9141157454419456
-  stderr: 0.0008804026902589292
+  value: 0.9128417259000463
+  stderr: 0.0010520185397647492
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5094020408304561
-  stderr: 0.0002897629512770032
+  value: 0.5088713342325789
+  stderr: 0.00020855974849190922
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.009402040830456149
-  stderr: 0.0002897629512770032
+  value: 0.008871334232578909
+  stderr: 0.00020855974849190922
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10744061832099193
-  stderr: 0.00002986854035322991
+  value: 0.10746603470879906
+  stderr: 0.00008316990813504126
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.838272381076804
-  stderr: 0.00791917422049648
+  value: 0.8270641898326602
+  stderr: 0.0035212944236650634
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08048479166666667
-  stderr: 0.0000922763477558509
+  value: 0.08054645833333333
+  stderr: 0.00006141538047047607
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 1.0599099889209567
+  value: -0.8610295218292285
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -0.0427287987526729
+  value: -1.440214081605239
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 1.6617381684132484
+  value: 0.3036532563527888
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.4134307469041876
+  value: 0.2512779545408855
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -0.12668184795631754
+  value: -0.22381540799410116
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -1.0688595530253209
+  value: 2.5596237699593694
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 79.34856507997426
+  value: 69.91287740146795
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7170884630098385
-  stderr: 0.0009405732013418849
+  value: 0.7226812861377837
+  stderr: 0.0011875156486128157
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7004180476904993
-  stderr: 0.0006152108977898388
+  value: 0.7051463480557675
+  stderr: 0.0009373805634140204
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5371218638607236
-  stderr: 0.0004420877708936467
+  value: 0.5381525332953311
+  stderr: 0.00037203675621280983
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03712186386072358
-  stderr: 0.0004420877708936467
+  value: 0.03815253329533108
+  stderr: 0.00037203675621280983
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11107778537145654
-  stderr: 0.000186175391392754
+  value: 0.11104333214638831
+  stderr: 0.00009613252184164049
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9742017466103692
-  stderr: 0.007176778235126467
+  value: 0.9771094654445932
+  stderr: 0.005106463343477266
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08413979166666667
-  stderr: 0.00016491563424566756
+  value: 0.08415333333333333
+  stderr: 0.00011005417437015415
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -0.47516688240570293
+  value: 1.3644093874894667
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -1.3938432521193695
+  value: 1.2412833774021401
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -1.108027752968214
+  value: 0.2597391489786941
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.09665146640205838
+  value: -0.9979097242460095
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -0.8152340786262746
+  value: 0.0031353130304149174
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: -1.7527651859850686
+  value: 0.589113113101653
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6052147836216404
-  stderr: 0.0014847915965999145
+  value: 0.6046278178849639
+  stderr: 0.0011421433605162483
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5800587892166152
-  stderr: 0.0010216790063128113
+  value: 0.5794179423688445
+  stderr: 0.0009188549057203729
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.572261539865228
-  stderr: 0.00016599122233050868
+  value: 0.5718027636472427
+  stderr: 0.00036482320178322133
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07226153986522799
-  stderr: 0.00016599122233050868
+  value: 0.0718027636472427
+  stderr: 0.00036482320178322133
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12540007006473464
-  stderr: 0.00019665215383977283
+  value: 0.1253275909163889
+  stderr: 0.00012101315904668385
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1438510340098633
-  stderr: 0.008066416533136975
+  value: 1.1368639488303252
+  stderr: 0.005012407059180158
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08693041666666666
-  stderr: 0.0001989515549830127
+  value: 0.08687979166666666
+  stderr: 0.00007543160917040705
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: -0.8236198159276652
+  value: -1.4202108342027657
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.19227970066380712
+  value: -0.5932552625464275
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.7078672303035892
+  value: -0.23728596268292274
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.361451568137142
+  value: -0.2707726310244529
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 0.12280470293134071
+  value: -0.646922193583913
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.46529214359440885
+  value: -0.28495017296746084
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8976414852681524
-  stderr: 0.002358256106007271
+  value: 0.9001132214356563
+  stderr: 0.0012593932153704547
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.905305122449312
-  stderr: 0.0011092765723048033
+  value: 0.9069310745228707
+  stderr: 0.001128593435381012
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5250952441246393
-  stderr: 0.0004605141975062802
+  value: 0.5253703079889702
+  stderr: 0.0002694225051997245
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.02509524412463926
-  stderr: 0.0004605141975062802
+  value: 0.02537030798897022
+  stderr: 0.0002694225051997245
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.1201111484215279
-  stderr: 0.0001626551942667889
+  value: 0.12019529138755963
+  stderr: 0.00011086401188477715
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.923021102440322
-  stderr: 0.010486596186210432
+  value: 0.9267517941489258
+  stderr: 0.00499043309632403
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08712625
-  stderr: 0.0000977550591391647
+  value: 0.08707598958333333
+  stderr: 0.00005876685232834083
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -0.02428909512603031
+  value: 1.6557576702873928
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 0.9721638287430286
+  value: 0.593024502590306
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -0.6894662417588399
+  value: -0.28762357484223205
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.21699860280144367
+  value: -1.7366624225570508
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: -0.7119745818996729
+  value: 1.7343040361710413
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -0.5850014010211163
+  value: -2.192429374135574
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 69.8362672464699
+  value: 83.4632809613197
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8356021426282918
-  stderr: 0.0016848992335552432
+  value: 0.835389152569977
+  stderr: 0.0011498654760646932
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.819723786753965
-  stderr: 0.0011277468030523239
+  value: 0.8192275407718433
+  stderr: 0.0007306423172855948
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5432238184202501
-  stderr: 0.00032481367096135085
+  value: 0.5426016990581468
+  stderr: 0.0002462060098742714
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.04322381842025014
-  stderr: 0.00032481367096135085
+  value: 0.042601699058146814
+  stderr: 0.0002462060098742714
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11376316311125813
-  stderr: 0.0001285759606986402
+  value: 0.1139120449432326
+  stderr: 0.00010569037197279141
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0697991287501916
-  stderr: 0.006344347700821293
+  value: 1.0706146838989212
+  stderr: 0.00805832581202497
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08835395833333333
-  stderr: 0.00010408684441636011
+  value: 0.08813973958333333
+  stderr: 0.00008771286009531064
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: -0.9508927169755196
+  value: -0.8496749652185897
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 0.6639010745524622
+  value: -1.2852131674919953
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.02710052688158618
+  value: -0.956935051981076
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -1.662869405918934
+  value: 0.18722013626955755
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0056163797270659
+  value: -0.4625973430333938
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.21494894710910145
+  value: -0.28803591167406467
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7864098470333254
-  stderr: 0.002630566280536505
+  value: 0.7881203281801593
+  stderr: 0.0009998506591100426
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7594822211971856
-  stderr: 0.0015719517956456937
+  value: 0.7600674190092925
+  stderr: 0.0005640218380445933
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5634716294959025
-  stderr: 0.00046178754462331754
+  value: 0.564347026410733
+  stderr: 0.00027398029383881526
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06347162949590246
-  stderr: 0.00046178754462331754
+  value: 0.06434702641073298
+  stderr: 0.00027398029383881526
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12427744356572155
-  stderr: 0.00030668734130297307
+  value: 0.12402917385009586
+  stderr: 0.00015895767103840783
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2125203620752931
-  stderr: 0.008492932719861193
+  value: 1.223473230730085
+  stderr: 0.006383998163881273
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08942947916666667
-  stderr: 0.00009830948781447922
+  value: 0.08934088541666667
+  stderr: 0.00005034869550047486
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,99 +304,99 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: 0.4599396121379929
+  value: -2.3575851107999957
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: 0.38261840452905876
+  value: -1.0870609940589127
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -0.169182000151138
+  value: -0.7176101866213395
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: -0.3178727378285704
+  value: 0.2837003150694184
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -1.1916366735411172
+  value: -2.085729008919848
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 2.295875366270861
+  value: -1.721496635538671
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8770214460498231
-  stderr: 0.001318477813449669
+  value: 0.875617315876793
+  stderr: 0.0010219947688367653
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9173346796050277
-  stderr: 0.0007068200724274458
+  value: 0.9184303844964707
+  stderr: 0.0006701587835094296
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5558810766083745
-  stderr: 0.0002623445084125763
+  value: 0.5559970802200038
+  stderr: 0.0002570235005084316
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.05588107660837449
-  stderr: 0.0002623445084125763
+  value: 0.055997080220003825
+  stderr: 0.0002570235005084316
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17441923082011485
-  stderr: 0.00019443626570479384
+  value: 0.1740764763064156
+  stderr: 0.00022271806724728663
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6705890454557537
-  stderr: 0.013211052308067869
+  value: 1.6263008782283634
+  stderr: 0.020695022987974654
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10049354166666667
-  stderr: 0.00007949914519855913
+  value: 0.100391640625
+  stderr: 0.000054324828768814315
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.main.lz_64.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -0.08665022696311343
+  value: -1.267290488008811
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.5886190415664138
+  value: -0.8741693187730252
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: -0.3166415976918036
+  value: 0.6285858947812121
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -1.1714144082634295
+  value: -1.9833025716423238
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -3.617057262476355
+  value: -0.3755265641306829
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.441734924749991
+  value: -0.8105999976033408
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 89.9763392559901
+  value: 101.0392664042699
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8507811052502906
-  stderr: 0.0012267880229137585
+  value: 0.8507040383152977
+  stderr: 0.001148059884439435
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8674203553549531
-  stderr: 0.0012500019048825588
+  value: 0.8689033641914838
+  stderr: 0.0007783642088960355
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5633196333075574
-  stderr: 0.00033276597552149735
+  value: 0.5635595983940546
+  stderr: 0.00022081851806888682
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06331963330755741
-  stderr: 0.00033276597552149735
+  value: 0.06355959839405456
+  stderr: 0.00022081851806888682
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16039571423293422
-  stderr: 0.00022548548799281316
+  value: 0.16125940239666267
+  stderr: 0.00020430752218660814
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7645996135725597
-  stderr: 0.017756009501263288
+  value: 1.7548450122203603
+  stderr: 0.013350790774416824
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09907859375
-  stderr: 0.0000783800969164617
+  value: 0.09913981770833333
+  stderr: 0.0000753995814819893
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: 0.5454059714117009
+  value: -0.14807302199943345
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.3348085486203452
+  value: -1.4884338966800752
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.47990478121910823
+  value: 0.0851273517944521
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -0.9616064052932703
+  value: 0.2500794159761448
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -0.3506884240048845
+  value: -0.32655853152321324
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -1.091006950873659
+  value: -0.0168385678429981
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.824710066487736
-  stderr: 0.0010355786822296605
+  value: 0.8234912439477537
+  stderr: 0.001193124352711706
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8195580396371377
-  stderr: 0.0014004545410752848
+  value: 0.819087729675209
+  stderr: 0.0009779780566651973
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5730376033166993
-  stderr: 0.0005307207691121014
+  value: 0.5733619431023272
+  stderr: 0.00022962181540272532
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07303760331669928
-  stderr: 0.0005307207691121014
+  value: 0.07336194310232724
+  stderr: 0.00022962181540272532
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1356957139078757
-  stderr: 0.000244796695489217
+  value: 0.1354008557606726
+  stderr: 0.00016653942804259827
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6910720426019916
-  stderr: 0.015396577832871851
+  value: 1.6904065156106118
+  stderr: 0.01366322247005226
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09562255208333334
-  stderr: 0.00007679383529464401
+  value: 0.09567247395833334
+  stderr: 0.00005087318378705392
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: -0.7600600045324152
+  value: 1.3547020214827659
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: -0.9630222058250899
+  value: 0.24677940589684302
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 1.2369066614057824
+  value: 0.30961491857664675
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: -1.1120704133840793
+  value: 0.7449518142414023
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 0.7782348624584836
+  value: 0.796235963883984
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: 0.42480455814831725
+  value: 2.2196365402353027
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9530533437419635
-  stderr: 0.007794831301556444
+  value: 0.9573499694979835
+  stderr: 0.006459533470450549
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0919297770040113
-  stderr: 0.005380115230203309
+  value: 1.0968846546814268
+  stderr: 0.005990857316012538
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5633025361153998
-  stderr: 0.00019551183045444015
+  value: 0.5634420256743838
+  stderr: 0.00022765818357098564
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06330253611539982
-  stderr: 0.00019551183045444015
+  value: 0.06344202567438384
+  stderr: 0.00022765818357098564
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3509658409342977
-  stderr: 0.001994397016390182
+  value: 0.3469606018077105
+  stderr: 0.0016786819948399776
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.630425010589149
-  stderr: 0.17250879703114708
+  value: 5.616305362347086
+  stderr: 0.13987205538058572
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14979729166666667
-  stderr: 0.00011434261782464168
+  value: 0.14985384114583333
+  stderr: 0.00012633267737816354
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.15314732583338558
+  value: -0.970687905275532
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -0.8277139026485527
+  value: -1.6136691376311871
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5257992911438416
+  value: -1.5265469250125183
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: 0.7158424679332769
+  value: 1.055797226740116
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.3137201259171653
+  value: -1.1166623660597088
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: -0.17188880054592917
+  value: 0.8356716402047616
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 42.581823846212465
+  value: 37.44458022018195
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9743729170367775
-  stderr: 0.005955766102795147
+  value: 0.9682932874986114
+  stderr: 0.004700758626778315
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0925474499695869
-  stderr: 0.006317189299559359
+  value: 1.0920049541993602
+  stderr: 0.003965490078506742
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.56763382163584
-  stderr: 0.0003742739129929769
+  value: 0.567307520041848
+  stderr: 0.0002720748212613687
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06763382163583997
-  stderr: 0.0003742739129929769
+  value: 0.06730752004184803
+  stderr: 0.0002720748212613687
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3145131330860902
-  stderr: 0.0036195411952819182
+  value: 0.31262889888992407
+  stderr: 0.001367200508429461
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 5.922617133612573
-  stderr: 0.1637588779236866
+  value: 6.281221054411533
+  stderr: 0.1228017289801139
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.148740234375
-  stderr: 0.00011004963029050635
+  value: 0.148917578125
+  stderr: 0.00011052081840212225
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: -1.3338230888673213
+  value: -1.4805268276514274
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -1.18736251884511
+  value: -0.5001503289169572
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -2.406043264990616
+  value: -0.6988925996696421
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.6947247222232856
+  value: -1.459123259873594
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.04054039577121118
+  value: 1.7799832940766576
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 2.0830116645372305
+  value: 0.8215801151691388
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9145380451220593
-  stderr: 0.015345923966102218
+  value: 0.9178059933274287
+  stderr: 0.005989387727844845
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.042386376143373
-  stderr: 0.00985364957520833
+  value: 1.0453802995015056
+  stderr: 0.0055451921362584256
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5765807771855135
-  stderr: 0.0006255256956263035
+  value: 0.57677910914722
+  stderr: 0.00028826394416822475
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07658077718551348
-  stderr: 0.0006255256956263035
+  value: 0.07677910914721997
+  stderr: 0.00028826394416822475
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.19949186612634032
-  stderr: 0.002967517838686072
+  value: 0.20232886633414443
+  stderr: 0.0018840452618838323
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.7609004928221825
-  stderr: 0.18035290635311316
+  value: 6.813920414012924
+  stderr: 0.12893195348788178
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14241263020833334
-  stderr: 0.00018515061226222058
+  value: 0.14234513020833334
+  stderr: 0.00015720538227910726
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -1.200164414992437
+  value: 1.6413624906894502
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -1.5602198650927015
+  value: 2.0294077705384344
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.2688073894790656
+  value: -1.3202362825195828
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -2.1135481314824185
+  value: -0.8019739512433514
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 2.6228625936205647
+  value: 0.17094463138825533
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 0.4519086970411214
+  value: 0.9870494725251023
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 2.93582228531365
-  stderr: 0.22104913485798436
+  value: 3.3726837021917304
+  stderr: 0.11668518064550203
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.505386145268906
-  stderr: 0.07398993539491505
+  value: 2.498470395922817
+  stderr: 0.14868554694699893
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5458756588053172
-  stderr: 0.00015673529473794845
+  value: 0.5461008738632009
+  stderr: 0.00016193140087566394
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04587565880531719
-  stderr: 0.00015673529473794845
+  value: 0.04610087386320094
+  stderr: 0.00016193140087566394
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5327345106087257
-  stderr: 0.0034307846984157476
+  value: 0.5305802876054474
+  stderr: 0.01824927519672791
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.4610275602553546
-  stderr: 0.13375948558583908
+  value: 2.3423635229204844
+  stderr: 0.07608701002718421
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.1951476953125
-  stderr: 0.0009802735650905445
+  value: 0.1955032421875
+  stderr: 0.0006146015817143544
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 0.7984810310837543
+  value: 0.5237839966034613
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: -0.1257190369276808
+  value: -0.6293932465455011
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: -0.7613721719188659
+  value: 1.1905690058360494
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: 2.1129786730809115
+  value: -0.01737305841218657
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 1.787499157394744
+  value: -1.0261873676324065
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: 0.8892776610985323
+  value: -0.9490751960747325
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 23.993034589233734
+  value: 24.921275417006765
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.16486330550644
-  stderr: 0.1781387823730999
+  value: 2.9606390513338394
+  stderr: 0.16502973365756118
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.55196100163328
-  stderr: 0.1357566314846078
+  value: 2.3935329366642675
+  stderr: 0.1381210215779643
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5464993842220229
-  stderr: 0.00040102163504523037
+  value: 0.5460945788343041
+  stderr: 0.00015848117354168322
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04649938422202293
-  stderr: 0.00040102163504523037
+  value: 0.04609457883430412
+  stderr: 0.00015848117354168322
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5184811315553755
-  stderr: 0.027308381073638793
+  value: 0.5257382237043773
+  stderr: 0.015946554199099235
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.5001710617587998
-  stderr: 0.09282676520642373
+  value: 2.4464930174279753
+  stderr: 0.05736261416958316
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19549451822916666
-  stderr: 0.0010387328428039517
+  value: 0.195708203125
+  stderr: 0.0006990486090005382
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -1.7570225575033016
+  value: -1.0335192354006626
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: -1.4879162791957388
+  value: -0.8840753907061653
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.3879452083009846
+  value: 0.4219525126742867
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: 0.13300435098662683
+  value: 0.19678950876769408
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.015359498077129505
+  value: -0.14972019278532828
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: -0.00681660680807566
+  value: -0.07384603613856662
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.1355315081765007
-  stderr: 0.07992653978290909
+  value: 2.9496112461283133
+  stderr: 0.1377752223617974
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 3.0425993337399544
-  stderr: 0.3646159933986714
+  value: 2.753328025364124
+  stderr: 0.12577493387373564
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5518506363908484
-  stderr: 0.0015910633486278954
+  value: 0.5500986064016298
+  stderr: 0.0006779142382201866
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.051850636390848415
-  stderr: 0.0015910633486278954
+  value: 0.050098606401629775
+  stderr: 0.0006779142382201866
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3644752525313078
-  stderr: 0.028814769865059146
+  value: 0.4104214926696967
+  stderr: 0.022461406349533163
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.5918952213632456
-  stderr: 0.08805512128043975
+  value: 2.433051276531191
+  stderr: 0.08024159529386185
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20137540364583334
-  stderr: 0.001928739392433758
+  value: 0.19971065104166666
+  stderr: 0.0011278252175194463
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,149 +754,149 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -1.964510399892812
+  value: 0.45785271719313875
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -2.47726221039037
+  value: 1.4765949918774286
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.8116594830664358
+  value: 0.26497541977145067
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: 0.18756116120924685
+  value: -1.635587255397343
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: -0.5450797855914216
+  value: 1.000510179901703
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.86992011549793
+  value: 0.7706661819487837
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3079248794365508
-  stderr: 0.001913210680145091
+  value: -0.30859223997576224
+  stderr: 0.001820739649589722
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11123163823482696
-  stderr: 0.0035328813761314206
+  value: -0.111992893255497
+  stderr: 0.001608033771860504
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.05231137956208709
-  stderr: 0.0016765461376435603
+  value: -0.052126071929039286
+  stderr: 0.0015709930071656718
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.038515298619904215
-  stderr: 0.017212111357794387
+  value: -0.03954397617055472
+  stderr: 0.008808991883883725
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: 0.19970922286285075
-  stderr: 0.2350552526176182
+  value: -0.42307245606341715
+  stderr: 0.1805476205301974
 - name: spread_fit.main.points
-  value: 4.0
+  value: 5.0
   stderr: 0.0
 - name: spread_fit.main.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.03016270837995197
-  stderr: 0.021626363299889078
+  value: -0.026749287403578056
+  stderr: 0.003633416337326565
   headline: true
 - name: spread_fit.main.amplitude
-  value: -38.25796375378386
-  stderr: 27.143248968127487
+  value: -33.93261701865706
+  stderr: 5.553340384168336
 - name: spread_fit.main.exponent
-  value: 1.7764422554694042
-  stderr: 0.28305616401110656
+  value: 1.7278767478986259
+  stderr: 0.06273137392526673
 - name: spread_fit.main.chi2
-  value: 0.9802847343703387
+  value: 5.13744250520714
   stderr: 0.0
 - name: spread_fit.main.dof
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.3221285199453756
+  value: 0.07663347765530482
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: .nan
-  stderr: .nan
+  value: 0.8600377402592587
+  stderr: 0.011982666992117606
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: .nan
-  stderr: .nan
+  value: 0.3800987644110858
+  stderr: 0.1842631644508326
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: .nan
-  stderr: .nan
+  value: 0.6969279553983989
+  stderr: 0.2481966254035094
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: .nan
+  value: 684.3535170668551
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
-  value: .nan
+  value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: .nan
+  value: 2.4804012034696883e-149
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8663775783584097
-  stderr: 0.002402309071713024
+  value: 0.8699832646026165
+  stderr: 0.0022046027689484565
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -45.72105389109781
-  stderr: 15.172109998215594
+  value: -31.97312887802779
+  stderr: 7.660283782047158
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.06504339234597
-  stderr: 0.1245709742468572
+  value: 1.9415823728912704
+  stderr: 0.09068789165094832
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 549.527491150404
+  value: 697.4701745415832
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 4.694847280816031e-120
+  value: 3.5178389425684442e-152
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8392177647348922
-  stderr: 0.002788016157328526
+  value: 0.840581164034286
+  stderr: 0.0020515901569824677
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -71.86446826733933
-  stderr: 22.333720775973205
+  value: -87.86128520773997
+  stderr: 13.604730640791981
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.0658196486239384
-  stderr: 0.11579529292593352
+  value: 2.1353927133065698
+  stderr: 0.05833897880443637
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 854.7698760739572
+  value: 431.0694312500999
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 2.4495130750186665e-186
+  value: 2.480060900157076e-94
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9725464080712946
-  stderr: 0.002640039886666793
+  value: 0.973988295192686
+  stderr: 0.0015449894824256184
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9724363226942622
-  stderr: 0.002006365967099825
+  value: 0.9728332859969756
+  stderr: 0.00118392624007757
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5018721270264881
-  stderr: 0.00046856672945338253
+  value: 0.5012794005950425
+  stderr: 0.00019387090841387677
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0018721270264880907
-  stderr: 0.00046856672945338253
+  value: 0.0012794005950425014
+  stderr: 0.00019387090841387677
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11313637536866872
-  stderr: 0.00007616354826996163
+  value: 0.11308006196206988
+  stderr: 0.00010141523378374194
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7129511323274474
-  stderr: 0.005258503645695641
+  value: 0.7172302800305912
+  stderr: 0.0020645604394222638
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.077758125
-  stderr: 0.00014102284990890154
+  value: 0.07755197916666667
+  stderr: 0.00007807822210681485
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 1.5239135298621262
+  value: -0.41028751576115374
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: 1.2976631147782236
+  value: -0.48922554443982263
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.054717092302437945
+  value: 0.4102905887393406
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 1.2519662842022201
+  value: -0.9399992421246908
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.11528438557257965
+  value: -1.0835282219382572
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: -0.5720793979723371
+  value: 0.09266935946695223
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 27.7967025353403
+  value: 41.69645173104378
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6954330601386014
-  stderr: 0.0013567358446290412
+  value: 0.6952325007104322
+  stderr: 0.0010158889166162074
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6652561245847737
-  stderr: 0.0011952063994497878
+  value: 0.6673127285064521
+  stderr: 0.0008826053992215113
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5751382735448867
-  stderr: 0.0003685921633934974
+  value: 0.575540776827519
+  stderr: 0.00014187777619232878
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07513827354488667
-  stderr: 0.0003685921633934974
+  value: 0.07554077682751903
+  stderr: 0.00014187777619232878
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13064007850045797
-  stderr: 0.0002102226744235196
+  value: 0.13052199827363922
+  stderr: 0.0001760812389380139
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9438127944540469
-  stderr: 0.005394475608880183
+  value: 0.946787111634635
+  stderr: 0.004707706600187478
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08344041666666667
-  stderr: 0.00014673927788633545
+  value: 0.08334291666666667
+  stderr: 0.0000961925032691487
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -1.3278835083144673
+  value: 0.8182738682624919
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -1.0034288881348836
+  value: -0.07642535950655395
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.16161353577072718
+  value: -0.26603612679407485
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -0.7841373388705875
+  value: 0.03196871317720728
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.8937203075802685
+  value: 0.15582798932113334
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.009680996242133259
+  value: 1.0341565992359913
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9899753638281258
-  stderr: 0.0022121145960054263
+  value: 0.9930015984931864
+  stderr: 0.0018911114796905687
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9897409534028578
-  stderr: 0.0009513504041132768
+  value: 0.9914100422593173
+  stderr: 0.0010860012588665689
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5012132582039712
-  stderr: 0.0005438079135175089
+  value: 0.501336864757316
+  stderr: 0.00039938301909843405
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0012132582039712236
-  stderr: 0.0005438079135175089
+  value: 0.0013368647573159809
+  stderr: 0.00039938301909843405
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11453570428812769
-  stderr: 0.00013180230228658732
+  value: 0.11434097094255836
+  stderr: 0.00010594140981972738
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6833567233415181
-  stderr: 0.0028243403304165715
+  value: 0.6839928340724061
+  stderr: 0.0032665445710260187
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.081675
-  stderr: 0.000059497315532346124
+  value: 0.08171635416666667
+  stderr: 0.00005727526911806086
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -0.582331252744174
+  value: 1.0068248375865712
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.16971021734762468
+  value: 1.0151999024746392
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.4194242781204239
+  value: -0.3636001762731919
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -1.3668955773267963
+  value: 0.2899036358775226
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -1.9885113629524904
+  value: 0.5006891351905605
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 1.1141733549075448
+  value: -0.28568472850954935
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 29.406628372218172
+  value: 41.37052210165148
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.928274591612624
-  stderr: 0.0027054830526485954
+  value: 0.9252246602629278
+  stderr: 0.001440189107356697
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9030848030420973
-  stderr: 0.0019007248431189075
+  value: 0.9018373606987531
+  stderr: 0.0007675528750322927
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5557902645771886
-  stderr: 0.0004879429394376635
+  value: 0.556140632872626
+  stderr: 0.0002537229173635867
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05579026457718861
-  stderr: 0.0004879429394376635
+  value: 0.05614063287262605
+  stderr: 0.0002537229173635867
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14836625941859213
-  stderr: 0.0003300232610376489
+  value: 0.1483723443945039
+  stderr: 0.00017195025707658954
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8316762796256915
-  stderr: 0.00468674687380386
+  value: 0.8365347741846326
+  stderr: 0.003063689286758363
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08534416666666667
-  stderr: 0.00011825596900938746
+  value: 0.08525401041666666
+  stderr: 0.00006889144619259306
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.3883837744232225
+  value: -1.1547812423072907
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.7233347937625271
+  value: -0.5056953753981411
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: -0.7731706097898993
+  value: 1.181201772510594
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.5512856573009236
+  value: 0.5491958663912851
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 1.3516966633920524
+  value: -1.3857760898481128
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: -1.0447153815163852
+  value: -0.42394155002911954
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 1.000347895346864
-  stderr: 0.0014125351159839834
+  value: 0.9995608448891098
+  stderr: 0.0011558951995297615
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9981070779648413
-  stderr: 0.0006476197097694918
+  value: 0.9996123866936208
+  stderr: 0.0006697975869082922
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5000323971438022
-  stderr: 0.00040770974279839394
+  value: 0.5006476885394613
+  stderr: 0.00039310967201521853
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.000032397143802209705
-  stderr: 0.00040770974279839394
+  value: 0.0006476885394612886
+  stderr: 0.00039310967201521853
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11537225241336081
-  stderr: 0.00013699352186897633
+  value: 0.11548356662848171
+  stderr: 0.00010160242034903708
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6619395294549991
-  stderr: 0.0051591434816044305
+  value: 0.6616249790329137
+  stderr: 0.0030353378584423137
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08370223958333334
-  stderr: 0.00005422815520410295
+  value: 0.083667109375
+  stderr: 0.000053048480686711495
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -1.7281722112932179
+  value: -0.27939298681204555
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -1.6254874001981283
+  value: 0.11916064695146172
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.07711385895520112
+  value: 0.23204224317516733
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 2.0275275774347263
+  value: -1.7118864200415551
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -2.0445718085116282
+  value: -0.8913364392807686
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: -0.06679556219965915
+  value: -0.41814888185303173
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 39.444845614288454
+  value: 39.554688713273144
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9955787019963676
-  stderr: 0.0016553686102817777
+  value: 0.9930055955710749
+  stderr: 0.0013999105016402503
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9858517618410456
-  stderr: 0.0006328104915255067
+  value: 0.9857064391022764
+  stderr: 0.000732784571050157
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5308131503268736
-  stderr: 0.0008033901784773633
+  value: 0.5311586935739906
+  stderr: 0.00042941921114736555
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.030813150326873595
-  stderr: 0.0008033901784773633
+  value: 0.031158693573990592
+  stderr: 0.00042941921114736555
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.1606873796794695
-  stderr: 0.000217871269805491
+  value: 0.16087705369849473
+  stderr: 0.0002052067909626445
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7128947272899946
-  stderr: 0.0056157636342631405
+  value: 0.7092988301038081
+  stderr: 0.004165675925974555
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.086046875
-  stderr: 0.0000813976451557707
+  value: 0.086030234375
+  stderr: 0.00004915062663188834
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.6771657573167069
+  value: 0.8841252273289526
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -1.3166175284377875
+  value: 0.4481154220268814
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -1.0195745953472113
+  value: 0.10054408904717235
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: -0.4860981173657852
+  value: 2.4796199064906443
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.3259438580528285
+  value: -0.3129736662440677
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -0.21497072611735984
+  value: -0.9141758474920351
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0011950885755698
-  stderr: 0.0011792610615712553
+  value: 1.0021472518539103
+  stderr: 0.0014739066474713416
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9999466564157622
-  stderr: 0.00042426589672739303
+  value: 0.9997406482493288
+  stderr: 0.00034239857931952524
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.4995276205973982
-  stderr: 0.000748294251494801
+  value: 0.49941677963656494
+  stderr: 0.0004679986275410734
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: -0.000472379402601808
-  stderr: 0.000748294251494801
+  value: -0.0005832203634350552
+  stderr: 0.0004679986275410734
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11565598153957671
-  stderr: 0.00018034879071861582
+  value: 0.11584154126125569
+  stderr: 0.0001373985007573083
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6526603882754495
-  stderr: 0.005228981342347247
+  value: 0.6615892210144529
+  stderr: 0.003801137588680896
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08480010416666667
-  stderr: 0.00004527874016043151
+  value: 0.0847860546875
+  stderr: 0.000023671963572059576
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: -0.986692994220967
+  value: 0.7126712987380235
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.12209740238910531
+  value: 0.05156948896084034
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: -0.8665821260786358
+  value: 0.3858603599924823
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.9369568189859129
+  value: 1.2499009187172898
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -1.5765289438324914
+  value: -0.9917881852049186
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -0.4910004552741407
+  value: 0.1423573387892023
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 44.26891442424822
+  value: 55.55903402319107
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9953639483372048
-  stderr: 0.0024905765081585734
+  value: 0.997164408456952
+  stderr: 0.0013261736333254944
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.997928680576729
-  stderr: 0.0006921175841096321
+  value: 0.9978138258431755
+  stderr: 0.00043436069001690403
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5148899376361398
-  stderr: 0.0008652027759056907
+  value: 0.5158170749039783
+  stderr: 0.00045197173261621353
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014889937636139772
-  stderr: 0.0008652027759056907
+  value: 0.015817074903978323
+  stderr: 0.00045197173261621353
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16802499282572508
-  stderr: 0.000596714725781672
+  value: 0.16775251445213302
+  stderr: 0.00035753566102604914
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6811806267396688
-  stderr: 0.003797183836136061
+  value: 0.6761688896175755
+  stderr: 0.004480109346559766
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08610752604166666
-  stderr: 0.00003419128027609383
+  value: 0.08614171875
+  stderr: 0.000019177302114148246
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 0.394004788523398
+  value: -0.4860138328282292
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -0.1739573836813301
+  value: 0.09098441700569061
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -1.2532623938081837
+  value: -0.9508925084893294
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.2781129716688153
+  value: 0.9676713352362794
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.11358654841925656
+  value: -0.21875370795588617
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: 2.346655440283607
+  value: 1.1608244570951243
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.27711334793269315
-  stderr: 0.0029682558439751944
+  value: -0.27875579448225385
+  stderr: 0.0018490599751520857
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06170077221550174
-  stderr: 0.003494723098333974
+  value: -0.06777693823025854
+  stderr: 0.002377066951847661
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.004769193350496526
-  stderr: 0.0021761205595724952
+  value: -0.0065552493180348614
+  stderr: 0.0018154457097083912
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.005831140238365062
-  stderr: 0.002755653823383757
+  value: -0.004982843396958314
+  stderr: 0.001982709588212039
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1289,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.0028270144300780453
-  stderr: 0.0026652260264673168
+  value: 0.0037278542828691197
+  stderr: 0.0020908447034011174
 - name: spread_fit.elastic.amplitude
-  value: -133.1862985940608
-  stderr: 40.77378721021297
+  value: -85.54073756349189
+  stderr: 16.233431360605845
 - name: spread_fit.elastic.exponent
-  value: 2.2231229373626435
-  stderr: 0.11245383718557908
+  value: 2.0602679526330623
+  stderr: 0.07014023662091654
 - name: spread_fit.elastic.chi2
-  value: 12.105110016396793
+  value: 19.170890428931905
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.0005028382979173858
+  value: 0.000011952222076054496
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0033848503680713
-  stderr: 0.002226450874161262
+  value: 1.0034132536692564
+  stderr: 0.002282764532177929
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -1.5753562948907216
-  stderr: 1.6313476668775533
+  value: -1.7940155096553416
+  stderr: 1.8495680920359128
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.4142662850117524
-  stderr: 0.38434257962668894
+  value: 1.4826429240673626
+  stderr: 0.39216256170846375
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 1.7431253961617186
+  value: 0.012284002670967343
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.1867433051585502
+  value: 0.9117486018232543
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0078712461724464
-  stderr: 0.002409334811460481
+  value: 1.0060569102168673
+  stderr: 0.001450083254660516
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -97.47138862785525
-  stderr: 19.492564563521366
+  value: -77.77783512109438
+  stderr: 8.006185696866693
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 2.0711551697025294
-  stderr: 0.07425528939071424
+  value: 1.9916089226538949
+  stderr: 0.0382519096147708
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 25.490508193663977
+  value: 34.54032706210969
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 4.445646708586591e-7
+  value: 4.1751115486823e-9
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0030659932532826
-  stderr: 0.0017415259630192183
+  value: 1.001574382430081
+  stderr: 0.0010440714369954857
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0017738485492593
-  stderr: 0.0016085878213107476
+  value: 1.0010514833620634
+  stderr: 0.0005863559666869994
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.49980968344175175
-  stderr: 0.00033131334731672894
+  value: 0.49980130479777757
+  stderr: 0.0003189770370389138
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.0001903165582482491
-  stderr: 0.00033131334731672894
+  value: -0.00019869520222243198
+  stderr: 0.0003189770370389138
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10564815580456448
-  stderr: 0.0000951159190954565
+  value: 0.10555823401481619
+  stderr: 0.00011308753778147159
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6524786499125597
-  stderr: 0.004365927158753277
+  value: 0.6552136402648682
+  stderr: 0.00310833237515477
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08274520833333333
-  stderr: 0.00008519494306244179
+  value: 0.0827753125
+  stderr: 0.00005519634959036559
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.6249008191224579
+  value: -0.3244060289632451
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.08238732758030894
+  value: -0.6485902102164834
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -1.1435044321435268
+  value: 0.07231442029480178
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 2.2922697768611164
+  value: 1.4438103162866611
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.5145201266596262
+  value: 0.9226791888141513
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -1.3846249604848535
+  value: -0.45052359761770494
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 2.5607528692389976
+  value: 2.8283414208473165
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0005051777694605
-  stderr: 0.0020883165746614337
+  value: 0.9995617946612222
+  stderr: 0.0013255648036857237
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0003143821759608
-  stderr: 0.0005835662306513465
+  value: 0.9996707220575052
+  stderr: 0.0004245056252700875
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5002351505551306
-  stderr: 0.0007591296834538294
+  value: 0.499993340172253
+  stderr: 0.0007947635041616854
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 0.00023515055513056993
-  stderr: 0.0007591296834538294
+  value: -6.659827747002023e-6
+  stderr: 0.0007947635041616854
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10351064950391502
-  stderr: 0.00021255602742425024
+  value: 0.10371444276485553
+  stderr: 0.00015391152538866444
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6550436612744778
-  stderr: 0.0053434347293323595
+  value: 0.6465290438239037
+  stderr: 0.0041857599743015395
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08510403645833334
-  stderr: 0.00003497514391406096
+  value: 0.08510805989583334
+  stderr: 0.00003239185688545352
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.5817321557999761
+  value: -2.4087260866602502
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.4358988346323316
+  value: -0.8010495998248982
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -0.442821900479348
+  value: 0.40948627221685957
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.1564103766919897
+  value: -0.1217127811867524
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.25210346344882595
+  value: -1.5157290992405998
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.16677837637580284
+  value: -0.3767032310147146
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 3.3157820374668994
+  value: 4.122971500216888
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.060454684273159
-  stderr: 0.014748142618736988
+  value: 1.0505082855802264
+  stderr: 0.011341817746682055
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2306537586707766
-  stderr: 0.011759512325602238
+  value: 1.2208595772411774
+  stderr: 0.007781852676771316
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5726345500055016
-  stderr: 0.0003818622776371725
+  value: 0.5725084092969397
+  stderr: 0.00032355126837764486
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07263455000550156
-  stderr: 0.0003818622776371725
+  value: 0.07250840929693969
+  stderr: 0.00032355126837764486
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.31271050456137073
-  stderr: 0.0021947074634321266
+  value: 0.31531228380475435
+  stderr: 0.0020362251213397577
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.008566941596009
-  stderr: 0.010861252636626286
+  value: 0.9979330600625653
+  stderr: 0.008347265773863723
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14701296875
-  stderr: 0.00020321041301740755
+  value: 0.146853671875
+  stderr: 0.0001105113340165081
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 0.38181676525499775
+  value: -0.8549046136277542
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: -0.6935403125988415
+  value: -0.9510263170945628
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -0.3466427848784697
+  value: -0.17592705492242613
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 1.0052239075608604
+  value: 1.6523313239567918
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -2.1176327219961353
+  value: 1.2607920613740038
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: -0.7524668957137365
+  value: 0.07300405390639506
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 39.083162309306545
+  value: 40.8065446711526
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9624384650108182
-  stderr: 0.0168663553317548
+  value: 0.9530427251630191
+  stderr: 0.013070482644890007
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.119194061312036
-  stderr: 0.013050345342783438
+  value: 1.1115571358365344
+  stderr: 0.010569658962432001
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5842354216424634
-  stderr: 0.0003876462605399846
+  value: 0.5830534890165711
+  stderr: 0.000297809642598934
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08423542164246345
-  stderr: 0.0003876462605399846
+  value: 0.08305348901657106
+  stderr: 0.000297809642598934
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17621712576249327
-  stderr: 0.002622617868222477
+  value: 0.1754063591829857
+  stderr: 0.0024173712878564238
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9620737176668122
-  stderr: 0.01523341951460923
+  value: 0.9699439986014285
+  stderr: 0.008413230194657364
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14478697916666666
-  stderr: 0.0003311546990604564
+  value: 0.145410078125
+  stderr: 0.00021760018651867022
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.35598516141051234
+  value: -1.5871803173916064
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.7013912066904469
+  value: -1.9117090151905027
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.8307551712604911
+  value: -0.412833805403597
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -0.24232781518366586
+  value: 0.7645692020637227
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: -0.04719797363145723
+  value: 1.2424034490936349
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: -0.4229567676367141
+  value: -0.6269990911067496
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.09801621926234083
-  stderr: 0.022404947062638195
+  value: -0.09746556041720722
+  stderr: 0.01730532710957302
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.001753516066608
-  stderr: 0.00819285766271249
+  value: 0.996554139403514
+  stderr: 0.005114294461590051
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0893934284322289
-  stderr: 0.0028958835705754915
+  value: 1.0862352661307066
+  stderr: 0.0024266978407778556
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5580050751340091
-  stderr: 0.0004152360536346919
+  value: 0.557894229248164
+  stderr: 0.00020474806876733486
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.0580050751340091
-  stderr: 0.0004152360536346919
+  value: 0.05789422924816401
+  stderr: 0.00020474806876733486
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.35457191914223557
-  stderr: 0.0013689776801869085
+  value: 0.35503068738788307
+  stderr: 0.000985013940105979
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 29.25580393791769
-  stderr: 0.7936891653047864
+  value: 27.742020954607327
+  stderr: 0.9293542348313697
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15658307291666668
-  stderr: 0.00020176863997504904
+  value: 0.15630399088541666
+  stderr: 0.000230737083612675
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: -0.14392257838212433
+  value: -0.7334013265494488
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.5701360497324954
+  value: -1.2262897227283558
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: -0.09731662832076564
+  value: 0.3377081745824198
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.28073696776712054
+  value: 0.5123052275405068
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: -0.3099177584278596
+  value: 0.29605774842711396
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -0.8194598328843734
+  value: 0.4374634738057807
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 43.50680259620065
+  value: 51.674532370855175
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9926986795896673
-  stderr: 0.008276603429608611
+  value: 0.98079295092873
+  stderr: 0.004224649053749343
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0376730087799746
-  stderr: 0.0037316069640883176
+  value: 1.0273192903634651
+  stderr: 0.0035854005941045068
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5712776920213364
-  stderr: 0.0003904869578057154
+  value: 0.5706919181685353
+  stderr: 0.0003549226811260123
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07127769202133638
-  stderr: 0.0003904869578057154
+  value: 0.07069191816853526
+  stderr: 0.0003549226811260123
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23602426539188515
-  stderr: 0.0018931812587741298
+  value: 0.23142929503557397
+  stderr: 0.0017088785284351095
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 44.47740656103401
-  stderr: 1.7084241524196706
+  value: 43.927988542556605
+  stderr: 0.711293686264395
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.148277734375
-  stderr: 0.0003193989948466826
+  value: 0.14844399088541665
+  stderr: 0.00012488983778481826
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.00798018136283332
+  value: 0.32551913006162403
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: -1.2556227093149903
+  value: 0.4337857449629139
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.09555732917647597
+  value: -0.052833345253832625
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.8071165201328092
+  value: -0.5597701228938906
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 0.26589781235414234
+  value: -0.9158994659438836
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -0.9422715531263314
+  value: -0.24957955491684422
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.00905483647694072
-  stderr: 0.011645818177031435
+  value: -0.015761188474784027
+  stderr: 0.006633526020691853
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.908498958225719
-  stderr: 0.0011849846716093949
+  value: 0.9114599358235309
+  stderr: 0.0013618484318077917
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9212588078201044
-  stderr: 0.0007487854231301873
+  value: 0.9225777299117084
+  stderr: 0.0008991881974345265
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5243785919344649
-  stderr: 0.0001515788075881167
+  value: 0.5248218800944848
+  stderr: 0.00027301996822924607
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.0243785919344649
-  stderr: 0.0001515788075881167
+  value: 0.024821880094484827
+  stderr: 0.00027301996822924607
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12567255967089197
-  stderr: 0.0001667758498750089
+  value: 0.1257487335265466
+  stderr: 0.00010883492720052394
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8718680073213013
-  stderr: 0.005299264108604167
+  value: 0.8817334262914482
+  stderr: 0.005564136308055841
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08870052083333334
-  stderr: 0.00005302551083306169
+  value: 0.08879536458333333
+  stderr: 0.000059999902042261855
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -2.536340561744715
+  value: 0.6439512973741108
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -2.098338455221591
+  value: 0.18914209363872286
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -2.452892611541238
+  value: -1.1684537769150645
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.4598252016823552
+  value: -1.4262413674536762
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 2.014378682114531
+  value: -0.6765703723894059
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 2.425342586414563
+  value: 1.6364776643196628
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 79.92109035865435
+  value: 62.047893812219385
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7900480264968814
-  stderr: 0.0014554010810189084
+  value: 0.7880298338092703
+  stderr: 0.0010678114771700221
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7554645235441709
-  stderr: 0.0008502257267687536
+  value: 0.7556301934364499
+  stderr: 0.0006967673602466518
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5669264235324402
-  stderr: 0.0002986276899433108
+  value: 0.5666761087444171
+  stderr: 0.0002970265783176167
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06692642353244016
-  stderr: 0.0002986276899433108
+  value: 0.0666761087444171
+  stderr: 0.0002970265783176167
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11807170915855873
-  stderr: 0.00022130592021798635
+  value: 0.11813340263557146
+  stderr: 0.00016510624382813698
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.168193782061935
-  stderr: 0.006546879287970934
+  value: 1.1723795115023576
+  stderr: 0.008125442352408212
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09029114583333334
-  stderr: 0.0001208957081927419
+  value: 0.09030505208333334
+  stderr: 0.00008449918737110621
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.12006909883969315
+  value: 0.24701995345296301
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -0.32717644589480577
+  value: 0.777946742812104
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.07457484469373091
+  value: 0.6947363095666832
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.30557253775469045
+  value: 0.35141916802290735
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.06711946124643559
+  value: 1.0910253424382654
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: -1.6153900140690625
+  value: 0.42116341968430493
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9465360043006049
-  stderr: 0.007678240713584984
+  value: 0.9474066947584306
+  stderr: 0.004598037135133895
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0830468770289436
-  stderr: 0.004296143005908283
+  value: 1.0794433099907472
+  stderr: 0.004091159229673283
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5596797231488555
-  stderr: 0.0003591958719365654
+  value: 0.5602557225014381
+  stderr: 0.00025844772054309695
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.0596797231488555
-  stderr: 0.0003591958719365654
+  value: 0.06025572250143807
+  stderr: 0.00025844772054309695
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36464870339939376
-  stderr: 0.002354568224721714
+  value: 0.3668732180434732
+  stderr: 0.001467244628845763
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.58932545067948
-  stderr: 0.13847529248258383
+  value: 5.910352352258953
+  stderr: 0.1476649901295897
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15201658854166666
-  stderr: 0.00013554526824787592
+  value: 0.151932890625
+  stderr: 0.00013783806671990303
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.11726584825707376
+  value: -0.3391810614066076
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.717447812331912
+  value: -0.8248248209175524
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.6559291715059996
+  value: 1.132922627451667
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: -0.6274052435778731
+  value: -0.015860652137831343
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 1.2776953519702101
+  value: 0.912560466933102
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.7312387872670933
+  value: -1.0993891664211433
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 47.11130846210116
+  value: 39.26017136301953
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9289868152452858
-  stderr: 0.008508452146726318
+  value: 0.9500361660981778
+  stderr: 0.0072940181322521365
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0493860774760697
-  stderr: 0.005478224970851804
+  value: 1.0553049693394716
+  stderr: 0.004937996481710528
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5765567209525786
-  stderr: 0.0002925324136215944
+  value: 0.5765320826036475
+  stderr: 0.00026544022908363025
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.0765567209525786
-  stderr: 0.0002925324136215944
+  value: 0.07653208260364752
+  stderr: 0.00026544022908363025
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.21035488119439133
-  stderr: 0.002529309021601731
+  value: 0.20856925830696738
+  stderr: 0.0016304789014770632
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 7.3037892175829855
-  stderr: 0.14471262417551087
+  value: 7.049913417679395
+  stderr: 0.09738339253710071
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.142830390625
-  stderr: 0.00018902338502918263
+  value: 0.14292647135416667
+  stderr: 0.00016573817812459693
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.2534626822006116
+  value: -0.04124447169149109
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: 0.02517717470122455
+  value: -0.16690947565642297
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: -0.39850710430109504
+  value: -0.9327031130621667
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -1.2679176548868512
+  value: -0.5646488852401031
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.10280768390682227
+  value: 0.03473547196924063
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.8292621348283309
+  value: 1.0834868868447953
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11845093172883758
-  stderr: 0.0018768007295875161
+  value: -0.12343010201426063
+  stderr: 0.001730564214929156
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.017549189055319103
-  stderr: 0.011460765174668127
+  value: 0.0026294713397471137
+  stderr: 0.00862233413929739
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

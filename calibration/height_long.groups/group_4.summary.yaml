@@ -3,7 +3,7 @@ quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
 code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
-replicas: 8
+replicas: 16
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9088892020393916
-  stderr: 0.0017419136215323764
+  value: 0.9098476492460028
+  stderr: 0.0014437487589604072
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.909839031487694
-  stderr: 0.0015520821525408961
+  value: 0.9102917691533471
+  stderr: 0.0011996761080844966
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.508646847100351
-  stderr: 0.00020090524083839152
+  value: 0.508727905138452
+  stderr: 0.00023909991737110792
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008646847100351018
-  stderr: 0.00020090524083839152
+  value: 0.008727905138452008
+  stderr: 0.00023909991737110792
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10743415818237691
-  stderr: 0.00012799799740714326
+  value: 0.10749752307599005
+  stderr: 0.00007816423262604238
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8364525883919486
-  stderr: 0.005936456471126245
+  value: 0.8327092017462623
+  stderr: 0.0032041849198691315
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.080679375
-  stderr: 0.00015304966562789193
+  value: 0.08075364583333333
+  stderr: 0.00008156572826022195
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: -0.14386020510706393
+  value: 0.6681785672328289
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -0.6198664681866507
+  value: 0.03076242785212776
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -0.6696026541448934
+  value: 0.8409396279891406
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.45035547977643936
+  value: -1.0083719377741507
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -0.8970404993974573
+  value: 0.7166663034523146
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -1.3560856299466724
+  value: 1.1194167073038757
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 70.22132192771677
+  value: 72.24326714510961
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7195599709459943
-  stderr: 0.00121939929758577
+  value: 0.7185477333353739
+  stderr: 0.0009654776375339028
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7026206421247145
-  stderr: 0.0012443816397909849
+  value: 0.7014461657553018
+  stderr: 0.0006094589136827488
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5380183464030697
-  stderr: 0.00034867098366106106
+  value: 0.537761020720659
+  stderr: 0.00018329807913672366
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03801834640306967
-  stderr: 0.00034867098366106106
+  value: 0.03776102072065901
+  stderr: 0.00018329807913672366
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11105879515174118
-  stderr: 0.0001643933789184445
+  value: 0.11098854896351817
+  stderr: 0.00009096592668467391
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9691750655742473
-  stderr: 0.005905105598698076
+  value: 0.9790056648034323
+  stderr: 0.005219862835202418
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08426104166666666
-  stderr: 0.0001717561999239084
+  value: 0.084120625
+  stderr: 0.00011206147814596798
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,96 +105,96 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -0.20320859070628972
+  value: -1.2773947284584657
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: 0.23615860687412965
+  value: -0.9542203707945165
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 2.7097112427711414
+  value: -2.1501092554952783
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.432841893369886
+  value: 0.037004367675287725
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -1.566151241573868
+  value: -0.007134612578737249
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.3081579709538781
+  value: 0.35065626497130326
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6054910245854669
-  stderr: 0.001115643417367881
+  value: 0.6050730817441743
+  stderr: 0.0010100100719919727
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5806342635732455
-  stderr: 0.0007606427060518749
+  value: 0.579966938524544
+  stderr: 0.0007450656528908061
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5724975310132638
-  stderr: 0.000258446032503189
+  value: 0.5721219357499869
+  stderr: 0.00022701588973018477
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07249753101326384
-  stderr: 0.000258446032503189
+  value: 0.07212193574998693
+  stderr: 0.00022701588973018477
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12529260583761487
-  stderr: 0.00014484825944875983
+  value: 0.12537719303231637
+  stderr: 0.00012703692695999403
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1500320878614216
-  stderr: 0.003877867329299514
+  value: 1.144073163233277
+  stderr: 0.006779092234856218
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08700333333333334
-  stderr: 0.00010600941482597681
+  value: 0.08669895833333334
+  stderr: 0.00010690369443690548
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
   stderr: 0.0
 - name: stationary.main.lz_16.ratio_25
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 1.1035859573010078
+  value: -0.8840594987445662
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.33515963059628784
+  value: -1.490640002439038
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -3.176725453195083
+  value: -0.42832653267485443
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.15186252712808793
+  value: 0.300933181614843
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: -0.40486837186352176
+  value: 1.2503409205207439
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.2096723285172093
+  value: -0.0061498216623419606
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.9003312127003782
-  stderr: 0.0018316939080530398
+  value: 0.8989792211373435
+  stderr: 0.001279725583520876
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9073942544233508
-  stderr: 0.0013023291040396186
+  value: 0.9065885313030884
+  stderr: 0.0008287420954887079
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5252816189820703
-  stderr: 0.0002916246780989225
+  value: 0.525022115313976
+  stderr: 0.00030284451036294155
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025281618982070264
-  stderr: 0.0002916246780989225
+  value: 0.025022115313976023
+  stderr: 0.00030284451036294155
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12009097833215497
-  stderr: 0.00015274518988447628
+  value: 0.12007680376471191
+  stderr: 0.00011951959697186818
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9237557646143342
-  stderr: 0.005482194887554292
+  value: 0.9141492904636104
+  stderr: 0.0050518313487566855
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08709510416666667
-  stderr: 0.00007005904494971276
+  value: 0.08686322916666667
+  stderr: 0.00008860067886387152
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 1.2992922749455247
+  value: -0.7411389988011265
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 0.8954162183801332
+  value: -0.07979125055636102
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -0.1874818338968443
+  value: -1.5511286395204853
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.8005799203328612
+  value: 0.2805443205860754
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9024742589251361
+  value: -0.2891293738908219
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -1.1250371356555258
+  value: 0.48678448417727843
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 64.27999846198408
+  value: 83.18384681927077
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8374121059958136
-  stderr: 0.0011971554276357839
+  value: 0.8355270450279743
+  stderr: 0.0012728133954013285
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.81977063381853
-  stderr: 0.0011027301787526452
+  value: 0.8206559848982835
+  stderr: 0.0008251883905817068
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5427098105102294
-  stderr: 0.0005634827100014827
+  value: 0.5428509850020814
+  stderr: 0.00021892621005920303
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.042709810510229373
-  stderr: 0.0005634827100014827
+  value: 0.0428509850020814
+  stderr: 0.00021892621005920303
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11359158413730465
-  stderr: 0.00014019809639298261
+  value: 0.11378919064607423
+  stderr: 0.00015937683210844674
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0704395489228447
-  stderr: 0.013147198938379288
+  value: 1.0706345660264738
+  stderr: 0.0049052482507334905
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08807479166666667
-  stderr: 0.00007885665333878716
+  value: 0.08819046875
+  stderr: 0.00005947158171864992
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 0.21088178946363872
+  value: 1.8907816928073884
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 0.1605755847157831
+  value: 0.9282326157076835
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.33052705224617757
+  value: 0.24790383971809618
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 1.493739276145727
+  value: 0.9858683462942277
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: -0.7221866715320245
+  value: 0.5730372161633198
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: -0.7495445796922945
+  value: 1.926659146658657
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7867376691340151
-  stderr: 0.0014491634417605136
+  value: 0.7878843772298822
+  stderr: 0.0008662235757947414
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7590405959502102
-  stderr: 0.0011322362003851124
+  value: 0.7597651039662457
+  stderr: 0.0004821223225869971
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5642672986617726
-  stderr: 0.0002780944871766719
+  value: 0.5645423366870704
+  stderr: 0.00015521989935025438
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06426729866177261
-  stderr: 0.0002780944871766719
+  value: 0.06454233668707043
+  stderr: 0.00015521989935025438
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.124575538374435
-  stderr: 0.00017658104857897622
+  value: 0.12427021952539849
+  stderr: 0.000177979566120992
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.217262844305631
-  stderr: 0.00330192213967311
+  value: 1.218236821251692
+  stderr: 0.006722286852756371
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.089365
-  stderr: 0.00015668012226918165
+  value: 0.08941067708333333
+  stderr: 0.00007571905380092216
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -0.5278210252716363
+  value: 1.598522453105255
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -0.438725891257007
+  value: 0.8397043616278993
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 1.193283770609305
+  value: -0.7348178540139405
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: -0.938655420624763
+  value: -0.6888237069715193
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -0.5749961505045583
+  value: 0.4009527405946483
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: -0.6026614533554422
+  value: 0.5193448108919436
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8726663256732753
-  stderr: 0.0011733875282873717
+  value: 0.8746657901208197
+  stderr: 0.0012799950556266315
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9176261876873618
-  stderr: 0.0008475811531306398
+  value: 0.9174347616502699
+  stderr: 0.0008639782170997792
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5555772931007537
-  stderr: 0.0002819533932016139
+  value: 0.5559282095111224
+  stderr: 0.0003284507791780399
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.055577293100753655
-  stderr: 0.0002819533932016139
+  value: 0.05592820951112243
+  stderr: 0.0003284507791780399
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.1744755545719535
-  stderr: 0.0002947625555871532
+  value: 0.17414688794973882
+  stderr: 0.00019857468085662967
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6336159014851366
-  stderr: 0.018306254597573145
+  value: 1.6850750327571082
+  stderr: 0.011109993772812974
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10056666666666667
-  stderr: 0.00009004972722343957
+  value: 0.10042307291666666
+  stderr: 0.00006691147407684704
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.3751301373441773
+  value: -0.35966509858845924
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.7425222203120431
+  value: -0.7595088704934089
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 2.0632034680319364
+  value: -0.9001304803888935
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -0.5438505253840641
+  value: 1.8727605295287393
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.8476997643460802
+  value: 0.7632372073687366
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -0.6766553572125172
+  value: 0.06967647541107717
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 85.31957609275459
+  value: 110.11486329189287
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.853299904220001
-  stderr: 0.0011875590619303555
+  value: 0.852643575877921
+  stderr: 0.0012286519163874755
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8684501873697043
-  stderr: 0.0009978555376947548
+  value: 0.8698858459405737
+  stderr: 0.0006402601585615001
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5636195818213204
-  stderr: 0.00028608503822744855
+  value: 0.5636923229055212
+  stderr: 0.00032755351321198605
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06361958182132044
-  stderr: 0.00028608503822744855
+  value: 0.06369232290552118
+  stderr: 0.00032755351321198605
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.1609955007062587
-  stderr: 0.00016543246460271188
+  value: 0.16124671856866893
+  stderr: 0.00016675968492998168
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.749589962688349
-  stderr: 0.029002485717374713
+  value: 1.743136938959522
+  stderr: 0.018941732013959604
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09927854166666666
-  stderr: 0.00012106840332526964
+  value: 0.09910419270833333
+  stderr: 0.00006843123141371951
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.4040343518699596
+  value: 0.47804260479376576
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.12266128936714929
+  value: 0.5111439530739093
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.36912491045576457
+  value: 0.21855982724412984
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: 1.6495334107694821
+  value: -1.9827671906821804
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 0.2780279557935936
+  value: -0.2294123338227487
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: 0.21705535183816432
+  value: -0.39338857031795604
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8243537247273307
-  stderr: 0.0019368646618844975
+  value: 0.8248031972779264
+  stderr: 0.0017706152772993399
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8193981261786556
-  stderr: 0.0009642254552784355
+  value: 0.8197854254299309
+  stderr: 0.0008844241468689609
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5740555904104345
-  stderr: 0.00036647494951751213
+  value: 0.5739975447495265
+  stderr: 0.0002231259656268067
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07405559041043452
-  stderr: 0.00036647494951751213
+  value: 0.07399754474952647
+  stderr: 0.0002231259656268067
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13564908971957182
-  stderr: 0.00014474092803571238
+  value: 0.13564832306412425
+  stderr: 0.00014348661496765098
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6663678550549466
-  stderr: 0.027384108577045332
+  value: 1.6737097121237785
+  stderr: 0.014099649848770312
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09561296875
-  stderr: 0.000060869629862992746
+  value: 0.09563057291666667
+  stderr: 0.00006261703018842442
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 0.10541017157895276
+  value: 0.569323070769442
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 0.7753323084820704
+  value: 1.2600305899373687
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: -1.433283881768179
+  value: 0.297724967218394
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1707352875308148
+  value: 0.39636101511463007
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: -0.43331659937602685
+  value: 1.9954561358918335
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -0.43849256814935683
+  value: -0.6524954105681586
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9523852120380824
-  stderr: 0.006949617955462174
+  value: 0.9573653250043566
+  stderr: 0.005275776150317609
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0902504471592769
-  stderr: 0.004942466679024376
+  value: 1.0901174878549542
+  stderr: 0.004673399665832764
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5637466492864374
-  stderr: 0.00044871020228132304
+  value: 0.5635914133036355
+  stderr: 0.000292303327115176
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06374664928643736
-  stderr: 0.00044871020228132304
+  value: 0.06359141330363549
+  stderr: 0.000292303327115176
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3510368662526994
-  stderr: 0.0009265158139379288
+  value: 0.35038900580423
+  stderr: 0.00127923030850146
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.5333097836192335
-  stderr: 0.15189597788025444
+  value: 5.521073167175524
+  stderr: 0.07320138050685496
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14978841145833333
-  stderr: 0.00011551016483153542
+  value: 0.14971779947916666
+  stderr: 0.00010331385444617724
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.6544717425013854
+  value: -1.0487688852719228
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: 0.8128674643024555
+  value: -1.046407677494346
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.06981126826313751
+  value: -1.2658203267815686
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -1.583534436687727
+  value: 0.262727734588917
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: -0.4333305130267235
+  value: 1.5399477303284799
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: -0.20180807727330108
+  value: -0.7080640331444479
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 57.05551209946778
+  value: 44.35455305250149
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9914006513626852
-  stderr: 0.010101158020482507
+  value: 0.9765993021277275
+  stderr: 0.00418697093475738
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0955632942279578
-  stderr: 0.010585791858603776
+  value: 1.0930357191634397
+  stderr: 0.004541172732528686
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5676975562221592
-  stderr: 0.0003241390279046671
+  value: 0.5677082287503417
+  stderr: 0.0002266256109348235
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06769755622215923
-  stderr: 0.0003241390279046671
+  value: 0.06770822875034166
+  stderr: 0.0002266256109348235
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3151911487588334
-  stderr: 0.003871915498474004
+  value: 0.3135943056924495
+  stderr: 0.002437061653190746
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.1945038857724
-  stderr: 0.18663260049598662
+  value: 6.0805485587600385
+  stderr: 0.11580394229607195
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.14862848958333333
-  stderr: 0.00019432653815657717
+  value: 0.14865403645833333
+  stderr: 0.00009824788998203998
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 0.6160594537269993
+  value: 1.8981528055586354
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -0.041490387732953174
+  value: 1.448183857704502
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -0.8986915917626551
+  value: 0.24359518684507322
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.11022930300399138
+  value: -0.6496906026732185
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: -1.496602442165818
+  value: -1.8816622414827755
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: -0.6261495580607578
+  value: -0.3641869327186586
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9322136756124854
-  stderr: 0.008821202370353004
+  value: 0.9404512527633073
+  stderr: 0.00659715852224811
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0556559248261814
-  stderr: 0.006957805294542059
+  value: 1.0569343824324098
+  stderr: 0.005698935816199478
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.576920321546154
-  stderr: 0.00037503863595946164
+  value: 0.5770561879569812
+  stderr: 0.0003071074174577149
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07692032154615402
-  stderr: 0.00037503863595946164
+  value: 0.07705618795698121
+  stderr: 0.0003071074174577149
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20130410992386766
-  stderr: 0.003890406245061357
+  value: 0.20399262253546813
+  stderr: 0.0018126593064426294
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.8101295995285085
-  stderr: 0.1613450983050241
+  value: 6.846702310371235
+  stderr: 0.09406408644326156
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14254697916666667
-  stderr: 0.0003176931787954765
+  value: 0.14243208333333332
+  stderr: 0.0001675926155728831
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,99 +604,99 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -0.9379260120151043
+  value: -1.2148072018700318
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -0.9752174431218494
+  value: -1.149449378986389
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.18970663244564012
+  value: -1.5370588546543087
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.6081129510119271
+  value: -0.758926011641814
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 1.5875560016737371
+  value: 1.2557563790913704
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 1.2123664929910136
+  value: 0.07587404610298962
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.2398984421027928
-  stderr: 0.15383159926474177
+  value: 3.3951454314749308
+  stderr: 0.10611420931220393
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.7565718241470325
-  stderr: 0.1882543521419822
+  value: 2.6956132013334217
+  stderr: 0.09069002998655602
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5463272596929852
-  stderr: 0.00023585661071450317
+  value: 0.5461463267309326
+  stderr: 0.00021121835256397278
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.046327259692985234
-  stderr: 0.00023585661071450317
+  value: 0.04614632673093255
+  stderr: 0.00021121835256397278
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.4913859535303037
-  stderr: 0.023864102188119258
+  value: 0.5084897076222674
+  stderr: 0.014964920543794403
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.342439344891026
-  stderr: 0.12051026736038337
+  value: 2.3673832019850454
+  stderr: 0.06434223563981728
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19528856770833333
-  stderr: 0.0012886443606568
+  value: 0.19591240885416666
+  stderr: 0.0009098527593610935
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: stationary.main.lz_256.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 0.6054957885539493
+  value: 0.5411611038082946
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: -1.3710879972863672
+  value: 0.40286485145488615
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: -0.1258944855057955
+  value: 0.990310453165051
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: 0.7631162014807036
+  value: -1.300627663817063
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.4358979936792498
+  value: -0.32870044078649047
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: 0.26390092744660526
+  value: 0.10071449594240008
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 31.36518382034588
+  value: 29.800728688530416
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.164887296805892
-  stderr: 0.19592353139530044
+  value: 3.334893337143587
+  stderr: 0.12168852309526587
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.433438565379716
-  stderr: 0.2013569518983148
+  value: 2.725833705135884
+  stderr: 0.12284809428822027
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5460541105108364
-  stderr: 0.0002913211795948854
+  value: 0.546409648653586
+  stderr: 0.000226491466093321
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04605411051083641
-  stderr: 0.0002913211795948854
+  value: 0.04640964865358599
+  stderr: 0.000226491466093321
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5313997120089607
-  stderr: 0.025550331214608542
+  value: 0.5079869268538444
+  stderr: 0.015653557280441776
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.250957965827612
-  stderr: 0.05779445967407109
+  value: 2.3061308985209967
+  stderr: 0.07153691365782228
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.1950139453125
-  stderr: 0.0011875898474386511
+  value: 0.1951809765625
+  stderr: 0.0006076869916382986
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -0.37646877262011513
+  value: -0.9445249084948001
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 0.5046980874541718
+  value: -0.7729413515453102
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.6729639633914936
+  value: -0.05883711935562288
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -0.536900870406303
+  value: 0.6374482514135652
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 1.1384632634150986
+  value: 0.48871655669871394
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.8109996537368718
+  value: 1.0487368734560514
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.5394047630910563
-  stderr: 0.11992465807063953
+  value: 2.957529001357782
+  stderr: 0.1599465282273835
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 3.1320928136983053
-  stderr: 0.1961798384793642
+  value: 3.093029749355656
+  stderr: 0.1410190719360107
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5499220007507656
-  stderr: 0.0007941758474286825
+  value: 0.5507978351555157
+  stderr: 0.0004985669034399071
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.04992200075076558
-  stderr: 0.0007941758474286825
+  value: 0.050797835155515725
+  stderr: 0.0004985669034399071
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3938295001613379
-  stderr: 0.023717825445601692
+  value: 0.3694502759132985
+  stderr: 0.01127789971530477
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.3855056228528353
-  stderr: 0.1174883174328212
+  value: 2.573785680907079
+  stderr: 0.05750096552532574
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.19698522135416666
-  stderr: 0.0014872784195372611
+  value: 0.20149267578125
+  stderr: 0.0011488553459559649
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,149 +754,149 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: 0.23335552346578284
+  value: -0.08584241365308576
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: 0.18168152670258908
+  value: -0.7600697300791355
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.1759495131499077
+  value: 0.2105228048887472
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -0.1343274601491009
+  value: 0.017145292558143396
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 1.0743866980069314
+  value: -0.35475708943044704
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.3329864912442352
+  value: 0.28680003104713064
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3033981774539247
-  stderr: 0.0020685558487979782
+  value: -0.3047745675018285
+  stderr: 0.0017619678840787496
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11359354356636309
-  stderr: 0.0023356320886932934
+  value: -0.11109484390746127
+  stderr: 0.0015453287198458697
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.048312600945944584
-  stderr: 0.0022645712640580106
+  value: -0.049862592842893294
+  stderr: 0.002184826263718569
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.020171536425596992
-  stderr: 0.011229906543938987
+  value: -0.01691407224104924
+  stderr: 0.008447266691417465
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: 0.2995063209882636
-  stderr: 0.1950540554454275
+  value: -0.4376164301171488
+  stderr: 0.19194561029090354
 - name: spread_fit.main.points
-  value: 4.0
+  value: 5.0
   stderr: 0.0
 - name: spread_fit.main.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: 0.007620899076825424
-  stderr: 0.039240539376811295
+  value: -0.018674235163154224
+  stderr: 0.0048186593251817456
   headline: true
 - name: spread_fit.main.amplitude
-  value: -5.76712577153009
-  stderr: 9.346234607101131
+  value: -25.96000488260534
+  stderr: 4.326922061174624
 - name: spread_fit.main.exponent
-  value: 1.1144659165976958
-  stderr: 0.5597014010471925
+  value: 1.6259649285412374
+  stderr: 0.06525929026924993
 - name: spread_fit.main.chi2
-  value: 2.4564899165986325
+  value: 6.853217419706036
   stderr: 0.0
 - name: spread_fit.main.dof
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.11704006677973708
+  value: 0.03249696073540494
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8599150254057609
-  stderr: 0.014034757111225362
+  value: 0.8768115092668809
+  stderr: 0.005576728881569695
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.39685372552237225
-  stderr: 0.280272871219867
+  value: 0.7132320682095513
+  stderr: 0.6096247096269359
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 0.7396519075910549
-  stderr: 0.3479961663537629
+  value: 1.0923954746193367
+  stderr: 0.3591179728771417
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 428.3261836072147
+  value: 856.2133833643857
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 9.77577061279789e-94
+  value: 1.1902169657923783e-186
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8595832386027282
-  stderr: 0.001764039133029943
+  value: 0.8903905651520904
+  stderr: 0.00337056489295277
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -196.49243255523075
-  stderr: 73.10537845057911
+  value: -9.41372314341397
+  stderr: 1.6731048845494827
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.613788710744826
-  stderr: 0.13764209741047406
+  value: 1.4454043649695636
+  stderr: 0.07033757208957743
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 315.2766060411359
+  value: 1098.3479466677277
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 3.4558498230574303e-69
+  value: 3.1388732304453774e-239
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: .nan
-  stderr: .nan
+  value: 0.8531496640252832
+  stderr: 0.0031471234850437737
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: .nan
-  stderr: .nan
+  value: -48.524664962949366
+  stderr: 7.28495972151835
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: .nan
-  stderr: .nan
+  value: 1.903184876122
+  stderr: 0.05822473152058916
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: .nan
+  value: 405.3650910767524
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
-  value: .nan
+  value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: .nan
+  value: 9.464308639490521e-89
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9715653810284873
-  stderr: 0.0017714724267109902
+  value: 0.9755644523771134
+  stderr: 0.0013947267120580785
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9713586231857689
-  stderr: 0.0015068604970618908
+  value: 0.9740186857744563
+  stderr: 0.0011554127633690155
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5018967966485075
-  stderr: 0.000417190699601861
+  value: 0.5018382071922597
+  stderr: 0.00013769608265517101
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0018967966485075038
-  stderr: 0.000417190699601861
+  value: 0.0018382071922596888
+  stderr: 0.00013769608265517101
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11318419780000633
-  stderr: 0.0001452363738767092
+  value: 0.11313880312808308
+  stderr: 0.00007473519944624555
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7089404692189667
-  stderr: 0.0055193037990490836
+  value: 0.7140599397241466
+  stderr: 0.002285219096652008
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07765354166666667
-  stderr: 0.00016722390105878245
+  value: 0.077775
+  stderr: 0.00008135541594573593
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: -0.7981482913663321
+  value: -0.015782368920011825
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -1.2615407998982051
+  value: -1.3778300954325804
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: -0.29964452865259944
+  value: -1.5961511245429902
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: -0.34300334021588386
+  value: 0.7300818046810605
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.4078528321272172
+  value: -1.1417049367047616
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 1.7242014877825997
+  value: 1.2157976323059878
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 27.53828200688494
+  value: 35.093273382997644
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6976537124874407
-  stderr: 0.001507730060505213
+  value: 0.6965918998518215
+  stderr: 0.0011247650556259934
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6674489829053498
-  stderr: 0.001022912430613699
+  value: 0.6681791803636008
+  stderr: 0.0008233884079261159
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.574940728701363
-  stderr: 0.0004678402421995325
+  value: 0.5751090901596436
+  stderr: 0.0002768774906748049
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07494072870136304
-  stderr: 0.0004678402421995325
+  value: 0.07510909015964362
+  stderr: 0.0002768774906748049
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.1303781780211016
-  stderr: 0.00018624751598794197
+  value: 0.13046622604396457
+  stderr: 0.00011943488522099995
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9413817473768292
-  stderr: 0.006694051094777464
+  value: 0.9444687456412253
+  stderr: 0.004816599367174888
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08342145833333334
-  stderr: 0.00013278512206144562
+  value: 0.08335791666666667
+  stderr: 0.00010342082989202685
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 4800000.0
+  value: 9600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -1.6872413221094889
+  value: 1.7483164804150115
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -1.7846215758004351
+  value: 1.9132415302924561
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: -0.7598870684651805
+  value: 0.24581171441027683
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.014937304314440633
+  value: 0.03980004758310064
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 1.0009723469199303
+  value: 0.9154519843752962
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -0.0891800636794923
+  value: -1.449150139069376
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.994020140150134
-  stderr: 0.0013723027847769775
+  value: 0.9932854034376117
+  stderr: 0.0013077852557349882
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9914409058651793
-  stderr: 0.0008811169921916419
+  value: 0.9908475623157752
+  stderr: 0.0010943110014726906
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5011843848021801
-  stderr: 0.0005331495510502902
+  value: 0.5013548863020081
+  stderr: 0.00031452733137574075
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.001184384802180083
-  stderr: 0.0005331495510502902
+  value: 0.0013548863020080848
+  stderr: 0.00031452733137574075
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11444284201560749
-  stderr: 0.0001418509590074013
+  value: 0.11449231027873115
+  stderr: 0.00010192714936108959
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6880184464220306
-  stderr: 0.004740665417304322
+  value: 0.6864061702495846
+  stderr: 0.0024213399431776924
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08170552083333334
-  stderr: 0.0000656444958758134
+  value: 0.08163822916666667
+  stderr: 0.00007353581873979157
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: 0.5680737689077643
+  value: 0.689894299989987
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -1.1878044234771705
+  value: -0.5659849057094748
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -0.19623915046805984
+  value: -0.020342573244110866
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.5729012275297133
+  value: -0.07980849672946513
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -0.03383311383837412
+  value: 1.2987161832512246
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -1.1763062935062574
+  value: 1.3306225194073136
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 27.533746727536897
+  value: 37.9978909044781
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9281444320938654
-  stderr: 0.0024645877047316743
+  value: 0.9244487499424333
+  stderr: 0.0013101436849764687
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9026149449980587
-  stderr: 0.0011024571553406009
+  value: 0.9006638402975065
+  stderr: 0.0007812577412086423
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5560265984877745
-  stderr: 0.0005052989178759529
+  value: 0.5558896572346562
+  stderr: 0.00038633434441398844
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05602659848777447
-  stderr: 0.0005052989178759529
+  value: 0.05588965723465622
+  stderr: 0.00038633434441398844
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14802647002668307
-  stderr: 0.0002506470813508761
+  value: 0.148448591097569
+  stderr: 0.00019458866164595703
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8366221389381203
-  stderr: 0.0028333456842537723
+  value: 0.837402018511389
+  stderr: 0.003956978663515613
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08519010416666667
-  stderr: 0.0000824105812760109
+  value: 0.08520380208333334
+  stderr: 0.00006570002187755075
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.6504636897204528
+  value: -0.7154290529339908
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -0.538920551752936
+  value: -0.2391929402772887
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 2.127535288264335
+  value: 0.7449480911557089
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: -0.5210120047838103
+  value: -1.3707800457610764
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: -1.2930445435888438
+  value: 0.36239689824870647
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: -0.21825118749568853
+  value: 1.3235491810731879
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9984914667746347
-  stderr: 0.0026321582341539123
+  value: 0.9950977214132429
+  stderr: 0.0012703763274430938
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9985400801046542
-  stderr: 0.0015150500823839762
+  value: 0.9974896845061045
+  stderr: 0.0005655578868869405
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5011233231115079
-  stderr: 0.0005854065953768281
+  value: 0.500953515904579
+  stderr: 0.00042231498731958126
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.001123323111507868
-  stderr: 0.0005854065953768281
+  value: 0.0009535159045790387
+  stderr: 0.00042231498731958126
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11504093290646909
-  stderr: 0.00016298765741438708
+  value: 0.1153119764299564
+  stderr: 0.00011902752663840374
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6586901211359286
-  stderr: 0.004423140275388937
+  value: 0.6625693140100951
+  stderr: 0.0036107459465037775
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08365546875
-  stderr: 0.000055197406684889676
+  value: 0.08376338541666667
+  stderr: 0.00003921471039399274
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: 0.6505994958063893
+  value: 0.1005811682533155
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.1786799742464592
+  value: -0.8183326315527945
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: -1.0166610216528642
+  value: 0.17812132961320995
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: -0.5685313328913546
+  value: -0.61114128572077
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -1.7692982817495682
+  value: 0.2557653891262641
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.9838246767611298
+  value: -0.45811556509166707
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 22.139059146590238
+  value: 33.01311533870261
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9905692554279265
-  stderr: 0.0014736523267497527
+  value: 0.9928634197826988
+  stderr: 0.0012697529224454623
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9843732591427643
-  stderr: 0.0012597522801600315
+  value: 0.9846762628234675
+  stderr: 0.0006476308707178919
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5313407761046062
-  stderr: 0.0007934495740449232
+  value: 0.5305489543054227
+  stderr: 0.00036806778081457004
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03134077610460617
-  stderr: 0.0007934495740449232
+  value: 0.030548954305422704
+  stderr: 0.00036806778081457004
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16123843005108723
-  stderr: 0.00045546045351404655
+  value: 0.1608550666106769
+  stderr: 0.00029131975061596067
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.715733804589412
-  stderr: 0.004467666787688504
+  value: 0.7107788492973306
+  stderr: 0.003362622331438978
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08599598958333333
-  stderr: 0.00003506070570735022
+  value: 0.08602658854166667
+  stderr: 0.00006568216446277958
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.3955560099571154
+  value: -0.34499822932708035
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -0.5712827169829494
+  value: 0.23747582260538028
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.24462038332595581
+  value: -0.21108385607966318
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: -0.3051295468863581
+  value: 1.5897342502501564
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -1.1773663532438239
+  value: 0.04308174865922344
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: 1.3988239067399137
+  value: -0.7979788366310794
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 0.9971441444219462
-  stderr: 0.0013556117807233766
+  value: 1.0013131247421234
+  stderr: 0.0012232055101129605
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9992919482557728
-  stderr: 0.00037393483642553433
+  value: 1.000392207506002
+  stderr: 0.00042037556778761316
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5027361927895213
-  stderr: 0.0003119412830258755
+  value: 0.4999092359829437
+  stderr: 0.00046202705909214394
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.002736192789521308
-  stderr: 0.0003119412830258755
+  value: -0.00009076401705632176
+  stderr: 0.00046202705909214394
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11569595130650843
-  stderr: 0.0001626093694699102
+  value: 0.11575865584264428
+  stderr: 0.00012929096842354904
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6567432180550531
-  stderr: 0.007505199584194133
+  value: 0.6585383762928806
+  stderr: 0.003832734277071054
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.084814609375
-  stderr: 0.00005179842367324977
+  value: 0.08473029947916667
+  stderr: 0.00002816287296185728
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,226 +1202,226 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 1.3324219330076665
+  value: 1.251922457214431
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.23319055737298755
+  value: -0.5702483520302863
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 1.4822945635208185
+  value: 0.37929519845114174
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: -0.882332845942916
+  value: 0.02394261168467822
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6345777304811682
+  value: 1.1320350656153675
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -0.6108680933846626
+  value: 0.5011498438531116
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 25.234927930901303
+  value: 33.60863477297374
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9968207333665482
-  stderr: 0.0017572835307821714
+  value: 0.9971630094022785
+  stderr: 0.0011470147376708094
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9971699777181947
-  stderr: 0.0006667858508414974
+  value: 0.9981279625835925
+  stderr: 0.00035382157556211293
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5156946504409117
-  stderr: 0.0007420652572058781
+  value: 0.5148970400606777
+  stderr: 0.0005394379618495189
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.015694650440911673
-  stderr: 0.0007420652572058781
+  value: 0.014897040060677713
+  stderr: 0.0005394379618495189
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16814843321733633
-  stderr: 0.00023467037152316662
+  value: 0.16790785410816503
+  stderr: 0.0003563967521980812
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6774738328524387
-  stderr: 0.005542644763098716
+  value: 0.6679990809652333
+  stderr: 0.0025341484436098645
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08610458333333333
-  stderr: 0.000048061827224015435
+  value: 0.0861284375
+  stderr: 0.00003126714228901158
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
   stderr: 0.0
 - name: stationary.elastic.lz_128.ratio_25
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 0.7611774377270222
+  value: -0.148203989272255
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -0.7635556826390746
+  value: -1.405378358892221
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -0.181208001741287
+  value: 1.33493643261993
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -1.0063839408758946
+  value: -1.1885329165806282
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: -0.8290357302808364
+  value: -0.5129288873104032
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -3.282447395271457
+  value: -0.44984183459376453
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.27391166854104665
-  stderr: 0.0023262339723141303
+  value: -0.27897255252529196
+  stderr: 0.0017917474798881906
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06587570805626852
-  stderr: 0.0028208877126573452
+  value: -0.06883665349517842
+  stderr: 0.0018511560578194236
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.00792221134670823
-  stderr: 0.0030166054017320863
+  value: -0.0022343016305441665
+  stderr: 0.0017961426717793313
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.0003234110553980152
-  stderr: 0.002219398276018583
+  value: -0.004150115339844884
+  stderr: 0.0016768644931552292
 - name: spread_fit.elastic.points
-  value: 3.0
+  value: 4.0
   stderr: 0.0
 - name: spread_fit.elastic.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.014456204468048739
-  stderr: 0.006544771373609773
+  value: 0.005793319643090308
+  stderr: 0.0018291390684461006
 - name: spread_fit.elastic.amplitude
-  value: -47.883065217839956
-  stderr: 14.751794642787877
+  value: -74.88363719949893
+  stderr: 11.002697090562132
 - name: spread_fit.elastic.exponent
-  value: 1.8438653138473433
-  stderr: 0.11815675291895548
+  value: 2.0091857254929604
+  stderr: 0.054301862078563405
 - name: spread_fit.elastic.chi2
-  value: 1.2988111598708862e-28
+  value: 43.672103361459236
   stderr: 0.0
 - name: spread_fit.elastic.dof
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: .nan
+  value: 3.8826704408934165e-11
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 0.9975035471291116
-  stderr: 0.0013234457561888617
+  value: 1.0011233356953528
+  stderr: 0.0018618588495580716
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -88.28754745826919
-  stderr: 193.7741492874674
+  value: -1.4252373413028494
+  stderr: 1.2784716453083393
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 2.933106870112402
-  stderr: 0.800476756760369
+  value: 1.4538002128741792
+  stderr: 0.340066862741991
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.3496008366446186
+  value: 6.8903721328151555
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.5543391737629818
+  value: 0.008666122539705848
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0137557474808625
-  stderr: 0.003745661445201008
+  value: 1.005989920342448
+  stderr: 0.0012811880853544216
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -58.750528695200124
-  stderr: 12.519144244244687
+  value: -74.00187999430985
+  stderr: 6.848313053133515
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.884516925321718
-  stderr: 0.08055188229933262
+  value: 1.9752179610195209
+  stderr: 0.03427912664600218
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 3.00979537993905e-27
+  value: 44.72300350361771
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: .nan
+  value: 2.2697495374237804e-11
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0034922334458882
-  stderr: 0.000741225877776828
+  value: 0.9991050919464451
+  stderr: 0.0015752968416201745
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0009516881249028
-  stderr: 0.0007648036553072846
+  value: 0.9996956583966738
+  stderr: 0.0008320633759572491
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.5006309028370847
-  stderr: 0.00044537021324233086
+  value: 0.5001751028724948
+  stderr: 0.00036751769218903557
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: 0.0006309028370846681
-  stderr: 0.00044537021324233086
+  value: 0.00017510287249478118
+  stderr: 0.00036751769218903557
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10541722990554175
-  stderr: 0.00016134917944997783
+  value: 0.10572451794098393
+  stderr: 0.0000808265799364996
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6566252638243371
-  stderr: 0.005509317742858138
+  value: 0.6565263457627875
+  stderr: 0.0022876085136213807
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08287375
-  stderr: 0.00007767661008288309
+  value: 0.08279572916666667
+  stderr: 0.000060220412811711636
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.elastic_maxwell.lz_32.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 4.931423019379426
+  value: -0.7085553816706264
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.6489361951475308
+  value: -1.2143415061727478
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 1.882933448182823
+  value: 0.10913805474488004
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.02849589122380343
+  value: -0.2434696993183047
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6158404256969998
+  value: 1.4802079071941696
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -2.4489188142284677
+  value: 1.2781094720139172
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 5.454563875708093
+  value: 1.955636959340662
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0022648922132382
-  stderr: 0.001978935842975852
+  value: 1.000119914174721
+  stderr: 0.0013693339591845208
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9988630950301157
-  stderr: 0.0005439117819355511
+  value: 1.0005430814869647
+  stderr: 0.0003663302398135778
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.4997577662057264
-  stderr: 0.0006815255753374273
+  value: 0.5004282583793127
+  stderr: 0.0005102398685274561
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -0.00024223379427362746
-  stderr: 0.0006815255753374273
+  value: 0.00042825837931270705
+  stderr: 0.0005102398685274561
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10371970188339133
-  stderr: 0.0002183277687979104
+  value: 0.10358129655846958
+  stderr: 0.00013736016204409678
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6648852794818433
-  stderr: 0.0031043291156675765
+  value: 0.6573922623637015
+  stderr: 0.0037176060796026834
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08514205729166667
-  stderr: 0.00009348553502559408
+  value: 0.08507291666666666
+  stderr: 0.00004293845101782533
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -0.010967237138127488
+  value: -0.14634554547895365
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.046273360686107365
+  value: 0.486794108722551
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -1.0298106084301504
+  value: -0.22383570171666606
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.526321944922921
+  value: 0.1783441480224744
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.9837471709226153
+  value: -0.14606178815366577
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.6821711060130048
+  value: 0.6772597612623055
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 3.7749031150126933
+  value: 2.8215025649980934
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,79 +1472,79 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0532089746402993
-  stderr: 0.009131279921046113
+  value: 1.0733602613512017
+  stderr: 0.007609720671680092
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2208527115218815
-  stderr: 0.01090764100234497
+  value: 1.2385287305614905
+  stderr: 0.008601245521533572
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5727224321758787
-  stderr: 0.00038431809461564163
+  value: 0.5724468830996521
+  stderr: 0.00023492198256805721
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.0727224321758787
-  stderr: 0.00038431809461564163
+  value: 0.07244688309965208
+  stderr: 0.00023492198256805721
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.31548135012622014
-  stderr: 0.003430459498573467
+  value: 0.31295428012917387
+  stderr: 0.002224393393988703
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9915558978747989
-  stderr: 0.02389926556220591
+  value: 1.0110092213092308
+  stderr: 0.007052808933448794
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.1465603125
-  stderr: 0.00013104454701013418
+  value: 0.14696705729166668
+  stderr: 0.0001777513033757545
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationary.lx_24.lz_128.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 3.065513781583623
+  value: 0.8972399395587259
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.8468492006746475
+  value: 1.5515243496979545
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 1.7522524550038103
+  value: -0.3747412747351567
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -0.14537676038072747
+  value: -2.4176145894452943
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.7647174230686452
+  value: 0.1321833311439901
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: -0.3720586347734433
+  value: 0.628719029260257
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 28.96328291062845
+  value: 38.58012266746969
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9736541914116259
-  stderr: 0.02163476191017229
+  value: 0.9709760845216813
+  stderr: 0.016350338058093293
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1311658368864197
-  stderr: 0.015634918003775106
+  value: 1.130945490570285
+  stderr: 0.01202364272824811
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5835558459713481
-  stderr: 0.0005519200821199095
+  value: 0.5844288466924408
+  stderr: 0.00046743106202322686
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08355584597134813
-  stderr: 0.0005519200821199095
+  value: 0.08442884669244077
+  stderr: 0.00046743106202322686
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.18192816470431625
-  stderr: 0.002319739983182135
+  value: 0.17482099644412252
+  stderr: 0.0019029750971461755
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9555773056030985
-  stderr: 0.010955819287902692
+  value: 0.9560366923008558
+  stderr: 0.008585493813550813
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.1445796875
-  stderr: 0.0002728647459472425
+  value: 0.144778203125
+  stderr: 0.00037884785268535264
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 19200000.0
+  value: 38400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,28 +1553,28 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.3941947094691896
+  value: 0.9014112068467695
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.7223310688451636
+  value: 0.9763892191971898
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.7330533328917224
+  value: 1.1603878288653602
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -1.6094512851148428
+  value: 0.9856436120375864
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.6028981352809449
+  value: 0.7823719381538934
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 1.1495558326032995
+  value: -1.4522376319955428
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.07955478322867338
-  stderr: 0.023482827681229994
+  value: -0.10238417682952039
+  stderr: 0.0180344504578024
 - name: spread_fit.lx_24.points
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.lx_24.fitted
   value: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0051756541495618
-  stderr: 0.008038349012847947
+  value: 1.0087951606262822
+  stderr: 0.0030343110505611217
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0866885030490352
-  stderr: 0.0035692646509725987
+  value: 1.0892028930556112
+  stderr: 0.0022044275054558084
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5575581680878263
-  stderr: 0.0004506253966649759
+  value: 0.558045992966147
+  stderr: 0.00023833113135107104
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05755816808782632
-  stderr: 0.0004506253966649759
+  value: 0.058045992966146986
+  stderr: 0.00023833113135107104
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3546860652735181
-  stderr: 0.001385825602507899
+  value: 0.3550902141816811
+  stderr: 0.0010980349403053563
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 27.97976650615387
-  stderr: 1.491589753998504
+  value: 29.041770173003933
+  stderr: 0.9355538323840802
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15626127604166667
-  stderr: 0.000319764111935988
+  value: 0.15643616536458332
+  stderr: 0.0002366410284527633
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.7021133733724584
+  value: 0.7604233088131575
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: 0.4167807179031259
+  value: 1.720135145440021
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.07782158625526052
+  value: -0.5172180690506406
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: -0.7523646525334459
+  value: -1.0357620987079494
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.0623489149789492
+  value: 0.5679106310126453
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -0.07480142223068743
+  value: 1.1656953991918215
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 42.267284731802945
+  value: 47.21260014131586
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9850317257883149
-  stderr: 0.006744114873790549
+  value: 0.9893332528207106
+  stderr: 0.004453066942448638
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0230894361136094
-  stderr: 0.0061105880868172445
+  value: 1.0335758063823148
+  stderr: 0.0038162708886741122
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5707069465915573
-  stderr: 0.00038655301422505054
+  value: 0.570840732830399
+  stderr: 0.00024707386798543824
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.0707069465915573
-  stderr: 0.00038655301422505054
+  value: 0.07084073283039904
+  stderr: 0.00024707386798543824
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.24019494241064415
-  stderr: 0.0014459202375093115
+  value: 0.23145769692907878
+  stderr: 0.001388876824854751
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 46.5097998926424
-  stderr: 2.02985408292215
+  value: 45.530880396934684
+  stderr: 0.8066774550387772
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14876893229166666
-  stderr: 0.00041360059251581503
+  value: 0.14883126302083333
+  stderr: 0.00022641778781079612
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 76800000.0
+  value: 153600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.254946738630594
+  value: 0.6532286145265618
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0829755070969802
+  value: 1.4558906636906341
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.128132772131384
+  value: 0.1456250553358775
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -0.8884516922653196
+  value: -1.5915037534631549
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 0.3107819607844394
+  value: 0.4395135172183181
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.39504231166519616
+  value: 1.4230267241354202
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.0201439283612469
-  stderr: 0.01049276609303936
+  value: -0.019461907805571554
+  stderr: 0.005388585041129647
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9094434547018472
-  stderr: 0.0025569793884061237
+  value: 0.9081867522890963
+  stderr: 0.0012009839802400565
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9200969806038477
-  stderr: 0.0014923537178239833
+  value: 0.9207107204116645
+  stderr: 0.0007246683540128232
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5249355343072283
-  stderr: 0.0004279776248401373
+  value: 0.5244348434876119
+  stderr: 0.0003258304502101663
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02493553430722828
-  stderr: 0.0004279776248401373
+  value: 0.024434843487611935
+  stderr: 0.0003258304502101663
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12579975675058488
-  stderr: 0.00012745237183096875
+  value: 0.12589256715930602
+  stderr: 0.00009645269125216334
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8783233058078589
-  stderr: 0.008376723861024303
+  value: 0.8705026830640394
+  stderr: 0.004656655437848601
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.0887475
-  stderr: 0.000088907193675774
+  value: 0.08876958333333333
+  stderr: 0.0000858337041523813
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.6643863598989966
+  value: -0.21656909692959908
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.798561024185548
+  value: -0.5086763391982739
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.642886571844882
+  value: -0.318581202870845
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.4975277336058281
+  value: 0.39280310872984475
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.16741751142211872
+  value: 0.9480372213751727
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.5513985816622312
+  value: 0.1312798581239753
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 81.18843686209415
+  value: 73.87497747741368
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7887648024232881
-  stderr: 0.001484288224322043
+  value: 0.7890102369726129
+  stderr: 0.0008420749308652845
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7558444970568626
-  stderr: 0.000821799439114235
+  value: 0.7552795200522163
+  stderr: 0.000652342945757986
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5666512907721014
-  stderr: 0.00032508971883081077
+  value: 0.5666557675387988
+  stderr: 0.00031242469616099035
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06665129077210141
-  stderr: 0.00032508971883081077
+  value: 0.06665576753879876
+  stderr: 0.00031242469616099035
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11821869896192674
-  stderr: 0.00033595608383441336
+  value: 0.118010788069893
+  stderr: 0.00016841753242750584
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1778838260268756
-  stderr: 0.010305490260607394
+  value: 1.1567718934883093
+  stderr: 0.007220495914380231
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09033385416666667
-  stderr: 0.00007981873336462149
+  value: 0.09031765625
+  stderr: 0.00006764076623350073
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 9600000.0
+  value: 19200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,97 +1889,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.1453858964673933
+  value: -1.8529827215187673
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -2.540947867678163
+  value: -1.6393561830640886
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.6475322989607493
+  value: -1.1416523777571028
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.47204666885662616
+  value: -1.2357271819352067
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.2052412837062501
+  value: -0.6618386492907716
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 1.7466077697845503
+  value: 2.0420747319736052
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9430385304825195
-  stderr: 0.006635907923190272
+  value: 0.9463869743148339
+  stderr: 0.005458908320812106
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0842669165121972
-  stderr: 0.0023856407262477417
+  value: 1.0878888083837994
+  stderr: 0.0033606289974045358
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.560542586729566
-  stderr: 0.00024128870118974183
+  value: 0.560434674472217
+  stderr: 0.00021107268577112188
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06054258672956603
-  stderr: 0.00024128870118974183
+  value: 0.060434674472216954
+  stderr: 0.00021107268577112188
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36492050154105554
-  stderr: 0.0019461195942950668
+  value: 0.3622546334770944
+  stderr: 0.0010500563588289736
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.7277748294496025
-  stderr: 0.13693564223747287
+  value: 5.687208458072024
+  stderr: 0.11100257794735427
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15179421875
-  stderr: 0.00012313391156765625
+  value: 0.1517762109375
+  stderr: 0.00012206312673294647
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationary.maxwell.lz_128.ratio_1
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: -0.4497722662746486
+  value: 2.1218961791904163
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: -0.07605504575023879
+  value: 2.590991249453548
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.6529901699065295
+  value: -1.6831288821291082
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.5748692401772605
+  value: -3.82291983117651
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 0.19449724381342576
+  value: 1.3778668128827232
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -0.6605969138559391
+  value: 2.6157369565584663
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 86.2429375046993
+  value: 59.650798672550586
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9340296172314025
-  stderr: 0.011494693426886964
+  value: 0.9375696513318481
+  stderr: 0.00590352952286313
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.049463141976105
-  stderr: 0.010947623900988416
+  value: 1.0525232493387582
+  stderr: 0.005113652448822498
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5761750381987376
-  stderr: 0.00041906961078806926
+  value: 0.5759404270936006
+  stderr: 0.0002864288805882917
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07617503819873761
-  stderr: 0.00041906961078806926
+  value: 0.0759404270936006
+  stderr: 0.0002864288805882917
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20636123295832057
-  stderr: 0.0025725875426626985
+  value: 0.2097985498023962
+  stderr: 0.001116063382383639
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.84946052263632
-  stderr: 0.12500882076315967
+  value: 6.7957985770734695
+  stderr: 0.12841287178270053
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.1429409375
-  stderr: 0.0001327171926941161
+  value: 0.14297505208333333
+  stderr: 0.0001436961346089814
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 38400000.0
+  value: 76800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,31 +1988,31 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -0.15027436943646333
+  value: -0.20891737504243074
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -0.16168262969256114
+  value: 0.2041302509464872
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.4392136225218878
+  value: 1.369467430656082
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -0.30716534071709495
+  value: 0.2904924928273779
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: -1.420390702638431
+  value: -0.5222263040161007
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.9398526328359061
+  value: -0.20876329679493952
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12067865227855912
-  stderr: 0.0029565613684811006
+  value: -0.11917651531648343
+  stderr: 0.0014667831162053313
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.009008913251116968
-  stderr: 0.013272650486740686
+  value: -0.008817322982985765
+  stderr: 0.008040605753445956
 - name: spread_fit.maxwell.points
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0
