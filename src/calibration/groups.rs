@@ -90,8 +90,9 @@ pub fn calibrate(g: &Groups<'_>) -> Result<Calibration> {
     if let Some(diff) = first_difference(&all.summary, g.committed) {
         bail!(
             "{id}: this binary's aggregation of the parts (computed by {}) is not the committed \
-             summary ({diff}); calibrate with the binary of that code, or rerun the shards",
-            g.recorded.join(", ")
+             summary ({diff}); calibrate with the binary that made it ({}), or rerun the shards",
+            g.recorded.join(", "),
+            g.committed.code_version
         );
     }
     let size = (n / g.groups) as usize;

@@ -275,6 +275,8 @@ pub struct Recheck {
     pub file: PathBuf,
     /// The code version that computed it.
     pub code_version: String,
+    /// The replica count of the scene it was computed under.
+    pub replica_count: u64,
     /// The replica.
     pub replica: u64,
 }
@@ -295,8 +297,8 @@ pub fn merge(
 ) -> Result<Vec<Merged>> {
     by_target(parts)
         .map(|g| {
-            let mut m = merge_one(g, root)?;
-            m.rechecked = recheck(&m, progress)?;
+            let (mut m, todo) = merge_one(g, root)?;
+            m.rechecked = recheck(&m, todo, progress)?;
             Ok(m)
         })
         .collect()
@@ -307,7 +309,9 @@ pub fn merge(
 /// records against what a checked merge made of them (`repro calibrate
 /// --from-parts` requires the committed summary bit for bit).
 pub fn merge_recorded(parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<Vec<Merged>> {
-    by_target(parts).map(|g| merge_one(g, root)).collect()
+    by_target(parts)
+        .map(|g| Ok(merge_one(g, root)?.0))
+        .collect()
 }
 
 fn by_target(parts: Vec<(PathBuf, Partial)>) -> impl Iterator<Item = Vec<(PathBuf, Partial)>> {
@@ -320,8 +324,9 @@ fn by_target(parts: Vec<(PathBuf, Partial)>) -> impl Iterator<Item = Vec<(PathBu
 
 /// The replicas of one target's partial results, checked to belong
 /// together (one target, quality, seed and scene apart from its replica
-/// count) and to cover the largest set once, in replica order.
-fn merge_one(mut parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<Merged> {
+/// count) and to cover the largest set once, in replica order; beside
+/// them, the replicas [`recheck`] must recompute before they are used.
+fn merge_one(mut parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec<Recheck>)> {
     let id = parts[0].1.target.clone();
     let target = targets::find(&id).with_context(|| format!("{}", parts[0].0.display()))?;
     for (f, p) in &parts {
@@ -349,18 +354,20 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<Merged> 
         }
     }
     let records = parts.iter().flat_map(|(_, p)| p.records.clone()).collect();
-    Ok(Merged {
+    let merged = Merged {
         target,
         context,
         records,
-        rechecked: recheckable(&parts),
+        rechecked: Vec::new(),
         code_versions,
-    })
+    };
+    Ok((merged, recheckable(&parts)))
 }
 
 /// The context of part `set`'s scene: the committed scene of `id` below
 /// `root` when the two say the same (overrides that give the committed
-/// scene are none), else the part's own.
+/// scene are none), else the part's own, which is then not the committed
+/// scene whatever the part recorded (the committed one may have changed).
 fn context_of(root: &Path, id: &str, set: &Partial) -> Result<RunContext> {
     let committed = scene::path(root, id);
     if let Ok(text) = scene::read(&committed)
@@ -374,7 +381,7 @@ fn context_of(root: &Path, id: &str, set: &Partial) -> Result<RunContext> {
         quality: set.quality,
         progress: ProgressBar::hidden(),
         overrides: set.overrides.clone(),
-        custom: set.custom,
+        custom: true,
     })
 }
 
@@ -395,18 +402,20 @@ fn recheckable(parts: &[(PathBuf, Partial)]) -> Vec<Recheck> {
         out.push(Recheck {
             file: f.clone(),
             code_version: p.code_version.clone(),
+            replica_count: p.replica_count,
             replica: p.replicas[0],
         });
     }
     out
 }
 
-/// Recomputes each of `m.rechecked` under the merged scene and returns
-/// them, or an error naming the first whose record differs.
-fn recheck(m: &Merged, progress: &ProgressBar) -> Result<Vec<Recheck>> {
+/// Recomputes each of `todo` under the merged scene and returns them, or
+/// an error naming the first whose record differs.
+fn recheck(m: &Merged, todo: Vec<Recheck>, progress: &ProgressBar) -> Result<Vec<Recheck>> {
     let ctx = &m.context;
     let scene = m.target.load(&ctx.scene_text, &ctx.scene_file)?;
-    for c in &m.rechecked {
+    let here = provenance::code_version();
+    for c in &todo {
         let r = c.replica;
         let again = scene.simulate(ctx.quality, r..r + 1, progress)?;
         let [again] = again.as_slice() else {
@@ -417,17 +426,28 @@ fn recheck(m: &Merged, progress: &ProgressBar) -> Result<Vec<Recheck>> {
             );
         };
         let held = &m.records[r as usize];
-        if serde_json::to_string(again)? != serde_json::to_string(held)? {
+        if serde_json::to_string(again)? == serde_json::to_string(held)? {
+            continue;
+        }
+        let merged = m.records.len();
+        if c.code_version == here {
             bail!(
-                "{}: replica {r}, computed by code version {}, is not what this repro ({}) \
-                 computes for it under the merged scene; rerun those shards with this binary",
+                "{}: replica {r}, computed by this code in a set of {}, is not what it computes \
+                 in the merged set of {merged}: {}'s jobs depend on the replica count, which they \
+                 must not; rerun those shards under the merged scene",
                 c.file.display(),
-                c.code_version,
-                provenance::code_version()
+                c.replica_count,
+                m.target.id
             );
         }
+        bail!(
+            "{}: replica {r}, computed by code version {}, is not what this repro ({here}) \
+             computes for it under the merged scene; rerun those shards with this binary",
+            c.file.display(),
+            c.code_version
+        );
     }
-    Ok(m.rechecked.clone())
+    Ok(todo)
 }
 
 /// An error unless every part of target `id` has the first part's quality

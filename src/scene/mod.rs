@@ -220,7 +220,7 @@ fn tree(text: &str) -> Option<serde_yaml_ng::Value> {
 /// Whether scene texts `a` and `b` say the same, comments and layout aside:
 /// they then parse to the same scene.
 pub fn same_scene(a: &str, b: &str) -> bool {
-    matches!((tree(a), tree(b)), (Some(x), Some(y)) if x == y)
+    a == b || matches!((tree(a), tree(b)), (Some(x), Some(y)) if x == y)
 }
 
 /// Whether scene texts `a` and `b` say the same once every quality's
@@ -229,6 +229,9 @@ pub fn same_scene(a: &str, b: &str) -> bool {
 /// ([`crate::target::Figure::jobs`]), so that a replica's record under one
 /// is its record under the other: a set can be extended.
 pub fn same_apart_from_replicas(a: &str, b: &str) -> bool {
+    if a == b {
+        return true;
+    }
     let strip = |text: &str| {
         let mut t = tree(text)?;
         if let Some(qualities) = t.get_mut("quality").and_then(|q| q.as_mapping_mut()) {
@@ -269,7 +272,8 @@ mod tests {
         ] {
             assert!(!same_apart_from_replicas(a, &other), "{other}");
         }
-        assert!(!same_scene("a: [", "a: ["));
+        assert!(same_scene("a: [", "a: ["));
+        assert!(!same_scene("a: [", "a: [ "));
     }
 
     fn physics() -> Physics {

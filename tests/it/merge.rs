@@ -208,6 +208,21 @@ fn a_replica_set_grows_by_later_shards_of_other_code() {
         refused.contains(&last.display().to_string()) && refused.contains("is not what this repro"),
         "{refused}"
     );
+    // Nor one of this code computed in the smaller set: its jobs would
+    // depend on the replica count.
+    let tampered = s.join("tampered.json");
+    std::fs::copy(&early, &tampered).unwrap();
+    edit_partial(&tampered, |v| {
+        let x = first_number(&mut v["records"][0]).unwrap();
+        *x = (x.as_u64().unwrap() + 1).into();
+    });
+    let late_ok = shard_with(&s, "3..4", "parts-again", &[]);
+    let refused = failed_merge(&s, &[&tampered, &late, &late_ok]);
+    assert!(
+        refused.contains(&tampered.display().to_string())
+            && refused.contains("depend on the replica count"),
+        "{refused}"
+    );
     // Nor does a set grow from a scene that differs in more than its count.
     let other = shard_with(&s, "3..4", "other", &["physics.eta=0.9"]);
     let mixed = failed_merge(&s, &[&early, &late, &other]);
