@@ -1,6 +1,6 @@
 target: system
 quality: paper
-code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
+code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
 replicas: 16
 seeds:
 - 2007103204

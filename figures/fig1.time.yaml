@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 23.289612822
+seconds: 8.07461483
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 50.041117593
+seconds: 18.012491232
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 10.891853902
+seconds: 3.968480254
 threads: 2

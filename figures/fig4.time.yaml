@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 18.138231497
+seconds: 6.863487016
 threads: 2

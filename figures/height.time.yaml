@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 145.266883294
+seconds: 69.947307226
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 118.078114082
+seconds: 46.886690573
 threads: 2

@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 2.314818782
+seconds: 0.866345814
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 27.604282458
+seconds: 12.724531037
 threads: 2
