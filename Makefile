@@ -28,17 +28,17 @@ calibrate: $(REPRO)
 	$(REPRO) report
 
 ## The height study run to decide whether the boundary is forgotten
-## (about 5.2 core-hours): the scene's 112 paper replicas in shards of
+## (about 9 core-hours): the scene's 216 paper replicas in shards of
 ## 4, each written to figures/height_long.parts/ as it finishes (a cut-off
 ## session loses one shard; a shard already there is skipped), then merged
-## into figures/height_long.*, its errors calibrated from 7 independent
+## into figures/height_long.*, its errors calibrated from 12 independent
 ## groups of its replicas (calibration/height_long.*), then the report. The
 ## shards are kept: they are the calibration's input. Shards computed by
 ## earlier code are vouched for in the merge by recomputing one replica of
 ## each code version (about 3 core-minutes each).
-LONG_REPLICAS := 112
+LONG_REPLICAS := 216
 LONG_SHARD := 4
-LONG_GROUPS := 7
+LONG_GROUPS := 12
 height-long: $(REPRO)
 	mkdir -p figures/height_long.parts
 	for a in $$(seq 0 $(LONG_SHARD) $$(($(LONG_REPLICAS) - 1))); do \

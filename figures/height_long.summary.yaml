@@ -2,11 +2,12 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+4561b7d48474.src-097cd55617e596d3
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
 records_from:
 - 0.1.0+d55532ec08bd.src-83bbb8e2e9998111
 - 0.1.0+5efdf7f4c542.src-8ac7dcb6e0edaf40
-replicas: 112
+- 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 216
 geometry:
   energy_ratios:
   - 1.0
@@ -25,29 +26,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9111578088593085
-  stderr: 0.0004984897785131792
+  value: 0.9112303838416758
+  stderr: 0.00037895336853960217
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9122646211663482
-  stderr: 0.0003915442784146735
+  value: 0.9123595271955827
+  stderr: 0.00029610054336709084
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5088189697088595
-  stderr: 0.0000795498416231469
+  value: 0.5087937595274776
+  stderr: 0.00006594637483193643
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008818969708859536
-  stderr: 0.0000795498416231469
+  value: 0.00879375952747763
+  stderr: 0.00006594637483193643
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10744995907373568
-  stderr: 0.000030350684642643118
+  value: 0.1074559302806225
+  stderr: 0.00002183957900011653
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8304024420216197
-  stderr: 0.0015952170609619897
+  value: 0.8314443496214393
+  stderr: 0.0010491299063568364
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08061236607142858
-  stderr: 0.000035507549493986185
+  value: 0.08061761574074074
+  stderr: 0.00002547584627290587
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 67200000.0
+  value: 129600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -56,50 +57,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 0.7910996350032415
+  value: -0.27695030378464025
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -0.30971542279809416
+  value: -1.2978457006680266
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.013870943876960687
+  value: -0.7995988334787026
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.5515068462837519
+  value: -1.4703623764233598
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -0.5020317668395552
+  value: -0.19917700029506694
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: 0.1302817966207266
+  value: -0.2692819054325628
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 152.67917655737537
+  value: 198.0594000627121
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7200916092737886
-  stderr: 0.0003965646155397393
+  value: 0.7202597144906019
+  stderr: 0.00028522735102953783
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.702856393543074
-  stderr: 0.0003141539921993053
+  value: 0.7030233456201417
+  stderr: 0.00022366474746640989
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5377883306466164
-  stderr: 0.00010325698477740867
+  value: 0.5377595948913368
+  stderr: 0.00007165728334574834
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03778833064661635
-  stderr: 0.00010325698477740867
+  value: 0.037759594891336845
+  stderr: 0.00007165728334574834
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11097207672087664
-  stderr: 0.0000385809801009186
+  value: 0.11099012308736708
+  stderr: 0.000027186244176100482
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9742751606571295
-  stderr: 0.0017297338625790364
+  value: 0.9760226249376873
+  stderr: 0.001284037842661048
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08413046130952381
-  stderr: 0.000038811739043941826
+  value: 0.0841341049382716
+  stderr: 0.00002779686220349542
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 67200000.0
+  value: 129600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -108,47 +109,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: 0.09986474645997194
+  value: 0.8150788836259323
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: 0.17186054933607714
+  value: 0.44269151755501923
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -0.5019545393241445
+  value: 0.601838580295709
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 1.1879024964426337
+  value: 1.481069969342647
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -0.19519461064001353
+  value: 0.028613801462254486
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: -1.0251760536045416
+  value: -0.0626281483314133
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6043589909200694
-  stderr: 0.00037731556145462013
+  value: 0.6046943795159135
+  stderr: 0.0002739034832259147
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5792925542075177
-  stderr: 0.00028640500624241326
+  value: 0.5796588440066455
+  stderr: 0.00021507779635966483
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.571981867375206
-  stderr: 0.00009789971733641683
+  value: 0.5719396368510418
+  stderr: 0.00007238023040527485
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07198186737520595
-  stderr: 0.00009789971733641683
+  value: 0.07193963685104177
+  stderr: 0.00007238023040527485
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12526206970238676
-  stderr: 0.000045191100512766324
+  value: 0.1252529625313461
+  stderr: 0.000035769253212883626
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1424827772650366
-  stderr: 0.002168824646224589
+  value: 1.141942306035553
+  stderr: 0.0016397276982406477
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08692638392857142
-  stderr: 0.000036759830847145124
+  value: 0.08694372685185185
+  stderr: 0.000024924005175143013
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 67200000.0
+  value: 129600000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -157,47 +158,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: -1.19006098797735
+  value: -1.288408707360312
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.6369165299457686
+  value: -1.0396669954385862
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.9575501341303903
+  value: 0.18987438475494642
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.0331101898903521
+  value: -0.19784606238011512
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 0.574291775133689
+  value: -0.46076159478419354
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.4962365110234355
+  value: 0.6673720266056978
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8988657866252325
-  stderr: 0.0004875753318240235
+  value: 0.8989604482124073
+  stderr: 0.00034699643197615355
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9064005897950551
-  stderr: 0.0003210605740205019
+  value: 0.9066381067376801
+  stderr: 0.0002168556059365754
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5253585140543673
-  stderr: 0.00009601892148208224
+  value: 0.5253278563032594
+  stderr: 0.00007558804899409552
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025358514054367287
-  stderr: 0.00009601892148208224
+  value: 0.0253278563032594
+  stderr: 0.00007558804899409552
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12004978258211851
-  stderr: 0.00004138753219328281
+  value: 0.12005597266940413
+  stderr: 0.000029417894098203562
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.922795612998465
-  stderr: 0.0019753252569608844
+  value: 0.9226544372665096
+  stderr: 0.0014539350293814042
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08699786458333333
-  stderr: 0.00002792602303328449
+  value: 0.08701543595679012
+  stderr: 0.000019629272558423766
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -206,50 +207,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 0.34007975400445706
+  value: 0.39377945598802233
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 0.9039293194968835
+  value: 0.5998250642369147
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.32085273782706486
+  value: -0.3423326136782174
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.8758509897139842
+  value: -1.9933979016145744
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.29871743814626506
+  value: 0.12034048010011167
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -1.565612674754562
+  value: -0.2654617885260414
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 164.157890082855
+  value: 224.26701728809888
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8357925240447834
-  stderr: 0.0004463433136271389
+  value: 0.8362094417665472
+  stderr: 0.0003231751662727118
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8198968532432289
-  stderr: 0.00028874588886464733
+  value: 0.8199837674387168
+  stderr: 0.0002165345606457958
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428411001419312
-  stderr: 0.00009848014541267056
+  value: 0.5428494395182571
+  stderr: 0.00007243281325682297
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.04284110014193121
-  stderr: 0.00009848014541267056
+  value: 0.04284943951825715
+  stderr: 0.00007243281325682297
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11369801791622977
-  stderr: 0.00004342213174390579
+  value: 0.11365654094447739
+  stderr: 0.00003104802804669274
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0668098095042848
-  stderr: 0.002336660233841142
+  value: 1.0679215205882173
+  stderr: 0.00171246297158022
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08818383184523809
-  stderr: 0.000028657091085358697
+  value: 0.08818774691358025
+  stderr: 0.000020081781067877713
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -258,47 +259,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 0.9731551541118019
+  value: 0.7665989339448378
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 1.1509917962676188
+  value: 0.7080486941974756
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.10594563146423633
+  value: -0.5000215041787468
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -0.32410583814556443
+  value: -0.42541769062421997
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.7481061702836067
+  value: 1.2112126651406605
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.5819419498273982
+  value: -0.18674607306724272
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7880922773982931
-  stderr: 0.00045168031520151624
+  value: 0.7883447793287534
+  stderr: 0.00033995346824357514
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7598022683715454
-  stderr: 0.0002652303587070601
+  value: 0.7598259296644455
+  stderr: 0.00019468839839094717
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5642592486524475
-  stderr: 0.00010585799056233843
+  value: 0.564358622262321
+  stderr: 0.00007677772117568146
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06425924865244748
-  stderr: 0.00010585799056233843
+  value: 0.06435862226232103
+  stderr: 0.00007677772117568146
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12400230138713154
-  stderr: 0.00006130006507129659
+  value: 0.12401186283319575
+  stderr: 0.000047585285417627046
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.21751546099139
-  stderr: 0.0022276612681556745
+  value: 1.21495362052842
+  stderr: 0.0016895224893972583
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08938659970238096
-  stderr: 0.000028193345779870163
+  value: 0.08934989583333333
+  stderr: 0.00002150102726060309
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -307,47 +308,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -1.6950149013575357
+  value: -1.6797291266755237
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -1.3937617644173639
+  value: -1.4452140395957491
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -0.5230517508384346
+  value: -0.45705330949541983
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.49855208832064185
+  value: 0.1380973210013735
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -0.35879266963059575
+  value: -0.4357516139052641
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: -0.007144086609709536
+  value: -0.4518233697392695
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8744491602633051
-  stderr: 0.0004945664606605145
+  value: 0.8741385266163402
+  stderr: 0.00036353404970844547
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9178121016367793
-  stderr: 0.00031036725085158417
+  value: 0.9177551291419397
+  stderr: 0.00021474597040440765
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5561210905325049
-  stderr: 0.00009744951369546192
+  value: 0.5562253919602099
+  stderr: 0.00007117780982551225
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.056121090532504914
-  stderr: 0.00009744951369546192
+  value: 0.056225391960209925
+  stderr: 0.00007117780982551225
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17410603790384377
-  stderr: 0.00006839962899845371
+  value: 0.17407554149175636
+  stderr: 0.000046957851658643623
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6483091456615764
-  stderr: 0.006289104786061722
+  value: 1.6394778787686533
+  stderr: 0.004657404733179801
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10042292782738095
-  stderr: 0.000026014500233704105
+  value: 0.10042508294753086
+  stderr: 0.000018011457947233
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -356,50 +357,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.8092571508768973
+  value: -1.4118186013545575
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -1.1284894641668937
+  value: -1.4211797863880975
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.015330238839896355
+  value: -1.1511483451198627
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -0.5613622753734294
+  value: -0.8647141297523886
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.07786411114127659
+  value: -0.1492539632943326
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -0.4372501170658257
+  value: -0.09418935235995467
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 205.7760333865761
+  value: 279.06790980187304
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8520045554388991
-  stderr: 0.00046338271820924455
+  value: 0.8520766800094819
+  stderr: 0.00033424008675902485
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8689416917096735
-  stderr: 0.0003010307405782363
+  value: 0.8689134802259232
+  stderr: 0.0002222387376576845
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5636325486884987
-  stderr: 0.00010382433936878809
+  value: 0.5635875922475732
+  stderr: 0.00007076216453669426
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06363254868849866
-  stderr: 0.00010382433936878809
+  value: 0.06358759224757315
+  stderr: 0.00007076216453669426
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16107293667866887
-  stderr: 0.00007219161768823802
+  value: 0.1609897861598383
+  stderr: 0.000050932423218687315
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7573513484315109
-  stderr: 0.005921677771272693
+  value: 1.7539562598296707
+  stderr: 0.004402816979122017
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09914492559523809
-  stderr: 0.000023070660242427978
+  value: 0.09914976466049383
+  stderr: 0.000016420434843969835
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -408,47 +409,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.5166227469536486
+  value: -0.20554635863261578
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: -0.04866528183466133
+  value: 0.39630964223438164
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.44973246222847507
+  value: 2.303974151305368
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -1.628845637890308
+  value: -0.7847830860312794
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -0.5981330314853723
+  value: -0.04048148005125831
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -0.18294292796546224
+  value: -0.1922622669924036
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8251193015155536
-  stderr: 0.0004978873855626228
+  value: 0.8247277200406082
+  stderr: 0.00038974537604217476
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8195207664889964
-  stderr: 0.00033883075920836716
+  value: 0.8193130098742162
+  stderr: 0.00023777212949008757
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5738114502486358
-  stderr: 0.0000993568340477398
+  value: 0.5738042719122601
+  stderr: 0.0000713957277770427
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07381145024863578
-  stderr: 0.0000993568340477398
+  value: 0.07380427191226013
+  stderr: 0.0000713957277770427
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1355707209134189
-  stderr: 0.000059088817002557954
+  value: 0.13557532196259872
+  stderr: 0.00004627740103168689
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6789510296515475
-  stderr: 0.005622944805748957
+  value: 1.6830463540922125
+  stderr: 0.003932567828278695
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.0956152269345238
-  stderr: 0.000022091103734231714
+  value: 0.09563797260802469
+  stderr: 0.000018781070842915144
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -457,47 +458,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 1.51356679376003
+  value: 1.506548560035818
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 1.3904592375506595
+  value: 0.9658166899696937
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.8644934441605033
+  value: 0.4757208164015502
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.7819972794648652
+  value: 0.9484102090096743
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 2.0438440225202017
+  value: 1.8419632789655636
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -0.3045975398948104
+  value: 0.15810570218496947
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.953667800411456
-  stderr: 0.00197462388344209
+  value: 0.9507817325216383
+  stderr: 0.0015953430699654275
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0892073142793581
-  stderr: 0.0016718293351086128
+  value: 1.0881824240947042
+  stderr: 0.0012552432175584973
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5634097622912233
-  stderr: 0.00009271337295563434
+  value: 0.5634297711851678
+  stderr: 0.00006287165462400808
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.0634097622912233
-  stderr: 0.00009271337295563434
+  value: 0.0634297711851678
+  stderr: 0.00006287165462400808
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.35016137011972337
-  stderr: 0.0005944107847790474
+  value: 0.3501495560555445
+  stderr: 0.0004458244343823609
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.587402365326422
-  stderr: 0.043666109411754264
+  value: 5.6085598201454205
+  stderr: 0.03130418426678823
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14986001674107144
-  stderr: 0.00004417141987496104
+  value: 0.14988457851080247
+  stderr: 0.000031338888214013194
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -506,50 +507,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -1.0408782769707354
+  value: -0.15892986562512512
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -0.816996284759731
+  value: -0.2942218397069888
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -1.5352806053034806
+  value: -1.1202226112243303
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -0.059116451513518124
+  value: 0.10412741387037
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.8527476978413528
+  value: 1.4813423710707874
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.7840435128832688
+  value: -0.1702182359049128
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 89.46676199254296
+  value: 119.59677601573175
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9746464527014972
-  stderr: 0.0021524478436081057
+  value: 0.9722415359761931
+  stderr: 0.0015883303184288195
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0944338990884848
-  stderr: 0.0018675813746447188
+  value: 1.093493367387817
+  stderr: 0.0013139849307923248
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.567674732912272
-  stderr: 0.00008550852764619588
+  value: 0.5676764164964064
+  stderr: 0.00006075604803270813
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.067674732912272
-  stderr: 0.00008550852764619588
+  value: 0.06767641649640643
+  stderr: 0.00006075604803270813
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3119647933655827
-  stderr: 0.0008694841944919839
+  value: 0.31230969202021996
+  stderr: 0.0005333457360359047
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.144816518664665
-  stderr: 0.042325337938595255
+  value: 6.128345833710278
+  stderr: 0.02932506249784183
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.1487673828125
-  stderr: 0.00004432557840595501
+  value: 0.14876240644290123
+  stderr: 0.00003080451558728599
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -558,47 +559,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 0.37005375407972185
+  value: 0.1887284106507797
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -0.5206827486350306
+  value: 0.06615024500677039
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -1.1068796185567236
+  value: -1.237872186713757
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.461823591243641
+  value: 0.2648180304278006
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.20106058124745402
+  value: -0.6550580513347096
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 1.525026608052952
+  value: 1.6641885579044025
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9283093271976969
-  stderr: 0.002786131300403168
+  value: 0.9294842528889765
+  stderr: 0.0019274943828609826
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0505298737774063
-  stderr: 0.002209947636552403
+  value: 1.050771641957466
+  stderr: 0.001536342770407913
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5769165895331038
-  stderr: 0.00012365934768591473
+  value: 0.5769247281482007
+  stderr: 0.00008984309369412207
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07691658953310376
-  stderr: 0.00012365934768591473
+  value: 0.07692472814820073
+  stderr: 0.00008984309369412207
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20176155432265067
-  stderr: 0.0007324343016222287
+  value: 0.2020208905947559
+  stderr: 0.000536357998372051
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.8049029888032
-  stderr: 0.04065620798317994
+  value: 6.824747852739334
+  stderr: 0.029636425976435635
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14236178013392858
-  stderr: 0.00006192561259512502
+  value: 0.14238653356481482
+  stderr: 0.00004493572252894793
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -607,47 +608,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -0.7673136433175017
+  value: -1.4926097854351768
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -0.15005397869213652
+  value: -0.5026821959826142
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.6849577148307651
+  value: -0.0917597014564521
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.8254211696637536
+  value: -0.5256849643089686
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 1.485933290452175
+  value: 1.2156575304498682
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 1.0532427511132239
+  value: 0.35281590648482575
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.239628413118239
-  stderr: 0.04922932403705156
+  value: 3.185349793065514
+  stderr: 0.033910541020868254
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.569072745169989
-  stderr: 0.043666074578094786
+  value: 2.525889662501518
+  stderr: 0.03079200157331255
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5460692719648644
-  stderr: 0.00006723145206769536
+  value: 0.5459924389845312
+  stderr: 0.00004441955123331024
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04606927196486443
-  stderr: 0.00006723145206769536
+  value: 0.0459924389845312
+  stderr: 0.00004441955123331024
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5188642656727077
-  stderr: 0.005520068863924618
+  value: 0.5228884219307731
+  stderr: 0.0040054101190290506
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.3572837058728866
-  stderr: 0.024702629521412073
+  value: 2.3630222204400173
+  stderr: 0.018613974854361635
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.1956637620907738
-  stderr: 0.00029466149717253046
+  value: 0.19573180362654322
+  stderr: 0.00020217692163104295
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 1075200000.0
+  value: 2073600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -656,50 +657,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 1.1775160551467438
+  value: -0.5989455995099147
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 0.009301511683994734
+  value: -0.3944299597948209
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 1.3786461206168876
+  value: 0.9772125133855927
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -0.5415335653022535
+  value: -0.6343622253695712
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -0.06466330051592285
+  value: -0.6673508432792405
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.7610589906948272
+  value: -0.40851946847774034
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 56.3571289630055
+  value: 71.7863062264963
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.197775131672353
-  stderr: 0.052368561792632856
+  value: 3.1484006858944946
+  stderr: 0.037337596557870036
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.55404986500718
-  stderr: 0.04466275466099817
+  value: 2.5235476410913367
+  stderr: 0.03001053978195568
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5462139235826843
-  stderr: 0.00006595895908455882
+  value: 0.5461976546895112
+  stderr: 0.00004421755097572024
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04621392358268428
-  stderr: 0.00006595895908455882
+  value: 0.0461976546895112
+  stderr: 0.00004421755097572024
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5194345236673917
-  stderr: 0.005594769408529129
+  value: 0.5190085178643918
+  stderr: 0.0037788231401751893
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.3782864855090815
-  stderr: 0.026718853518801673
+  value: 2.3507887643474197
+  stderr: 0.017676556810257704
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19531900111607142
-  stderr: 0.00026353189796791764
+  value: 0.19553037133487655
+  stderr: 0.00020573376767768603
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 1075200000.0
+  value: 2073600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -708,47 +709,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -0.5470533650460274
+  value: -0.9858402444144662
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: -0.13917027571768484
+  value: -0.3890818279071008
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 1.3856381154385058
+  value: 1.5553752358986757
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -0.3762290338028271
+  value: -0.5151044204858497
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.17369606528185685
+  value: 0.17177386558764396
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.8037779168515639
+  value: 0.39759102586196593
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.052055899161909
-  stderr: 0.04838904282751446
+  value: 3.025960116788963
+  stderr: 0.05230915082532012
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.8011778611218143
-  stderr: 0.09569235843898649
+  value: 2.759429247832966
+  stderr: 0.07076188400890597
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5516355140438942
-  stderr: 0.00036174657367935936
+  value: 0.5515482729587203
+  stderr: 0.00023875352332180976
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.051635514043894215
-  stderr: 0.00036174657367935936
+  value: 0.05154827295872033
+  stderr: 0.00023875352332180976
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.36712306610646794
-  stderr: 0.0069564891014273775
+  value: 0.36463782286789387
+  stderr: 0.004992647961993054
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.481907919182668
-  stderr: 0.029309076274355698
+  value: 2.4749175138657558
+  stderr: 0.020718520646680876
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.2011407765997024
-  stderr: 0.0004682852931315573
+  value: 0.2011549537037037
+  stderr: 0.0003324496115776568
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 1075200000.0
+  value: 2073600000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -757,38 +758,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -0.9071816915904429
+  value: -0.802062664988125
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -1.4620082671933403
+  value: -1.0456345389006207
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.828138844195536
+  value: 0.885773766383841
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -0.7193700450598213
+  value: -1.6970101743183421
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 1.0187123803679634
+  value: -0.004133597123296952
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.37306094836086473
+  value: 0.36808099283069096
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.30679881793923913
-  stderr: 0.0006251872457095824
+  value: -0.3065360043257622
+  stderr: 0.00046757755896834963
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.1107735092269394
-  stderr: 0.000664638857834725
+  value: -0.11061566888365393
+  stderr: 0.0004857724615239287
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.04932985874775153
-  stderr: 0.0007017747734940691
+  value: -0.049410806575731936
+  stderr: 0.0005329713533049208
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.02535847321375917
-  stderr: 0.0034149183158819723
+  value: -0.02129747963266182
+  stderr: 0.002502069964418932
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.1875725139563298
-  stderr: 0.06902916637848129
+  value: -0.1593896762765512
+  stderr: 0.06233916948752267
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -796,38 +797,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.020592624434861817
-  stderr: 0.0016455579318343883
+  value: -0.020109848539979047
+  stderr: 0.0012388024624906018
   headline: true
 - name: spread_fit.main.amplitude
-  value: -28.90147039580197
-  stderr: 1.8907377769398679
+  value: -28.453420658421383
+  stderr: 1.372595714969516
 - name: spread_fit.main.exponent
-  value: 1.6645010231855824
-  stderr: 0.02534721197211275
+  value: 1.6586070950781389
+  stderr: 0.01871684009546298
 - name: spread_fit.main.chi2
-  value: 7.338192300205836
+  value: 16.11328037279355
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.025499507260989082
+  value: 0.00031699004562409517
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8759818231804297
-  stderr: 0.0021523342681106653
+  value: 0.8701937510002498
+  stderr: 0.0023098760483306765
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.7310482362089675
-  stderr: 0.22273034265879982
+  value: 0.47099134910986135
+  stderr: 0.08558733960915718
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.0826802088161505
-  stderr: 0.1288715050266293
+  value: 0.8678363806559618
+  stderr: 0.0834402272970895
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 4223.679730546142
+  value: 7626.122764487997
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
@@ -839,16 +840,16 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8678214561461414
-  stderr: 0.0008241005060726387
+  value: 0.8665476005750747
+  stderr: 0.000575693805013254
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -48.73815537264154
-  stderr: 4.921888457646907
+  value: -58.50633226545577
+  stderr: 4.461721221946072
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.092009095630601
-  stderr: 0.03806275428265976
+  value: 2.161360118342779
+  stderr: 0.028655647745306823
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 4841.597916994055
+  value: 8814.26222983759
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
@@ -860,16 +861,16 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8428905894408549
-  stderr: 0.0008938324127426702
+  value: 0.8439519169990424
+  stderr: 0.0006964154045074644
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -77.45274001073842
-  stderr: 5.0470481587028075
+  value: -73.316892423619
+  stderr: 3.58134033134961
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.0859008568758006
-  stderr: 0.024630916391515986
+  value: 2.0650213933765538
+  stderr: 0.018503294126861417
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 3187.893256847136
+  value: 4088.3214601546424
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
@@ -878,28 +879,28 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.97497471056201
-  stderr: 0.0005255673818506823
+  value: 0.9760104622652479
+  stderr: 0.00038912576158100257
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9732909568845733
-  stderr: 0.0004182522645547441
+  value: 0.9738031167200338
+  stderr: 0.000302154710220798
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5017186849258017
-  stderr: 0.00009602701230005005
+  value: 0.5017700144372402
+  stderr: 0.00007062622683965188
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.001718684925801739
-  stderr: 0.00009602701230005005
+  value: 0.0017700144372402304
+  stderr: 0.00007062622683965188
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11311581228125703
-  stderr: 0.00003719334178796336
+  value: 0.11311551401648906
+  stderr: 0.00002559925521255734
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7157760611500618
-  stderr: 0.0012087535223961237
+  value: 0.715760908811332
+  stderr: 0.0008578062039323203
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07761622023809524
-  stderr: 0.000034826308911394574
+  value: 0.07762024691358024
+  stderr: 0.000024044984154605272
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 67200000.0
+  value: 129600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -908,49 +909,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 1.0784660987207153
+  value: 0.5804278648047562
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -0.17876541457160242
+  value: -0.836266924821074
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.6976315262949888
+  value: 1.097469805562973
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: -0.35336334420195475
+  value: -0.9179681972113799
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -1.099322735734255
+  value: 0.606306192536123
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.5223314719160367
+  value: 0.52007335550481
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 83.03242889460101
+  value: 118.7427524301316
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6961335640273059
-  stderr: 0.0004087038229697017
+  value: 0.6961513283666643
+  stderr: 0.0002960120237905755
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6675351951583053
-  stderr: 0.00032543190945974747
+  value: 0.6675406376395474
+  stderr: 0.0002276762057913997
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5751676587686142
-  stderr: 0.00009524235803920655
+  value: 0.5751257462258538
+  stderr: 0.00006747057943202949
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.0751676587686142
-  stderr: 0.00009524235803920655
+  value: 0.07512574622585377
+  stderr: 0.00006747057943202949
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13045108856499074
-  stderr: 0.00004996871275776153
+  value: 0.13045126503424878
+  stderr: 0.000034485797373120825
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9448018312081586
-  stderr: 0.0016097898426868562
+  value: 0.9455077394940546
+  stderr: 0.0012032644835386027
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.0833915625
-  stderr: 0.00003641334115561229
+  value: 0.08338157407407408
+  stderr: 0.000026064017922684702
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 67200000.0
+  value: 129600000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -959,46 +960,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -0.871385417891729
+  value: -1.2973094048973854
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -0.8244205599392063
+  value: -0.8644096949150899
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: -0.1019435710081459
+  value: 0.09061313461494394
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.5329166395677689
+  value: 0.49176259977570835
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.05483449515164602
+  value: 1.1164224870089707
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -0.4170717484940558
+  value: -1.6492715168389636
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9931324932995957
-  stderr: 0.0005782753056031643
+  value: 0.993335746629981
+  stderr: 0.000386737821210866
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9912332379763475
-  stderr: 0.00034059037640243997
+  value: 0.9913580207552694
+  stderr: 0.0002316041244143225
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5012251857210709
-  stderr: 0.00013097508435441055
+  value: 0.5012526077297095
+  stderr: 0.00009750456304968375
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0012251857210708872
-  stderr: 0.00013097508435441055
+  value: 0.0012526077297094762
+  stderr: 0.00009750456304968375
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11443183660202681
-  stderr: 0.000038101372383391436
+  value: 0.11443834628231231
+  stderr: 0.000028601550798134898
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6845872980215497
-  stderr: 0.0011263852143231859
+  value: 0.682813784098953
+  stderr: 0.0008565840999979899
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08167723958333334
-  stderr: 0.000021199635365602414
+  value: 0.08166027391975308
+  stderr: 0.00001592153402433133
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1007,49 +1008,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -0.5250631607546098
+  value: -0.3265699284775313
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -0.8962456139655195
+  value: -1.0632391250731221
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -1.4825283611196627
+  value: -1.2391022542878782
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.5574579542590097
+  value: -0.6483521471880177
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.25475025108023447
+  value: 0.8439572744838089
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.12661875366410863
+  value: 0.4933315844026028
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 96.4278988432311
+  value: 129.03286608868459
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9264236753228956
-  stderr: 0.0005572789835572539
+  value: 0.9263242418296382
+  stderr: 0.0003947784446624713
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9020025742193643
-  stderr: 0.0003279990538431153
+  value: 0.9020480447199742
+  stderr: 0.00023600068663733642
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5557086790986139
-  stderr: 0.00014137412926019672
+  value: 0.5556999916000376
+  stderr: 0.0000961566065676095
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05570867909861388
-  stderr: 0.00014137412926019672
+  value: 0.05569999160003758
+  stderr: 0.0000961566065676095
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14819286163911585
-  stderr: 0.00006942312894633849
+  value: 0.14819364935166807
+  stderr: 0.00005086403403521296
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.834201596086063
-  stderr: 0.0014985625710466355
+  value: 0.8358546097790622
+  stderr: 0.0011755764201486951
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08521105654761904
-  stderr: 0.00002947924977049431
+  value: 0.08522136959876543
+  stderr: 0.000019169162147228982
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1058,46 +1059,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.6141846182195618
+  value: -0.5334051037054766
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.36464597706275365
+  value: 0.3028935885525735
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 1.5700732585664665
+  value: 2.651164021472078
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.12536948289178432
+  value: -0.676500743039447
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.5106710366039285
+  value: 0.6149948624677264
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.6312758250453917
+  value: 1.0333324034665579
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9987357363397725
-  stderr: 0.000488964518267307
+  value: 0.9985896530698751
+  stderr: 0.00037256766595370334
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9987511338199342
-  stderr: 0.00024395052688227034
+  value: 0.9983682083400879
+  stderr: 0.00017738772448708067
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5009157531131377
-  stderr: 0.00015314116252342
+  value: 0.5007559854035033
+  stderr: 0.00011791680974180185
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0009157531131377405
-  stderr: 0.00015314116252342
+  value: 0.0007559854035033009
+  stderr: 0.00011791680974180185
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11524838046847234
-  stderr: 0.00004925289738785747
+  value: 0.11526312814861915
+  stderr: 0.00003388543686236592
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6641196308139462
-  stderr: 0.0012346333136471826
+  value: 0.6643300827832755
+  stderr: 0.0009142628983283281
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08370651041666667
-  stderr: 0.000016577562654993405
+  value: 0.0837274074074074
+  stderr: 0.000012652116775983911
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1106,49 +1107,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -0.8325393187038921
+  value: -0.755672061388194
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.692674449500519
+  value: -0.8501376245118679
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: -0.05088835058286115
+  value: -0.8279062230115259
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.48413380456776567
+  value: 0.6555979213107161
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -1.0178910983733414
+  value: -0.8513761653996188
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 2.314351620171692
+  value: 0.8407255474184067
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 92.13195399628133
+  value: 120.58831253346482
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.993710119446031
-  stderr: 0.0005139879054288454
+  value: 0.9936461992928263
+  stderr: 0.00035734027289277065
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9854863163017323
-  stderr: 0.00026298105471981795
+  value: 0.9856874396096651
+  stderr: 0.00018408437647720742
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5312808097791559
-  stderr: 0.0001707902329530737
+  value: 0.5311725719243255
+  stderr: 0.00011939159367694628
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03128080977915593
-  stderr: 0.0001707902329530737
+  value: 0.031172571924325543
+  stderr: 0.00011939159367694628
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.1607353159289829
-  stderr: 0.00010568866181292119
+  value: 0.1606971056183142
+  stderr: 0.00007335263879471642
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.713772099011323
-  stderr: 0.0014686062062810826
+  value: 0.7123660529946092
+  stderr: 0.0010962391728670312
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08601147693452381
-  stderr: 0.000020810059721334187
+  value: 0.08600469328703704
+  stderr: 0.000014087428121020693
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1157,46 +1158,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 1.1435128931315774
+  value: 1.133378782802334
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -0.7200522715613711
+  value: -1.6068772192396412
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.658060970452115
+  value: -1.3374947328289521
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16675553367071724
+  value: 0.6015733822717706
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.8648457284271588
+  value: 0.06770861352519449
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -1.5880266331220287
+  value: -0.8635764636851129
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0004847573025542
-  stderr: 0.0004221235229930279
+  value: 1.0001501571914133
+  stderr: 0.00032617658119710337
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9997829139043992
-  stderr: 0.00015217891963834894
+  value: 0.999683508663096
+  stderr: 0.000123367169389421
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5003340471430442
-  stderr: 0.0002031517413168121
+  value: 0.5003016302786614
+  stderr: 0.00015306543777809115
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.0003340471430441916
-  stderr: 0.0002031517413168121
+  value: 0.00030163027866136893
+  stderr: 0.00015306543777809115
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11574127808798991
-  stderr: 0.00005224015725180309
+  value: 0.11576330722770393
+  stderr: 0.000036963072349912735
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6583510842827544
-  stderr: 0.0013999628579768985
+  value: 0.6569264717955061
+  stderr: 0.0010302713136807922
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08475696056547619
-  stderr: 0.000012241622071814779
+  value: 0.08474575906635802
+  stderr: 8.79937263904373e-6
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1205,49 +1206,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 1.7986512587826045
+  value: 1.9945748570889532
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: -0.25466184435892036
+  value: -0.11408181097605351
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.4674464497022031
+  value: -0.27539426576826015
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.39267351591599536
+  value: -0.7975914621684616
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.1224563814557991
+  value: 0.6892962205039007
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.878890102490778
+  value: -1.2164572109987115
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 83.37862219530513
+  value: 117.01425216378138
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.99835404633815
-  stderr: 0.0005797562718981425
+  value: 0.9983071979438839
+  stderr: 0.0004007647330693567
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9972336472872363
-  stderr: 0.00018192955585634874
+  value: 0.9973327457866531
+  stderr: 0.00013893365235827237
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5147261985362968
-  stderr: 0.00021366920296978718
+  value: 0.5147748596622372
+  stderr: 0.00016481389716100207
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014726198536296753
-  stderr: 0.00021366920296978718
+  value: 0.014774859662237239
+  stderr: 0.00016481389716100207
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16768260085773842
-  stderr: 0.00012983953998713815
+  value: 0.1678057668837074
+  stderr: 0.00009476497936313309
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6723031037672391
-  stderr: 0.0013960895697491939
+  value: 0.6734068602609518
+  stderr: 0.0010070331489770421
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08613412946428571
-  stderr: 0.000012370477226843836
+  value: 0.08615640046296297
+  stderr: 8.958803593821634e-6
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1256,35 +1257,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 0.20191977327135718
+  value: 0.3822453235314114
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -1.536066493937917
+  value: -2.0349571914546893
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -1.5274861209806994
+  value: -0.523897381100814
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.009623622263722752
+  value: -0.38846643413495197
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.41079264471645277
+  value: 0.026467012362932793
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -1.3306094133516797
+  value: -0.8332735435283811
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.27884114653470415
-  stderr: 0.0006657776564104792
+  value: -0.27985913389858363
+  stderr: 0.0004889191922542901
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06670881797670014
-  stderr: 0.0008030953832422641
+  value: -0.06701150480034279
+  stderr: 0.0005526446984501414
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.00502561689374148
-  stderr: 0.0007094151584590728
+  value: -0.004943453777048856
+  stderr: 0.0005162351560531983
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.0021307109644042033
-  stderr: 0.0007171510325372741
+  value: -0.0018429592475294188
+  stderr: 0.0005167238463566233
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1292,88 +1293,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.006199959658304943
-  stderr: 0.0007688390766990386
+  value: 0.00657649964183353
+  stderr: 0.0005539677588999761
 - name: spread_fit.elastic.amplitude
-  value: -78.34561238596294
-  stderr: 4.982785194001441
+  value: -76.17107414565426
+  stderr: 3.3463710802274913
 - name: spread_fit.elastic.exponent
-  value: 2.0253648061799105
-  stderr: 0.023544362406999166
+  value: 2.013441179427337
+  stderr: 0.01627106648417397
 - name: spread_fit.elastic.chi2
-  value: 116.53472780622818
+  value: 222.0388644778827
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 3.629675323338585e-27
+  value: 3.2483615898424113e-50
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0012594802602464
-  stderr: 0.0005716562152522555
+  value: 1.0008404137622355
+  stderr: 0.0004184647736994871
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -2.8689078854120025
-  stderr: 1.1302423519855829
+  value: -2.9860296817843137
+  stderr: 0.8897616937370579
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.6925400861290725
-  stderr: 0.14672097811408813
+  value: 1.7274885933664983
+  stderr: 0.11090704105229465
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.00040692096326199644
+  value: 0.0019934552825020585
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.9839059391022301
+  value: 0.9643877807466753
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0082130303806305
-  stderr: 0.000608096530484325
+  value: 1.0080983755418451
+  stderr: 0.00042217522816357614
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -75.12001374587263
-  stderr: 3.0653401751590006
+  value: -75.39506747288263
+  stderr: 2.1680733617923096
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.9776092572011321
-  stderr: 0.015205029576126758
+  value: 1.9790657028116125
+  stderr: 0.010705705005396094
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 207.34355554065613
+  value: 429.4225268515453
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 5.217276877077861e-47
+  value: 2.1705771037232285e-95
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0002641231224985
-  stderr: 0.0004936860510100317
+  value: 1.0008410278155422
+  stderr: 0.0003659815901095477
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9998639229097886
-  stderr: 0.0002860454949952327
+  value: 1.0002974849874442
+  stderr: 0.0002293365446614828
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.49992846121583556
-  stderr: 0.00011463807469143339
+  value: 0.5000492858262642
+  stderr: 0.00008590246854745018
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.00007153878416443771
-  stderr: 0.00011463807469143339
+  value: 0.00004928582626417821
+  stderr: 0.00008590246854745018
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10559111521095707
-  stderr: 0.0000393641909319401
+  value: 0.1056273092550992
+  stderr: 0.000027824843231384162
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6539966087351283
-  stderr: 0.0011589452129811535
+  value: 0.6546656566086038
+  stderr: 0.000843347152213469
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08282412946428572
-  stderr: 0.00002473285243314555
+  value: 0.08281444058641975
+  stderr: 0.00001825438118644604
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1382,49 +1383,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.6265095348793441
+  value: -1.039661904947429
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -1.2402453897395318
+  value: -0.8065108694790072
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.2391381087156494
+  value: 0.13371744119433507
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 1.7497709075281593
+  value: 0.36094230863143373
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -0.47593838581478076
+  value: -0.2901926279131623
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.16500457703734528
+  value: 0.7787465903112236
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 1.702331563585575
+  value: 2.4337927512259494
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.001072780171306
-  stderr: 0.0005401584094321824
+  value: 1.000492771042431
+  stderr: 0.0003907627653936239
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0000021564543173
-  stderr: 0.00016427507377046757
+  value: 0.9998011007074554
+  stderr: 0.0001336101732807254
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5000031319699784
-  stderr: 0.00023135833880499955
+  value: 0.4999134193402653
+  stderr: 0.00015357429167710696
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 3.131969978364957e-6
-  stderr: 0.00023135833880499955
+  value: -0.00008658065973471407
+  stderr: 0.00015357429167710696
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.1035762107766746
-  stderr: 0.00005082869729491315
+  value: 0.1035897506651018
+  stderr: 0.0000367077817894796
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6538877379257197
-  stderr: 0.0015185175502664835
+  value: 0.6550168702462924
+  stderr: 0.001013717032434243
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08508630394345239
-  stderr: 0.000014240261644080438
+  value: 0.08508204282407407
+  stderr: 9.863117880617623e-6
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1433,25 +1434,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.09805646469105564
+  value: 0.9369787459082846
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0119613297427847
+  value: 0.9537876798601878
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -0.10879142462949903
+  value: 0.8068349707531187
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.5909287924675021
+  value: 1.1549186884916407
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: -0.27217394233912834
+  value: 1.075373507079098
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.49799296413017613
+  value: -0.2581613469384254
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 2.449694261201174
+  value: 2.1786591230740986
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1475,28 +1476,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0608143201534066
-  stderr: 0.003520772901373389
+  value: 1.060507808184089
+  stderr: 0.0025462239455693084
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2278272406661601
-  stderr: 0.0030838548621870735
+  value: 1.2279119684671713
+  stderr: 0.0022775030878274065
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5723785598383412
-  stderr: 0.00010863241789525166
+  value: 0.5724433853895037
+  stderr: 0.0000750351010904533
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07237855983834118
-  stderr: 0.00010863241789525166
+  value: 0.07244338538950368
+  stderr: 0.0000750351010904533
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3145446880739072
-  stderr: 0.0009171104887132795
+  value: 0.3149216622936414
+  stderr: 0.0006408902434508186
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.0016569615671445
-  stderr: 0.003812549029284965
+  value: 1.0018180136557613
+  stderr: 0.0025939066160204347
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.1469321130952381
-  stderr: 0.00005422621954025539
+  value: 0.14694124807098766
+  stderr: 0.00003790425481985913
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1505,49 +1506,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.7589738387730818
+  value: 1.5207414636807823
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.015916667782325
+  value: 0.488235433744962
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.04389998978305141
+  value: -0.2359426947307774
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -0.2889355893993531
+  value: -0.025259267798879867
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.07875186576655323
+  value: -0.5832649263769139
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.49291803727506195
+  value: 1.3311938431347874
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 94.00442280912641
+  value: 135.5086831725312
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9703655655182721
-  stderr: 0.005335818640598755
+  value: 0.9712130586150918
+  stderr: 0.003625766468390197
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1260605798821803
-  stderr: 0.004544291032680832
+  value: 1.1282823740636858
+  stderr: 0.003179464531768223
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5839498360708116
-  stderr: 0.00014906047857027926
+  value: 0.5840085468731049
+  stderr: 0.00010925700433637559
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08394983607081163
-  stderr: 0.00014906047857027926
+  value: 0.08400854687310488
+  stderr: 0.00010925700433637559
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17663897400695316
-  stderr: 0.0007402925003729883
+  value: 0.17668589111084665
+  stderr: 0.0005446191414918793
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9561652509080659
-  stderr: 0.003320627177469461
+  value: 0.9573374618811032
+  stderr: 0.002409726792320771
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.1448164099702381
-  stderr: 0.00010537625986920251
+  value: 0.14475944444444444
+  stderr: 0.00007608458061908222
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 268800000.0
+  value: 518400000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1556,26 +1557,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.40149363950154754
+  value: 0.7171065425450204
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.6418180575585953
+  value: 0.938295646125915
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.3298788181213838
+  value: 0.9479755224778628
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.14032489215537283
+  value: -0.5653608174005788
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.715985083010948
+  value: 0.5316892446246365
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: -0.5091501459126699
+  value: -0.67999485539929
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.09044875463513447
-  stderr: 0.006392714790165938
+  value: -0.0892947495689973
+  stderr: 0.004430512257549149
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1643,28 +1644,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0063204859246297
-  stderr: 0.0019232082081243461
+  value: 1.0061471335321195
+  stderr: 0.0013072172866166246
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0871153941775533
-  stderr: 0.0009523563295003418
+  value: 1.0872482491528452
+  stderr: 0.0006514816737235859
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5579051183139699
-  stderr: 0.00009049340277391196
+  value: 0.557957644351352
+  stderr: 0.00006848202261542407
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05790511831396994
-  stderr: 0.00009049340277391196
+  value: 0.05795764435135198
+  stderr: 0.00006848202261542407
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3552125683147285
-  stderr: 0.0004274373837571439
+  value: 0.35524010191922845
+  stderr: 0.0003016339332147717
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 28.8621697183697
-  stderr: 0.3144248552607946
+  value: 28.628383969923814
+  stderr: 0.2215149679972705
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.1564447665550595
-  stderr: 0.00007420984239398213
+  value: 0.15637143518518518
+  stderr: 0.000054743680868928824
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 1075200000.0
+  value: 2073600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1673,49 +1674,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.6725435137222864
+  value: 2.241339215016658
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.40020633719925625
+  value: 0.24516352398259797
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 1.007177249446177
+  value: 1.6865851438367785
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.11575153715456744
+  value: 0.04436235494821562
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.47297368404025014
+  value: 0.09943717982855903
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.14054997904652555
+  value: -0.7154093019085046
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 111.93741541429907
+  value: 150.06357654495133
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9866147882101646
-  stderr: 0.0017787217352138204
+  value: 0.9858585156883292
+  stderr: 0.0013091390091468248
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.027630657734358
-  stderr: 0.0013187525874743275
+  value: 1.0289824941264376
+  stderr: 0.0009515760791746444
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5707531499510475
-  stderr: 0.0001042269840001159
+  value: 0.5707328690388348
+  stderr: 0.00007669795246000965
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07075314995104753
-  stderr: 0.0001042269840001159
+  value: 0.0707328690388348
+  stderr: 0.00007669795246000965
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.2351004320350792
-  stderr: 0.0006223531412862046
+  value: 0.23448045802907633
+  stderr: 0.00043737377615042216
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 44.81344987693238
-  stderr: 0.4165257907983405
+  value: 44.10039458770865
+  stderr: 0.28007837656097995
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14860678199404762
-  stderr: 0.00008901216632135372
+  value: 0.1484796479552469
+  stderr: 0.00006101338340770711
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 1075200000.0
+  value: 2073600000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1724,26 +1725,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9971328808208916
+  value: 0.35590209940371254
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.929842821081819
+  value: 2.2591345992166616
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5061494845788119
+  value: -0.6602040983278051
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -1.4657476598879506
+  value: -2.18104936421622
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -1.9790465999374538
+  value: -0.32377711010844606
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -1.2580037347802795
+  value: 0.14003903073427035
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.019705697714465176
-  stderr: 0.002619652805834949
+  value: -0.020288617843790324
+  stderr: 0.001850043777779126
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1811,79 +1812,79 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9091864458800769
-  stderr: 0.0004965517198107707
+  value: 0.9090101499370244
+  stderr: 0.00032467662053003917
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9210706297510147
-  stderr: 0.0002982399528710625
+  value: 0.9209402538924297
+  stderr: 0.00020985118827888442
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5245326695439969
-  stderr: 0.000100851773143623
+  value: 0.5244072604801221
+  stderr: 0.00007451486034861371
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02453266954399691
-  stderr: 0.000100851773143623
+  value: 0.024407260480122095
+  stderr: 0.00007451486034861371
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12573566234545785
-  stderr: 0.00004382231845187537
+  value: 0.12571798837294354
+  stderr: 0.000029562175559671153
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8779763254963666
-  stderr: 0.0018132452445381374
+  value: 0.8751861798400291
+  stderr: 0.0014260840181763855
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08873715773809523
-  stderr: 0.000024441614995982808
+  value: 0.08873484567901234
+  stderr: 0.000016973482531695287
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.maxwell.lz_32.ratio_1
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.5145807087532592
+  value: 0.6172558213190787
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.24551731456297748
+  value: -0.3574142520306422
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.5662952337167765
+  value: -0.6408744638129525
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -2.605341636814452
+  value: -3.1128013516302433
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.4754941901140345
+  value: 0.8458361009452081
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 1.5151692325352768
+  value: 0.7796779131751364
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 151.66180201035527
+  value: 213.9845543586093
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7891687693530139
-  stderr: 0.00044703172679917523
+  value: 0.7891625205437134
+  stderr: 0.0003120964811370836
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7557365816600747
-  stderr: 0.0002488331108026357
+  value: 0.7560252956691866
+  stderr: 0.00018132020243649832
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5668317400411387
-  stderr: 0.00010150394951880029
+  value: 0.5668859438098955
+  stderr: 0.00007409999928221006
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06683174004113868
-  stderr: 0.00010150394951880029
+  value: 0.06688594380989554
+  stderr: 0.00007409999928221006
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11800838544122742
-  stderr: 0.00007642821613440547
+  value: 0.11795980024232132
+  stderr: 0.00005005218313696693
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1707505833721268
-  stderr: 0.0025709817182174646
+  value: 1.1689121329607672
+  stderr: 0.0017899288975338032
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09033383184523809
-  stderr: 0.000024225119999875423
+  value: 0.09032310956790124
+  stderr: 0.000018150893044762734
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 134400000.0
+  value: 259200000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1892,46 +1893,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.37001638919265517
+  value: -0.7296339128055119
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -2.015036656190492
+  value: -1.666004104549732
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.9509568972633984
+  value: 0.16964742527229745
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.31995797815089433
+  value: 0.20467001132608373
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.43547829277007216
+  value: 0.02359920756933912
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.37453145858680764
+  value: 1.946290604047275
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9421838729880766
-  stderr: 0.0018264627872342416
+  value: 0.9436476098671204
+  stderr: 0.0013482843278805612
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0798215010378271
-  stderr: 0.0013886850773997194
+  value: 1.0807380567541296
+  stderr: 0.0010350618655601957
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5603054455661091
-  stderr: 0.00008866478876180244
+  value: 0.5602815011814841
+  stderr: 0.0000624126129855856
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06030544556610906
-  stderr: 0.00008866478876180244
+  value: 0.06028150118148412
+  stderr: 0.0000624126129855856
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3662018796833063
-  stderr: 0.0006037025200683157
+  value: 0.3659530018579251
+  stderr: 0.000431280092639485
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.612180835057867
-  stderr: 0.048389823441025284
+  value: 5.5850253457453
+  stderr: 0.03308648782567444
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15188697172619048
-  stderr: 0.00004296447208634193
+  value: 0.15191636959876542
+  stderr: 0.000031627822839025995
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1940,49 +1941,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 1.3629134213864889
+  value: -0.12133887648919317
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.23018584019111873
+  value: -0.574498536603588
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.6705023333104666
+  value: 0.20700638694906903
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.2748343750213654
+  value: 1.0297575532365608
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 1.337084482369214
+  value: 1.0109206162022606
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.23890008236013835
+  value: 0.12297314506519581
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 98.39814190193756
+  value: 131.4023711524789
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9409497350564516
-  stderr: 0.0026096072178349266
+  value: 0.9411470671136838
+  stderr: 0.0018016442649422153
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0540391615141558
-  stderr: 0.002088046422554068
+  value: 1.053774025767403
+  stderr: 0.0014790856832310152
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5762357023633843
-  stderr: 0.00011831580056964302
+  value: 0.5761624455907338
+  stderr: 0.00009259580876247176
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07623570236338428
-  stderr: 0.00011831580056964302
+  value: 0.07616244559073382
+  stderr: 0.00009259580876247176
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20918194761596381
-  stderr: 0.0006053396361618984
+  value: 0.20828219202938097
+  stderr: 0.0004950232081755738
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.969308793443117
-  stderr: 0.040189964176635964
+  value: 7.024017240885288
+  stderr: 0.029452441880924135
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14284742001488096
-  stderr: 0.000056229293954345376
+  value: 0.14288766493055555
+  stderr: 0.00004176759228813861
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 537600000.0
+  value: 1036800000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1991,31 +1992,31 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -1.2635380127981055
+  value: -1.6924004732224904
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -1.1891709574557008
+  value: -1.598946783305601
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.24251998461623034
+  value: -0.11474437239486437
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -1.2922868183624718
+  value: -0.43791759293236027
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.7341857760183494
+  value: 0.77455764043552
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.3912082829493821
+  value: 0.16098375906651605
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12001767652706297
-  stderr: 0.0006681324533444596
+  value: -0.11984762939331106
+  stderr: 0.00045035443981041983
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.0012341379316249679
-  stderr: 0.0031852811719733035
+  value: -0.0025005427534365854
+  stderr: 0.0022502872452661487
 - name: spread_fit.maxwell.points
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0

@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9126336796503826
-  stderr: 0.0013635193169773587
+  value: 0.9126007720673743
+  stderr: 0.0013682576823695496
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9137364006468373
-  stderr: 0.001120441011445512
+  value: 0.9136842360866466
+  stderr: 0.0011250721941419074
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5085552511767552
-  stderr: 0.0002422075065813413
+  value: 0.508543654913336
+  stderr: 0.00024962500984357556
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008555251176755152
-  stderr: 0.0002422075065813413
+  value: 0.008543654913335974
+  stderr: 0.00024962500984357556
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10742702969507309
-  stderr: 0.00008818792913235722
+  value: 0.10742294336685415
+  stderr: 0.00008088873099128819
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8363980070104347
-  stderr: 0.0037274472501984636
+  value: 0.8356757619619223
+  stderr: 0.0033554327915657142
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08066489583333333
-  stderr: 0.00010975746291487089
+  value: 0.08066898148148148
+  stderr: 0.0000980473055546303
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 0.35675499484902495
+  value: 0.3095242658616435
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -0.12435715601519073
+  value: -0.23870722765762611
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -0.004021357383807549
+  value: -0.16764510972687158
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.3387719115073678
+  value: -0.38925505583086284
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -0.9324533772952313
+  value: -0.29960794069985913
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -0.27443236227923135
+  value: 0.28350753914786786
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 64.7846368896545
+  value: 66.27290323704112
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.720409294080929
-  stderr: 0.0010479633888708668
+  value: 0.7205092096522732
+  stderr: 0.0009436844402973053
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7033535958315058
-  stderr: 0.0008497524217241638
+  value: 0.7036758145362708
+  stderr: 0.0007963119540832019
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5377189963320593
-  stderr: 0.0002703669082501351
+  value: 0.5377219126997907
+  stderr: 0.000252678251379349
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03771899633205933
-  stderr: 0.0002703669082501351
+  value: 0.03772191269979075
+  stderr: 0.000252678251379349
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11094604129234038
-  stderr: 0.00009522810080606248
+  value: 0.1109089129262598
+  stderr: 0.00008275441456077357
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9677143448715176
-  stderr: 0.0044570903445683594
+  value: 0.9667686430481933
+  stderr: 0.0040043985260845676
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.0840665625
-  stderr: 0.00010255243337646934
+  value: 0.08404546296296296
+  stderr: 0.00009542881905046259
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -0.2728188172408903
+  value: -0.43831435909928534
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -0.4651680139087733
+  value: -0.49225218074216276
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.774038442230249
+  value: 0.35658986460951514
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 1.0646125197504095
+  value: 1.6674000297905085
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.06647959453818165
+  value: -0.1429706851643072
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 1.0464819625656252
+  value: 1.2118905579469639
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6052121003235119
-  stderr: 0.0007820359692507142
+  value: 0.604941797182545
+  stderr: 0.0007170562809911194
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5796119127352626
-  stderr: 0.0006225105724383934
+  value: 0.5792871572721987
+  stderr: 0.0005988401244872328
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5721771085837005
-  stderr: 0.00020721152381403087
+  value: 0.572012742293635
+  stderr: 0.0002166331700022849
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07217710858370052
-  stderr: 0.00020721152381403087
+  value: 0.07201274229363497
+  stderr: 0.0002166331700022849
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12524512739534502
-  stderr: 0.00011209627292330743
+  value: 0.12523328202501285
+  stderr: 0.00010002800392342662
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1500947992606947
-  stderr: 0.006465616071002911
+  value: 1.1498068825718675
+  stderr: 0.006006887656832673
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.0869053125
-  stderr: 0.00005603244322075414
+  value: 0.08690953703703704
+  stderr: 0.000059301000583607835
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 0.18068914717445433
+  value: 0.10446208163622857
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: 0.5712740765792912
+  value: 0.7074686531702105
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.4446141799377673
+  value: -0.3144663244913947
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.31894707940987066
+  value: 0.28007138925948705
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: -0.6020536363913221
+  value: -0.4515359173310655
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: -0.8451529743750819
+  value: -0.8777097245117341
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8968642905367239
-  stderr: 0.001003383976765196
+  value: 0.8969797941872859
+  stderr: 0.0009246962549679448
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9061115292701446
-  stderr: 0.0008521177312855618
+  value: 0.9064001152880791
+  stderr: 0.0007954697692236088
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5253327650388464
-  stderr: 0.00022276805296394034
+  value: 0.5252862699456186
+  stderr: 0.0002014365521552204
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025332765038846405
-  stderr: 0.00022276805296394034
+  value: 0.025286269945618556
+  stderr: 0.0002014365521552204
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.11989502061670104
-  stderr: 0.00006668132825389104
+  value: 0.11992540292466386
+  stderr: 0.00006541139378657754
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9150516828907681
-  stderr: 0.0043165257548974855
+  value: 0.9196898207243628
+  stderr: 0.004984328511545595
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08691833333333333
-  stderr: 0.00008784011279971507
+  value: 0.08692379629629629
+  stderr: 0.0000830491675200457
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -0.08993524228877103
+  value: -0.528193316921925
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 0.8923541068236315
+  value: 0.829964988636399
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 2.7249933549797576
+  value: 2.629786597423177
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: 0.9524741843934117
+  value: 1.0885687874431287
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.33361976847212876
+  value: 0.38059959070303756
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -0.46342371412276506
+  value: -0.7507897924126407
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 81.32569919923891
+  value: 84.53129365382253
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.834834889645915
-  stderr: 0.0009925277813152696
+  value: 0.8349000487304674
+  stderr: 0.0014073272890242545
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8200558982348147
-  stderr: 0.000702073111127205
+  value: 0.8199300028925124
+  stderr: 0.0008775966205929563
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428984165615316
-  stderr: 0.000296552688573439
+  value: 0.5428663122590948
+  stderr: 0.0002694234458435122
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.042898416561531594
-  stderr: 0.000296552688573439
+  value: 0.04286631225909476
+  stderr: 0.0002694234458435122
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.113693031077787
-  stderr: 0.00010248257225145813
+  value: 0.11366770363973211
+  stderr: 0.00009659466951856405
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.065206201043696
-  stderr: 0.005457374891385784
+  value: 1.06573384094203
+  stderr: 0.004847031978873461
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08814953125
-  stderr: 0.00008085427022489003
+  value: 0.0881388425925926
+  stderr: 0.00007820918344266238
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 0.8189522226219845
+  value: 0.7312072307042015
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 1.359275150087489
+  value: 0.8848434401073654
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.841276058837524
+  value: 1.0015607585584085
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 0.22496165126008447
+  value: 0.133128651313259
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.4836093581435061
+  value: 1.5668216658288194
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.18816708907967705
+  value: 0.3112100661262334
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7900609487929096
-  stderr: 0.00107075970555642
+  value: 0.789520741059105
+  stderr: 0.0010245741767982808
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7601153906995998
-  stderr: 0.00063666417897742
+  value: 0.7599586480984336
+  stderr: 0.0005742022219844007
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5643922100229646
-  stderr: 0.0003006466676466904
+  value: 0.5643541315874767
+  stderr: 0.00028062079509880535
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06439221002296458
-  stderr: 0.0003006466676466904
+  value: 0.06435413158747672
+  stderr: 0.00028062079509880535
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.1238920698410414
-  stderr: 0.00015877377454038126
+  value: 0.12389849466956637
+  stderr: 0.00014136624737121222
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2162832377472752
-  stderr: 0.005750965719963934
+  value: 1.2161328438249626
+  stderr: 0.005825004429214905
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08936078125
-  stderr: 0.00008966431961863989
+  value: 0.08936726851851852
+  stderr: 0.00008363447238280168
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -0.9246741843270039
+  value: -1.5400621322668917
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -0.465195800766265
+  value: -1.2068005622015792
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.6227308149900938
+  value: 0.16378054885804266
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.811707493176234
+  value: 0.9764970955588476
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 0.6026499505361453
+  value: 0.9413546458147116
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.8793523117830112
+  value: 0.36964924799555887
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8734861657821225
-  stderr: 0.0010472569047377757
+  value: 0.8733474106787813
+  stderr: 0.0010996730053004671
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9184002563092634
-  stderr: 0.0008137923735469022
+  value: 0.9186103868867701
+  stderr: 0.0007562209055826755
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.556325525057243
-  stderr: 0.0002544199468757218
+  value: 0.556375656493058
+  stderr: 0.00024359068315866748
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.056325525057242976
-  stderr: 0.0002544199468757218
+  value: 0.05637565649305798
+  stderr: 0.00024359068315866748
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.1743268782836518
-  stderr: 0.00018797222174836133
+  value: 0.1742202986779248
+  stderr: 0.00018192036162038389
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6572257552509606
-  stderr: 0.01880193276463956
+  value: 1.6578664798076086
+  stderr: 0.017991712680795184
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10044552083333333
-  stderr: 0.00009708205545773198
+  value: 0.10044731481481481
+  stderr: 0.00008598825849455736
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -0.2922121875599624
+  value: -0.13237569701058902
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: 1.353258441068726
+  value: 1.1706201327199892
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.213292632935135
+  value: 0.05793925380964252
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: 0.25100143263106595
+  value: -0.2492243333950337
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 0.1394427784440978
+  value: 0.5671430100468308
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.015048923075749496
+  value: 0.10738874797773629
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 111.11524367255068
+  value: 102.7266093698596
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8517669495220674
-  stderr: 0.0010306074336888116
+  value: 0.8522447628271479
+  stderr: 0.0009795447096241597
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8681946016536116
-  stderr: 0.0008129044632417804
+  value: 0.8685956376057332
+  stderr: 0.000772221366593079
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5637716796959974
-  stderr: 0.00025426554497729126
+  value: 0.563779077384872
+  stderr: 0.00022526436051933723
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.0637716796959974
-  stderr: 0.00025426554497729126
+  value: 0.06377907738487198
+  stderr: 0.00022526436051933723
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16095886311914323
-  stderr: 0.00019125458846931085
+  value: 0.16098871909674492
+  stderr: 0.00017428066925930877
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7799261357606098
-  stderr: 0.015722208047518095
+  value: 1.7772972708625034
+  stderr: 0.014106201080941728
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09910661458333334
-  stderr: 0.00005215299334638833
+  value: 0.09912108796296297
+  stderr: 0.00004725232290950516
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.1369605232721135
+  value: 0.25507669962779916
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.1348376236037685
+  value: -0.09993164215144335
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.8126594566802217
+  value: 0.6081751287810961
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -2.0422102348086066
+  value: -2.1186833674444543
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -0.24879523730501418
+  value: 0.3274722047188904
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -1.9574164286756341
+  value: -2.0100614306486952
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8261278647691508
-  stderr: 0.001200547792593642
+  value: 0.8252688138250885
+  stderr: 0.0012163292206433297
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8195236829378097
-  stderr: 0.0009921781850859934
+  value: 0.8192062557764821
+  stderr: 0.0009970546943286092
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5742505185474549
-  stderr: 0.0002148458200570629
+  value: 0.5740233735141281
+  stderr: 0.0002513599491739052
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.0742505185474549
-  stderr: 0.0002148458200570629
+  value: 0.07402337351412813
+  stderr: 0.0002513599491739052
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1356773977101438
-  stderr: 0.00012106934163465592
+  value: 0.13578011991158012
+  stderr: 0.00012880170043709968
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6769394878698436
-  stderr: 0.015736773052283198
+  value: 1.684599530494028
+  stderr: 0.015074828334891089
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09564546875
-  stderr: 0.000047036925183616826
+  value: 0.09568465277777778
+  stderr: 0.00005252948615634531
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 2.9583712351896083
+  value: 2.950032954495608
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 1.5438515468666314
+  value: 1.6254335926348835
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 1.3818780780267128
+  value: 1.146800003168282
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.9075937495316265
+  value: 1.5667536656045347
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 0.40350274772989514
+  value: 0.6980755432694715
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -0.47518235996591857
+  value: -0.1264536624733832
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9557217320663005
-  stderr: 0.00637765121551824
+  value: 0.9556235337264696
+  stderr: 0.005787882385256091
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0895534537147362
-  stderr: 0.0043733123607167055
+  value: 1.0896974534560069
+  stderr: 0.004623629372217205
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5630551337744989
-  stderr: 0.0002841347514986409
+  value: 0.5630848557423553
+  stderr: 0.0002545415720000067
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.0630551337744989
-  stderr: 0.0002841347514986409
+  value: 0.06308485574235534
+  stderr: 0.0002545415720000067
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.34979106089258755
-  stderr: 0.0016799319847153257
+  value: 0.3499568636953354
+  stderr: 0.0017109845361113923
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.649334106740065
-  stderr: 0.09770809976183659
+  value: 5.567888495507178
+  stderr: 0.10298403852211917
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.1500498828125
-  stderr: 0.0001592987358025183
+  value: 0.14999866898148148
+  stderr: 0.00014560138547317853
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.60352431097239
+  value: -0.7789574408646692
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: 0.4709670148320466
+  value: 0.2606048818936822
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -0.8880528890915428
+  value: -1.1271544417249904
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -1.3489212137521507
+  value: -1.0860713287795891
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 1.005714427070715
+  value: 0.9379805763467589
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 1.0481752247220346
+  value: 1.2682655940430585
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 49.94999619623736
+  value: 45.16634941930393
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9674507657875089
-  stderr: 0.007114436623632611
+  value: 0.9697180062810067
+  stderr: 0.006511243268802432
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0963454830923949
-  stderr: 0.00531977710967226
+  value: 1.0969253844013114
+  stderr: 0.004784020090103493
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5677583435811162
-  stderr: 0.000234689363511922
+  value: 0.5677663390591249
+  stderr: 0.00020888169986616335
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06775834358111621
-  stderr: 0.000234689363511922
+  value: 0.06776633905912488
+  stderr: 0.00020888169986616335
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3095304440578944
-  stderr: 0.0022638689820429977
+  value: 0.30930069597139026
+  stderr: 0.0020104016870468155
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.028525520389672
-  stderr: 0.08914405625027087
+  value: 6.0336749148190005
+  stderr: 0.07990763667193526
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.1487639453125
-  stderr: 0.0001342360210301088
+  value: 0.14876703703703703
+  stderr: 0.00011899216311207515
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 0.6216446378867216
+  value: 0.7606746721849751
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -0.507787233661022
+  value: -0.21131309574167578
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -1.0802595292381931
+  value: -0.5316217299348176
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.7045812915951921
+  value: 0.9268249275901194
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.48991709938911554
+  value: 0.5087722971242551
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.9965800356464631
+  value: 0.9107621320322938
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9311148740153711
-  stderr: 0.01003055673849062
+  value: 0.9280739538872173
+  stderr: 0.00907313170231316
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0551633998249457
-  stderr: 0.007484317690139977
+  value: 1.052391440844103
+  stderr: 0.006924747604721571
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5773122959145732
-  stderr: 0.0003811165597200894
+  value: 0.5771847857941977
+  stderr: 0.00036309762583049967
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07731229591457323
-  stderr: 0.0003811165597200894
+  value: 0.07718478579419774
+  stderr: 0.00036309762583049967
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20335335152700892
-  stderr: 0.0018950110665691727
+  value: 0.20284207310546734
+  stderr: 0.0017215814449997827
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.7087514786751
-  stderr: 0.07364109957832882
+  value: 6.7393908473991555
+  stderr: 0.07000240991439556
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14217743489583334
-  stderr: 0.00017942367177327368
+  value: 0.14221783564814816
+  stderr: 0.00016173187361576835
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -0.9578355509953924
+  value: -1.3279210370364425
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -0.19523534622654348
+  value: -0.5168231282592565
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.47340986836009846
+  value: 0.22611523553543852
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: 0.8533402302323508
+  value: 0.4601383709547148
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 0.9020427114435503
+  value: 1.2368684725726737
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: -1.2621980305167066
+  value: -0.9422894001934146
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.1374706037428823
-  stderr: 0.16755099771689794
+  value: 3.1177799463893856
+  stderr: 0.15140985026276424
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.5606145792462898
-  stderr: 0.13458392525414156
+  value: 2.548555943950586
+  stderr: 0.12000681114544105
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.546454247648473
-  stderr: 0.00019333647595624708
+  value: 0.5463700001945669
+  stderr: 0.0001851638655147463
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.046454247648472946
-  stderr: 0.00019333647595624708
+  value: 0.04637000019456694
+  stderr: 0.0001851638655147463
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.514237509683449
-  stderr: 0.015028775275754518
+  value: 0.5169632992758603
+  stderr: 0.013559129096480738
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.3934225868933487
-  stderr: 0.04486430206897087
+  value: 2.4089923083628717
+  stderr: 0.04130015515795576
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19522720052083334
-  stderr: 0.0007516315436924573
+  value: 0.1954893923611111
+  stderr: 0.0006912934709325896
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 0.7820849138990377
+  value: 1.1658424277025579
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 1.6488333933317758
+  value: 2.259442287234448
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.7549755394638208
+  value: 1.3691459369167194
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -1.0691928762118397
+  value: -1.5112272015759791
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -1.1727799052518109
+  value: -1.5785905202028054
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.15851753223169013
+  value: -0.280445555385062
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 19.13910503365349
+  value: 21.041698339933003
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.076398609268325
-  stderr: 0.18912916247505773
+  value: 3.1272244859005744
+  stderr: 0.1818287882311178
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.479866075416846
-  stderr: 0.12238904606191509
+  value: 2.4905326824457994
+  stderr: 0.11512503457196584
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5461985758369875
-  stderr: 0.0001414555978438649
+  value: 0.5462248008244138
+  stderr: 0.0001325981836755799
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.0461985758369875
-  stderr: 0.0001414555978438649
+  value: 0.046224800824413825
+  stderr: 0.0001325981836755799
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5170247943608123
-  stderr: 0.015339579848298989
+  value: 0.5188723983895078
+  stderr: 0.01391638268630855
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.4262709821672765
-  stderr: 0.07244424269498219
+  value: 2.429807856770228
+  stderr: 0.06424215211368761
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19557384765625
-  stderr: 0.0005914794882140924
+  value: 0.19560854166666666
+  stderr: 0.0005244541869225791
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: 0.6152641133609651
+  value: 0.6054311934456013
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 0.7934632695444804
+  value: 0.7008657771264527
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 1.9306463833306533
+  value: 2.055677275976333
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -2.0052235508214635
+  value: -1.551449020483393
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.34522263649654966
+  value: -0.3066638333017803
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 1.3746104552703873
+  value: 0.8239801749276194
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 2.9140640039596066
-  stderr: 0.09282578132383827
+  value: 2.9401598734199883
+  stderr: 0.08996975162046604
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.7700530258613205
-  stderr: 0.21840512739839327
+  value: 2.43979065111563
+  stderr: 0.27077482306759554
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5541831796630222
-  stderr: 0.0016380737102234199
+  value: 0.5541693327128752
+  stderr: 0.0014630418220014608
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.05418317966302222
-  stderr: 0.0016380737102234199
+  value: 0.05416933271287516
+  stderr: 0.0014630418220014608
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.341602377544264
-  stderr: 0.015801721760076836
+  value: 0.33561106034257243
+  stderr: 0.0157527442289004
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.3173253308348416
-  stderr: 0.07242642184751064
+  value: 2.3375208847530056
+  stderr: 0.07635483512446259
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20134867838541667
-  stderr: 0.001107928691518047
+  value: 0.20122475694444444
+  stderr: 0.0011008395450971913
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +754,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -1.2108089632808967
+  value: -1.0472388581807452
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -0.15974764475965608
+  value: 0.10808973614499635
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 1.0227504836607093
+  value: 1.1331557543324295
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -1.1161130741845462
+  value: -1.0554224645443244
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 1.3485615373147508
+  value: 1.7874062246408648
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.40003222427633306
+  value: 0.45326646495971173
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.30742157932687064
-  stderr: 0.0015718667834687223
+  value: -0.3076589748848293
+  stderr: 0.0015447649644758604
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.10680334174381434
-  stderr: 0.0014674146489225227
+  value: -0.10745905312818094
+  stderr: 0.0013801505018343533
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.04735830101297167
-  stderr: 0.001593129632773935
+  value: -0.04807859685369276
+  stderr: 0.001639737019029994
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.024606858050929437
-  stderr: 0.011886399939042976
+  value: -0.027549579839252325
+  stderr: 0.010762030542285125
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.2234065997832757
-  stderr: 0.19154624119076047
+  value: -0.1776200729693973
+  stderr: 0.17612353324652852
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -793,110 +793,110 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.022045313749359446
-  stderr: 0.0035944543615151407
+  value: -0.02285423770515574
+  stderr: 0.0036042660909395446
   headline: true
 - name: spread_fit.main.amplitude
-  value: -36.602586696246966
-  stderr: 5.703856247227068
+  value: -36.532733354274974
+  stderr: 5.538064405699317
 - name: spread_fit.main.exponent
-  value: 1.7507413382804333
-  stderr: 0.05995385938855218
+  value: 1.7507724912675646
+  stderr: 0.05845376307752245
 - name: spread_fit.main.chi2
-  value: 1.2585524986992669
+  value: 0.8192727677778627
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.5329774041927017
+  value: 0.6638916079375168
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8537677677185409
-  stderr: 0.012844273771994012
+  value: 0.8601280620309109
+  stderr: 0.009873419244554829
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.347776987897814
-  stderr: 0.12989520535172377
+  value: 0.39049247617296
+  stderr: 0.16011131658414848
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 0.6299332558491403
-  stderr: 0.20576043754561973
+  value: 0.711183474688934
+  stderr: 0.20740858820821267
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 409.6797390352593
+  value: 485.72900368358387
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 1.0943972541038084e-89
+  value: 3.3518687146431913e-106
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.859777568321628
-  stderr: 0.001616324418390237
+  value: 0.8620213442195859
+  stderr: 0.001779156702754915
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -117.74729569291554
-  stderr: 33.72069702864387
+  value: -74.10688044279853
+  stderr: 23.826579393945337
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.43086203634791
-  stderr: 0.10651490136374188
+  value: 2.2583990879869216
+  stderr: 0.11960620744120073
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 380.79962348929837
+  value: 451.9150223982431
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 2.04367768971153e-83
+  value: 7.377339020678341e-99
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8392030410697252
-  stderr: 0.002041653190543109
+  value: 0.8389813746293222
+  stderr: 0.0020559958460176927
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -113.76846208303759
-  stderr: 19.541283528202925
+  value: -110.6037178694742
+  stderr: 18.487714011882254
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.2314127704537494
-  stderr: 0.0646097737448205
+  value: 2.221161904616707
+  stderr: 0.06299840649522112
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 592.6177359454416
+  value: 653.5440853713394
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 2.063923996440052e-129
+  value: 1.2153602312624302e-142
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9738012415674558
-  stderr: 0.0011493749386189867
+  value: 0.9740481488076792
+  stderr: 0.0010343428332050067
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9727057117442784
-  stderr: 0.0009749986289396316
+  value: 0.9726715318107522
+  stderr: 0.0008688750800851933
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5017719017368362
-  stderr: 0.0002718380923719664
+  value: 0.5017705670090813
+  stderr: 0.0002480982200513091
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0017719017368361678
-  stderr: 0.0002718380923719664
+  value: 0.001770567009081292
+  stderr: 0.0002480982200513091
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11314585487578416
-  stderr: 0.00010628855741065328
+  value: 0.11322676174389876
+  stderr: 0.00010976317259360022
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7222261812299513
-  stderr: 0.003692712654246702
+  value: 0.7207851262138582
+  stderr: 0.0034450661590041576
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07762541666666667
-  stderr: 0.00010648699059822598
+  value: 0.07756425925925926
+  stderr: 0.0001033442455252934
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 1.9628175590142956
+  value: 1.899092127914379
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: 1.1193615723420187
+  value: 1.2113906583609886
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 1.4895484581684175
+  value: 1.5710576624481312
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.03418176566494022
+  value: 0.268388486705451
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.6564874050499669
+  value: -0.7300435031189874
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.4673235253048966
+  value: 0.21708976726957366
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 36.86320826039729
+  value: 30.937076927983
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6956569758216029
-  stderr: 0.00132588192970946
+  value: 0.6959772285421986
+  stderr: 0.0012075522534964172
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6675246548575924
-  stderr: 0.0009745382456256418
+  value: 0.6677135870591681
+  stderr: 0.0008726325885254706
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5752693824268228
-  stderr: 0.00023460194508031538
+  value: 0.5752417570738341
+  stderr: 0.00021545955715288165
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.0752693824268228
-  stderr: 0.00023460194508031538
+  value: 0.07524175707383407
+  stderr: 0.00021545955715288165
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13033069781202405
-  stderr: 0.00010980271657960528
+  value: 0.13038966466400403
+  stderr: 0.00011777697630949938
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9502286204169458
-  stderr: 0.0031956454760128155
+  value: 0.9479469758591077
+  stderr: 0.0036224788394591642
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08356666666666666
-  stderr: 0.00010147374683284488
+  value: 0.08351981481481481
+  stderr: 0.00009563350758039479
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -0.6887905284211766
+  value: -0.31151091007944076
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -0.4986096448564021
+  value: -0.37661685184563937
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.7549773773140869
+  value: 0.6433912529498561
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.22084698623008167
+  value: -0.11728243613097314
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.664633062281246
+  value: -0.7865607633957757
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -1.4088627545077015
+  value: -1.6449499976337114
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9920851229647424
-  stderr: 0.0014698611076217408
+  value: 0.9925923281133282
+  stderr: 0.0013648055540154559
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9907872639053046
-  stderr: 0.001009293009468397
+  value: 0.991060755720279
+  stderr: 0.0009133351363837003
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5011339343066447
-  stderr: 0.0003959916267043374
+  value: 0.5010364155867543
+  stderr: 0.00035816266145341096
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0011339343066446572
-  stderr: 0.0003959916267043374
+  value: 0.001036415586754269
+  stderr: 0.00035816266145341096
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11430163948324629
-  stderr: 0.00010248021336454205
+  value: 0.11431513341674598
+  stderr: 0.00009160039580529158
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.682687566983402
-  stderr: 0.002272704630567725
+  value: 0.6824183117941214
+  stderr: 0.002027176362617368
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08165427083333333
-  stderr: 0.00004685921802225692
+  value: 0.08164101851851852
+  stderr: 0.00004292339803564967
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -3.9781367351754495
+  value: -3.666890171498753
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -3.058203445778104
+  value: -3.1651071365914207
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -1.6441309649959464
+  value: -1.6397057945239648
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.23336953255558682
+  value: 0.1749398913357698
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.20801901371633935
+  value: 0.3978180845395805
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -0.7879241189227323
+  value: -0.9725654374860709
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 40.50072103653891
+  value: 43.17647636930275
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9262835765137434
-  stderr: 0.0014469648051637085
+  value: 0.9263515447020371
+  stderr: 0.001427774873803911
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9022962782639138
-  stderr: 0.0009768229220072418
+  value: 0.9022855254030182
+  stderr: 0.0008965389913942808
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5560636386629483
-  stderr: 0.0003737630743341323
+  value: 0.5559535535846413
+  stderr: 0.00034161930428814485
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05606363866294828
-  stderr: 0.0003737630743341323
+  value: 0.05595355358464127
+  stderr: 0.00034161930428814485
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.1484756598174968
-  stderr: 0.00011630725175962523
+  value: 0.14852623767961648
+  stderr: 0.00013829077153155916
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8286923524162205
-  stderr: 0.003248586130681329
+  value: 0.8295577830908473
+  stderr: 0.0029483748031803713
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08519859375
-  stderr: 0.00008886217215955478
+  value: 0.08517259259259259
+  stderr: 0.00008396511299410587
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: 0.5289229321537627
+  value: 0.3760411891562818
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9231755356373789
+  value: 0.10113515335686482
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: -0.9742655720559177
+  value: -0.8387223145895071
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 1.0633802933550174
+  value: 0.43743636828428895
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.4739032681859609
+  value: 0.771742856679974
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.6900431431753944
+  value: 0.5968147865558288
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 1.0001212638916674
-  stderr: 0.0011646797558835368
+  value: 1.0005435711340032
+  stderr: 0.0011517268175673973
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9987934529539703
-  stderr: 0.0005016430425364942
+  value: 0.9987677127715697
+  stderr: 0.0004945736437963405
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5007054583853581
-  stderr: 0.00033937736597815243
+  value: 0.5006017747294376
+  stderr: 0.00032107060899970685
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0007054583853580709
-  stderr: 0.00033937736597815243
+  value: 0.0006017747294375653
+  stderr: 0.00032107060899970685
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11517203143624054
-  stderr: 0.00011648073348578017
+  value: 0.11515420071946453
+  stderr: 0.00011387669894079725
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6678671909965044
-  stderr: 0.003014346100233615
+  value: 0.6680701648025997
+  stderr: 0.0026777261830380366
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08372981770833333
-  stderr: 0.000036427109024988556
+  value: 0.08373247685185185
+  stderr: 0.00003527355540937185
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -0.008238071469233072
+  value: -0.02795807854169001
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.9880087727767727
+  value: -0.6759599173782795
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 1.194775105682682
+  value: 0.9941035952350191
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.8485926306852474
+  value: 0.4788542856888396
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -1.088317845635971
+  value: -1.0655861841430705
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.39560489770826734
+  value: 0.726702182181908
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 38.63168565283571
+  value: 40.98170168495796
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.994241255464964
-  stderr: 0.0012784679087862658
+  value: 0.9944981986434895
+  stderr: 0.00116432924810985
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9859711320916134
-  stderr: 0.0007153509657041916
+  value: 0.9861571434699425
+  stderr: 0.0006466433066273913
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5325461218787548
-  stderr: 0.0004175198811042588
+  value: 0.5324544990514868
+  stderr: 0.00039246932837591164
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03254612187875483
-  stderr: 0.0004175198811042588
+  value: 0.032454499051486785
+  stderr: 0.00039246932837591164
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.1610682406087166
-  stderr: 0.00030793518976632636
+  value: 0.1610741163959315
+  stderr: 0.00027430278510318806
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7174893202819262
-  stderr: 0.0037878360504824335
+  value: 0.7155718559181649
+  stderr: 0.0037069980178580696
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.086013359375
-  stderr: 0.00005217270760569307
+  value: 0.08601104166666666
+  stderr: 0.00004631471617497177
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.7953757513704092
+  value: 0.04799481809553701
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.28393251064496206
+  value: -0.4095782483073814
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.6031235910744148
+  value: 0.43322464553471074
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.5595039001592395
+  value: 0.8134979908822083
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.13652789633377063
+  value: 0.12104120417535763
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -0.09921971367950129
+  value: -0.6399523106495416
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 0.9982646885647959
-  stderr: 0.0007640892173008629
+  value: 0.9989121256620885
+  stderr: 0.0008391132669045611
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9996200987083171
-  stderr: 0.0004326954306853185
+  value: 0.9995468893241847
+  stderr: 0.00039898449161470035
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5001094027730436
-  stderr: 0.0004637792799380718
+  value: 0.500325294478178
+  stderr: 0.0004605478252301721
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.00010940277304360979
-  stderr: 0.0004637792799380718
+  value: 0.0003252944781779732
+  stderr: 0.0004605478252301721
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11588186237974053
-  stderr: 0.00015787353420547272
+  value: 0.1158396821270072
+  stderr: 0.00014725028615634756
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6589967549959627
-  stderr: 0.003940373561733691
+  value: 0.6588067011579253
+  stderr: 0.0035724084320721884
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08476436197916666
-  stderr: 0.000032697652121587
+  value: 0.08475546296296296
+  stderr: 0.000030213857185756895
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: -0.07842605105016738
+  value: 0.23892702056978088
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: -1.2843168327738896
+  value: -1.23959316205093
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: -0.6333457465238205
+  value: -0.46922089406273515
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: -0.3826156133462463
+  value: -0.30269426284224055
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.4869069597320546
+  value: -0.31012921093276213
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -2.5348150644640954
+  value: -2.7733120297882943
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 36.25826907293689
+  value: 40.641340506328135
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 1.0005733128639005
-  stderr: 0.0015116044409402203
+  value: 1.0012702797421449
+  stderr: 0.0014280180225352535
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9968030078402819
-  stderr: 0.00034453321106375675
+  value: 0.9968101336718446
+  stderr: 0.00030708851895235994
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5147242828010229
-  stderr: 0.0006048688551318098
+  value: 0.5143242748139621
+  stderr: 0.0006653703981571583
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014724282801022892
-  stderr: 0.0006048688551318098
+  value: 0.014324274813962146
+  stderr: 0.0006653703981571583
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16790099777444606
-  stderr: 0.00037124668898180834
+  value: 0.1678099796941004
+  stderr: 0.0003389134399022161
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6709570279257532
-  stderr: 0.003040321774771022
+  value: 0.6723888549443202
+  stderr: 0.0028671106015322402
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.0861607421875
-  stderr: 0.00003819826354998654
+  value: 0.08615412037037037
+  stderr: 0.00003596817470492673
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: -0.5071675699444551
+  value: -1.0665859439416654
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.15752355782937877
+  value: -0.299771085285341
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -2.299032134700376
+  value: -1.9956944376903654
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.8375672908611558
+  value: -0.5016493845839938
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: -1.2267646473242266
+  value: -0.6763797370556752
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.25431016080571905
+  value: 0.35592149129215866
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.27814426574585294
-  stderr: 0.0017547152592530448
+  value: -0.27807092026548064
+  stderr: 0.0015899835035392146
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.065801546450999
-  stderr: 0.0020625709255881262
+  value: -0.06624078341129114
+  stderr: 0.0019751544978905346
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.0058800084267034425
-  stderr: 0.001729438963236709
+  value: -0.006045372490513623
+  stderr: 0.0016377231940434786
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: 0.0023086242991046113
-  stderr: 0.0016937474185561557
+  value: 0.0023581540800563516
+  stderr: 0.0016563050888591573
 - name: spread_fit.elastic.points
   value: 3.0
   stderr: 0.0
@@ -1289,16 +1289,16 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.004218359658917155
-  stderr: 0.0024501136085672394
+  value: 0.004353564575553027
+  stderr: 0.0024061443961719046
 - name: spread_fit.elastic.amplitude
-  value: -220.7594180562937
-  stderr: 142.40693219544406
+  value: -208.3191217638808
+  stderr: 126.04385261490538
 - name: spread_fit.elastic.exponent
-  value: 2.4026775329000736
-  stderr: 0.2352997215471878
+  value: 2.3816785968530985
+  stderr: 0.22083872243079855
 - name: spread_fit.elastic.chi2
-  value: 3.902787505298674e-28
+  value: 1.951563377269148e-28
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 0.0
@@ -1331,46 +1331,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.010617882116356
-  stderr: 0.0015958392440903776
+  value: 1.011416312142793
+  stderr: 0.0015136831173828648
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -69.12713136832394
-  stderr: 7.192625094857959
+  value: -68.01246400555586
+  stderr: 6.835732092756958
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.9442154301881787
-  stderr: 0.03869828654878205
+  value: 1.937821075777562
+  stderr: 0.037397176668892314
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 26.497778037097
+  value: 29.136541677427562
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 2.6384141216950876e-7
+  value: 6.745267389090565e-8
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9980188703256394
-  stderr: 0.0009535590388217841
+  value: 0.9978955905899346
+  stderr: 0.0008550856120534909
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9988980168451174
-  stderr: 0.00046254992861030766
+  value: 0.9987222303390577
+  stderr: 0.0004882491536464452
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.49943505380333614
-  stderr: 0.00025266011626123044
+  value: 0.4995283456883362
+  stderr: 0.00023530164217671742
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.0005649461966638625
-  stderr: 0.00025266011626123044
+  value: -0.0004716543116637939
+  stderr: 0.00023530164217671742
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.1055682675574175
-  stderr: 0.00007704779560336271
+  value: 0.10554811692251284
+  stderr: 0.00007518242481338952
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6509988142539064
-  stderr: 0.0039037154306536537
+  value: 0.6515602082754177
+  stderr: 0.0035061587789060756
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08275338541666667
-  stderr: 0.00007806475339058512
+  value: 0.08279921296296296
+  stderr: 0.00007751198961484269
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.5282784197719618
+  value: 0.6171165816092472
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.777899938011081
+  value: 1.0365601831110476
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.3498002993165487
+  value: -0.2649645870626886
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.9136036920500622
+  value: -0.9543772439811942
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -0.7120317817952003
+  value: -1.3696353144924789
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.03511935918728477
+  value: -0.14011610509841624
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 2.471510450559008
+  value: 2.8215641398016023
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0019630439677856
-  stderr: 0.0016378297209363386
+  value: 1.0019302124178138
+  stderr: 0.001493327753878077
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9999704874163026
-  stderr: 0.00040605196870182215
+  value: 0.9996924959527569
+  stderr: 0.00043376179346910515
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.49942588805534666
-  stderr: 0.0004684210746788539
+  value: 0.4995758015982906
+  stderr: 0.0004793001720048084
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -0.0005741119446533438
-  stderr: 0.0004684210746788539
+  value: -0.00042419840170937473
+  stderr: 0.0004793001720048084
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10379876470615604
-  stderr: 0.00012326649616173696
+  value: 0.10376734864025239
+  stderr: 0.0001179940404701386
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6536315678761863
-  stderr: 0.00434237355961986
+  value: 0.6531155150373626
+  stderr: 0.004094926497919447
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08505455729166667
-  stderr: 0.000029215614155106675
+  value: 0.08505153935185185
+  stderr: 0.000026793425637830058
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.597829650557015
+  value: 1.2224323862041757
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.6578643176644634
+  value: 0.7838279786694319
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.66090156935907
+  value: 0.25218062430994825
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.5953103722426313
+  value: 1.2378963757147945
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 1.037729226950873
+  value: 0.8421536116337852
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 1.162739510003038
+  value: 0.9169902760595906
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 4.36417853122399
+  value: 3.794596042308526
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0585014025292672
-  stderr: 0.008728466554445483
+  value: 1.057731813095557
+  stderr: 0.007913354217908284
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2227692452295957
-  stderr: 0.009338323667880986
+  value: 1.222643227692785
+  stderr: 0.008284404381714803
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5722189626222914
-  stderr: 0.00033453997870359643
+  value: 0.572101120114034
+  stderr: 0.000310225864739537
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07221896262229144
-  stderr: 0.00033453997870359643
+  value: 0.07210112011403402
+  stderr: 0.000310225864739537
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.31650676999795635
-  stderr: 0.0032630838605794085
+  value: 0.31672566223979887
+  stderr: 0.002933539799921839
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.005281342705088
-  stderr: 0.008040538474452685
+  value: 1.0002460197610372
+  stderr: 0.00822387918804368
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14697671875
-  stderr: 0.00012465093550364102
+  value: 0.14704282407407407
+  stderr: 0.00012213723257324267
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.1279861178840391
+  value: 1.9277935694121362
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 0.593040560232616
+  value: 1.2985677866811425
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -1.3232047365102357
+  value: -0.9160295605024543
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -0.1743031318511984
+  value: -0.7377216271433885
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -2.3788522300984147
+  value: -2.490611403763206
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.4525045984500863
+  value: 0.5691992478813394
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 35.62905207649257
+  value: 36.6799738765113
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9659996076529347
-  stderr: 0.014921848837133312
+  value: 0.9667213941718782
+  stderr: 0.013215559814932205
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1151638487376112
-  stderr: 0.013541631844078904
+  value: 1.1181975784936855
+  stderr: 0.012268717791576105
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.583673134484875
-  stderr: 0.00041959322993109983
+  value: 0.5837508442518818
+  stderr: 0.0003772264115456041
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08367313448487501
-  stderr: 0.00041959322993109983
+  value: 0.08375084425188184
+  stderr: 0.0003772264115456041
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17629069609763243
-  stderr: 0.0026779784642496055
+  value: 0.17571785810561033
+  stderr: 0.0024040710392422343
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9483352666964411
-  stderr: 0.00872263511219876
+  value: 0.9506903842633518
+  stderr: 0.008083306219586332
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14469015625
-  stderr: 0.0002067898968786907
+  value: 0.14470391203703703
+  stderr: 0.00018366768981742919
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: -0.26642467513782525
+  value: -0.14583164820718877
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.035928985977636184
+  value: 0.26888503515565265
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: -0.17691050447314563
+  value: -0.00005404955931886693
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -1.5041367565356973
+  value: -1.9048361961776015
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: -0.6452454110338898
+  value: -0.2160656468297351
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.644863947781654
+  value: 1.0464869091000344
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.09250179487633248
-  stderr: 0.01728721206876141
+  value: -0.09101041892367889
+  stderr: 0.01540364230304436
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0156409134712425
-  stderr: 0.00571814392279941
+  value: 1.0154087730870565
+  stderr: 0.005069104074960747
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0890019922432759
-  stderr: 0.002582478587064842
+  value: 1.0896469861439995
+  stderr: 0.002342787946493689
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5579795067092541
-  stderr: 0.00025249945923350853
+  value: 0.557778779672084
+  stderr: 0.000263179069350636
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.057979506709254114
-  stderr: 0.00025249945923350853
+  value: 0.057778779672084
+  stderr: 0.000263179069350636
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.35583537480237404
-  stderr: 0.0012031170340391286
+  value: 0.3552711112861121
+  stderr: 0.0011457168814687129
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 30.047789252554306
-  stderr: 0.7942326257764201
+  value: 29.838626908488248
+  stderr: 0.7421175530758668
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15654248697916667
-  stderr: 0.00016130384126238417
+  value: 0.15654302662037037
+  stderr: 0.00014636190887349262
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.804817206099362
+  value: 1.1623240199014884
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.9988348888465014
+  value: -1.013532805659197
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 1.1715631395884576
+  value: 1.6351944326014567
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.9685149225064769
+  value: 1.0784444460559486
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 2.11914822537272
+  value: 2.0617456832268695
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 1.486205196481496
+  value: 1.3463476020760763
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 42.6805111747815
+  value: 47.18897264605212
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9875836107023748
-  stderr: 0.0067082902279208935
+  value: 0.985886834378569
+  stderr: 0.006114908536828455
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0249978674321278
-  stderr: 0.0028290620941343087
+  value: 1.0236903637529569
+  stderr: 0.0028299383050254183
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5703583238388911
-  stderr: 0.00022026535792141273
+  value: 0.5702866508321346
+  stderr: 0.00020106314886222254
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07035832383889107
-  stderr: 0.00022026535792141273
+  value: 0.07028665083213459
+  stderr: 0.00020106314886222254
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.2365136937184235
-  stderr: 0.0013736865027040737
+  value: 0.23714145026328934
+  stderr: 0.001323001808424448
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.47315361406645
-  stderr: 1.144257011441166
+  value: 45.176720638805
+  stderr: 1.0756163967574726
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14878266927083333
-  stderr: 0.00023568635779691057
+  value: 0.14875280671296295
+  stderr: 0.00021385499995331227
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: -0.04090389125149438
+  value: 0.08969102784436264
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 0.3711230857087143
+  value: 0.8900442373087021
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.710033459333556
+  value: -0.3120045464723765
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -0.8438976987287075
+  value: -1.0766055796714618
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 0.4831374571426383
+  value: -0.3006753564117469
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.36527494430185103
+  value: -0.6029142753068506
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.028057302768867753
-  stderr: 0.008814665490185477
+  value: -0.029521938708487405
+  stderr: 0.007942790601329054
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9097895130737184
-  stderr: 0.0013377280680675967
+  value: 0.9102068825319052
+  stderr: 0.0012224797424983881
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9209818137977878
-  stderr: 0.0008206944220763448
+  value: 0.921396703696317
+  stderr: 0.0007810038270319815
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5247354700229694
-  stderr: 0.00030207139201388034
+  value: 0.5247620514862338
+  stderr: 0.00028704824750859715
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024735470022969386
-  stderr: 0.00030207139201388034
+  value: 0.024762051486233783
+  stderr: 0.00028704824750859715
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.1259091327748577
-  stderr: 0.0001518153278105673
+  value: 0.1258513958527556
+  stderr: 0.00014019756232784553
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.872347191842076
-  stderr: 0.003952448738030157
+  value: 0.8728081168699836
+  stderr: 0.0035194566151540417
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08878427083333333
-  stderr: 0.00006464038139004131
+  value: 0.08876814814814815
+  stderr: 0.00005870081709431088
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.19353806178957517
+  value: -0.08714461936917084
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.029695910973612363
+  value: -0.07255230981222854
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 1.1046107035619657
+  value: 0.9229551180054005
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.8114163955719697
+  value: -0.5904610631684585
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -1.4908159833940386
+  value: -1.754209012193743
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.025362099371114652
+  value: 0.5982583823090508
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 78.38612031843174
+  value: 84.83088484661131
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.789457218471317
-  stderr: 0.0007706334220951606
+  value: 0.7902315259981694
+  stderr: 0.0008842491499959189
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7557923504709468
-  stderr: 0.0006827788667050349
+  value: 0.7561653830687127
+  stderr: 0.0006786511603919977
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5670907910779935
-  stderr: 0.00025079483260890954
+  value: 0.5672204640527363
+  stderr: 0.0002522848799394668
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06709079107799354
-  stderr: 0.00025079483260890954
+  value: 0.0672204640527363
+  stderr: 0.0002522848799394668
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11831032491104113
-  stderr: 0.00019172383805255992
+  value: 0.11827783389306584
+  stderr: 0.00017444691678302686
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1765390186039004
-  stderr: 0.0060134454099378745
+  value: 1.1739337431538261
+  stderr: 0.005687257483306724
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09042473958333333
-  stderr: 0.000042725350183723004
+  value: 0.09040268518518518
+  stderr: 0.000041760708446466496
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 2.869764411587144
+  value: 2.4721116760309476
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 1.8085667941704735
+  value: 1.2665829524034957
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 2.0322674415526274
+  value: 1.6115946701690256
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -1.2856299991877327
+  value: -1.4296748333707874
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.6802851744649566
+  value: -0.48181178162204236
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.5367771263848151
+  value: 1.1262939323520942
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.948101452911886
-  stderr: 0.004462463671633709
+  value: 0.9480740721381044
+  stderr: 0.0039726638621873055
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0851587384931687
-  stderr: 0.00408787037449266
+  value: 1.084120088063027
+  stderr: 0.0036884018674946156
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5604077585557238
-  stderr: 0.00022899507622449586
+  value: 0.5604967441908285
+  stderr: 0.00021269150100279864
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06040775855572378
-  stderr: 0.00022899507622449586
+  value: 0.06049674419082851
+  stderr: 0.00021269150100279864
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3630976543397573
-  stderr: 0.0017968722784884028
+  value: 0.3640525672929693
+  stderr: 0.0017391525461909277
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.317994333104189
-  stderr: 0.1338320843990887
+  value: 5.36816245869555
+  stderr: 0.12915250226072214
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15187265625
-  stderr: 0.00008100292851823378
+  value: 0.15181671296296295
+  stderr: 0.00008741871930871862
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 1.6703368974830461
+  value: 1.5434032841972831
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.18999640941358126
+  value: -0.05798943037228724
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.46378891364761193
+  value: 0.583855460194582
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 1.070550752817533
+  value: 1.3720656596547023
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: -0.10613503531094076
+  value: 0.0033777252613261155
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -1.3281692669401415
+  value: -1.0499446715474088
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 33.244351684562595
+  value: 36.790303493511956
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9472969052836198
-  stderr: 0.007554287235402731
+  value: 0.9466247896059927
+  stderr: 0.0076130376917258975
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0633122756359192
-  stderr: 0.0048290634753145704
+  value: 1.061806934404553
+  stderr: 0.0053708853976455195
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5764473845831892
-  stderr: 0.0003778447756130444
+  value: 0.5764741574503695
+  stderr: 0.0003696687192594073
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07644738458318923
-  stderr: 0.0003778447756130444
+  value: 0.07647415745036945
+  stderr: 0.0003696687192594073
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20911053430229237
-  stderr: 0.001452833144330628
+  value: 0.20937148469547145
+  stderr: 0.001338021371906799
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.956564949333578
-  stderr: 0.07875488838094832
+  value: 6.97783785869355
+  stderr: 0.07264560994131801
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14283188802083333
-  stderr: 0.00019721050508225146
+  value: 0.1427862847222222
+  stderr: 0.00017914662644578943
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -2.1292851647410056
+  value: -1.6759502313915289
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -1.3536271903506762
+  value: -1.1390835654334366
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.4720903001573892
+  value: 0.3687097310317963
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -0.5552998442123595
+  value: -0.9186376324551991
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.7455511775965282
+  value: 0.48086537484733877
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.3731438916621083
+  value: 0.1595868911597955
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12033229460240136
-  stderr: 0.0015438239068449363
+  value: -0.11997535653373581
+  stderr: 0.0015087588541869209
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.0008045476282662056
-  stderr: 0.008773872443546193
+  value: -0.0014492825321116287
+  stderr: 0.00858722312843728
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9125961026165375
-  stderr: 0.0011364718215795943
+  value: 0.9118646447167207
+  stderr: 0.0009134860476185133
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.913521763416029
-  stderr: 0.0008477782432144676
+  value: 0.9127856873752672
+  stderr: 0.0007578904393830508
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.509274393260306
-  stderr: 0.00024761814937851315
+  value: 0.5092253021757922
+  stderr: 0.00018763976596186907
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.009274393260305991
-  stderr: 0.00024761814937851315
+  value: 0.009225302175792205
+  stderr: 0.00018763976596186907
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10746933330151676
-  stderr: 0.00006127409125630252
+  value: 0.10743921624074362
+  stderr: 0.0000649325864341607
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8349694929284408
-  stderr: 0.0051020886981046525
+  value: 0.8361150564179257
+  stderr: 0.004663110636226176
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.0805784375
-  stderr: 0.00007873897170721281
+  value: 0.08052972222222222
+  stderr: 0.00007329225552817078
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 1.2352543600600734
+  value: 2.083885512851151
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 0.2599027832500846
+  value: 0.7033339350466874
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.41587368395894453
+  value: 0.7878141907545904
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.4407827424565344
+  value: -0.4676701304365847
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.6916010987604735
+  value: 0.18216049960631162
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: 0.2566909449880473
+  value: -1.6395562598700821
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 82.7433100397592
+  value: 96.33663551968783
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7190962784708124
-  stderr: 0.0008419785879902374
+  value: 0.7189721374937317
+  stderr: 0.0008546689368809985
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.702451484562188
-  stderr: 0.000734967344295937
+  value: 0.7018963265773792
+  stderr: 0.0006640016420370053
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5371410435459576
-  stderr: 0.00024932402593292723
+  value: 0.5371769557165271
+  stderr: 0.00023580775872134626
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.0371410435459576
-  stderr: 0.00024932402593292723
+  value: 0.03717695571652713
+  stderr: 0.00023580775872134626
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11104717234764482
-  stderr: 0.00011667940281949518
+  value: 0.11098348502895035
+  stderr: 0.00010183645196000645
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9690738606949428
-  stderr: 0.005053640907346962
+  value: 0.9679552637455056
+  stderr: 0.004733749632283617
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08405552083333333
-  stderr: 0.00009727820436839327
+  value: 0.08412898148148149
+  stderr: 0.00009167311711201295
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -1.0495456279663302
+  value: -1.1650907070807293
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -1.1352062122042719
+  value: -1.3268136243075117
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -2.4024624816293967
+  value: -0.5105619453737893
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.36595941260707954
+  value: 0.47767399733449084
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -1.9638788124449609
+  value: -2.7669179354131157
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: -1.0739938014881343
+  value: -1.1139898226201546
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6044456426145748
-  stderr: 0.0008227503654665684
+  value: 0.6045843067384931
+  stderr: 0.0007791121757901124
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5789785107256028
-  stderr: 0.0006396006240068951
+  value: 0.579364410945067
+  stderr: 0.000569375966708093
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5719648731124661
-  stderr: 0.00021471518869630354
+  value: 0.5723373640772967
+  stderr: 0.0001765705474952444
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07196487311246613
-  stderr: 0.00021471518869630354
+  value: 0.07233736407729674
+  stderr: 0.0001765705474952444
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.1253269039047826
-  stderr: 0.00013984773020776317
+  value: 0.12536756397174337
+  stderr: 0.00011811530304461274
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1393839057295225
-  stderr: 0.006125365334149379
+  value: 1.1408304727544072
+  stderr: 0.005347468233249354
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.0868490625
-  stderr: 0.00012318825633493883
+  value: 0.0868924074074074
+  stderr: 0.0001134473524735802
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 0.011327331047518225
+  value: 0.30110991954425864
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: 0.9280517454608814
+  value: 0.3213634615619512
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 1.3686685835200765
+  value: 0.22112370224422415
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.010112286766916063
+  value: -0.3136550770808108
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 0.5566120353769488
+  value: 0.011549813725135456
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.7191556949874286
+  value: 0.331957997971415
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8987340249926732
-  stderr: 0.0014191900142186454
+  value: 0.899542324667088
+  stderr: 0.001449529695407713
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9063447883021244
-  stderr: 0.0007626082826141334
+  value: 0.9062798356162558
+  stderr: 0.000835888711168622
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5253282887151123
-  stderr: 0.00032396302765503335
+  value: 0.5253543685183688
+  stderr: 0.0002861894709717305
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.02532828871511228
-  stderr: 0.00032396302765503335
+  value: 0.02535436851836881
+  stderr: 0.0002861894709717305
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12010270379842743
-  stderr: 0.00009430328699937833
+  value: 0.12008065141273912
+  stderr: 0.00008292029615859691
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9266016970183535
-  stderr: 0.0068558349045966735
+  value: 0.9224311857209803
+  stderr: 0.005617061546345993
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08701479166666666
-  stderr: 0.00008093845183910497
+  value: 0.08701472222222222
+  stderr: 0.00006658525802895759
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -1.097763117031282
+  value: -0.03327990690179357
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: -0.11655025723074568
+  value: 0.1990922825449949
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -0.14446661230440722
+  value: -0.11761156861054083
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.13856162382878948
+  value: -0.3733423457133642
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: -0.24441460365954307
+  value: 0.12198809033055577
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -1.1254103689138777
+  value: -1.2844377507721083
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 70.2017476873145
+  value: 71.3875024953543
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.834975397658805
-  stderr: 0.0015570260265042057
+  value: 0.8356596652186673
+  stderr: 0.0009630138310360358
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8195043449103816
-  stderr: 0.0009107005702822167
+  value: 0.8197159375259652
+  stderr: 0.000568861094818954
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5430538818257336
-  stderr: 0.00019449441238853743
+  value: 0.5429315187628341
+  stderr: 0.00027172748374010373
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.04305388182573355
-  stderr: 0.00019449441238853743
+  value: 0.042931518762834076
+  stderr: 0.00027172748374010373
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11365740429385651
-  stderr: 0.00011486291986353272
+  value: 0.11372246184468218
+  stderr: 0.00009884122397056232
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0682962007800116
-  stderr: 0.004884589548150096
+  value: 1.0665402990793396
+  stderr: 0.006107349548310571
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.088266875
-  stderr: 0.00009404852163269924
+  value: 0.08822092592592592
+  stderr: 0.0000853829079069119
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: -1.072599154314809
+  value: -0.5864012648436218
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 0.15912954876736948
+  value: 1.2658748703585387
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.14473342056754857
+  value: 0.16601614572858187
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -1.274251308672108
+  value: -1.107648955216145
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 0.3557224209170746
+  value: -0.570409118274989
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.6052548104346542
+  value: -0.4224669507009943
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7863842318515888
-  stderr: 0.0015787071817234995
+  value: 0.7867420526415388
+  stderr: 0.0014531383185921556
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7591553945231114
-  stderr: 0.0009284296247189984
+  value: 0.7591574448776378
+  stderr: 0.0009065173355573213
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5640404263631192
-  stderr: 0.0003036692321560292
+  value: 0.5640757485864792
+  stderr: 0.0002689158481489801
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06404042636311924
-  stderr: 0.0003036692321560292
+  value: 0.06407574858647924
+  stderr: 0.0002689158481489801
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12400713476683338
-  stderr: 0.00018224389369885012
+  value: 0.12414334343105285
+  stderr: 0.00016607505793080754
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2203326512320254
-  stderr: 0.006561725373732431
+  value: 1.219509557438787
+  stderr: 0.005252535427193472
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08942114583333333
-  stderr: 0.00007624893271110969
+  value: 0.08943625
+  stderr: 0.00007389371851383898
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -0.44716663248536237
+  value: -0.35042432736186035
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -0.4512334565868609
+  value: -0.1838818030749653
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -1.2433696857327814
+  value: -0.37889260524188906
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.030360750357855116
+  value: 0.29037172571547487
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -0.3995030576473098
+  value: -1.2018508559113903
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.7817612979367544
+  value: 1.050514729220949
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8750751896749132
-  stderr: 0.0011656626169190248
+  value: 0.8752477091282161
+  stderr: 0.0008886588313970774
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9171593017400752
-  stderr: 0.0007162813548980423
+  value: 0.9168581705317941
+  stderr: 0.0006017334809304447
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5559884323470691
-  stderr: 0.00025037836529504204
+  value: 0.5558780834448155
+  stderr: 0.0002056480013792359
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.05598843234706907
-  stderr: 0.00025037836529504204
+  value: 0.055878083444815485
+  stderr: 0.0002056480013792359
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17429512903975405
-  stderr: 0.0001627637625740086
+  value: 0.17430410783490602
+  stderr: 0.00013846350341752554
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6536743971118495
-  stderr: 0.0178799678294848
+  value: 1.6449088980065054
+  stderr: 0.01629890285553968
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10041307291666667
-  stderr: 0.00007591955449250396
+  value: 0.10042585648148149
+  stderr: 0.00007299376932128716
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: 0.18829615239196637
+  value: -0.6905286381142376
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -1.2839988197269028
+  value: -1.7899284794303956
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: -0.034871651681779255
+  value: 0.26213038130104177
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -2.0862037700225295
+  value: -1.7052456145669985
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.7456819863754927
+  value: -1.6554287018098848
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.2045195442485926
+  value: 0.27009526982717
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 106.19290559543951
+  value: 133.24624007997622
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8521752582522899
-  stderr: 0.0011168336371973554
+  value: 0.8518941513424361
+  stderr: 0.001036128979304009
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8682021449273767
-  stderr: 0.0008232644366668223
+  value: 0.868115904115865
+  stderr: 0.0007606769236455439
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.563174561210385
-  stderr: 0.0002893303364230089
+  value: 0.563333551453607
+  stderr: 0.00027854047580060787
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.063174561210385
-  stderr: 0.0002893303364230089
+  value: 0.06333355145360697
+  stderr: 0.00027854047580060787
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16074321614440656
-  stderr: 0.00015704311525756046
+  value: 0.16081513356796945
+  stderr: 0.00014480401320424055
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7723564015820024
-  stderr: 0.011706465553183748
+  value: 1.772513305945925
+  stderr: 0.011200975176319822
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.099146328125
-  stderr: 0.00005684645471531897
+  value: 0.099153125
+  stderr: 0.00006211783349642645
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: 0.8863271985927981
+  value: 0.6476732159160471
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.1087267843366846
+  value: 0.5270332128063512
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.2990523055651842
+  value: 0.8247196029449345
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -0.28060191829910613
+  value: 0.2875470510269713
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 0.4494477340930048
+  value: -0.019107731317031734
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -1.4090717848536443
+  value: -0.5501920965798488
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8238954027918527
-  stderr: 0.0008451263685510076
+  value: 0.824215981487677
+  stderr: 0.0008427858532476779
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.819183103495981
-  stderr: 0.0009781819292345503
+  value: 0.8195295823873534
+  stderr: 0.0007930569570038463
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5729282587841193
-  stderr: 0.000284887098684294
+  value: 0.5732654249135143
+  stderr: 0.0002966822364382272
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07292825878411935
-  stderr: 0.000284887098684294
+  value: 0.07326542491351429
+  stderr: 0.0002966822364382272
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13583729995100524
-  stderr: 0.00017273243195957148
+  value: 0.13573859560788368
+  stderr: 0.00014562837595677962
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.7131530719209642
-  stderr: 0.012311575175875509
+  value: 1.687664111050269
+  stderr: 0.015120460029729593
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09563770833333333
-  stderr: 0.00006448610512838894
+  value: 0.09560430555555556
+  stderr: 0.000049770134746011745
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: -1.2673289559443006
+  value: -1.256458050917815
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: -1.127301898435343
+  value: -0.7233318003536118
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.9436085294348028
+  value: 0.4704405032865481
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.04685625772700972
+  value: 0.18565500789604183
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 0.24635152580763559
+  value: -0.2826715711821823
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: 0.1067222211288328
+  value: -0.3920903278172232
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9543894933851533
-  stderr: 0.005089919824244632
+  value: 0.9554071460453515
+  stderr: 0.004588913460765037
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0888913280331722
-  stderr: 0.004792543976908346
+  value: 1.089411012664573
+  stderr: 0.0037082941533120944
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5634484189990355
-  stderr: 0.00018164860291361331
+  value: 0.5635894220130843
+  stderr: 0.0002110309718648779
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06344841899903553
-  stderr: 0.00018164860291361331
+  value: 0.06358942201308426
+  stderr: 0.0002110309718648779
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.35044235588655004
-  stderr: 0.0018576636546775323
+  value: 0.3503310214414686
+  stderr: 0.001455259795452266
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.558881238747547
-  stderr: 0.14131320162839783
+  value: 5.652163211424804
+  stderr: 0.11902644738044764
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14973139322916668
-  stderr: 0.00009705244299993803
+  value: 0.1497527662037037
+  stderr: 0.00009269385704575954
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.7471420959588981
+  value: -0.8517216812461198
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -0.499292323525825
+  value: -0.03369501625838978
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -0.1904741582290829
+  value: 0.3229057467624962
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: 0.4183468835265896
+  value: -0.49154367724719417
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: -0.11483098885785259
+  value: -0.5282131617706748
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.18002965804609433
+  value: 0.05869440881613891
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 39.7284280566551
+  value: 39.720786623345816
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9797866408675598
-  stderr: 0.00424836277911643
+  value: 0.9829542818784156
+  stderr: 0.004922515731538735
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0961794003817231
-  stderr: 0.0035950714689602105
+  value: 1.0975179415729506
+  stderr: 0.00469984803573107
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5679289929407665
-  stderr: 0.0002425378617567192
+  value: 0.5678950729755731
+  stderr: 0.0002551119985827254
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06792899294076649
-  stderr: 0.0002425378617567192
+  value: 0.06789507297557307
+  stderr: 0.0002551119985827254
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3119788748894466
-  stderr: 0.0021798091149503535
+  value: 0.3121631543757703
+  stderr: 0.002125306302293381
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.027617833557853
-  stderr: 0.09228063400459448
+  value: 6.128015013421071
+  stderr: 0.0982052539528746
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.14865424479166667
-  stderr: 0.00009297412716903734
+  value: 0.14864078703703704
+  stderr: 0.00008962945713665454
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: -1.1597402371934191
+  value: -0.8284193033611094
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -0.3484427401707445
+  value: -0.7236218816949122
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -0.8300495341681584
+  value: -1.58276503206637
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 0.6858010880071945
+  value: 0.5158532841711699
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.6328202584119517
+  value: 0.20730280684918354
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 1.5097255915986783
+  value: 0.881634536587737
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9233092883275001
-  stderr: 0.008661455231400161
+  value: 0.9273854774047695
+  stderr: 0.008059237800094673
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0471948700855553
-  stderr: 0.006408639124037737
+  value: 1.0501786736055811
+  stderr: 0.0057776171848797795
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5769562730904892
-  stderr: 0.0004475459581000944
+  value: 0.5770835051056409
+  stderr: 0.0003834984550370024
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07695627309048925
-  stderr: 0.0004475459581000944
+  value: 0.07708350510564088
+  stderr: 0.0003834984550370024
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.19880118314982945
-  stderr: 0.0019438133129854875
+  value: 0.19909229872573095
+  stderr: 0.002176411743440932
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.779135039959292
-  stderr: 0.11074837199864908
+  value: 6.72257164285718
+  stderr: 0.1104580210362085
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14240510416666666
-  stderr: 0.00013024267741510318
+  value: 0.14242375
+  stderr: 0.0001410359192358666
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -1.2523375187100285
+  value: -0.6456339293884865
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -1.6899819648816912
+  value: -1.3732391211408084
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.6265841858365426
+  value: -0.22182582435002296
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -2.0518446266379526
+  value: -1.0249128818217625
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 3.627672128829792
+  value: 3.432470531536835
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 1.0155072932482425
+  value: 0.26682394595854636
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.1267434225183353
-  stderr: 0.1588205556378628
+  value: 3.143298971699212
+  stderr: 0.14747211345709244
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.5787456819005787
-  stderr: 0.08097524980972405
+  value: 2.587803490668954
+  stderr: 0.08708503067823552
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5459266891550859
-  stderr: 0.00013868601327825377
+  value: 0.545985766022271
+  stderr: 0.00012572791011423724
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04592668915508591
-  stderr: 0.00013868601327825377
+  value: 0.045985766022271
+  stderr: 0.00012572791011423724
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5238480808719631
-  stderr: 0.006297776269414549
+  value: 0.5213025918600732
+  stderr: 0.007793629350682152
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.461576972304628
-  stderr: 0.07294950364493472
+  value: 2.3772772319663704
+  stderr: 0.0750629924705762
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19603201171875
-  stderr: 0.0006350244304466287
+  value: 0.19526518518518518
+  stderr: 0.0006809492894350113
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 1.4854722375977292
+  value: 1.2841751340819918
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 2.000760881515742
+  value: 0.6237957442114522
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 1.4118143462638162
+  value: 1.188156997914225
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -1.5988992060931173
+  value: -0.9265373008123298
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 0.8616440259533615
+  value: 1.8021933309250697
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: 0.6510111863946566
+  value: 0.5545069129956692
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 27.111157654131677
+  value: 26.849317599851982
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.192345040507472
-  stderr: 0.12054940341495622
+  value: 3.0934762842411434
+  stderr: 0.10636664937834157
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.5171111222287808
-  stderr: 0.1074118232317281
+  value: 2.4557186883275604
+  stderr: 0.1010218806051559
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.54634062340533
-  stderr: 0.00021170953384292438
+  value: 0.5462100312816677
+  stderr: 0.00019958548233220148
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04634062340532996
-  stderr: 0.00021170953384292438
+  value: 0.046210031281667674
+  stderr: 0.00019958548233220148
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5224412218390456
-  stderr: 0.01671946387902731
+  value: 0.5261665824322191
+  stderr: 0.015549340980216129
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.405469942079311
-  stderr: 0.0735283773667062
+  value: 2.377326883989814
+  stderr: 0.06701286770059578
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.195767265625
-  stderr: 0.0007210233992394391
+  value: 0.19547336805555557
+  stderr: 0.0007333187292846837
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -1.1100183545413775
+  value: -1.2124836058388588
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: -0.6069524636490756
+  value: -0.016470354923644515
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.9666691335211283
+  value: 0.9421273066246814
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: 0.34883042428861066
+  value: -0.18490279169692556
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.3973156873464332
+  value: -0.8214159460100321
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.14738561042880569
+  value: 0.6162221981758926
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.1932381285529603
-  stderr: 0.10983922196908527
+  value: 3.2194269609886503
+  stderr: 0.10309699472974969
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.65684824655237
-  stderr: 0.23254602360949708
+  value: 2.8104944957067817
+  stderr: 0.17663273360286194
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5522560560077949
-  stderr: 0.0009678395724613567
+  value: 0.5510611261058747
+  stderr: 0.0008880561136306198
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.05225605600779493
-  stderr: 0.0009678395724613567
+  value: 0.051061126105874655
+  stderr: 0.0008880561136306198
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3581238097474132
-  stderr: 0.01889510412566117
+  value: 0.3806148044481629
+  stderr: 0.018548676153390807
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.58675312825582
-  stderr: 0.07880703785177061
+  value: 2.5212312119557105
+  stderr: 0.07403316757419422
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20121856119791667
-  stderr: 0.0013694135707526009
+  value: 0.19992337962962964
+  stderr: 0.0013396579821841209
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +754,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -0.3853561534868191
+  value: -1.3629806961695892
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -0.623761324863948
+  value: -1.7768019687062155
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.3613340535069712
+  value: 0.26610000044008075
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: 0.760407190754223
+  value: 0.4821705687839038
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 0.36451560308219066
+  value: 0.5482278235587382
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.21513523065032775
+  value: 0.5184603932482609
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.30815046000196267
-  stderr: 0.0014030275710476302
+  value: -0.3072803379782276
+  stderr: 0.0012006134022482407
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.1123497931410844
-  stderr: 0.0021228322265509523
+  value: -0.1128002720255491
+  stderr: 0.002052497822369031
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.05117978688306046
-  stderr: 0.0014397944003581632
+  value: -0.05103172764053909
+  stderr: 0.0012247458973413366
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.031080205057653187
-  stderr: 0.010046297354885915
+  value: -0.028021668640581976
+  stderr: 0.009274127488279714
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: 0.06649470603462504
-  stderr: 0.1931026244666122
+  value: 0.07612798928943842
+  stderr: 0.1799361402548348
 - name: spread_fit.main.points
   value: 4.0
   stderr: 0.0
@@ -793,110 +793,110 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.02334996923868146
-  stderr: 0.00415249145522786
+  value: -0.022242961236735914
+  stderr: 0.003852236288505096
   headline: true
 - name: spread_fit.main.amplitude
-  value: -29.847368581053704
-  stderr: 5.794417287530129
+  value: -27.95956290235864
+  stderr: 5.078300113900028
 - name: spread_fit.main.exponent
-  value: 1.6778780580590311
-  stderr: 0.07465201993327959
+  value: 1.6540126635473835
+  stderr: 0.06988025993725995
 - name: spread_fit.main.chi2
-  value: 0.22984825214790755
+  value: 0.31690416010759004
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.6316363700590871
+  value: 0.5734740982221435
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8755576373341819
-  stderr: 0.00485126212016977
+  value: 0.8733586903772336
+  stderr: 0.0045337587984975326
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 1.0250880966716656
-  stderr: 0.8434257722091802
+  value: 1.0248553047259983
+  stderr: 0.7837786081338527
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.1902640076727153
-  stderr: 0.33852571749531474
+  value: 1.1775913716741806
+  stderr: 0.3146455231733998
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 487.82881524629056
+  value: 610.5206172636532
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 1.17305591185226e-106
+  value: 2.673821537049924e-133
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.9005906907970415
-  stderr: 0.004902182555292484
+  value: 0.8679619459409578
+  stderr: 0.0018312995403327826
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -4.671895457913999
-  stderr: 0.8106479881380139
+  value: -49.90385019433625
+  stderr: 10.974328929953154
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 1.1730465552555154
-  stderr: 0.07171306759181435
+  value: 2.097442402003426
+  stderr: 0.08295207839404517
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 1084.0055794562668
+  value: 1067.213476422718
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 4.084879454038891e-236
+  value: 1.8094145922366095e-232
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8341811322948905
-  stderr: 0.0017171736437272711
+  value: 0.8345066900006286
+  stderr: 0.001661133809479356
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -119.57725618852811
-  stderr: 25.6045967104277
+  value: -120.47624434111725
+  stderr: 24.066161802901703
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.2559513131646383
-  stderr: 0.07947680885385126
+  value: 2.2583597542299327
+  stderr: 0.07420894869576805
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 461.55129367299725
+  value: 535.4481694899846
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 2.2095518343765103e-102
+  value: 1.8436621152274457e-118
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9722806176666143
-  stderr: 0.0015506759967631005
+  value: 0.9714529308882838
+  stderr: 0.0014512351267665002
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9715112272064595
-  stderr: 0.00109121005910223
+  value: 0.9712727487980645
+  stderr: 0.0010024422551643132
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5017671806611369
-  stderr: 0.00030889662248987043
+  value: 0.5016988772698812
+  stderr: 0.0002799735642805957
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0017671806611369023
-  stderr: 0.00030889662248987043
+  value: 0.0016988772698811605
+  stderr: 0.0002799735642805957
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11316212973871498
-  stderr: 0.00010831696573239081
+  value: 0.1130660099130338
+  stderr: 0.00007730401647514798
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7136351406815342
-  stderr: 0.0030020821021370225
+  value: 0.7133904549822976
+  stderr: 0.003279613475276322
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.077629375
-  stderr: 0.00010193144880079764
+  value: 0.07769675925925926
+  stderr: 0.0000784336807107109
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 1.7430677840397362
+  value: 1.3740403117351256
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: 1.701043787784607
+  value: 0.8377681276773312
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.6171934290218206
+  value: 0.36888721323271567
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 1.1173128476364347
+  value: 0.582867418919172
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.7936383816815903
+  value: -0.9584437859883311
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: -1.1432684263251625
+  value: 0.019250090961920263
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 35.146491528618014
+  value: 36.39110914087708
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.696661783288328
-  stderr: 0.0009895397812117056
+  value: 0.6967471250000163
+  stderr: 0.0010321858734031368
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6670995020533226
-  stderr: 0.0009722222812454267
+  value: 0.6669829890443149
+  stderr: 0.0009410353544059971
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5749117068572078
-  stderr: 0.0002484857498271832
+  value: 0.5749603535403424
+  stderr: 0.00022210038839285345
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07491170685720783
-  stderr: 0.0002484857498271832
+  value: 0.07496035354034236
+  stderr: 0.00022210038839285345
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13066272745234173
-  stderr: 0.00013286004814790306
+  value: 0.13044332085097063
+  stderr: 0.00015234119318569973
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9443822398575626
-  stderr: 0.004086784988290706
+  value: 0.9426644983857887
+  stderr: 0.003963864946317921
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08335208333333333
-  stderr: 0.00009673770139077302
+  value: 0.08341425925925926
+  stderr: 0.0000934067582160547
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -0.24578084977121986
+  value: -1.2235055826647407
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -0.4800298565400212
+  value: -1.031416110267882
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.7241385761356772
+  value: 0.2524075731450547
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -1.452349323707459
+  value: -0.7576758656565397
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.06741722085648384
+  value: 0.39397493180020093
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.2067812790250728
+  value: 0.8024013011064255
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.992727697908601
-  stderr: 0.0018017061271690953
+  value: 0.9929645540693541
+  stderr: 0.0016235845236280285
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9907882226819811
-  stderr: 0.0009412109898767833
+  value: 0.9906515950246496
+  stderr: 0.0008770907092310553
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5011646964733416
-  stderr: 0.0003302776466317709
+  value: 0.5014604998104689
+  stderr: 0.0003070371108797256
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0011646964733416088
-  stderr: 0.0003302776466317709
+  value: 0.0014604998104689182
+  stderr: 0.0003070371108797256
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.1144988042688374
-  stderr: 0.00011388479761823438
+  value: 0.11452260150749884
+  stderr: 0.00010284523919697243
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6833234206523984
-  stderr: 0.0025293812761630276
+  value: 0.6832942985092375
+  stderr: 0.002776318025545279
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08169010416666667
-  stderr: 0.00005053801254309033
+  value: 0.08167777777777778
+  stderr: 0.000046299569601058735
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: -0.7634419569698832
+  value: -0.37203203945834806
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.2973880430324657
+  value: 0.07037488870007022
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.21609948121361974
+  value: 0.48620779671750225
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.5287345577487802
+  value: -1.0617597198008126
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -2.2306497375288665
+  value: -2.1987168146377614
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.5731480075609063
+  value: -0.10533022112913623
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 40.85189759635073
+  value: 35.587618526301505
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9296315030849711
-  stderr: 0.0017342110557667823
+  value: 0.929712894462632
+  stderr: 0.0016827187330685403
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9034458935010578
-  stderr: 0.0010957853824140385
+  value: 0.9034071952659767
+  stderr: 0.0010100364745467205
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5559195507259105
-  stderr: 0.0002949751045869926
+  value: 0.5562493786838523
+  stderr: 0.0002866571367447427
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05591955072591048
-  stderr: 0.0002949751045869926
+  value: 0.05624937868385227
+  stderr: 0.0002866571367447427
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.1481921588317123
-  stderr: 0.0002639517382609421
+  value: 0.1481269791883041
+  stderr: 0.00018283085137497763
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8370254384022175
-  stderr: 0.004378037571276468
+  value: 0.8374598552514311
+  stderr: 0.003918060765847344
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08515411458333333
-  stderr: 0.00008932830199185299
+  value: 0.08519092592592592
+  stderr: 0.00008000456393824115
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.4449251808369505
+  value: -0.607481488058602
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -0.24354619289362742
+  value: 0.2084199568721587
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: -0.25772780666957923
+  value: 0.01620568361908601
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: -0.17539853074651648
+  value: -0.2166106262035006
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 1.7798960144174076
+  value: 0.9682425998448725
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: -0.5931974644430442
+  value: -0.268121580646808
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9991710079858341
-  stderr: 0.0013370168718838309
+  value: 0.998211054232906
+  stderr: 0.0010926803976024821
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9979690717053439
-  stderr: 0.0005183413413454896
+  value: 0.9978530994886587
+  stderr: 0.0005770166852890679
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5000236785238875
-  stderr: 0.0003732289788955149
+  value: 0.5001743944137643
+  stderr: 0.0003650816547836346
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0000236785238875159
-  stderr: 0.0003732289788955149
+  value: 0.00017439441376432274
+  stderr: 0.0003650816547836346
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11534479319689271
-  stderr: 0.00011231822164240813
+  value: 0.11530687641872464
+  stderr: 0.00010931297701194043
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6644387247150534
-  stderr: 0.0030781658413495485
+  value: 0.662946059800483
+  stderr: 0.0029779774060589444
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08370260416666667
-  stderr: 0.00005545525885751237
+  value: 0.08368685185185185
+  stderr: 0.00005132528105239089
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -1.185943819621805
+  value: -0.47871876035527033
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -1.0648986505787092
+  value: -0.941038424845436
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.11430060538678868
+  value: 0.053885157456162014
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 1.1190816798965941
+  value: 0.594061100322966
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -2.3348463221415816
+  value: -2.52147867781323
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.5799087132198861
+  value: 0.7701627111056767
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 53.066788753548764
+  value: 47.54993967815786
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9943554404733933
-  stderr: 0.0014333175530731094
+  value: 0.9928096630024256
+  stderr: 0.0013739125678842521
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9854172594375895
-  stderr: 0.0005680386594661563
+  value: 0.9847051659969894
+  stderr: 0.000519407086476152
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5310817921036041
-  stderr: 0.0005399856394149887
+  value: 0.5308685678156743
+  stderr: 0.0005151678481956537
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.031081792103604067
-  stderr: 0.0005399856394149887
+  value: 0.030868567815674264
+  stderr: 0.0005151678481956537
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16059464565800524
-  stderr: 0.00015311006237949776
+  value: 0.16087313642510148
+  stderr: 0.0002636195614273831
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7126467074766499
-  stderr: 0.0032642591004316264
+  value: 0.7141948051153403
+  stderr: 0.002895382939160516
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08600848958333333
-  stderr: 0.000045127902642742774
+  value: 0.08602046296296297
+  stderr: 0.00004073438069291005
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: -0.5045050967397117
+  value: -0.0014008122253299962
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -2.774431966637017
+  value: -2.4106021080549693
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -1.8027493560621388
+  value: -1.7390398467158115
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: -0.2772717408549526
+  value: 0.21403139758760292
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.95472276246083
+  value: -0.8963318749229067
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -1.233858724211088
+  value: -0.42922043541633303
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0018192577513683
-  stderr: 0.001132770875868719
+  value: 1.0006843032296995
+  stderr: 0.0010480748493428512
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9998689915358236
-  stderr: 0.0003502370501127552
+  value: 0.9997383063044784
+  stderr: 0.0003170942970645667
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5000387703679565
-  stderr: 0.0005904349667145015
+  value: 0.5004281099432307
+  stderr: 0.000568950729399707
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.00003877036795651989
-  stderr: 0.0005904349667145015
+  value: 0.0004281099432307256
+  stderr: 0.000568950729399707
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11553703650524023
-  stderr: 0.00012452394354634856
+  value: 0.11556079208225425
+  stderr: 0.00009950552659887962
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.656138280297106
-  stderr: 0.003588239978447164
+  value: 0.6522796811501775
+  stderr: 0.003727792296273409
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08479618489583333
-  stderr: 0.000032822213722847185
+  value: 0.08480913194444445
+  stderr: 0.0000340781200652201
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: -0.612011513216388
+  value: -0.84969207971201
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.6130255515089872
+  value: 0.3753129097384288
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.10318559267580085
+  value: 0.0207019620289406
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.20756002494210835
+  value: -0.36107829969712246
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -1.0765126029065872
+  value: -0.9048371935349961
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.1906313615581994
+  value: -1.1126442014440472
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 46.74386523319946
+  value: 41.51754729047933
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9978054615394923
-  stderr: 0.0017611873961499618
+  value: 0.9959748410757376
+  stderr: 0.0014653943387860594
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9973713422441585
-  stderr: 0.000435989727903032
+  value: 0.9972285507189437
+  stderr: 0.0004241592092101688
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5140104553608377
-  stderr: 0.0006802432203324814
+  value: 0.5146324814421624
+  stderr: 0.0005555862205604487
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.01401045536083767
-  stderr: 0.0006802432203324814
+  value: 0.014632481442162448
+  stderr: 0.0005555862205604487
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16793681493369822
-  stderr: 0.00034368589771051843
+  value: 0.16797154008794488
+  stderr: 0.00029702200471171813
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6757393745483935
-  stderr: 0.00284688628158156
+  value: 0.6762276653061922
+  stderr: 0.0029612983897278626
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08615078125
-  stderr: 0.0000318370808630745
+  value: 0.08615025462962964
+  stderr: 0.0000272139757769451
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 0.18013531379964606
+  value: 1.2846167928428525
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.5629635162594651
+  value: 0.6913606411612607
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -1.070923694903499
+  value: -0.5857520789548709
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.30095512680762465
+  value: 0.06568205703024119
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 1.0623926717500387
+  value: 0.2475846145317928
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.6090897533183106
+  value: -0.7243269317134117
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.2756188343782864
-  stderr: 0.0018395067343007325
+  value: -0.27470580588826743
+  stderr: 0.0017808680665377704
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06309619482362994
-  stderr: 0.0025007264853682816
+  value: -0.06325165960672219
+  stderr: 0.002338283353228228
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.004815567512440833
-  stderr: 0.001960105436870555
+  value: -0.005401391230480446
+  stderr: 0.001755444728692709
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.00401379621187592
-  stderr: 0.002094027435726158
+  value: -0.004709462153961841
+  stderr: 0.0018016218965063876
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1289,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.0038478376588801794
-  stderr: 0.0021451013878423675
+  value: 0.00271832565127271
+  stderr: 0.0018688686733223864
 - name: spread_fit.elastic.amplitude
-  value: -104.24533286451629
-  stderr: 21.974310186070056
+  value: -109.03512563388293
+  stderr: 21.438253166909657
 - name: spread_fit.elastic.exponent
-  value: 2.135537296861799
-  stderr: 0.07779496875778454
+  value: 2.1543467017240245
+  stderr: 0.07239710579990258
 - name: spread_fit.elastic.chi2
-  value: 15.323527110988625
+  value: 19.29228038772567
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.00009058133916516387
+  value: 0.000011215890019386927
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0029170385511927
-  stderr: 0.0017617812977723413
+  value: 1.0011475150854474
+  stderr: 0.0013698482010187174
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -2.3147716131389844
-  stderr: 2.16953410528801
+  value: -4.199777950634651
+  stderr: 4.1602183717566925
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.560113893082022
-  stderr: 0.35092249684285315
+  value: 1.7864996264695838
+  stderr: 0.3668037907888265
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.04723331451945334
+  value: 0.2922339825894859
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.8279494121303557
+  value: 0.5887924855858213
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0073635663605578
-  stderr: 0.0017623097827895182
+  value: 1.004022259786334
+  stderr: 0.001510603656586145
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -91.60023811919346
-  stderr: 12.022705119978973
+  value: -105.33339446182397
+  stderr: 13.434629931080272
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 2.0508085113242247
-  stderr: 0.048838312854411606
+  value: 2.1051723104864433
+  stderr: 0.047218479070876014
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 23.790796129348134
+  value: 26.48499402172908
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 1.0739476739142412e-6
+  value: 2.6559325210457763e-7
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0013808472539147
-  stderr: 0.0013657748496707961
+  value: 1.0021206254784978
+  stderr: 0.0011559241272466854
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.000309243546543
-  stderr: 0.0009717399890375889
+  value: 1.0004158775379917
+  stderr: 0.0008010972449475538
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.4999448918926884
-  stderr: 0.00027071783868142706
+  value: 0.500007752598834
+  stderr: 0.00026838933761597403
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.00005510810731157445
-  stderr: 0.00027071783868142706
+  value: 7.752598834009916e-6
+  stderr: 0.00026838933761597403
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10558487459636956
-  stderr: 0.00008581397689605519
+  value: 0.10556116854110527
+  stderr: 0.00009182459308991485
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6536557708265555
-  stderr: 0.0034351983376655418
+  value: 0.6558238735575073
+  stderr: 0.0035052448453524203
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08284427083333333
-  stderr: 0.00006242114817578522
+  value: 0.08282671296296296
+  stderr: 0.00005390962441433322
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.07818563550050862
+  value: 0.6967276211289678
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.6936383045159369
+  value: -0.4818263305691586
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.5966349881024086
+  value: 0.2783005603299815
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 1.7152524632569526
+  value: 1.8129685314530124
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.07723711747816035
+  value: 0.6542499181551715
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.8277573339555645
+  value: -1.5059048511416673
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 3.8202697321667833
+  value: 3.3550929828286087
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.000293476320749
-  stderr: 0.0013380327672960508
+  value: 1.0003450257729312
+  stderr: 0.001242395125528456
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9997970045226984
-  stderr: 0.0004642564026195632
+  value: 0.999720692183513
+  stderr: 0.0004071739222328535
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5002922877172715
-  stderr: 0.0005247182714251648
+  value: 0.5000974036501414
+  stderr: 0.00042672319570993676
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 0.00029228771727152214
-  stderr: 0.0005247182714251648
+  value: 0.00009740365014143659
+  stderr: 0.00042672319570993676
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10352922483247656
-  stderr: 0.00012056524441235988
+  value: 0.10355924884437925
+  stderr: 0.00011188512752548585
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6568747273701747
-  stderr: 0.004250694736298741
+  value: 0.6581652024453307
+  stderr: 0.0034784028191491745
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.0850975390625
-  stderr: 0.000028550005236900648
+  value: 0.08512293981481482
+  stderr: 0.00004372291051332417
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0278278943155912
+  value: 1.545731779796441
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0709985728440021
+  value: 0.9982679094117303
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.6460261331875664
+  value: 0.7887616798143788
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.8067340532915607
+  value: 0.32055604351065564
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.03780696517849239
+  value: 0.3038403582371306
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.42539674499558394
+  value: 0.8166740998904958
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 3.98716476703262
+  value: 2.955557900157086
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0584486583655457
-  stderr: 0.008473899071292888
+  value: 1.0563721234833165
+  stderr: 0.007878496847759193
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.22839988597568
-  stderr: 0.007140898736602233
+  value: 1.2234897228106183
+  stderr: 0.007563291970759423
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5726956154216526
-  stderr: 0.0003338741567625018
+  value: 0.5727655560390437
+  stderr: 0.00028207059161082016
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07269561542165259
-  stderr: 0.0003338741567625018
+  value: 0.07276555603904367
+  stderr: 0.00028207059161082016
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3141255933733383
-  stderr: 0.001690070515810965
+  value: 0.3152504182753945
+  stderr: 0.0018234900334494024
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9992392987384214
-  stderr: 0.008695864658930602
+  value: 0.99830737070882
+  stderr: 0.009111537056978437
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14698065104166666
-  stderr: 0.00014095401823188545
+  value: 0.14680881944444443
+  stderr: 0.0001247300382302112
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.7103544227100225
+  value: 1.4374591905185468
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 0.5014051869391324
+  value: 0.20395509761415137
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.29316158775151013
+  value: -0.10458741493884474
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.23860190722316188
+  value: 1.2171042230643747
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: -1.5101144003757516
+  value: -0.6281726157813154
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.13448970298850876
+  value: -0.33054178305409637
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 43.20334240511279
+  value: 43.22132539093884
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9845518148484602
-  stderr: 0.013142065405587494
+  value: 0.9803027806706176
+  stderr: 0.014261055615804593
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1377479737174157
-  stderr: 0.01019890150213971
+  value: 1.1322222877903263
+  stderr: 0.010263525006163739
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5842483542819159
-  stderr: 0.0002883468207092972
+  value: 0.5839665404881617
+  stderr: 0.000342480666606034
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.0842483542819159
-  stderr: 0.0002883468207092972
+  value: 0.08396654048816166
+  stderr: 0.000342480666606034
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17720685172779752
-  stderr: 0.002173408498020349
+  value: 0.17889083437201797
+  stderr: 0.0019222449814014554
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9547654381748144
-  stderr: 0.009195973558638208
+  value: 0.956391326434261
+  stderr: 0.008131511445313143
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14461080729166667
-  stderr: 0.00025761625238068423
+  value: 0.14460805555555556
+  stderr: 0.0002480844734258365
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.7935473018625873
+  value: 0.6146841448008848
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.9284317758621837
+  value: 0.9165995902726024
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.38639081391805885
+  value: 0.4723650908342378
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -0.07032383651007869
+  value: -0.2632377120964656
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 1.174945614538526
+  value: 0.9837808526776467
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.5109338205267764
+  value: 0.38912599700837164
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.07389684351708548
-  stderr: 0.015637162421462472
+  value: -0.07606934281269895
+  stderr: 0.01629258788091147
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.003388365220151
-  stderr: 0.005184271209656545
+  value: 0.9997529043584694
+  stderr: 0.005004741847988659
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0888331629183359
-  stderr: 0.0023985958322007912
+  value: 1.0866305429058587
+  stderr: 0.0023080145398259306
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5574831411521006
-  stderr: 0.0002653229776739792
+  value: 0.5575102246019847
+  stderr: 0.0002584974696350165
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.057483141152100625
-  stderr: 0.0002653229776739792
+  value: 0.05751022460198474
+  stderr: 0.0002584974696350165
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3540671903043569
-  stderr: 0.001086775637910667
+  value: 0.3548697740536125
+  stderr: 0.0009429174679082975
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 29.031724696315408
-  stderr: 0.629794847973569
+  value: 28.848505094991076
+  stderr: 0.6145672293821337
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15664649088541666
-  stderr: 0.0001736489266242925
+  value: 0.15657977430555556
+  stderr: 0.00016003678779180598
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: -0.10213388767577801
+  value: -0.7563182407429575
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -1.5829211328288233
+  value: -1.514302379456467
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 1.5691413310436784
+  value: 1.4451449742294449
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 1.4838214040869369
+  value: 1.344312743962126
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: -1.57905079098667
+  value: -2.0185553013800885
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -1.7028121211929848
+  value: -2.0268358753864555
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 65.2237647193757
+  value: 64.79773095924853
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9855140045337363
-  stderr: 0.0049425776156999555
+  value: 0.9888799951912033
+  stderr: 0.004468227784890448
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0258833387737114
-  stderr: 0.0043223602525610414
+  value: 1.0296283682750726
+  stderr: 0.0037055401432790074
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5708675298509528
-  stderr: 0.0002958130521505497
+  value: 0.5709171252658117
+  stderr: 0.0002536565877848861
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07086752985095279
-  stderr: 0.0002958130521505497
+  value: 0.07091712526581173
+  stderr: 0.0002536565877848861
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.2379457673749895
-  stderr: 0.0015716753818987804
+  value: 0.23749255338534123
+  stderr: 0.001358718454895886
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 43.770758451903234
-  stderr: 1.044361506422212
+  value: 44.86482746662241
+  stderr: 1.1069279656984572
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14832173828125
-  stderr: 0.00019868125811165255
+  value: 0.14846872685185186
+  stderr: 0.0002305363507268873
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 1.680763860771308
+  value: 1.061808945208862
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 0.9823682387870293
+  value: 0.8188045320389019
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 1.5106341628582136
+  value: 0.5048667097537475
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.14062096513080577
+  value: -0.5085878564124716
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -0.9968796298849983
+  value: -0.2960933821402028
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -2.174295227679667
+  value: -0.9071531169422954
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.01787436068641468
-  stderr: 0.00716280262624149
+  value: -0.010872909167266132
+  stderr: 0.006709135600259987
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9090126962952452
-  stderr: 0.0009025071552065068
+  value: 0.9086443027977894
+  stderr: 0.0008231056536960343
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9218728588024901
-  stderr: 0.0006962286964256412
+  value: 0.9212117350458405
+  stderr: 0.0006468313165435256
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5245640475843348
-  stderr: 0.00019987723467917515
+  value: 0.5246111060264552
+  stderr: 0.00018871628370926717
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024564047584334836
-  stderr: 0.00019987723467917515
+  value: 0.02461110602645522
+  stderr: 0.00018871628370926717
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12565008976882844
-  stderr: 0.00008476481346407582
+  value: 0.12568961179192917
+  stderr: 0.00008638309690685335
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.876184854588726
-  stderr: 0.004624410346600397
+  value: 0.8749838998475284
+  stderr: 0.004375266798848448
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08873119791666667
-  stderr: 0.00005902967164037004
+  value: 0.08873333333333333
+  stderr: 0.00006110004356108351
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,97 +1838,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -0.34526927074492725
+  value: -0.2988140702643069
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.07733177467969983
+  value: -0.1478888562824033
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -1.2567647664089299
+  value: -1.349804414440377
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.6236994520362962
+  value: -0.16593192929241898
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 1.8416152621341977
+  value: 2.280502567601658
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 2.232394230019885
+  value: 0.9151590890916
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 83.01597021076346
+  value: 86.16542506751334
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7897862795417434
-  stderr: 0.0011186486141248186
+  value: 0.7893732453513576
+  stderr: 0.0008935655654918965
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.756111250392785
-  stderr: 0.0005669042045058245
+  value: 0.7561308398338956
+  stderr: 0.00045363163161128646
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.567125034548649
-  stderr: 0.00024979734643492356
+  value: 0.5670016441340919
+  stderr: 0.00019518123343857945
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06712503454864904
-  stderr: 0.00024979734643492356
+  value: 0.06700164413409193
+  stderr: 0.00019518123343857945
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11821685682573108
-  stderr: 0.00015958664117653117
+  value: 0.11819429980436735
+  stderr: 0.00015571359302027604
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1696707910135242
-  stderr: 0.004733136503779584
+  value: 1.1718782552479263
+  stderr: 0.004424482920330786
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09027067708333333
-  stderr: 0.00006773408564753011
+  value: 0.0902925
+  stderr: 0.00006568693907575243
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
   stderr: 0.0
 - name: stationary.maxwell.lz_32.ratio_25
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -1.4793926725924713
+  value: -1.7980785019333367
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -2.768624865035414
+  value: -3.336322461530756
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -0.6124127281581035
+  value: -0.28420698641800257
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.5566482723793343
+  value: -0.3622304038455309
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.5258043240921575
+  value: 1.7459503753717227
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: -0.7679506267725069
+  value: -0.7842776447824523
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.945656285484862
-  stderr: 0.004608881817195416
+  value: 0.9461017691088008
+  stderr: 0.004639946675399669
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.080114556317685
-  stderr: 0.0027172642025029797
+  value: 1.0821355390644243
+  stderr: 0.002568384829588083
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5601699070183852
-  stderr: 0.00024575867126254165
+  value: 0.5600786605672821
+  stderr: 0.00021742697567328644
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.060169907018385205
-  stderr: 0.00024575867126254165
+  value: 0.06007866056728206
+  stderr: 0.00021742697567328644
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36687746280604827
-  stderr: 0.0017655229403177306
+  value: 0.36588808697881964
+  stderr: 0.001493808064275527
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.640086247338593
-  stderr: 0.1392596069453779
+  value: 5.648353573780402
+  stderr: 0.11783737729053853
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15191829427083334
-  stderr: 0.00010821804632667864
+  value: 0.15198216435185186
+  stderr: 0.00008658933223960336
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.009583301613110965
+  value: -0.571909561978527
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.5047730714135326
+  value: 0.3373424359745988
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 1.0102303020734635
+  value: 0.8927778272664098
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.023390369513927447
+  value: 0.021771476014399216
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 0.42608416418247336
+  value: -0.3546375350367865
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: 1.0301964511420518
+  value: 0.794828393628621
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 48.29866020440161
+  value: 51.11149957979838
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.938549525592979
-  stderr: 0.008442331008835232
+  value: 0.9380032804248173
+  stderr: 0.006704427571938858
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.054019266423687
-  stderr: 0.005954662591042406
+  value: 1.0541701517716218
+  stderr: 0.005080514409829129
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5764729667194173
-  stderr: 0.00032214611972672543
+  value: 0.5762762418103807
+  stderr: 0.0002881032499989367
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07647296671941728
-  stderr: 0.00032214611972672543
+  value: 0.07627624181038073
+  stderr: 0.0002881032499989367
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.21017431964020516
-  stderr: 0.001734753221741541
+  value: 0.2091319956761086
+  stderr: 0.0016923943995048756
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 7.204886381685218
-  stderr: 0.11383756452062394
+  value: 7.175113896562937
+  stderr: 0.10665695799908002
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.1427323828125
-  stderr: 0.00011824939708333481
+  value: 0.1428151388888889
+  stderr: 0.00010691566144583376
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,31 +1988,31 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.12802563137738715
+  value: 0.24389092459381673
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -0.30689104085688246
+  value: -0.32643419097921555
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: -0.25061321412471765
+  value: 0.20511703535094325
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -1.76145008693003
+  value: -0.6425658192324523
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: -0.23675934174679433
+  value: -0.4279059941476734
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.31591031034851685
+  value: -2.1039948132175224
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11922641675350176
-  stderr: 0.0014373217757629357
+  value: -0.11927105744643185
+  stderr: 0.0012148919034133156
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.00710675989188303
-  stderr: 0.009618458528663281
+  value: -0.008098488683983551
+  stderr: 0.008153432051469272
 - name: spread_fit.maxwell.points
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0

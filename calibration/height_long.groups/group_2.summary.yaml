@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9104883941880213
-  stderr: 0.0012792794829549561
+  value: 0.9105498208383562
+  stderr: 0.001131678574838045
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9113373835194498
-  stderr: 0.0009916133125532607
+  value: 0.911221925007776
+  stderr: 0.0008368169588622013
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5086070836240117
-  stderr: 0.00015737543145829597
+  value: 0.508591179828528
+  stderr: 0.00018059761607210236
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008607083624011747
-  stderr: 0.00015737543145829597
+  value: 0.008591179828527973
+  stderr: 0.00018059761607210236
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10743660716455161
-  stderr: 0.00008091513199017827
+  value: 0.10744004307405225
+  stderr: 0.00005713191385932641
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8349884934270212
-  stderr: 0.004565987736508912
+  value: 0.8320966718213985
+  stderr: 0.004426431037741188
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08073958333333334
-  stderr: 0.00012545957184155647
+  value: 0.08071055555555555
+  stderr: 0.0001171657547605033
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 1.2136773125633713
+  value: 0.6997405412781081
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 1.1120303973779693
+  value: 1.0349324938222682
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -0.5027904272493772
+  value: -0.8634675588552394
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.5581870424946438
+  value: 0.2854858278193746
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -1.5901697553668377
+  value: -1.4978216664037822
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -0.15002981855988673
+  value: 0.7854316319613988
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 63.33965872947729
+  value: 71.09737480249133
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7205997478274848
-  stderr: 0.0011691201165463692
+  value: 0.7205512446876147
+  stderr: 0.0010854231257479508
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7034418407815979
-  stderr: 0.0009443158770970682
+  value: 0.703678896268836
+  stderr: 0.0008576371035163559
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5381916559219844
-  stderr: 0.00026225462675700227
+  value: 0.5381716523369506
+  stderr: 0.0002781227305437598
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03819165592198437
-  stderr: 0.00026225462675700227
+  value: 0.038171652336950634
+  stderr: 0.0002781227305437598
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11110217097010455
-  stderr: 0.00011460788995395575
+  value: 0.11106123035392552
+  stderr: 0.00011810784293553615
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9723371976403029
-  stderr: 0.003978445311600479
+  value: 0.9783002733344698
+  stderr: 0.003411525649345325
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08418958333333333
-  stderr: 0.00009913754240858916
+  value: 0.08411416666666667
+  stderr: 0.00009975007348615753
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: 0.0880165566042264
+  value: 1.7117728778635843
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: 0.756847451029038
+  value: 2.276425336216892
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 2.167166913775143
+  value: 0.5973132420698065
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: -0.7685824965508313
+  value: -0.32125235124882284
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.7536750090480394
+  value: 1.46298330223689
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.5194604539358356
+  value: 0.34561340096934173
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6037671810053942
-  stderr: 0.0008363450658772926
+  value: 0.6037680913740884
+  stderr: 0.0009232050405784812
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5792314699320881
-  stderr: 0.000685456889310946
+  value: 0.5792102952521238
+  stderr: 0.0007278002724549909
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.571938533207825
-  stderr: 0.0002691652501614581
+  value: 0.5714918615764147
+  stderr: 0.000244997886233109
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07193853320782495
-  stderr: 0.0002691652501614581
+  value: 0.07149186157641474
+  stderr: 0.000244997886233109
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12528774540879759
-  stderr: 0.00015342982087485134
+  value: 0.12526564549660926
+  stderr: 0.00015287410871638572
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1464466011495729
-  stderr: 0.0037998541323827706
+  value: 1.14457700955974
+  stderr: 0.0038451371095224395
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.0869875
-  stderr: 0.00007674558136635138
+  value: 0.08689962962962963
+  stderr: 0.00007406602625127286
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 0.10234402511344186
+  value: -0.6831275280834554
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.5805152930277143
+  value: -0.4511697494922336
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -1.8577121473182217
+  value: -1.726119467121184
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: -0.2199160088673903
+  value: -0.2846046132492407
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: -0.9537586672561634
+  value: -0.05839628432839314
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.4531207547440759
+  value: 1.2796573752331246
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.9000419965466858
-  stderr: 0.001164555626206443
+  value: 0.8993173694612823
+  stderr: 0.001022893887877272
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9069382116712381
-  stderr: 0.0008277215793335606
+  value: 0.9065752039675327
+  stderr: 0.0007814760792271385
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5254606971557045
-  stderr: 0.00018452600259652997
+  value: 0.5255023185787759
+  stderr: 0.0002459344225762078
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025460697155704537
-  stderr: 0.00018452600259652997
+  value: 0.02550231857877594
+  stderr: 0.0002459344225762078
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12009333723582206
-  stderr: 0.00010807843549743507
+  value: 0.12013546342199208
+  stderr: 0.00008829660535716389
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9276537183475492
-  stderr: 0.0038732900035724493
+  value: 0.9247363021533456
+  stderr: 0.003893104828130547
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08700708333333333
-  stderr: 0.00005797144691490292
+  value: 0.08701319444444444
+  stderr: 0.00005735030916348596
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,99 +203,99 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 0.606212882269046
+  value: -0.21941834636250993
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 1.1577555775133912
+  value: 0.5409873789873914
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -0.3590308063111528
+  value: -0.39638392799518407
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -0.8775076693593962
+  value: -0.6536338983173455
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 1.2160525601390524
+  value: 0.8701670755114035
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -0.1663558269661138
+  value: 0.46527329117382243
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 83.34337751343777
+  value: 85.65716098399224
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8374366102678739
-  stderr: 0.0011741459884106512
+  value: 0.8375520342909302
+  stderr: 0.0011272432037971077
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8202468192060894
-  stderr: 0.0007755031621732517
+  value: 0.8204512553822595
+  stderr: 0.000695311242773689
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5427587892867612
-  stderr: 0.0003015595937292721
+  value: 0.5427837571647036
+  stderr: 0.00021772323166264484
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.042758789286761245
-  stderr: 0.0003015595937292721
+  value: 0.04278375716470362
+  stderr: 0.00021772323166264484
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11370136336287057
-  stderr: 0.00010202700110980926
+  value: 0.11377836880267499
+  stderr: 0.00010050206970711068
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0684663159207866
-  stderr: 0.007042227075632224
+  value: 1.0662596822519201
+  stderr: 0.006091281824207815
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08810578125
-  stderr: 0.00006970392364804774
+  value: 0.08813175925925926
+  stderr: 0.00007129049222336178
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
   stderr: 0.0
 - name: stationary.main.lz_32.ratio_5
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: -0.19980107378258302
+  value: -1.9570125738800563
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: -0.9394948062955817
+  value: -3.794858875247257
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.008282162600067927
+  value: -1.2915990641459243
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 0.0777686506389372
+  value: 0.7976533740912736
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0480886929908164
+  value: 2.073017407428197
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: -0.5765035566294776
+  value: 0.5013570137345018
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7884379403486788
-  stderr: 0.0009317669571325063
+  value: 0.7882951371634841
+  stderr: 0.0008719567726802278
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7602799127282805
-  stderr: 0.0007026860263573124
+  value: 0.7606763015589759
+  stderr: 0.0005354156656124987
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5646984366705933
-  stderr: 0.0002748948641696192
+  value: 0.5646237329549643
+  stderr: 0.0002779898601642873
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06469843667059327
-  stderr: 0.0002748948641696192
+  value: 0.06462373295496426
+  stderr: 0.0002779898601642873
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12423875725729555
-  stderr: 0.00016630263939517028
+  value: 0.12414654239171576
+  stderr: 0.0001775324797046028
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.214947122301044
-  stderr: 0.004698682623705905
+  value: 1.2241723484044607
+  stderr: 0.006082011196942202
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08931484375
-  stderr: 0.0000863758883600535
+  value: 0.08929902777777778
+  stderr: 0.00006539182257233606
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -1.363082245347216
+  value: -0.8166036498109717
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -0.3201989199525318
+  value: 0.03992002815563748
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.24535185386502628
+  value: -0.6698166663258169
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.21942487851691092
+  value: 0.18212204204446059
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 0.253495082339965
+  value: -0.4125419475789729
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: -0.24006068492441363
+  value: -0.4257131000830678
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8740922825284644
-  stderr: 0.001429084855215133
+  value: 0.8746676655343031
+  stderr: 0.001330857635070242
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.917444771795804
-  stderr: 0.0008114853885594052
+  value: 0.9177395015358479
+  stderr: 0.0008206819339198578
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5558016637933594
-  stderr: 0.00019078365025142536
+  value: 0.5558683362768873
+  stderr: 0.0002177317630891231
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.05580166379335938
-  stderr: 0.00019078365025142536
+  value: 0.055868336276887254
+  stderr: 0.0002177317630891231
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17410950120840013
-  stderr: 0.00019715592330889832
+  value: 0.17395401829666302
+  stderr: 0.00019176818930607498
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6291170454004926
-  stderr: 0.012744492692430734
+  value: 1.6145042838070285
+  stderr: 0.014084420663442792
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10045638020833333
-  stderr: 0.00007898498632854969
+  value: 0.10040097222222222
+  stderr: 0.0000702857696507322
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.1154662601752434
+  value: -0.8983502962421311
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.11563930895263319
+  value: 0.2308815478603503
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.8473608002868664
+  value: 0.2276493210583451
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -0.4827271216313116
+  value: -1.844960038481357
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.55203807468018
+  value: -0.2271869748481991
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -1.1006182859865963
+  value: -1.2687591021875968
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 120.40823946905373
+  value: 106.11972883577162
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.852471440115631
-  stderr: 0.0008610420006105727
+  value: 0.8509775176926107
+  stderr: 0.0009835864748361726
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8698039643522154
-  stderr: 0.0006765579956861767
+  value: 0.8690954805964595
+  stderr: 0.0006893135562174952
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5635557088792627
-  stderr: 0.00018936171652742515
+  value: 0.5635049377106883
+  stderr: 0.0001555549396464539
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06355570887926265
-  stderr: 0.00018936171652742515
+  value: 0.06350493771068833
+  stderr: 0.0001555549396464539
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16111376140177058
-  stderr: 0.00012167890315853862
+  value: 0.16102594422865182
+  stderr: 0.00014127371431723297
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7373014923197196
-  stderr: 0.018199747071316406
+  value: 1.7307749737877267
+  stderr: 0.016409136917715585
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09924908854166667
-  stderr: 0.00007085221581192835
+  value: 0.09921793981481482
+  stderr: 0.00006303497864911993
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.8771069523532156
+  value: -0.6664685456899907
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.8680221381116384
+  value: 0.6223526683017583
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: -0.5482224238180027
+  value: -2.38190584519716
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: 0.7845449625971146
+  value: -0.33840366351743956
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 0.48450744166403725
+  value: 0.9074195794630683
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: 0.2404697844037421
+  value: -0.9699473353297109
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8243281208401206
-  stderr: 0.0011977293125973348
+  value: 0.8240872358302593
+  stderr: 0.0009898000656649332
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8193007667255995
-  stderr: 0.000859522102655843
+  value: 0.8194396525140548
+  stderr: 0.0009908687426670468
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5740033679032406
-  stderr: 0.00020011742193975167
+  value: 0.5738737127750918
+  stderr: 0.00017247576706049008
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07400336790324058
-  stderr: 0.00020011742193975167
+  value: 0.0738737127750918
+  stderr: 0.00017247576706049008
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13558691108534385
-  stderr: 0.00010260886632814548
+  value: 0.1353840325669722
+  stderr: 0.00010570390078895952
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6628852650446655
-  stderr: 0.018793924894567774
+  value: 1.68976829411772
+  stderr: 0.01703498202640977
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09565611979166666
-  stderr: 0.00006411604829256489
+  value: 0.09568361111111111
+  stderr: 0.00005836394310494037
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 0.9631492114307001
+  value: 1.5870562687233256
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 2.2387134745692556
+  value: 1.5330921250928375
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 1.0322895866118251
+  value: 1.2396246820184427
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.2755125821430308
+  value: -0.3021479494615957
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: -0.23457957212347463
+  value: 0.29050960641920276
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -2.41202581083188
+  value: -1.3166184943420602
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9533048579585006
-  stderr: 0.004175796303552115
+  value: 0.954727948989996
+  stderr: 0.004806609517739458
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.087379497475675
-  stderr: 0.00340147321362536
+  value: 1.0905804924146156
+  stderr: 0.00439252241952274
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5635687306244701
-  stderr: 0.00025544104071204297
+  value: 0.5634959320393716
+  stderr: 0.00021927658009940852
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.0635687306244701
-  stderr: 0.00025544104071204297
+  value: 0.06349593203937165
+  stderr: 0.00021927658009940852
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3519785713195876
-  stderr: 0.0011680496611987095
+  value: 0.34986719188975274
+  stderr: 0.0015774884646355145
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.575341338218457
-  stderr: 0.11069499636105393
+  value: 5.499754986193586
+  stderr: 0.09736149108507233
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.1497737109375
-  stderr: 0.00009714956651248677
+  value: 0.14972657407407408
+  stderr: 0.00011915140088754499
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: 0.15730570763357038
+  value: -0.13257135766548062
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: 0.9717948938131099
+  value: -0.5926260901779233
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5153744304376329
+  value: -0.747062132861897
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -1.039638729439473
+  value: 0.42491701831143286
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.9562334431713412
+  value: 1.5152887205191286
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: -0.4173585288814993
+  value: 0.5242554165190972
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 45.887023904852825
+  value: 55.35131449921237
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9859343159186538
-  stderr: 0.005494788075452395
+  value: 0.9789534132047999
+  stderr: 0.004353447334272081
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0986036875112228
-  stderr: 0.005943751158753399
+  value: 1.0955670330386567
+  stderr: 0.0046005092973797155
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5676357411036687
-  stderr: 0.00020853427701359714
+  value: 0.5675592388204383
+  stderr: 0.00021408125374107267
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06763574110366866
-  stderr: 0.00020853427701359714
+  value: 0.06755923882043835
+  stderr: 0.00021408125374107267
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.31297702380158404
-  stderr: 0.0021386903631250907
+  value: 0.314604327001243
+  stderr: 0.0018548822820188167
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.122966802673148
-  stderr: 0.11934950066104104
+  value: 6.130800616927026
+  stderr: 0.11283276323737836
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.1486525390625
-  stderr: 0.00011933008174621964
+  value: 0.14871752314814815
+  stderr: 0.00011789328752072923
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,96 +555,96 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: -0.5060035649012958
+  value: -1.8367003421645383
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -0.44524808199886123
+  value: -0.9548752488273193
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -0.989758268299393
+  value: -0.9528831901175764
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: -0.09657922222740242
+  value: -0.8656155946536109
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: -0.552475395081677
+  value: 0.6497531984946404
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: -0.24294072812069592
+  value: 0.7113223750170883
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9303853271279987
-  stderr: 0.0066926817408175295
+  value: 0.925083531556867
+  stderr: 0.006147374991091554
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0527094220182776
-  stderr: 0.005088691271760168
+  value: 1.047911059698871
+  stderr: 0.005492982125517134
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5769445030587502
-  stderr: 0.0002532820272841402
+  value: 0.5767458317593007
+  stderr: 0.0002562097080248614
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07694450305875022
-  stderr: 0.0002532820272841402
+  value: 0.07674583175930072
+  stderr: 0.0002562097080248614
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20208870659740144
-  stderr: 0.0025657706282661433
+  value: 0.20232932542552337
+  stderr: 0.0020921652208049975
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.849887219186388
-  stderr: 0.10499199208958943
+  value: 6.938400468201991
+  stderr: 0.10981892592059055
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14244475260416667
-  stderr: 0.000192708993259709
+  value: 0.14247466435185185
+  stderr: 0.00016390788819860993
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
   stderr: 0.0
 - name: stationary.main.lz_128.ratio_25
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -1.1632183728624272
+  value: -1.2373495059255144
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -0.3315412157664386
+  value: -0.024031879116918963
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.33220412616393413
+  value: -2.2720431692556544
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.6859020915959495
+  value: -2.1540937948086176
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 0.11071876267364045
+  value: -0.44964202757066335
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 2.276044463386137
+  value: 3.4753833432159893
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.3574400363310812
-  stderr: 0.13438556855541386
+  value: 3.4746304306331774
+  stderr: 0.12717608304136352
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.723731613689208
-  stderr: 0.14139053405926022
+  value: 2.7698319611796354
+  stderr: 0.13256665162017545
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5462619907205469
-  stderr: 0.00017442787770167442
+  value: 0.5462830944965744
+  stderr: 0.00015936693629837526
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04626199072054693
-  stderr: 0.00017442787770167442
+  value: 0.04628309449657442
+  stderr: 0.00015936693629837526
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.49902601971925237
-  stderr: 0.017337262522477862
+  value: 0.4992568724035482
+  stderr: 0.01535901141581957
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.3338739145530356
-  stderr: 0.0820814655304306
+  value: 2.3947512908951696
+  stderr: 0.08099372348737727
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.1960069140625
-  stderr: 0.0008489291548685341
+  value: 0.19666366319444445
+  stderr: 0.000691193118842405
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 1.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 1.0697823332308882
+  value: 0.9851128812281797
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: -0.4432628154561649
+  value: 0.2714699631821893
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.4402543111519959
+  value: 0.772113731335978
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: 0.446324951042683
+  value: -0.28696088679110887
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 1.4917446721192156
+  value: -0.3614263526211142
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.6662854482784389
+  value: -0.957096230321797
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 26.745385562915896
+  value: 30.87462313376879
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.278025766313657
-  stderr: 0.11619774933699817
+  value: 3.2131251927992968
+  stderr: 0.14825858028070374
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.613394296656318
-  stderr: 0.1367006399371741
+  value: 2.6468076019590066
+  stderr: 0.13771593624998052
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5461701678624469
-  stderr: 0.00016921161924135972
+  value: 0.5462173841600038
+  stderr: 0.00015351483658492497
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.046170167862446876
-  stderr: 0.00016921161924135972
+  value: 0.04621738416000376
+  stderr: 0.00015351483658492497
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5195585172542598
-  stderr: 0.01435653627396478
+  value: 0.5133239755238364
+  stderr: 0.014321866192730166
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.3200185685414967
-  stderr: 0.06194669577159602
+  value: 2.3537882363777562
+  stderr: 0.06154988736069304
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19482472005208334
-  stderr: 0.0008444089310551271
+  value: 0.19533177662037038
+  stderr: 0.0007974032888962371
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: 0.5760012338726789
+  value: -0.29265121366198243
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 1.02869413594136
+  value: 0.0072640016754322795
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.6955217762394551
+  value: 0.5833827719715006
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -0.7746546575208704
+  value: -0.7480430366001053
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 1.2129451632678234
+  value: 1.100498133337035
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.3708111059017952
+  value: 0.17786526986825896
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.1691100819005604
-  stderr: 0.13276668468451322
+  value: 3.1338743558379853
+  stderr: 0.13158982619140994
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.787309980921108
-  stderr: 0.20699704246735479
+  value: 2.812929309307326
+  stderr: 0.1895427497395019
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5510528394088884
-  stderr: 0.0010085584231206862
+  value: 0.5514966604148132
+  stderr: 0.0008755617788299663
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.051052839408888384
-  stderr: 0.0010085584231206862
+  value: 0.051496660414813156
+  stderr: 0.0008755617788299663
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3774356971796768
-  stderr: 0.021047465285523547
+  value: 0.3746803194531176
+  stderr: 0.018454790230314464
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.497534467663782
-  stderr: 0.0914396883300701
+  value: 2.5298174138511516
+  stderr: 0.07929919036353383
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20013491536458333
-  stderr: 0.0015863842290175557
+  value: 0.20134305555555557
+  stderr: 0.0012452531096910444
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,149 +754,149 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: 1.0657087641435077
+  value: 1.332018794892611
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -0.9050898539396207
+  value: -0.4629028388848533
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.9486614856207044
+  value: 1.5622714357748466
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -0.6870334206830317
+  value: -1.8228808461104473
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 0.9781360729061079
+  value: 0.49280605561543317
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.08973563803516622
+  value: -0.3796382050013424
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.30672121318262713
-  stderr: 0.0015284073621671655
+  value: -0.30678172946426785
+  stderr: 0.0014604807234938034
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11160405619800706
-  stderr: 0.0014914353720269112
+  value: -0.11102223229779817
+  stderr: 0.001344105843778532
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.049764161688343744
-  stderr: 0.0018646283891596582
+  value: -0.05058042970404375
+  stderr: 0.0016585795774743711
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.02291953083050191
-  stderr: 0.007888552696954737
+  value: -0.029644417433129067
+  stderr: 0.007803442467086012
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.1883299544305208
-  stderr: 0.18890863823043877
+  value: -0.3407560747951921
+  stderr: 0.18300174440378777
 - name: spread_fit.main.points
-  value: 5.0
+  value: 4.0
   stderr: 0.0
 - name: spread_fit.main.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.019687158269604255
-  stderr: 0.004215607424758981
+  value: -0.02370964656493922
+  stderr: 0.0038865283798327844
   headline: true
 - name: spread_fit.main.amplitude
-  value: -27.101804656878475
-  stderr: 4.157006168490568
+  value: -31.300973207806315
+  stderr: 4.733218159277095
 - name: spread_fit.main.exponent
-  value: 1.6402838015358507
-  stderr: 0.05981855510494078
+  value: 1.6972196333288134
+  stderr: 0.05874922860797624
 - name: spread_fit.main.chi2
-  value: 1.4898685003257803
+  value: 2.9542623936131998
   stderr: 0.0
 - name: spread_fit.main.dof
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.4747655146689742
+  value: 0.08565138086487854
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8846504887248925
-  stderr: 0.0037668096156107922
+  value: 0.8782402874795074
+  stderr: 0.005783993742742104
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 1.22293361092494
-  stderr: 1.3378874355973704
+  value: 0.5441816156205911
+  stderr: 0.3984592209213117
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.3775920009105604
-  stderr: 0.43717360287631213
+  value: 1.0064879124145083
+  stderr: 0.3201435482909654
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 719.7521639217159
+  value: 741.952974506424
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 5.102739943077523e-157
+  value: 7.708301090159556e-162
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8621898098259906
-  stderr: 0.001456686360977835
+  value: .nan
+  stderr: .nan
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -101.61946570178618
-  stderr: 29.337536450286358
+  value: .nan
+  stderr: .nan
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 2.3723795494644797
-  stderr: 0.10681701030294677
+  value: .nan
+  stderr: .nan
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 979.2775528463798
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
-  value: 2.0
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 2.2520668274349497e-213
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8410003373083035
-  stderr: 0.002046275425098471
+  value: 0.8330368063175173
+  stderr: 0.001617804858814171
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -91.30976398637961
-  stderr: 13.625720189853517
+  value: -157.26382386097436
+  stderr: 24.395248018995265
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.147201782962759
-  stderr: 0.05645131383497416
+  value: 2.355492367109737
+  stderr: 0.057981352207984546
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 512.8451910517786
+  value: 305.8546826673035
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 4.335924663983452e-112
+  value: 1.7469219718152916e-68
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9749302779043026
-  stderr: 0.0014821283199302803
+  value: 0.9749690292864358
+  stderr: 0.0014637272801107132
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9728992393142597
-  stderr: 0.0011784433421411149
+  value: 0.9732644752659276
+  stderr: 0.0012807137739454025
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5020429653370408
-  stderr: 0.00027190259021617967
+  value: 0.5019218771405058
+  stderr: 0.00025540438309821985
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0020429653370408474
-  stderr: 0.00027190259021617967
+  value: 0.0019218771405058455
+  stderr: 0.00025540438309821985
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11310002460560133
-  stderr: 0.0000810052221527327
+  value: 0.11303617044874184
+  stderr: 0.0000831084943118279
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7095564228367964
-  stderr: 0.0035733340128081452
+  value: 0.7101797537169399
+  stderr: 0.0025910132781589096
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07765197916666666
-  stderr: 0.00010387227497317006
+  value: 0.07762287037037037
+  stderr: 0.00010493209457876172
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: 0.17575884247456106
+  value: 0.1168242907716578
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -0.15733797958334353
+  value: 0.09471825324363548
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.699945484864433
+  value: 0.9238408307783471
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.19838190021304078
+  value: -1.1693419070238609
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.006088461549296091
+  value: 0.11934493503036363
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.7286866400841214
+  value: -0.36320560804052365
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 41.247386187759474
+  value: 41.96945456860318
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.696752764221753
-  stderr: 0.000849163848192775
+  value: 0.6964681663448541
+  stderr: 0.0008492562803202445
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6673970597598542
-  stderr: 0.0005624044753672781
+  value: 0.6676243279582122
+  stderr: 0.0006638399299233315
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.57480234190169
-  stderr: 0.0002755223868243102
+  value: 0.5749472153165085
+  stderr: 0.00025252212009134483
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07480234190169
-  stderr: 0.0002755223868243102
+  value: 0.0749472153165085
+  stderr: 0.00025252212009134483
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13041725844191862
-  stderr: 0.00015747299990060857
+  value: 0.13052885083824975
+  stderr: 0.00010469831717462575
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9364823775649725
-  stderr: 0.0038937210214860275
+  value: 0.9411833895620988
+  stderr: 0.004135707276190809
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08336177083333333
-  stderr: 0.00008571856792860857
+  value: 0.08333018518518519
+  stderr: 0.00007536643585197549
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -1.8581850874362533
+  value: -1.1167578309403203
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -2.127215656492398
+  value: -1.6829187412894249
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: -1.2546989915738735
+  value: -2.111813828078361
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -0.7178921795486899
+  value: -0.028252279550830955
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.2792482426274543
+  value: -0.41860751575139027
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -0.49857019511347583
+  value: -1.2493615684646846
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9933850181205959
-  stderr: 0.0007596706407268852
+  value: 0.9923730002728792
+  stderr: 0.0013612032784742682
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9917300401617446
-  stderr: 0.0006125590518011505
+  value: 0.991401986606067
+  stderr: 0.0008865379309612612
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5012809960441572
-  stderr: 0.0004087993664933937
+  value: 0.5014012152134728
+  stderr: 0.00041098612183879617
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0012809960441572121
-  stderr: 0.0004087993664933937
+  value: 0.0014012152134728062
+  stderr: 0.00041098612183879617
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.114417037752003
-  stderr: 0.0000804585906579988
+  value: 0.11432697702726617
+  stderr: 0.00005330821869850729
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6858527011944913
-  stderr: 0.0031175743370068214
+  value: 0.6835183240335246
+  stderr: 0.002825041741505301
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08171020833333334
-  stderr: 0.000051453159883888935
+  value: 0.08176976851851851
+  stderr: 0.0000415648978062712
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9167993322896063
+  value: 0.49831779437205065
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -1.278317660427046
+  value: -0.20780729743577842
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -0.6528600791618788
+  value: -1.078263796443244
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.7062994142430461
+  value: 0.35928732260438107
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 1.0173073626492826
+  value: 0.9991438609797555
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -1.1918569733823086
+  value: 0.6349238507840981
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 41.084713444469244
+  value: 42.70245664563506
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9267718141947512
-  stderr: 0.0013328018546573974
+  value: 0.9256212823867302
+  stderr: 0.0008239045572046643
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9020987143997379
-  stderr: 0.0007294212429606583
+  value: 0.9019435022160384
+  stderr: 0.0007240622084769058
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5552969557380454
-  stderr: 0.00047328624675571645
+  value: 0.5553002098640774
+  stderr: 0.00040615348897392247
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.055296955738045384
-  stderr: 0.00047328624675571645
+  value: 0.055300209864077354
+  stderr: 0.00040615348897392247
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14813169271719684
-  stderr: 0.00017522415973674182
+  value: 0.14826237642329046
+  stderr: 0.00015017870441716332
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8334984123393323
-  stderr: 0.0033609183384703243
+  value: 0.8346786522691222
+  stderr: 0.003501864558525831
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08525848958333333
-  stderr: 0.00006595010822715616
+  value: 0.08525583333333334
+  stderr: 0.00006003217940025113
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -1.5360040811039595
+  value: -2.131155076938235
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -1.155856898171806
+  value: -1.1256598248499305
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 1.5488360419507672
+  value: 2.0082865155502514
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: -0.02039159920692104
+  value: -0.05688390436799072
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: -0.5567435853350254
+  value: -1.7012456876089146
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.42252839560315963
+  value: 0.41543772769796206
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9980587660194876
-  stderr: 0.0014526365495093228
+  value: 0.9991877032349011
+  stderr: 0.0013354557388898407
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.998478332704182
-  stderr: 0.000921740717831985
+  value: 0.999243897225814
+  stderr: 0.0008087118276190856
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5016475400876305
-  stderr: 0.0003396032585379418
+  value: 0.5014834660057305
+  stderr: 0.0003731734763782537
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0016475400876304613
-  stderr: 0.0003396032585379418
+  value: 0.0014834660057304605
+  stderr: 0.0003731734763782537
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11516247243105966
-  stderr: 0.00011315857845016261
+  value: 0.11528900410467025
+  stderr: 0.00010921731305150485
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6570278473898079
-  stderr: 0.0028731352860322974
+  value: 0.657832825889992
+  stderr: 0.0028686871787554826
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08365052083333334
-  stderr: 0.00003104494063644462
+  value: 0.08365671296296297
+  stderr: 0.000033202987402767377
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: 0.4870812018918419
+  value: 0.11787392606047276
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.14173495934399252
+  value: -0.24179903097907443
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: -0.45397308955806853
+  value: 0.7017888524124516
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: -0.3952728707845228
+  value: -0.8260759552334536
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -0.12687318987609073
+  value: -0.08216477586346072
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 1.0309512050365173
+  value: -0.5881346786752137
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 34.20466896260611
+  value: 38.45428200784115
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9909340187313977
-  stderr: 0.001250356072289581
+  value: 0.9926733660864105
+  stderr: 0.001223766655440899
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.984856950943159
-  stderr: 0.0008026694202658667
+  value: 0.9855618077005807
+  stderr: 0.0007170660739820833
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5307958230626257
-  stderr: 0.0004855916140071332
+  value: 0.5313583825620058
+  stderr: 0.00044953447941413526
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.030795823062625738
-  stderr: 0.0004855916140071332
+  value: 0.03135838256200585
+  stderr: 0.00044953447941413526
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16105190491222432
-  stderr: 0.00025979650702024075
+  value: 0.16055142065164418
+  stderr: 0.00020267540608098598
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7157996615017631
-  stderr: 0.0045216550053354355
+  value: 0.7151137630134422
+  stderr: 0.004816888916705755
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.0859340625
-  stderr: 0.000042186625505339696
+  value: 0.08596770833333334
+  stderr: 0.00004917618868043378
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,97 +1154,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 1.025981268075855
+  value: 1.3313754257909018
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -0.21556944285691765
+  value: 0.15878915561824875
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.05367936531535278
+  value: 0.021914888448475868
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: -0.14943482356256696
+  value: 0.5835109816812802
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.16428508055698307
+  value: -0.43543662178517917
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.4713159196968415
+  value: -0.6229538128652518
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 0.9980522368956195
-  stderr: 0.000905615055524042
+  value: 1.000414046171357
+  stderr: 0.0011663353714382642
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9999507674736049
-  stderr: 0.0003083515062190605
+  value: 1.000182925992613
+  stderr: 0.0002937049710858948
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5018764496242097
-  stderr: 0.0004222814774024671
+  value: 0.5006197821068125
+  stderr: 0.0004905278755980674
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.0018764496242097417
-  stderr: 0.0004222814774024671
+  value: 0.0006197821068124609
+  stderr: 0.0004905278755980674
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11581586482351859
-  stderr: 0.00015393394350707225
+  value: 0.11597410524420958
+  stderr: 0.0001318926353874548
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6572057522031128
-  stderr: 0.00395695533468392
+  value: 0.6645869748379793
+  stderr: 0.003089827574532549
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08478591145833334
-  stderr: 0.00003378093508414389
+  value: 0.08479210648148149
+  stderr: 0.000023019715879044657
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.elastic.lz_128.ratio_1
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 2.5926161945015305
+  value: 3.2210037210626288
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 1.3001702729603186
+  value: 1.6143602740598886
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.9269960393794889
+  value: 1.0374344511489044
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: -0.6977056972293254
+  value: -0.20441361206909753
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.6005116395605061
+  value: -1.020115050984904
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.1760967470746935
+  value: -0.41331655555961766
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 37.899450895024955
+  value: 49.66651622922088
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9963854530869871
-  stderr: 0.0013635506416369108
+  value: 0.9969398286461626
+  stderr: 0.0012646770999981138
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9969902097032854
-  stderr: 0.0005462641473680163
+  value: 0.9975227370089578
+  stderr: 0.000562896351322212
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5150772252071918
-  stderr: 0.00048684052230763464
+  value: 0.5155369644815946
+  stderr: 0.0004994665934874477
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.015077225207191791
-  stderr: 0.00048684052230763464
+  value: 0.015536964481594584
+  stderr: 0.0004994665934874477
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16796538346446754
-  stderr: 0.0002352473438806982
+  value: 0.16780479512934518
+  stderr: 0.0002452631695940328
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.672854497251841
-  stderr: 0.0036171955172608393
+  value: 0.6707377396308605
+  stderr: 0.004392739785536891
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08613825520833333
-  stderr: 0.00004222324392409894
+  value: 0.08613385416666666
+  stderr: 0.00003695362392256473
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,124 +1253,124 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 1.512281427701877
+  value: -0.09482206212005179
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -0.283650648000777
+  value: -0.6155911818172197
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -0.418722607720581
+  value: -0.6789924482982838
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.5720469863319516
+  value: 0.7731103257124199
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: -0.3747732725756254
+  value: 0.257640891936861
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -1.6901334324908328
+  value: 0.028301702952982667
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.2781775136825496
-  stderr: 0.0017081521003168652
+  value: -0.2785008629415817
+  stderr: 0.0016922570077277518
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06661320392584469
-  stderr: 0.0015340991709014754
+  value: -0.06675171788614898
+  stderr: 0.0015911294996673621
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.007124747288089872
-  stderr: 0.0019166489643337873
+  value: -0.00651433714849059
+  stderr: 0.0018113660197494085
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.0016667838086323883
-  stderr: 0.0016368900332949202
+  value: -0.0034742175251945007
+  stderr: 0.0017203913409244052
 - name: spread_fit.elastic.points
-  value: 4.0
+  value: 3.0
   stderr: 0.0
 - name: spread_fit.elastic.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.005247661052226876
-  stderr: 0.001778639267542236
+  value: 0.01743457569317673
+  stderr: 0.00396427249670174
 - name: spread_fit.elastic.amplitude
-  value: -73.78369312805644
-  stderr: 9.53157032616715
+  value: -45.18760458889258
+  stderr: 7.816254304580558
 - name: spread_fit.elastic.exponent
-  value: 2.0058297053115344
-  stderr: 0.04783515792926661
+  value: 1.8136251999093276
+  stderr: 0.06641487866837384
 - name: spread_fit.elastic.chi2
-  value: 10.46120866873296
+  value: 3.3017986050413816e-29
   stderr: 0.0
 - name: spread_fit.elastic.dof
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.0012190748835098572
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 0.9984612134073744
-  stderr: 0.0009575119631869616
+  value: 1.003573292149403
+  stderr: 0.004655353717146733
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -11.449718224030391
-  stderr: 10.928389660030243
+  value: -1.2168483017747787
+  stderr: 1.534064620473782
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 2.2312966725615047
-  stderr: 0.3477836576300186
+  value: 1.3526938373299906
+  stderr: 0.5054306143388816
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.2567269440090232
+  value: 5.739257142584494e-28
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.6123777580967893
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0048670421432904
-  stderr: 0.0014169276139443445
+  value: 1.006840392712409
+  stderr: 0.0013067780826848663
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -83.11346131493583
-  stderr: 8.340192845124468
+  value: -70.15915823090434
+  stderr: 4.869011643200411
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 2.018761778555778
-  stderr: 0.0373714578878211
+  value: 1.9549626716501158
+  stderr: 0.026083370396588035
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 25.28025808287078
+  value: 43.106012048027694
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 4.957570335051886e-7
+  value: 5.185267479462527e-11
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0025362621318283
-  stderr: 0.0008983096348475751
+  value: 1.0028638851411447
+  stderr: 0.0009119190844048567
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9999051878694071
-  stderr: 0.0005576439773587677
+  value: 1.0007737060612705
+  stderr: 0.0005964020695754748
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.5002073034316564
-  stderr: 0.0003157737205099862
+  value: 0.5001517466364026
+  stderr: 0.0003314583017568391
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: 0.00020730343165642484
-  stderr: 0.0003157737205099862
+  value: 0.00015174663640260544
+  stderr: 0.0003314583017568391
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10555628348488405
-  stderr: 0.00009337480918303494
+  value: 0.10568043000397989
+  stderr: 0.00007772685634376832
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.653048958690991
-  stderr: 0.003340270496154958
+  value: 0.6520399344358684
+  stderr: 0.002696279064621454
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08284307291666666
-  stderr: 0.00007482408840560082
+  value: 0.08280217592592592
+  stderr: 0.00006393203781935419
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.6259062194636353
+  value: 0.6041424038881723
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.28376451868322417
+  value: -0.13470181381629698
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.5879344751234604
+  value: -1.000639996868684
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.7123032174757228
+  value: -0.8721474067290806
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.4201777221145529
+  value: 1.6986641487184482
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -1.065554642858083
+  value: -0.548468208724608
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 3.4463633645062393
+  value: 2.5053689120732128
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.001377538431355
-  stderr: 0.0013966832862852185
+  value: 0.999777260196574
+  stderr: 0.0014779340078082985
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9993356219776957
-  stderr: 0.00038116166089567226
+  value: 0.9997054258945264
+  stderr: 0.00029808393657053064
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5001935638233451
-  stderr: 0.0005289190530586264
+  value: 0.49962019120645573
+  stderr: 0.0007343218178576489
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 0.000193563823345122
-  stderr: 0.0005289190530586264
+  value: -0.00037980879354426733
+  stderr: 0.0007343218178576489
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10364529231357136
-  stderr: 0.00014709411502798262
+  value: 0.1036971923402169
+  stderr: 0.0001227091000490941
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.657612867472152
-  stderr: 0.0038758911813265586
+  value: 0.6501011614801121
+  stderr: 0.004744480517051334
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08513548177083333
-  stderr: 0.0000486532780362049
+  value: 0.08510019675925926
+  stderr: 0.000026647226583882707
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -0.1400229812294666
+  value: -1.1157090026303749
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.7762702354482537
+  value: 0.5888653516278406
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -1.2696035635029859
+  value: -0.5753081140888667
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 1.579965937325247
+  value: 0.5491209174876492
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.48640803405592625
+  value: -0.26100304459751583
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.020292652302116212
+  value: -0.3231920068698689
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 3.1427346522529573
+  value: 2.5526769738141075
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0637916017597633
-  stderr: 0.00728264109602101
+  value: 1.0651482085305706
+  stderr: 0.00798410495618253
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2304184143006285
-  stderr: 0.007930201149785673
+  value: 1.2318072007549703
+  stderr: 0.007332819024693031
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5723341335056596
-  stderr: 0.00025015788263567775
+  value: 0.5724302790016722
+  stderr: 0.00028347424933045784
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07233413350565965
-  stderr: 0.00025015788263567775
+  value: 0.0724302790016722
+  stderr: 0.00028347424933045784
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3152742811810523
-  stderr: 0.0026215208490012027
+  value: 0.3147168444976245
+  stderr: 0.0023677120422993703
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.0065118266592477
-  stderr: 0.01742859334760649
+  value: 1.0175218805957962
+  stderr: 0.014513627429369265
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.146864375
-  stderr: 0.00014397141763982955
+  value: 0.14688604166666666
+  stderr: 0.0001337346317075562
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 2.1979029103580747
+  value: 0.9720084892839026
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2117975826294074
+  value: 0.5726052121553216
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 1.448946855454207
+  value: 1.6381637861088572
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.023186316939154208
+  value: 0.32381277986942847
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.5890361347734149
+  value: 1.0751928488111333
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: -0.7153477859408193
+  value: -0.6637116833578037
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 43.45025488791611
+  value: 37.785145440003156
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9747199201973196
-  stderr: 0.013442930680038444
+  value: 0.9645098561499899
+  stderr: 0.01339345903770439
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.126060919526304
-  stderr: 0.01136996186427309
+  value: 1.1171007282020058
+  stderr: 0.012449486329089862
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5838802412776142
-  stderr: 0.00035143523144953796
+  value: 0.583707179587715
+  stderr: 0.00031728967127300144
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08388024127761418
-  stderr: 0.00035143523144953796
+  value: 0.08370717958771501
+  stderr: 0.00031728967127300144
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.1795620727815399
-  stderr: 0.0013984582828798383
+  value: 0.1774812957304504
+  stderr: 0.001591988482047116
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9446976657743996
-  stderr: 0.006439431601045791
+  value: 0.9472215268643426
+  stderr: 0.006374771098702716
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14469190104166665
-  stderr: 0.00021610718017420043
+  value: 0.1450075
+  stderr: 0.00021621577749196763
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 1.6038752569474648
+  value: 1.2565012040107697
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.2656651224266289
+  value: 0.36742899362659887
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 1.3442458375247637
+  value: 0.4389858707533134
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: -1.555208454091726
+  value: -0.5490726656899533
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.41794120233878873
+  value: 1.3210808927939959
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 1.1038539748577432
+  value: 0.7381257731627698
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.08907168156244372
-  stderr: 0.015288860212644138
+  value: -0.10063835238058072
+  stderr: 0.015592648169762692
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0046885771742178
-  stderr: 0.0050481788921216495
+  value: 1.0032573276212902
+  stderr: 0.004924984289233429
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0862750207270624
-  stderr: 0.002698863977127169
+  value: 1.086225049297649
+  stderr: 0.0023940609085479673
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5576973740555901
-  stderr: 0.00024557360322685303
+  value: 0.5580017252902149
+  stderr: 0.000202668594607233
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.057697374055590056
-  stderr: 0.00024557360322685303
+  value: 0.058001725290214856
+  stderr: 0.000202668594607233
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3547859171128517
-  stderr: 0.0008833376369447373
+  value: 0.3550877513503187
+  stderr: 0.0008575739116135468
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 29.240880161151715
-  stderr: 0.9283113677810064
+  value: 29.052548463913638
+  stderr: 0.8843631291837316
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15652884765625
-  stderr: 0.00019272181645510684
+  value: 0.15648499421296297
+  stderr: 0.00020914430418658407
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.805742232434042
+  value: 1.2624139311947957
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.13735016604171896
+  value: -0.8008192683699357
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: -0.019020599510292942
+  value: -0.4495335084310616
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: -0.08882554598888306
+  value: 0.23232252012041543
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.2247145636092229
+  value: 0.6011806376374117
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -0.524715890134164
+  value: 0.0749059473990668
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 46.80407086783205
+  value: 42.38781893801388
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.987294925786642
-  stderr: 0.004650403377508029
+  value: 0.9846031018573306
+  stderr: 0.004121027800671012
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0234038175187392
-  stderr: 0.004144104495899361
+  value: 1.0217904106223183
+  stderr: 0.0037070802219291215
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5708017820311134
-  stderr: 0.0002612953164899048
+  value: 0.5711369608529953
+  stderr: 0.00026078863540491816
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07080178203111342
-  stderr: 0.0002612953164899048
+  value: 0.07113696085299526
+  stderr: 0.00026078863540491816
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23910797429440117
-  stderr: 0.0012807956815301625
+  value: 0.23701143807730266
+  stderr: 0.0016341374112193276
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.70761263580911
-  stderr: 1.689605085997081
+  value: 44.830711780669105
+  stderr: 1.4021608563535208
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14869337239583333
-  stderr: 0.00032923885019056956
+  value: 0.1485608912037037
+  stderr: 0.0002595443717578211
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.7069331252659384
+  value: 0.8646630491689703
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.3046629600089392
+  value: 0.4801932319298205
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 1.1091346029473328
+  value: 1.7624769282592738
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -0.402351733283252
+  value: 1.439546402693657
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -0.35189849144750973
+  value: -0.7219498981519175
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -0.16957457929372713
+  value: -0.7926292581726688
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.01739365138757576
-  stderr: 0.00686369883520545
+  value: -0.018654225763959587
+  stderr: 0.006421708525236837
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9067734963382827
-  stderr: 0.0015512935721718954
+  value: 0.9072278594603957
+  stderr: 0.0015383773754259653
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9196508372809407
-  stderr: 0.0008410130863167464
+  value: 0.9202233622194653
+  stderr: 0.0007732355210563621
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5243161956782734
-  stderr: 0.00027692936574813363
+  value: 0.5243949849924948
+  stderr: 0.0002586314308642878
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024316195678273367
-  stderr: 0.00027692936574813363
+  value: 0.024394984992494817
+  stderr: 0.0002586314308642878
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12573309798592214
-  stderr: 0.0000976629331293002
+  value: 0.12572311169147327
+  stderr: 0.0000966794844612682
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8785402995895573
-  stderr: 0.0051599960268968
+  value: 0.8819334541610735
+  stderr: 0.005558927084560877
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08869536458333334
-  stderr: 0.00006056041179320448
+  value: 0.08869467592592592
+  stderr: 0.0000456754131698014
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9513458083277964
+  value: 1.1107817234547732
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.44767872986253704
+  value: 0.4572030421406878
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.4899133750828818
+  value: 0.11696682476283585
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.6495320788641061
+  value: -1.0981485121414587
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.15014748051998655
+  value: -0.9477226415980156
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -1.7828607673299526
+  value: -0.9477605404244706
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 77.83167831437045
+  value: 71.46790037624248
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7887950692880971
-  stderr: 0.001005737790647957
+  value: 0.7874822064633924
+  stderr: 0.0009289209644971219
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7556846897457326
-  stderr: 0.0005273759970117604
+  value: 0.7550936087919856
+  stderr: 0.0004596725306486903
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5668319046107363
-  stderr: 0.0002409269743739862
+  value: 0.5667532521864027
+  stderr: 0.00026221674716609127
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06683190461073629
-  stderr: 0.0002409269743739862
+  value: 0.06675325218640271
+  stderr: 0.00026221674716609127
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11799690680007
-  stderr: 0.00019515998461045893
+  value: 0.11813370120520866
+  stderr: 0.00016381056452782397
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1732289270528544
-  stderr: 0.007864984801896277
+  value: 1.170908379489627
+  stderr: 0.00810132586644511
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09043083333333334
-  stderr: 0.000060805311278124626
+  value: 0.09040537037037037
+  stderr: 0.00006859325474230673
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.4977217903219165
+  value: 0.23838450679058745
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -2.476063096635812
+  value: -1.3435015786100408
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -0.22991550104537883
+  value: 0.1956103553731015
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.1618560837545134
+  value: -0.011232979865701292
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.2098319313410475
+  value: -0.3635806105310066
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.5767769923119805
+  value: 0.1539962788104554
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9381394932678868
-  stderr: 0.004732523969774122
+  value: 0.9385384477815321
+  stderr: 0.0036464732739272705
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0777414373705771
-  stderr: 0.0032472939893675628
+  value: 1.0764942230506773
+  stderr: 0.003392866574907465
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5605755284532149
-  stderr: 0.00018818150484964187
+  value: 0.5603355573162502
+  stderr: 0.0002185693978806796
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.0605755284532149
-  stderr: 0.00018818150484964187
+  value: 0.06033555731625018
+  stderr: 0.0002185693978806796
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36733404118984647
-  stderr: 0.0014192316804867828
+  value: 0.36717290971667993
+  stderr: 0.0014455725088627891
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.61546199665507
-  stderr: 0.0910610324983034
+  value: 5.790812583551149
+  stderr: 0.13167829025289046
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.151796875
-  stderr: 0.00006239119580243199
+  value: 0.15190916666666668
+  stderr: 0.0001050978895699913
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.3672113941482245
+  value: 1.0053679390797752
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 0.4902430894938995
+  value: 0.6833641646103282
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.4373053193946449
+  value: 0.613221150649979
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.05655508228611292
+  value: -1.055994892178433
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: -0.48888345739729716
+  value: 0.15259055739257235
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -0.18578834193439234
+  value: -0.9214629271076371
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 47.98331300708117
+  value: 43.32590195604496
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9336567509577307
-  stderr: 0.007670844084806457
+  value: 0.9396424215442083
+  stderr: 0.009153518154097819
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.049968803306562
-  stderr: 0.006851861657761102
+  value: 1.0542745525495631
+  stderr: 0.006718309553566001
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5761487330064274
-  stderr: 0.0002557955179611056
+  value: 0.5765460207328895
+  stderr: 0.00023769930730914055
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07614873300642744
-  stderr: 0.0002557955179611056
+  value: 0.07654602073288952
+  stderr: 0.00023769930730914055
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.2067237666510198
-  stderr: 0.001804584800671531
+  value: 0.2070787763086719
+  stderr: 0.0013795285718009572
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.876070699941657
-  stderr: 0.10631717474586018
+  value: 6.923546057071835
+  stderr: 0.10956517288942696
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.1428355078125
-  stderr: 0.0001059532040159404
+  value: 0.14287097222222223
+  stderr: 0.00012922479409275598
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -0.8655374581848801
+  value: -0.5234284549789932
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -0.6747054019892129
+  value: -0.25809844180784475
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: -0.09500352058956321
+  value: 0.11495643968372259
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -0.9875827924105788
+  value: -2.014302116977575
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: -0.026338485017438032
+  value: 0.05391675529686805
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.05078947797587635
+  value: 1.260109244356186
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11797842705018569
-  stderr: 0.001848788860470355
+  value: -0.11974565299700335
+  stderr: 0.001797080718138377
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.004482742310156107
-  stderr: 0.00901324758884925
+  value: 0.0011039737626762358
+  stderr: 0.00985310417761145
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,81 +22,81 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9132200578607261
-  stderr: 0.0014179567749465264
+  value: 0.9133666481963061
+  stderr: 0.0014305413436773743
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9128417259000463
-  stderr: 0.0010520185397647492
+  value: 0.9130986608271592
+  stderr: 0.0011085898816732376
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5088713342325789
-  stderr: 0.00020855974849190922
+  value: 0.5091062919218696
+  stderr: 0.00018987523720641875
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008871334232578909
-  stderr: 0.00020855974849190922
+  value: 0.009106291921869625
+  stderr: 0.00018987523720641875
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10746603470879906
-  stderr: 0.00008316990813504126
+  value: 0.10750267704743476
+  stderr: 0.00008423664124981393
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8270641898326602
-  stderr: 0.0035212944236650634
+  value: 0.829484279709076
+  stderr: 0.002821677694387829
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08054645833333333
-  stderr: 0.00006141538047047607
+  value: 0.0806499074074074
+  stderr: 0.00007155365160843133
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.main.lz_16.ratio_1
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: -0.8610295218292285
+  value: -0.3520680380053196
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -1.440214081605239
+  value: -1.0288565310567122
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.3036532563527888
+  value: 1.0711381257840982
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: 0.2512779545408855
+  value: -0.8237554088886655
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: -0.22381540799410116
+  value: -0.6173838138621208
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: 2.5596237699593694
+  value: 3.8050628460111864
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 69.91287740146795
+  value: 76.35694605979624
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7226812861377837
-  stderr: 0.0011875156486128157
+  value: 0.7224632990298316
+  stderr: 0.0010979492328003948
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7051463480557675
-  stderr: 0.0009373805634140204
+  value: 0.7047842545572615
+  stderr: 0.0008085944871181465
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5381525332953311
-  stderr: 0.00037203675621280983
+  value: 0.5381721823697913
+  stderr: 0.00028391209319230813
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03815253329533108
-  stderr: 0.00037203675621280983
+  value: 0.03817218236979125
+  stderr: 0.00028391209319230813
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11104333214638831
-  stderr: 0.00009613252184164049
+  value: 0.11102136620627955
+  stderr: 0.00009131301986711479
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9771094654445932
-  stderr: 0.005106463343477266
+  value: 0.9729290411539837
+  stderr: 0.005169832097038926
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08415333333333333
-  stderr: 0.00011005417437015415
+  value: 0.08425657407407408
+  stderr: 0.00009744926544574585
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: 1.3644093874894667
+  value: 0.4721187601606257
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: 1.2412833774021401
+  value: 0.7204618718220969
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.2597391489786941
+  value: 0.40343489422739465
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: -0.9979097242460095
+  value: -0.6737165570558523
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.0031353130304149174
+  value: 0.5537314127742282
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.589113113101653
+  value: 0.3317148886613081
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6046278178849639
-  stderr: 0.0011421433605162483
+  value: 0.6053787594480886
+  stderr: 0.0010761300690189566
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5794179423688445
-  stderr: 0.0009188549057203729
+  value: 0.580090824598211
+  stderr: 0.0008834126536595706
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5718027636472427
-  stderr: 0.00036482320178322133
+  value: 0.5721781612266349
+  stderr: 0.0002962358293007339
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.0718027636472427
-  stderr: 0.00036482320178322133
+  value: 0.0721781612266349
+  stderr: 0.0002962358293007339
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.1253275909163889
-  stderr: 0.00012101315904668385
+  value: 0.12533547702282516
+  stderr: 0.00011135177534718329
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1368639488303252
-  stderr: 0.005012407059180158
+  value: 1.1344922835168862
+  stderr: 0.005400265856536245
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08687979166666666
-  stderr: 0.00007543160917040705
+  value: 0.08678462962962963
+  stderr: 0.00008703077898977936
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: -1.4202108342027657
+  value: -1.2056231821340149
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.5932552625464275
+  value: -1.140088282805564
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.23728596268292274
+  value: -0.6110784781747854
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: -0.2707726310244529
+  value: -0.833258451823092
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: -0.646922193583913
+  value: 0.07029412831999282
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: -0.28495017296746084
+  value: 0.4553366922227551
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.9001132214356563
-  stderr: 0.0012593932153704547
+  value: 0.8998994929625781
+  stderr: 0.0011974267980653988
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9069310745228707
-  stderr: 0.001128593435381012
+  value: 0.9072708902818793
+  stderr: 0.0009320389034147269
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5253703079889702
-  stderr: 0.0002694225051997245
+  value: 0.5251254833103167
+  stderr: 0.0002782806019651433
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.02537030798897022
-  stderr: 0.0002694225051997245
+  value: 0.02512548331031672
+  stderr: 0.0002782806019651433
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12019529138755963
-  stderr: 0.00011086401188477715
+  value: 0.12006227777584712
+  stderr: 0.00011678224447154276
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9267517941489258
-  stderr: 0.00499043309632403
+  value: 0.9257177417483661
+  stderr: 0.005036578821869262
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08707598958333333
-  stderr: 0.00005876685232834083
+  value: 0.08701416666666667
+  stderr: 0.00006995605659810105
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 1.6557576702873928
+  value: 1.8598519695160587
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: 0.593024502590306
+  value: 0.5096522066005784
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -0.28762357484223205
+  value: -0.9269543281330553
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -1.7366624225570508
+  value: -1.0253972871141355
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 1.7343040361710413
+  value: 1.292878652033587
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -2.192429374135574
+  value: -1.0440483299076735
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 83.4632809613197
+  value: 86.99114289180233
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.835389152569977
-  stderr: 0.0011498654760646932
+  value: 0.8346275222649755
+  stderr: 0.0008882639557095827
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8192275407718433
-  stderr: 0.0007306423172855948
+  value: 0.8197551691930597
+  stderr: 0.0007208297108675263
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5426016990581468
-  stderr: 0.0002462060098742714
+  value: 0.5427390113479558
+  stderr: 0.0001995907228727854
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.042601699058146814
-  stderr: 0.0002462060098742714
+  value: 0.04273901134795577
+  stderr: 0.0001995907228727854
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.1139120449432326
-  stderr: 0.00010569037197279141
+  value: 0.11381018684191634
+  stderr: 0.00012391024798191847
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0706146838989212
-  stderr: 0.00805832581202497
+  value: 1.0770662989105606
+  stderr: 0.006274393209505817
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08813973958333333
-  stderr: 0.00008771286009531064
+  value: 0.0881861574074074
+  stderr: 0.00007432576809229408
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: -0.8496749652185897
+  value: 1.1812886837396717
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: -1.2852131674919953
+  value: 1.120551618011385
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -0.956935051981076
+  value: 1.453943780945259
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 0.18722013626955755
+  value: 0.5077713369021123
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: -0.4625973430333938
+  value: -0.1231915057039182
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: -0.28803591167406467
+  value: 0.86544593328569
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7881203281801593
-  stderr: 0.0009998506591100426
+  value: 0.7883603452383116
+  stderr: 0.0008591131796677855
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7600674190092925
-  stderr: 0.0005640218380445933
+  value: 0.7599426979618656
+  stderr: 0.0004788156022540605
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.564347026410733
-  stderr: 0.00027398029383881526
+  value: 0.5645597237958223
+  stderr: 0.00021039779694550774
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06434702641073298
-  stderr: 0.00027398029383881526
+  value: 0.06455972379582231
+  stderr: 0.00021039779694550774
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12402917385009586
-  stderr: 0.00015895767103840783
+  value: 0.1240877733294274
+  stderr: 0.00016152477246289434
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.223473230730085
-  stderr: 0.006383998163881273
+  value: 1.219301819298639
+  stderr: 0.0056613186798369465
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08934088541666667
-  stderr: 0.00005034869550047486
+  value: 0.08929546296296297
+  stderr: 0.00005176501735444315
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -2.3575851107999957
+  value: -1.4440984279737257
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -1.0870609940589127
+  value: 0.15328694134401877
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -0.7176101866213395
+  value: -0.6994451925132181
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.2837003150694184
+  value: 0.6548223426900228
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -2.085729008919848
+  value: -0.22526203156089972
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: -1.721496635538671
+  value: -1.313826266179198
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.875617315876793
-  stderr: 0.0010219947688367653
+  value: 0.87527891601181
+  stderr: 0.0010980533097601603
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9184303844964707
-  stderr: 0.0006701587835094296
+  value: 0.9186899144130981
+  stderr: 0.00069660252063864
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5559970802200038
-  stderr: 0.0002570235005084316
+  value: 0.5560245500084513
+  stderr: 0.00024491259887004857
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.055997080220003825
-  stderr: 0.0002570235005084316
+  value: 0.0560245500084513
+  stderr: 0.00024491259887004857
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.1740764763064156
-  stderr: 0.00022271806724728663
+  value: 0.17412289256122895
+  stderr: 0.00014535654280646026
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6263008782283634
-  stderr: 0.020695022987974654
+  value: 1.6592466260481382
+  stderr: 0.014734550306178337
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.100391640625
-  stderr: 0.000054324828768814315
+  value: 0.10042266203703704
+  stderr: 0.00006557737135349286
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.267290488008811
+  value: 0.0534076804535282
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.8741693187730252
+  value: -0.697647126065691
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.6285858947812121
+  value: 0.4300285340147291
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -1.9833025716423238
+  value: -0.20113552443831462
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.3755265641306829
+  value: 0.3565071532705968
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: -0.8105999976033408
+  value: -0.7708951335243761
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 101.0392664042699
+  value: 92.57320210316368
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8507040383152977
-  stderr: 0.001148059884439435
+  value: 0.8523427578986883
+  stderr: 0.0010933563908647982
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8689033641914838
-  stderr: 0.0007783642088960355
+  value: 0.8701172255537971
+  stderr: 0.0006660613182949231
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5635595983940546
-  stderr: 0.00022081851806888682
+  value: 0.5636283208953141
+  stderr: 0.000281658908159751
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06355959839405456
-  stderr: 0.00022081851806888682
+  value: 0.06362832089531412
+  stderr: 0.000281658908159751
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16125940239666267
-  stderr: 0.00020430752218660814
+  value: 0.16142484431030535
+  stderr: 0.000153215262664735
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7548450122203603
-  stderr: 0.013350790774416824
+  value: 1.7579819944748973
+  stderr: 0.01697571953661891
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09913981770833333
-  stderr: 0.0000753995814819893
+  value: 0.0990500462962963
+  stderr: 0.00006939262681857529
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.14807302199943345
+  value: 0.8897777052446095
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: -1.4884338966800752
+  value: -0.3797948190499294
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.0851273517944521
+  value: 1.5627196129421446
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: 0.2500794159761448
+  value: -0.05640156402132304
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -0.32655853152321324
+  value: -0.6116383055921367
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -0.0168385678429981
+  value: 0.10029908685602172
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8234912439477537
-  stderr: 0.001193124352711706
+  value: 0.8241759237607247
+  stderr: 0.00149331732613453
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.819087729675209
-  stderr: 0.0009779780566651973
+  value: 0.8184798077004919
+  stderr: 0.0006437312055553072
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5733619431023272
-  stderr: 0.00022962181540272532
+  value: 0.5736806679478493
+  stderr: 0.00024286575378867282
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07336194310232724
-  stderr: 0.00022962181540272532
+  value: 0.07368066794784933
+  stderr: 0.00024286575378867282
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1354008557606726
-  stderr: 0.00016653942804259827
+  value: 0.1356876405677859
+  stderr: 0.00016044328552747343
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6904065156106118
-  stderr: 0.01366322247005226
+  value: 1.6667310383877392
+  stderr: 0.011481851725789862
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09567247395833334
-  stderr: 0.00005087318378705392
+  value: 0.0956555324074074
+  stderr: 0.000051440706580708563
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 1.3547020214827659
+  value: 0.6688219304518127
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 0.24677940589684302
+  value: 1.0401238864212006
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.30961491857664675
+  value: 1.248507192977314
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.7449518142414023
+  value: -0.3400529798814993
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 0.796235963883984
+  value: 1.107714306059118
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: 2.2196365402353027
+  value: -0.49639672502991106
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9573499694979835
-  stderr: 0.006459533470450549
+  value: 0.9534139558985816
+  stderr: 0.004944705654930236
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0968846546814268
-  stderr: 0.005990857316012538
+  value: 1.0888989618907257
+  stderr: 0.004805448362901768
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5634420256743838
-  stderr: 0.00022765818357098564
+  value: 0.5634006696062939
+  stderr: 0.00020989846990743116
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06344202567438384
-  stderr: 0.00022765818357098564
+  value: 0.06340066960629387
+  stderr: 0.00020989846990743116
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3469606018077105
-  stderr: 0.0016786819948399776
+  value: 0.3499039001219617
+  stderr: 0.0013503844230143768
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.616305362347086
-  stderr: 0.13987205538058572
+  value: 5.715665977546729
+  stderr: 0.11881934475941354
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14985384114583333
-  stderr: 0.00012633267737816354
+  value: 0.14988266203703704
+  stderr: 0.0000821308212616772
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.970687905275532
+  value: -0.12051579041931149
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -1.6136691376311871
+  value: -0.35420109739164035
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -1.5265469250125183
+  value: -1.4173905233322146
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: 1.055797226740116
+  value: -0.12702182312451898
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: -1.1166623660597088
+  value: -0.6896953007580789
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.8356716402047616
+  value: -0.7569229014043407
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 37.44458022018195
+  value: 39.61169807337954
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9682932874986114
-  stderr: 0.004700758626778315
+  value: 0.9715412844323636
+  stderr: 0.004874955159671816
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0920049541993602
-  stderr: 0.003965490078506742
+  value: 1.090910954689035
+  stderr: 0.003992895591683958
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.567307520041848
-  stderr: 0.0002720748212613687
+  value: 0.5675524257913123
+  stderr: 0.0002303241977996906
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06730752004184803
-  stderr: 0.0002720748212613687
+  value: 0.06755242579131226
+  stderr: 0.0002303241977996906
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.31262889888992407
-  stderr: 0.001367200508429461
+  value: 0.3133388264860158
+  stderr: 0.001633382364521844
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.281221054411533
-  stderr: 0.1228017289801139
+  value: 6.194902508691648
+  stderr: 0.11229712655586109
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.148917578125
-  stderr: 0.00011052081840212225
+  value: 0.14882711805555557
+  stderr: 0.00009627386912073587
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: -1.4805268276514274
+  value: -0.9037557222358663
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -0.5001503289169572
+  value: 0.36467770676815325
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -0.6988925996696421
+  value: -0.800388303856916
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: -1.459123259873594
+  value: -0.9758046460771101
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 1.7799832940766576
+  value: 0.3477078298542688
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.8215801151691388
+  value: 0.8618502431137949
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9178059933274287
-  stderr: 0.005989387727844845
+  value: 0.9321476406123562
+  stderr: 0.006478649485089569
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0453802995015056
-  stderr: 0.0055451921362584256
+  value: 1.0562742239470622
+  stderr: 0.0047965018506446215
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.57677910914722
-  stderr: 0.00028826394416822475
+  value: 0.5770889885189913
+  stderr: 0.0002668274184361788
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07677910914721997
-  stderr: 0.00028826394416822475
+  value: 0.07708898851899126
+  stderr: 0.0002668274184361788
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20232886633414443
-  stderr: 0.0018840452618838323
+  value: 0.20225670680633456
+  stderr: 0.0014876518202016377
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.813920414012924
-  stderr: 0.12893195348788178
+  value: 6.80593997149504
+  stderr: 0.0813479844812157
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14234513020833334
-  stderr: 0.00015720538227910726
+  value: 0.14234540509259258
+  stderr: 0.00016714717674079816
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: 1.6413624906894502
+  value: 1.2855844189284937
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: 2.0294077705384344
+  value: 1.524320868924508
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -1.3202362825195828
+  value: -0.1802445515239441
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.8019739512433514
+  value: -0.20051129343665294
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 0.17094463138825533
+  value: 0.8802313149214708
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 0.9870494725251023
+  value: 0.097323690802042
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.3726837021917304
-  stderr: 0.11668518064550203
+  value: 3.3417674134213304
+  stderr: 0.09678324799634962
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.498470395922817
-  stderr: 0.14868554694699893
+  value: 2.4981609311081847
+  stderr: 0.1284344240165232
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5461008738632009
-  stderr: 0.00016193140087566394
+  value: 0.5460476201954693
+  stderr: 0.00014466013179727797
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04610087386320094
-  stderr: 0.00016193140087566394
+  value: 0.04604762019546926
+  stderr: 0.00014466013179727797
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5305802876054474
-  stderr: 0.01824927519672791
+  value: 0.532569924913824
+  stderr: 0.0167010900223714
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.3423635229204844
-  stderr: 0.07608701002718421
+  value: 2.33426932690178
+  stderr: 0.06441322925918486
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.1955032421875
-  stderr: 0.0006146015817143544
+  value: 0.19496300347222223
+  stderr: 0.0005560334929253555
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 0.5237839966034613
+  value: -0.7931171348752023
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: -0.6293932465455011
+  value: -1.1216479673481972
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 1.1905690058360494
+  value: -0.1387642705963696
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -0.01737305841218657
+  value: 0.4764932422428848
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -1.0261873676324065
+  value: 0.9891256575420473
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.9490751960747325
+  value: -0.9927864227776655
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 24.921275417006765
+  value: 27.799848117814467
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 2.9606390513338394
-  stderr: 0.16502973365756118
+  value: 3.114277931703302
+  stderr: 0.12136087554809911
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.3935329366642675
-  stderr: 0.1381210215779643
+  value: 2.482296624378662
+  stderr: 0.11667859122569975
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5460945788343041
-  stderr: 0.00015848117354168322
+  value: 0.5461511547623048
+  stderr: 0.00018076802777782706
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04609457883430412
-  stderr: 0.00015848117354168322
+  value: 0.0461511547623048
+  stderr: 0.00018076802777782706
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5257382237043773
-  stderr: 0.015946554199099235
+  value: 0.5225374623194919
+  stderr: 0.014662221477990423
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.4464930174279753
-  stderr: 0.05736261416958316
+  value: 2.42185666558602
+  stderr: 0.0613495724301255
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.195708203125
-  stderr: 0.0006990486090005382
+  value: 0.19553946759259258
+  stderr: 0.0006424016179094247
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -1.0335192354006626
+  value: -0.49626641970397334
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: -0.8840753907061653
+  value: -0.8297279790398211
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.4219525126742867
+  value: -0.6731560486064001
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: 0.19678950876769408
+  value: 1.1260865865877134
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.14972019278532828
+  value: -0.0002799658970691249
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: -0.07384603613856662
+  value: -0.0788959031884134
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 2.9496112461283133
-  stderr: 0.1377752223617974
+  value: 2.9367792829073984
+  stderr: 0.12009850832552228
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.753328025364124
-  stderr: 0.12577493387373564
+  value: 2.918467519207164
+  stderr: 0.14758696436817992
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5500986064016298
-  stderr: 0.0006779142382201866
+  value: 0.550553223993511
+  stderr: 0.0006207010307896663
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.050098606401629775
-  stderr: 0.0006779142382201866
+  value: 0.05055322399351103
+  stderr: 0.0006207010307896663
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.4104214926696967
-  stderr: 0.022461406349533163
+  value: 0.3905101079510401
+  stderr: 0.02070177399328002
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.433051276531191
-  stderr: 0.08024159529386185
+  value: 2.5139993826243456
+  stderr: 0.07891773920263045
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.19971065104166666
-  stderr: 0.0011278252175194463
+  value: 0.20013271412037037
+  stderr: 0.0012481786445410772
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,149 +754,149 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: 0.45785271719313875
+  value: -0.18447960510638511
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: 1.4765949918774286
+  value: 1.137836795298643
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.26497541977145067
+  value: -0.6453127045564561
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -1.635587255397343
+  value: -0.4371007213200288
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 1.000510179901703
+  value: 0.5217822653813414
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.7706661819487837
+  value: 0.9902066918196236
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.30859223997576224
-  stderr: 0.001820739649589722
+  value: -0.3079878887482175
+  stderr: 0.0017901129744842955
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.111992893255497
-  stderr: 0.001608033771860504
+  value: -0.11153914772426654
+  stderr: 0.001473738915888444
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.052126071929039286
-  stderr: 0.0015709930071656718
+  value: -0.05110299225108528
+  stderr: 0.001853568910941491
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.03954397617055472
-  stderr: 0.008808991883883725
+  value: -0.021266315286225357
+  stderr: 0.008150031482426948
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.42307245606341715
-  stderr: 0.1805476205301974
+  value: -0.404988130513932
+  stderr: 0.15424217579747265
 - name: spread_fit.main.points
-  value: 5.0
+  value: 4.0
   stderr: 0.0
 - name: spread_fit.main.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.026749287403578056
-  stderr: 0.003633416337326565
+  value: -0.00006926959035100729
+  stderr: 0.028129762703605017
   headline: true
 - name: spread_fit.main.amplitude
-  value: -33.93261701865706
-  stderr: 5.553340384168336
+  value: -5.579025687658533
+  stderr: 7.25228026349081
 - name: spread_fit.main.exponent
-  value: 1.7278767478986259
-  stderr: 0.06273137392526673
+  value: 1.1290379992213464
+  stderr: 0.4468851370552873
 - name: spread_fit.main.chi2
-  value: 5.13744250520714
+  value: 6.6018954599598985
   stderr: 0.0
 - name: spread_fit.main.dof
-  value: 2.0
-  stderr: 0.0
-- name: spread_fit.main.p_value
-  value: 0.07663347765530482
-  stderr: 0.0
-- name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
+- name: spread_fit.main.p_value
+  value: 0.01018702642071208
+  stderr: 0.0
+- name: centre_gamma_fit.main.ratio_1.fitted
+  value: 0.0
+  stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8600377402592587
-  stderr: 0.011982666992117606
+  value: .nan
+  stderr: .nan
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.3800987644110858
-  stderr: 0.1842631644508326
+  value: .nan
+  stderr: .nan
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 0.6969279553983989
-  stderr: 0.2481966254035094
+  value: .nan
+  stderr: .nan
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 684.3535170668551
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
-  value: 2.0
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 2.4804012034696883e-149
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8699832646026165
-  stderr: 0.0022046027689484565
+  value: 0.8701342774659214
+  stderr: 0.0020151196459661084
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -31.97312887802779
-  stderr: 7.660283782047158
+  value: -34.752531290902986
+  stderr: 7.158468446864885
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 1.9415823728912704
-  stderr: 0.09068789165094832
+  value: 1.9705298897555308
+  stderr: 0.07818564937134029
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 697.4701745415832
+  value: 857.822643844941
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 3.5178389425684442e-152
+  value: 5.323284326192154e-187
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.840581164034286
-  stderr: 0.0020515901569824677
+  value: 0.8461132117819824
+  stderr: 0.0025631272312474445
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -87.86128520773997
-  stderr: 13.604730640791981
+  value: -67.8902843531401
+  stderr: 10.204704939679413
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 2.1353927133065698
-  stderr: 0.05833897880443637
+  value: 2.03514734062347
+  stderr: 0.05749634248567209
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 431.0694312500999
+  value: 521.4889726914522
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 2.480060900157076e-94
+  value: 5.755835763919982e-114
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.973988295192686
-  stderr: 0.0015449894824256184
+  value: 0.9750103644087413
+  stderr: 0.0011771315434679365
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9728332859969756
-  stderr: 0.00118392624007757
+  value: 0.9731171378577648
+  stderr: 0.0010142368353562533
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5012794005950425
-  stderr: 0.00019387090841387677
+  value: 0.5014751896060612
+  stderr: 0.00018573421280040472
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0012794005950425014
-  stderr: 0.00019387090841387677
+  value: 0.001475189606061189
+  stderr: 0.00018573421280040472
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11308006196206988
-  stderr: 0.00010141523378374194
+  value: 0.11308471134124827
+  stderr: 0.0000854771629905973
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7172302800305912
-  stderr: 0.0020645604394222638
+  value: 0.71653269149401
+  stderr: 0.002294818020152341
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07755197916666667
-  stderr: 0.00007807822210681485
+  value: 0.07760833333333333
+  stderr: 0.00006582819676053451
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: -0.41028751576115374
+  value: 0.22031784327194265
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -0.48922554443982263
+  value: -0.4955993001164753
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.4102905887393406
+  value: 0.15773685498186923
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: -0.9399992421246908
+  value: 0.7333061867845821
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -1.0835282219382572
+  value: -1.5865190150979458
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.09266935946695223
+  value: 0.7907788310065166
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 41.69645173104378
+  value: 35.7300342400119
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6952325007104322
-  stderr: 0.0010158889166162074
+  value: 0.6962696482359669
+  stderr: 0.0011055761066837708
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6673127285064521
-  stderr: 0.0008826053992215113
+  value: 0.6679729423547294
+  stderr: 0.0008557204471472153
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.575540776827519
-  stderr: 0.00014187777619232878
+  value: 0.5753709816353254
+  stderr: 0.00020337963893554535
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07554077682751903
-  stderr: 0.00014187777619232878
+  value: 0.07537098163532541
+  stderr: 0.00020337963893554535
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13052199827363922
-  stderr: 0.0001760812389380139
+  value: 0.1305949516114029
+  stderr: 0.0001614328152401788
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.946787111634635
-  stderr: 0.004707706600187478
+  value: 0.9458296010620482
+  stderr: 0.004051900116307913
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08334291666666667
-  stderr: 0.0000961925032691487
+  value: 0.08338157407407408
+  stderr: 0.00009574180740905066
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: 0.8182738682624919
+  value: 1.3125774957498275
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -0.07642535950655395
+  value: 0.875883109118834
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: -0.26603612679407485
+  value: 0.5682920196351663
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.03196871317720728
+  value: 0.9804061448869089
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.15582798932113334
+  value: 0.9729624659501525
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: 1.0341565992359913
+  value: 1.4062756678318304
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9930015984931864
-  stderr: 0.0018911114796905687
+  value: 0.9932418726356864
+  stderr: 0.0012887290427152057
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9914100422593173
-  stderr: 0.0010860012588665689
+  value: 0.9913855514107077
+  stderr: 0.0007410283300869796
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.501336864757316
-  stderr: 0.00039938301909843405
+  value: 0.5011464492382208
+  stderr: 0.0003239274019786352
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0013368647573159809
-  stderr: 0.00039938301909843405
+  value: 0.0011464492382208258
+  stderr: 0.0003239274019786352
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11434097094255836
-  stderr: 0.00010594140981972738
+  value: 0.11444674100175055
+  stderr: 0.00010060853535419053
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6839928340724061
-  stderr: 0.0032665445710260187
+  value: 0.6890789171854081
+  stderr: 0.0024916740853005077
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08171635416666667
-  stderr: 0.00005727526911806086
+  value: 0.08166009259259259
+  stderr: 0.00007223356148065647
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: 1.0068248375865712
+  value: 0.9047260506532485
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: 1.0151999024746392
+  value: -0.1734145528447276
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -0.3636001762731919
+  value: 0.2541122177964565
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.2899036358775226
+  value: -1.4794360969624758
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.5006891351905605
+  value: 1.6332953976620703
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: -0.28568472850954935
+  value: 0.5733035442401634
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 41.37052210165148
+  value: 36.14853306864121
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9252246602629278
-  stderr: 0.001440189107356697
+  value: 0.9260398581140583
+  stderr: 0.001397531639824933
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9018373606987531
-  stderr: 0.0007675528750322927
+  value: 0.9015683534458221
+  stderr: 0.0006090271407687156
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.556140632872626
-  stderr: 0.0002537229173635867
+  value: 0.556103249701503
+  stderr: 0.0003163746883093632
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05614063287262605
-  stderr: 0.0002537229173635867
+  value: 0.056103249701503044
+  stderr: 0.0003163746883093632
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.1483723443945039
-  stderr: 0.00017195025707658954
+  value: 0.14830056130968466
+  stderr: 0.00016667534427876077
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8365347741846326
-  stderr: 0.003063689286758363
+  value: 0.837648331387296
+  stderr: 0.003412629640614538
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08525401041666666
-  stderr: 0.00006889144619259306
+  value: 0.08522976851851852
+  stderr: 0.00006863590769254908
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -1.1547812423072907
+  value: -1.2836586900484714
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -0.5056953753981411
+  value: -1.1154240385249883
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 1.181201772510594
+  value: 0.40657392510062307
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.5491958663912851
+  value: 0.16799347884773955
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: -1.3857760898481128
+  value: 0.06649529754458972
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: -0.42394155002911954
+  value: -0.21005382237963915
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9995608448891098
-  stderr: 0.0011558951995297615
+  value: 0.997349856683464
+  stderr: 0.0012897347315247222
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9996123866936208
-  stderr: 0.0006697975869082922
+  value: 0.9983557688795149
+  stderr: 0.0006774067884945638
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5006476885394613
-  stderr: 0.00039310967201521853
+  value: 0.5006197655388444
+  stderr: 0.000296637414090657
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0006476885394612886
-  stderr: 0.00039310967201521853
+  value: 0.0006197655388443524
+  stderr: 0.000296637414090657
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11548356662848171
-  stderr: 0.00010160242034903708
+  value: 0.11542480607507558
+  stderr: 0.00010665655578471315
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6616249790329137
-  stderr: 0.0030353378584423137
+  value: 0.6619227048128014
+  stderr: 0.002949822762318851
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.083667109375
-  stderr: 0.000053048480686711495
+  value: 0.08368905092592592
+  stderr: 0.00004375142395176677
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -0.27939298681204555
+  value: -0.6454891800552329
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.11916064695146172
+  value: -0.14087255855425626
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.23204224317516733
+  value: -1.50775171811665
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: -1.7118864200415551
+  value: -1.2325143299504988
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: -0.8913364392807686
+  value: -0.001198843374626959
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: -0.41814888185303173
+  value: -0.4210607273724327
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 39.554688713273144
+  value: 36.57288467736827
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9930055955710749
-  stderr: 0.0013999105016402503
+  value: 0.9925622505289468
+  stderr: 0.0012449666124370133
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9857064391022764
-  stderr: 0.000732784571050157
+  value: 0.9848043210434294
+  stderr: 0.0006927566237101974
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5311586935739906
-  stderr: 0.00042941921114736555
+  value: 0.5303616329855012
+  stderr: 0.000337343575529551
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.031158693573990592
-  stderr: 0.00042941921114736555
+  value: 0.030361632985501208
+  stderr: 0.000337343575529551
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16087705369849473
-  stderr: 0.0002052067909626445
+  value: 0.16084099609256053
+  stderr: 0.00023189917809412095
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7092988301038081
-  stderr: 0.004165675925974555
+  value: 0.7101175230599732
+  stderr: 0.0029441704700478803
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.086030234375
-  stderr: 0.00004915062663188834
+  value: 0.08596673611111111
+  stderr: 0.0000557110696137262
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.8841252273289526
+  value: -0.12959810050690618
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.4481154220268814
+  value: 0.5447576858073386
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.10054408904717235
+  value: 0.9260420505907122
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 2.4796199064906443
+  value: 1.481761756006099
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.3129736662440677
+  value: -0.3154041218246068
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -0.9141758474920351
+  value: -0.7344147927187362
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0021472518539103
-  stderr: 0.0014739066474713416
+  value: 1.0004565586697527
+  stderr: 0.0013735188336548995
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9997406482493288
-  stderr: 0.00034239857931952524
+  value: 0.9997383092440191
+  stderr: 0.00033774202432322153
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.49941677963656494
-  stderr: 0.0004679986275410734
+  value: 0.4998463393680061
+  stderr: 0.0004448664730259068
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: -0.0005832203634350552
-  stderr: 0.0004679986275410734
+  value: -0.00015366063199390156
+  stderr: 0.0004448664730259068
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11584154126125569
-  stderr: 0.0001373985007573083
+  value: 0.11579896845728915
+  stderr: 0.00011159820106807371
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6615892210144529
-  stderr: 0.003801137588680896
+  value: 0.6587811994404266
+  stderr: 0.003909571666240533
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.0847860546875
-  stderr: 0.000023671963572059576
+  value: 0.08476450231481482
+  stderr: 0.000022537339778242158
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 0.7126712987380235
+  value: 0.04833543414680579
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.05156948896084034
+  value: -1.0535340802422117
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.3858603599924823
+  value: 0.387939980369694
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 1.2499009187172898
+  value: 0.9788365730144503
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.9917881852049186
+  value: -0.7813217549591777
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.1423573387892023
+  value: 0.7457645441024513
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 55.55903402319107
+  value: 42.40907625028672
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.997164408456952
-  stderr: 0.0013261736333254944
+  value: 0.9973538833273469
+  stderr: 0.0012953121717390252
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9978138258431755
-  stderr: 0.00043436069001690403
+  value: 0.9975445050044894
+  stderr: 0.0002971809956885423
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5158170749039783
-  stderr: 0.00045197173261621353
+  value: 0.5150859871503005
+  stderr: 0.00041624357747467074
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.015817074903978323
-  stderr: 0.00045197173261621353
+  value: 0.015085987150300517
+  stderr: 0.00041624357747467074
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16775251445213302
-  stderr: 0.00035753566102604914
+  value: 0.1675797264793613
+  stderr: 0.00032012333293273613
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6761688896175755
-  stderr: 0.004480109346559766
+  value: 0.674162769636057
+  stderr: 0.0023522674556383082
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08614171875
-  stderr: 0.000019177302114148246
+  value: 0.0861391550925926
+  stderr: 0.000025124782045059986
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: -0.4860138328282292
+  value: 0.03329050149507379
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.09098441700569061
+  value: 0.37260733348138303
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -0.9508925084893294
+  value: 0.3369351449222025
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.9676713352362794
+  value: -0.455463497217125
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: -0.21875370795588617
+  value: -1.1238700403420576
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: 1.1608244570951243
+  value: 0.64933191019166
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.27875579448225385
-  stderr: 0.0018490599751520857
+  value: -0.2787407161727744
+  stderr: 0.0016149108948475303
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06777693823025854
-  stderr: 0.002377066951847661
+  value: -0.0672020145216281
+  stderr: 0.0019010305704668237
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.0065552493180348614
-  stderr: 0.0018154457097083912
+  value: -0.004787606154517232
+  stderr: 0.0017925840409264051
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.004982843396958314
-  stderr: 0.001982709588212039
+  value: -0.003102675342405825
+  stderr: 0.001887958582347607
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1289,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.0037278542828691197
-  stderr: 0.0020908447034011174
+  value: 0.0060969260135567555
+  stderr: 0.0019877484301745922
 - name: spread_fit.elastic.amplitude
-  value: -85.54073756349189
-  stderr: 16.233431360605845
+  value: -75.98409336287887
+  stderr: 11.733262941919508
 - name: spread_fit.elastic.exponent
-  value: 2.0602679526330623
-  stderr: 0.07014023662091654
+  value: 2.0145767196237543
+  stderr: 0.0573022765839565
 - name: spread_fit.elastic.chi2
-  value: 19.170890428931905
+  value: 22.243937644282486
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.000011952222076054496
+  value: 2.4011570203059364e-6
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0034132536692564
-  stderr: 0.002282764532177929
+  value: 1.0005315296083213
+  stderr: 0.0016459535184101893
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -1.7940155096553416
-  stderr: 1.8495680920359128
+  value: -3.107935640029205
+  stderr: 3.2017968266975134
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.4826429240673626
-  stderr: 0.39216256170846375
+  value: 1.7326121219691066
+  stderr: 0.3870749577408063
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.012284002670967343
+  value: 0.750107087230278
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.9117486018232543
+  value: 0.38644232844012016
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0060569102168673
-  stderr: 0.001450083254660516
+  value: 1.0062948968628147
+  stderr: 0.0013898327759173453
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -77.77783512109438
-  stderr: 8.006185696866693
+  value: -79.31806165758539
+  stderr: 8.0231900550977
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.9916089226538949
-  stderr: 0.0382519096147708
+  value: 1.9995632866612918
+  stderr: 0.03753120757249698
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 34.54032706210969
+  value: 34.39246260388331
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 4.1751115486823e-9
+  value: 4.504644071821948e-9
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.001574382430081
-  stderr: 0.0010440714369954857
+  value: 0.9998013504838359
+  stderr: 0.0010852965567460235
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 1.0010514833620634
-  stderr: 0.0005863559666869994
+  value: 0.9999502056320195
+  stderr: 0.0006890673840942813
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.49980130479777757
-  stderr: 0.0003189770370389138
+  value: 0.499834962003126
+  stderr: 0.00029858900409275796
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.00019869520222243198
-  stderr: 0.0003189770370389138
+  value: -0.00016503799687400678
+  stderr: 0.00029858900409275796
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10555823401481619
-  stderr: 0.00011308753778147159
+  value: 0.10562393315521666
+  stderr: 0.00011089819526021339
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6552136402648682
-  stderr: 0.00310833237515477
+  value: 0.6527427419955404
+  stderr: 0.0026705177138377665
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.0827753125
-  stderr: 0.00005519634959036559
+  value: 0.08277259259259259
+  stderr: 0.00005327947345475775
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.3244060289632451
+  value: -2.010386561204666
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.6485902102164834
+  value: -1.4130639191681322
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.07231442029480178
+  value: 1.3323368346228226
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 1.4438103162866611
+  value: 0.8498876597143472
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.9226791888141513
+  value: 0.585832195145498
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.45052359761770494
+  value: 0.38220078666324414
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 2.8283414208473165
+  value: 2.1135168585567814
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9995617946612222
-  stderr: 0.0013255648036857237
+  value: 1.0011749518438915
+  stderr: 0.0011120069073590187
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.9996707220575052
-  stderr: 0.0004245056252700875
+  value: 1.0002373228373338
+  stderr: 0.00044321567587147256
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.499993340172253
-  stderr: 0.0007947635041616854
+  value: 0.5004413899197029
+  stderr: 0.0005060364341620511
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -6.659827747002023e-6
-  stderr: 0.0007947635041616854
+  value: 0.00044138991970288366
+  stderr: 0.0005060364341620511
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10371444276485553
-  stderr: 0.00015391152538866444
+  value: 0.10373950266732225
+  stderr: 0.0001384793598353013
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6465290438239037
-  stderr: 0.0041857599743015395
+  value: 0.6532899789734306
+  stderr: 0.0027033907283599834
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08510805989583334
-  stderr: 0.00003239185688545352
+  value: 0.08508619212962963
+  stderr: 0.00004044801402355409
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -2.4087260866602502
+  value: -2.252191102599362
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -0.8010495998248982
+  value: -0.7646051376767041
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.40948627221685957
+  value: -0.4969884578427706
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -0.1217127811867524
+  value: 0.5307918629680153
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: -1.5157290992405998
+  value: -0.3313927786478363
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -0.3767032310147146
+  value: 0.4186074596775597
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 4.122971500216888
+  value: 3.0214901078285723
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0505082855802264
-  stderr: 0.011341817746682055
+  value: 1.0568588809844046
+  stderr: 0.010471661395727966
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2208595772411774
-  stderr: 0.007781852676771316
+  value: 1.2287236676558684
+  stderr: 0.00793052818439348
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5725084092969397
-  stderr: 0.00032355126837764486
+  value: 0.5723329147005256
+  stderr: 0.000226797585985689
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07250840929693969
-  stderr: 0.00032355126837764486
+  value: 0.07233291470052561
+  stderr: 0.000226797585985689
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.31531228380475435
-  stderr: 0.0020362251213397577
+  value: 0.3133769889390885
+  stderr: 0.0021108318591647308
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9979330600625653
-  stderr: 0.008347265773863723
+  value: 1.0033140239193383
+  stderr: 0.0075889103990220245
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.146853671875
-  stderr: 0.0001105113340165081
+  value: 0.14705956018518518
+  stderr: 0.00010859619876680441
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: -0.8549046136277542
+  value: -0.3709656040489222
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: -0.9510263170945628
+  value: -0.6046049450125552
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -0.17592705492242613
+  value: -1.5503589661548591
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 1.6523313239567918
+  value: 0.8123593949035046
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.2607920613740038
+  value: 0.3771769808138021
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.07300405390639506
+  value: 1.1820738230358323
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 40.8065446711526
+  value: 43.223041657132725
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9530427251630191
-  stderr: 0.013070482644890007
+  value: 0.9610044453268443
+  stderr: 0.012471249368466995
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1115571358365344
-  stderr: 0.010569658962432001
+  value: 1.123222104991095
+  stderr: 0.00851429977766365
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5830534890165711
-  stderr: 0.000297809642598934
+  value: 0.5839226186067769
+  stderr: 0.00040286266629954606
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08305348901657106
-  stderr: 0.000297809642598934
+  value: 0.08392261860677686
+  stderr: 0.00040286266629954606
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.1754063591829857
-  stderr: 0.0024173712878564238
+  value: 0.17505005253443184
+  stderr: 0.0019022651781622775
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9699439986014285
-  stderr: 0.008413230194657364
+  value: 0.9554879225482369
+  stderr: 0.008930095447497543
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.145410078125
-  stderr: 0.00021760018651867022
+  value: 0.1449387962962963
+  stderr: 0.00026345017472657564
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: -1.5871803173916064
+  value: -1.834233311850526
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: -1.9117090151905027
+  value: -2.2529729749010032
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: -0.412833805403597
+  value: -0.034851434322128096
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.7645692020637227
+  value: 1.5671605412335967
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 1.2424034490936349
+  value: 0.7360001399587128
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: -0.6269990911067496
+  value: -1.5251360811215675
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.09746556041720722
-  stderr: 0.01730532710957302
+  value: -0.09585443565756036
+  stderr: 0.016284586368626862
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.996554139403514
-  stderr: 0.005114294461590051
+  value: 1.0042667288622025
+  stderr: 0.0040416673108133
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0862352661307066
-  stderr: 0.0024266978407778556
+  value: 1.088301574210066
+  stderr: 0.00210861695573178
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.557894229248164
-  stderr: 0.00020474806876733486
+  value: 0.5579396198280789
+  stderr: 0.0001830422116976807
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05789422924816401
-  stderr: 0.00020474806876733486
+  value: 0.057939619828078937
+  stderr: 0.0001830422116976807
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.35503068738788307
-  stderr: 0.000985013940105979
+  value: 0.35518480243617023
+  stderr: 0.0010135582331368066
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 27.742020954607327
-  stderr: 0.9293542348313697
+  value: 28.170133029240453
+  stderr: 0.9462650862048624
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15630399088541666
-  stderr: 0.000230737083612675
+  value: 0.15635330439814815
+  stderr: 0.0002258229116537389
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: -0.7334013265494488
+  value: 0.6063984915529245
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -1.2262897227283558
+  value: -0.08606535245027351
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.3377081745824198
+  value: -0.6648444415991435
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.5123052275405068
+  value: -0.5635020982776302
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.29605774842711396
+  value: 0.6059086328487411
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.4374634738057807
+  value: 1.1563039408794378
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 51.674532370855175
+  value: 53.785837481699495
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.98079295092873
-  stderr: 0.004224649053749343
+  value: 0.9859378532041779
+  stderr: 0.004855232374632138
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0273192903634651
-  stderr: 0.0035854005941045068
+  value: 1.032857407626352
+  stderr: 0.003912800758440081
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5706919181685353
-  stderr: 0.0003549226811260123
+  value: 0.5705894848300399
+  stderr: 0.00030157939747206216
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07069191816853526
-  stderr: 0.0003549226811260123
+  value: 0.0705894848300399
+  stderr: 0.00030157939747206216
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23142929503557397
-  stderr: 0.0017088785284351095
+  value: 0.23111138051211585
+  stderr: 0.001418105415130136
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 43.927988542556605
-  stderr: 0.711293686264395
+  value: 44.68643194639472
+  stderr: 0.8418367877178285
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14844399088541665
-  stderr: 0.00012488983778481826
+  value: 0.14874278935185184
+  stderr: 0.00019587149337833157
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.32551913006162403
+  value: 0.8127625912148501
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 0.4337857449629139
+  value: 1.6224935464354155
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.052833345253832625
+  value: -0.4272305013030869
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -0.5597701228938906
+  value: -2.4603576664904976
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -0.9158994659438836
+  value: 0.46972744308717546
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -0.24957955491684422
+  value: 1.8258779067780735
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.015761188474784027
-  stderr: 0.006633526020691853
+  value: -0.018328875658024546
+  stderr: 0.006317306076404154
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9114599358235309
-  stderr: 0.0013618484318077917
+  value: 0.9106382931655261
+  stderr: 0.0013551364415870886
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9225777299117084
-  stderr: 0.0008991881974345265
+  value: 0.922035029506161
+  stderr: 0.0009544949689936344
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5248218800944848
-  stderr: 0.00027301996822924607
+  value: 0.5246149452306804
+  stderr: 0.00028232957242968937
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024821880094484827
-  stderr: 0.00027301996822924607
+  value: 0.02461494523068042
+  stderr: 0.00028232957242968937
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.1257487335265466
-  stderr: 0.00010883492720052394
+  value: 0.12585073404115366
+  stderr: 0.00009432318999403721
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8817334262914482
-  stderr: 0.005564136308055841
+  value: 0.8775105523560709
+  stderr: 0.0040990761679853445
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08879536458333333
-  stderr: 0.000059999902042261855
+  value: 0.08883185185185186
+  stderr: 0.000056196004325237985
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.6439512973741108
+  value: 0.01390649547431067
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.18914209363872286
+  value: 0.07520486326873153
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -1.1684537769150645
+  value: -0.5190989106330427
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.4262413674536762
+  value: -0.8621172394002113
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.6765703723894059
+  value: 0.46761964175436266
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 1.6364776643196628
+  value: 1.578879926589513
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 62.047893812219385
+  value: 58.28752515795249
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7880298338092703
-  stderr: 0.0010678114771700221
+  value: 0.7892625801872557
+  stderr: 0.0009127567641058075
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7556301934364499
-  stderr: 0.0006967673602466518
+  value: 0.7558949074552179
+  stderr: 0.0006578601969796706
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5666761087444171
-  stderr: 0.0002970265783176167
+  value: 0.5666064414503456
+  stderr: 0.0002980725266118876
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.0666761087444171
-  stderr: 0.0002970265783176167
+  value: 0.06660644145034555
+  stderr: 0.0002980725266118876
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11813340263557146
-  stderr: 0.00016510624382813698
+  value: 0.11806340246112648
+  stderr: 0.0001699338897972292
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1723795115023576
-  stderr: 0.008125442352408212
+  value: 1.167090789131698
+  stderr: 0.008624663838433425
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09030505208333334
-  stderr: 0.00008449918737110621
+  value: 0.0903125925925926
+  stderr: 0.00006971395053167734
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.24701995345296301
+  value: -0.5854941885240055
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.777946742812104
+  value: 0.292512882446131
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.6947363095666832
+  value: 0.06705171564141037
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.35141916802290735
+  value: -0.5047488072812677
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.0910253424382654
+  value: 0.9672863511424487
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.42116341968430493
+  value: 1.1785450206232015
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9474066947584306
-  stderr: 0.004598037135133895
+  value: 0.9482034741254747
+  stderr: 0.004502059309880678
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0794433099907472
-  stderr: 0.004091159229673283
+  value: 1.0817755403923268
+  stderr: 0.0032055177072004893
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5602557225014381
-  stderr: 0.00025844772054309695
+  value: 0.560523936839395
+  stderr: 0.00021022890727655322
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06025572250143807
-  stderr: 0.00025844772054309695
+  value: 0.060523936839395054
+  stderr: 0.00021022890727655322
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3668732180434732
-  stderr: 0.001467244628845763
+  value: 0.3662603984921366
+  stderr: 0.0013059238498962242
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.910352352258953
-  stderr: 0.1476649901295897
+  value: 5.731953933977348
+  stderr: 0.10663394198477842
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.151932890625
-  stderr: 0.00013783806671990303
+  value: 0.15179424768518518
+  stderr: 0.00011022645697297194
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: -0.3391810614066076
+  value: 0.5165772283371148
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: -0.8248248209175524
+  value: 0.8780828938320479
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 1.132922627451667
+  value: 0.2179956699004752
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: -0.015860652137831343
+  value: -0.9710594352176863
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 0.912560466933102
+  value: 1.9431639952906579
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -1.0993891664211433
+  value: 0.7860752275250242
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 39.26017136301953
+  value: 49.80909375770086
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9500361660981778
-  stderr: 0.0072940181322521365
+  value: 0.9390449810206755
+  stderr: 0.004986828767510655
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0553049693394716
-  stderr: 0.004937996481710528
+  value: 1.0505122360923398
+  stderr: 0.004166381285472885
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5765320826036475
-  stderr: 0.00026544022908363025
+  value: 0.5760963086969128
+  stderr: 0.0002730490802090978
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07653208260364752
-  stderr: 0.00026544022908363025
+  value: 0.07609630869691275
+  stderr: 0.0002730490802090978
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20856925830696738
-  stderr: 0.0016304789014770632
+  value: 0.2085064601773229
+  stderr: 0.001460523664115241
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 7.049913417679395
-  stderr: 0.09738339253710071
+  value: 6.924317559415782
+  stderr: 0.12000687541952312
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14292647135416667
-  stderr: 0.00016573817812459693
+  value: 0.1429705787037037
+  stderr: 0.00015257261510061748
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -0.04124447169149109
+  value: -0.12727595596870156
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -0.16690947565642297
+  value: -0.26948501308278594
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: -0.9327031130621667
+  value: -0.41044789883938915
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -0.5646488852401031
+  value: -0.49455098667418096
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.03473547196924063
+  value: -0.5272306715457885
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: 1.0834868868447953
+  value: 0.7714788334887972
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12343010201426063
-  stderr: 0.001730564214929156
+  value: -0.12137571297827043
+  stderr: 0.0016338664834490673
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: 0.0026294713397471137
-  stderr: 0.00862233413929739
+  value: -0.009158493104799215
+  stderr: 0.006718407488843999
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

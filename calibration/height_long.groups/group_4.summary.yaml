@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9098476492460028
-  stderr: 0.0014437487589604072
+  value: 0.9081056233103828
+  stderr: 0.0013445850659851394
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9102917691533471
-  stderr: 0.0011996761080844966
+  value: 0.9096350261745968
+  stderr: 0.0010305808763031157
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.508727905138452
-  stderr: 0.00023909991737110792
+  value: 0.5087274574386382
+  stderr: 0.0002038766683610852
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.008727905138452008
-  stderr: 0.00023909991737110792
+  value: 0.008727457438638231
+  stderr: 0.0002038766683610852
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10749752307599005
-  stderr: 0.00007816423262604238
+  value: 0.10749054144464741
+  stderr: 0.0000703256655778934
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8327092017462623
-  stderr: 0.0032041849198691315
+  value: 0.8262160966954173
+  stderr: 0.0034972100681712067
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08075364583333333
-  stderr: 0.00008156572826022195
+  value: 0.08060685185185185
+  stderr: 0.00008215163116276595
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 0.6681785672328289
+  value: -0.4925095534787836
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 0.03076242785212776
+  value: -1.5738346115843196
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.8409396279891406
+  value: -0.3673095280571619
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -1.0083719377741507
+  value: 0.21235971610972496
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.7166663034523146
+  value: 1.0098918948088371
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: 1.1194167073038757
+  value: -0.9243077511010785
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 72.24326714510961
+  value: 69.93248422385494
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7185477333353739
-  stderr: 0.0009654776375339028
+  value: 0.7189013290150313
+  stderr: 0.0009775768471966763
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7014461657553018
-  stderr: 0.0006094589136827488
+  value: 0.7015503700058207
+  stderr: 0.000700896526686721
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.537761020720659
-  stderr: 0.00018329807913672366
+  value: 0.5377633300917938
+  stderr: 0.0002343487534835144
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.03776102072065901
-  stderr: 0.00018329807913672366
+  value: 0.03776333009179378
+  stderr: 0.0002343487534835144
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11098854896351817
-  stderr: 0.00009096592668467391
+  value: 0.11105185537968949
+  stderr: 0.00009395482643830176
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9790056648034323
-  stderr: 0.005219862835202418
+  value: 0.9783881975255531
+  stderr: 0.004477288880835847
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.084120625
-  stderr: 0.00011206147814596798
+  value: 0.08408981481481481
+  stderr: 0.00011112017029154755
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -1.2773947284584657
+  value: -0.6462762619328122
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -0.9542203707945165
+  value: -0.9802232235984674
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -2.1501092554952783
+  value: -1.0863332469807923
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.037004367675287725
+  value: 0.1599553785540601
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: -0.007134612578737249
+  value: 0.4972689928430317
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: 0.35065626497130326
+  value: -0.7111904111004301
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6050730817441743
-  stderr: 0.0010100100719919727
+  value: 0.6046793573864249
+  stderr: 0.0008950553782557971
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.579966938524544
-  stderr: 0.0007450656528908061
+  value: 0.5794002805882327
+  stderr: 0.0005956709969596053
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5721219357499869
-  stderr: 0.00022701588973018477
+  value: 0.572218762922338
+  stderr: 0.00023209542616480308
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07212193574998693
-  stderr: 0.00022701588973018477
+  value: 0.07221876292233798
+  stderr: 0.00023209542616480308
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12537719303231637
-  stderr: 0.00012703692695999403
+  value: 0.12529961552462815
+  stderr: 0.00012073686940077829
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.144073163233277
-  stderr: 0.006779092234856218
+  value: 1.143145499414846
+  stderr: 0.005674529690940283
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08669895833333334
-  stderr: 0.00010690369443690548
+  value: 0.08685722222222222
+  stderr: 0.00010083646171707664
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: -0.8840594987445662
+  value: -1.325630670224536
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -1.490640002439038
+  value: -1.0188994666424618
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.42832653267485443
+  value: 1.2667397360719213
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.300933181614843
+  value: 0.4573913219011703
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.2503409205207439
+  value: 0.9618024437055512
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: -0.0061498216623419606
+  value: -0.8293029944560072
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8989792211373435
-  stderr: 0.001279725583520876
+  value: 0.8996842661314918
+  stderr: 0.0010724705925039767
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9065885313030884
-  stderr: 0.0008287420954887079
+  value: 0.9062168239520199
+  stderr: 0.0008301685094879626
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.525022115313976
-  stderr: 0.00030284451036294155
+  value: 0.5255342528125566
+  stderr: 0.00028100659787409077
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025022115313976023
-  stderr: 0.00030284451036294155
+  value: 0.025534252812556613
+  stderr: 0.00028100659787409077
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12007680376471191
-  stderr: 0.00011951959697186818
+  value: 0.12012262309063353
+  stderr: 0.0000938416103791367
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9141492904636104
-  stderr: 0.0050518313487566855
+  value: 0.9110819589906527
+  stderr: 0.004653017046081701
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08686322916666667
-  stderr: 0.00008860067886387152
+  value: 0.08696569444444445
+  stderr: 0.00007739829957702346
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: -0.7411389988011265
+  value: -0.5439477667990368
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: -0.07979125055636102
+  value: 0.036264860426660585
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -1.5511286395204853
+  value: 0.535946341358932
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: 0.2805443205860754
+  value: 0.007144250918458753
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: -0.2891293738908219
+  value: -1.075573399683038
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: 0.48678448417727843
+  value: -1.788072716795993
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 83.18384681927077
+  value: 84.40998820427257
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8355270450279743
-  stderr: 0.0012728133954013285
+  value: 0.8346449574997301
+  stderr: 0.0012282765259658244
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8206559848982835
-  stderr: 0.0008251883905817068
+  value: 0.8188915384412759
+  stderr: 0.0008464211755140643
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428509850020814
-  stderr: 0.00021892621005920303
+  value: 0.5426333417294319
+  stderr: 0.0002982637204328875
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.0428509850020814
-  stderr: 0.00021892621005920303
+  value: 0.042633341729431895
+  stderr: 0.0002982637204328875
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11378919064607423
-  stderr: 0.00015937683210844674
+  value: 0.11375604504686228
+  stderr: 0.00011838278864558383
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0706345660264738
-  stderr: 0.0049052482507334905
+  value: 1.0618834417360745
+  stderr: 0.005141214147566871
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08819046875
-  stderr: 0.00005947158171864992
+  value: 0.08815671296296296
+  stderr: 0.000046332715794923005
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 1.8907816928073884
+  value: 1.7140177567010448
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 0.9282326157076835
+  value: 1.170051530571338
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.24790383971809618
+  value: -1.77286287450357
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: 0.9858683462942277
+  value: -0.1811762787780193
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 0.5730372161633198
+  value: 0.5240373577054732
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 1.926659146658657
+  value: 0.5040106974392002
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7878843772298822
-  stderr: 0.0008662235757947414
+  value: 0.7885535958053461
+  stderr: 0.001176339036197806
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7597651039662457
-  stderr: 0.0004821223225869971
+  value: 0.7594251631627925
+  stderr: 0.0007055075733439771
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5645423366870704
-  stderr: 0.00015521989935025438
+  value: 0.5642782067763514
+  stderr: 0.00023997547844250812
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06454233668707043
-  stderr: 0.00015521989935025438
+  value: 0.06427820677635143
+  stderr: 0.00023997547844250812
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12427021952539849
-  stderr: 0.000177979566120992
+  value: 0.12402757852352507
+  stderr: 0.00019810991970496184
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.218236821251692
-  stderr: 0.006722286852756371
+  value: 1.215772012638088
+  stderr: 0.0052216346014700675
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08941067708333333
-  stderr: 0.00007571905380092216
+  value: 0.0894738425925926
+  stderr: 0.00006440841407736968
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: 1.598522453105255
+  value: 0.4493486645080651
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: 0.8397043616278993
+  value: -0.9294416821696139
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -0.7348178540139405
+  value: -0.23332907301955322
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: -0.6888237069715193
+  value: -0.4661093476450747
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 0.4009527405946483
+  value: -0.16325354523181193
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.5193448108919436
+  value: 1.3531158607781737
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8746657901208197
-  stderr: 0.0012799950556266315
+  value: 0.8741086582249348
+  stderr: 0.0014472234930467103
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9174347616502699
-  stderr: 0.0008639782170997792
+  value: 0.9172907210897804
+  stderr: 0.0008022101921101949
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5559282095111224
-  stderr: 0.0003284507791780399
+  value: 0.5560226818699232
+  stderr: 0.0003016626299148629
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.05592820951112243
-  stderr: 0.0003284507791780399
+  value: 0.05602268186992321
+  stderr: 0.0003016626299148629
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17414688794973882
-  stderr: 0.00019857468085662967
+  value: 0.17429154783336243
+  stderr: 0.00019031869918576452
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6850750327571082
-  stderr: 0.011109993772812974
+  value: 1.6673463583390469
+  stderr: 0.014638728206009944
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10042307291666666
-  stderr: 0.00006691147407684704
+  value: 0.10042488425925926
+  stderr: 0.000048297633094315425
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -0.35966509858845924
+  value: -1.6289370257487275
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.7595088704934089
+  value: -1.3304088980945619
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: -0.9001304803888935
+  value: -0.500907061567987
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: 1.8727605295287393
+  value: 1.2678462369975212
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 0.7632372073687366
+  value: -0.3677688511466592
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.06967647541107717
+  value: 0.9690530358924242
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 110.11486329189287
+  value: 94.07894586872436
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.852643575877921
-  stderr: 0.0012286519163874755
+  value: 0.8536547901205104
+  stderr: 0.0012133898796747758
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8698858459405737
-  stderr: 0.0006402601585615001
+  value: 0.8699318231345479
+  stderr: 0.0007523808014440317
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5636923229055212
-  stderr: 0.00032755351321198605
+  value: 0.5638973312696784
+  stderr: 0.0002723815224363664
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06369232290552118
-  stderr: 0.00032755351321198605
+  value: 0.06389733126967845
+  stderr: 0.0002723815224363664
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.16124671856866893
-  stderr: 0.00016675968492998168
+  value: 0.1610757142240693
+  stderr: 0.0002143614281171277
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.743136938959522
-  stderr: 0.018941732013959604
+  value: 1.74788755792849
+  stderr: 0.011804308532899158
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.09910419270833333
-  stderr: 0.00006843123141371951
+  value: 0.09915194444444445
+  stderr: 0.000059305708622049184
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,96 +405,96 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: 0.47804260479376576
+  value: -1.3231965040423497
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.5111439530739093
+  value: -0.29608448488037564
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.21855982724412984
+  value: -0.3291230293142493
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -1.9827671906821804
+  value: -0.4721263976490888
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -0.2294123338227487
+  value: -1.2688564980113428
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: -0.39338857031795604
+  value: 1.6280800536006481
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8248031972779264
-  stderr: 0.0017706152772993399
+  value: 0.8264157082606567
+  stderr: 0.0014686466822923505
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8197854254299309
-  stderr: 0.0008844241468689609
+  value: 0.820950856400249
+  stderr: 0.0009682435521092701
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5739975447495265
-  stderr: 0.0002231259656268067
+  value: 0.5739978347209383
+  stderr: 0.0002072378371877487
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07399754474952647
-  stderr: 0.0002231259656268067
+  value: 0.07399783472093835
+  stderr: 0.0002072378371877487
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13564832306412425
-  stderr: 0.00014348661496765098
+  value: 0.13564711366392615
+  stderr: 0.00020298426774820056
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6737097121237785
-  stderr: 0.014099649848770312
+  value: 1.6832851211040911
+  stderr: 0.014197196289724438
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09563057291666667
-  stderr: 0.00006261703018842442
+  value: 0.09554847222222222
+  stderr: 0.0000526716985200007
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
   stderr: 0.0
 - name: stationary.main.lz_64.ratio_25
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 0.569323070769442
+  value: 0.8421761550084573
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 1.2600305899373687
+  value: 0.05472774108341418
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.297724967218394
+  value: -0.2475518158795876
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 0.39636101511463007
+  value: -0.41221380288505804
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.9954561358918335
+  value: 3.247293797006464
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: -0.6524954105681586
+  value: 1.897928563185355
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9573653250043566
-  stderr: 0.005275776150317609
+  value: 0.9589284869362532
+  stderr: 0.005158358263191072
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0901174878549542
-  stderr: 0.004673399665832764
+  value: 1.09548304550061
+  stderr: 0.004342861606557143
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5635914133036355
-  stderr: 0.000292303327115176
+  value: 0.5633392825324252
+  stderr: 0.0002637923501556965
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06359141330363549
-  stderr: 0.000292303327115176
+  value: 0.06333928253242516
+  stderr: 0.0002637923501556965
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.35038900580423
-  stderr: 0.00127923030850146
+  value: 0.34847949299040865
+  stderr: 0.0013350194750228303
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.521073167175524
-  stderr: 0.07320138050685496
+  value: 5.5876844836692845
+  stderr: 0.07339856638056891
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14971779947916666
-  stderr: 0.00010331385444617724
+  value: 0.14984306712962964
+  stderr: 0.00011285074002253959
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -1.0487688852719228
+  value: -0.8860161352359818
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: -1.046407677494346
+  value: -1.441880355598517
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -1.2658203267815686
+  value: -0.6719354182371783
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: 0.262727734588917
+  value: 0.9311972636338907
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 1.5399477303284799
+  value: 1.1964083111402417
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: -0.7080640331444479
+  value: -0.027882676657618476
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 44.35455305250149
+  value: 47.51837668504268
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9765993021277275
-  stderr: 0.00418697093475738
+  value: 0.9628550559585425
+  stderr: 0.0055695766153580975
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0930357191634397
-  stderr: 0.004541172732528686
+  value: 1.0851643801554698
+  stderr: 0.004922466658108148
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5677082287503417
-  stderr: 0.0002266256109348235
+  value: 0.567523600053945
+  stderr: 0.0002193536985821934
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06770822875034166
-  stderr: 0.0002266256109348235
+  value: 0.06752360005394498
+  stderr: 0.0002193536985821934
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3135943056924495
-  stderr: 0.002437061653190746
+  value: 0.31485680411891837
+  stderr: 0.0023155210836949603
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.0805485587600385
-  stderr: 0.11580394229607195
+  value: 6.037015353792412
+  stderr: 0.11333617548948725
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.14865403645833333
-  stderr: 0.00009824788998203998
+  value: 0.14871961805555556
+  stderr: 0.00011960091169347082
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 1.8981528055586354
+  value: 2.288219379712868
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: 1.448183857704502
+  value: 1.6778957849756104
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.24359518684507322
+  value: 1.0633475202003746
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: -0.6496906026732185
+  value: -0.7218773122233214
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: -1.8816622414827755
+  value: -1.1872841960454956
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: -0.3641869327186586
+  value: 0.29432811101141654
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9404512527633073
-  stderr: 0.00659715852224811
+  value: 0.926438620389426
+  stderr: 0.005878069192435672
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0569343824324098
-  stderr: 0.005698935816199478
+  value: 1.045375055059414
+  stderr: 0.004263790837999332
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5770561879569812
-  stderr: 0.0003071074174577149
+  value: 0.5768001136790895
+  stderr: 0.000264462512829175
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07705618795698121
-  stderr: 0.0003071074174577149
+  value: 0.07680011367908945
+  stderr: 0.000264462512829175
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20399262253546813
-  stderr: 0.0018126593064426294
+  value: 0.2034776561180519
+  stderr: 0.0019882887238283167
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.846702310371235
-  stderr: 0.09406408644326156
+  value: 6.841306578303577
+  stderr: 0.12456620181472586
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14243208333333332
-  stderr: 0.0001675926155728831
+  value: 0.1423485185185185
+  stderr: 0.00015462655150273388
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: -1.2148072018700318
+  value: -0.3183170564757643
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: -1.149449378986389
+  value: -0.46144180852443933
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -1.5370588546543087
+  value: 0.5145953747930785
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: -0.758926011641814
+  value: -0.7229191999854466
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 1.2557563790913704
+  value: 0.7605575049613952
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: 0.07587404610298962
+  value: -0.013743559572183069
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.3951454314749308
-  stderr: 0.10611420931220393
+  value: 3.284383716550448
+  stderr: 0.08290717070871638
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.6956132013334217
-  stderr: 0.09069002998655602
+  value: 2.7127762011613754
+  stderr: 0.07286187584078829
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5461463267309326
-  stderr: 0.00021121835256397278
+  value: 0.5460446440073086
+  stderr: 0.0002112972212795508
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04614632673093255
-  stderr: 0.00021121835256397278
+  value: 0.046044644007308566
+  stderr: 0.0002112972212795508
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5084897076222674
-  stderr: 0.014964920543794403
+  value: 0.5052244278929839
+  stderr: 0.013431234181643178
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.3673832019850454
-  stderr: 0.06434223563981728
+  value: 2.331566568079878
+  stderr: 0.05263648917398336
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19591240885416666
-  stderr: 0.0009098527593610935
+  value: 0.1963542013888889
+  stderr: 0.0009110738893553117
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: 0.5411611038082946
+  value: 1.3147181018936787
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: 0.40286485145488615
+  value: 0.7995515185880364
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.990310453165051
+  value: 1.2514627662843043
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: -1.300627663817063
+  value: -1.2076313896416497
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -0.32870044078649047
+  value: -1.1659705330165966
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: 0.10071449594240008
+  value: 0.1258185788348865
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 29.800728688530416
+  value: 33.097977986539014
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.334893337143587
-  stderr: 0.12168852309526587
+  value: 3.3480091358610995
+  stderr: 0.11709779077461793
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.725833705135884
-  stderr: 0.12284809428822027
+  value: 2.702882933057603
+  stderr: 0.10778410222108793
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.546409648653586
-  stderr: 0.000226491466093321
+  value: 0.5463879478744311
+  stderr: 0.0001653023266578301
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04640964865358599
-  stderr: 0.000226491466093321
+  value: 0.046387947874431124
+  stderr: 0.0001653023266578301
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5079869268538444
-  stderr: 0.015653557280441776
+  value: 0.5135307712360926
+  stderr: 0.014156214846060671
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.3061308985209967
-  stderr: 0.07153691365782228
+  value: 2.357632705100142
+  stderr: 0.08499072124999546
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.1951809765625
-  stderr: 0.0006076869916382986
+  value: 0.19473151620370371
+  stderr: 0.0006542043475197973
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -0.9445249084948001
+  value: -1.0317927218815262
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: -0.7729413515453102
+  value: -1.4207526184739756
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: -0.05883711935562288
+  value: 0.04460899006193579
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: 0.6374482514135652
+  value: 0.9010925436594671
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 0.48871655669871394
+  value: 0.7793599198967952
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 1.0487368734560514
+  value: 1.4558829285582262
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 2.957529001357782
-  stderr: 0.1599465282273835
+  value: 3.0436957910836173
+  stderr: 0.16496262819693688
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 3.093029749355656
-  stderr: 0.1410190719360107
+  value: 3.2308506293010804
+  stderr: 0.1450783188530777
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5507978351555157
-  stderr: 0.0004985669034399071
+  value: 0.5512738506284257
+  stderr: 0.0005826295989939158
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.050797835155515725
-  stderr: 0.0004985669034399071
+  value: 0.05127385062842571
+  stderr: 0.0005826295989939158
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3694502759132985
-  stderr: 0.01127789971530477
+  value: 0.36093900317173155
+  stderr: 0.010571908934292792
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.573785680907079
-  stderr: 0.05750096552532574
+  value: 2.5558986671072477
+  stderr: 0.06631302128464901
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20149267578125
-  stderr: 0.0011488553459559649
+  value: 0.20256656828703704
+  stderr: 0.0009237247504246263
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,149 +754,149 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -0.08584241365308576
+  value: 0.4401299229805598
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -0.7600697300791355
+  value: -0.6224310778451767
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.2105228048887472
+  value: -0.7994411619227956
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: 0.017145292558143396
+  value: 0.6337848419961974
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: -0.35475708943044704
+  value: -0.1307200338678283
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.28680003104713064
+  value: -0.9966501691506162
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3047745675018285
-  stderr: 0.0017619678840787496
+  value: -0.30342626592395794
+  stderr: 0.0016152501756120906
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11109484390746127
-  stderr: 0.0015453287198458697
+  value: -0.11113067032614565
+  stderr: 0.0015918438051104808
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.049862592842893294
-  stderr: 0.002184826263718569
+  value: -0.047692949964278086
+  stderr: 0.002061887221997035
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.01691407224104924
-  stderr: 0.008447266691417465
+  value: -0.03248986654682717
+  stderr: 0.007820508768775403
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.4376164301171488
-  stderr: 0.19194561029090354
+  value: -0.2406879254668306
+  stderr: 0.1846246669775333
 - name: spread_fit.main.points
-  value: 5.0
+  value: 4.0
   stderr: 0.0
 - name: spread_fit.main.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.018674235163154224
-  stderr: 0.0048186593251817456
+  value: -0.024610984340026593
+  stderr: 0.010150306924463727
   headline: true
 - name: spread_fit.main.amplitude
-  value: -25.96000488260534
-  stderr: 4.326922061174624
+  value: -30.074535037179302
+  stderr: 9.095381430104549
 - name: spread_fit.main.exponent
-  value: 1.6259649285412374
-  stderr: 0.06525929026924993
+  value: 1.6882713463384857
+  stderr: 0.12161497168537898
 - name: spread_fit.main.chi2
-  value: 6.853217419706036
+  value: 1.3404980331473682
   stderr: 0.0
 - name: spread_fit.main.dof
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.03249696073540494
+  value: 0.24694615816957177
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8768115092668809
-  stderr: 0.005576728881569695
+  value: 0.8808492138848278
+  stderr: 0.005949822436117363
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 0.7132320682095513
-  stderr: 0.6096247096269359
+  value: 0.5064434751100942
+  stderr: 0.4671754722061757
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.0923954746193367
-  stderr: 0.3591179728771417
+  value: 1.0345152907217348
+  stderr: 0.3982211145735947
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 856.2133833643857
+  value: 1158.6930742625389
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 1.1902169657923783e-186
+  value: 2.4717003218712617e-252
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8903905651520904
-  stderr: 0.00337056489295277
+  value: 0.8711168527208638
+  stderr: 0.0023561659885432762
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -9.41372314341397
-  stderr: 1.6731048845494827
+  value: -33.731968331617516
+  stderr: 8.341542287726796
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 1.4454043649695636
-  stderr: 0.07033757208957743
+  value: 1.9484688442329812
+  stderr: 0.09385482907040066
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 1098.3479466677277
+  value: 776.281105092778
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 3.1388732304453774e-239
+  value: 2.7083190606087384e-169
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8531496640252832
-  stderr: 0.0031471234850437737
+  value: 0.9799530295906191
+  stderr: 0.012269052443233293
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -48.524664962949366
-  stderr: 7.28495972151835
+  value: -5.5384403210692845
+  stderr: 0.5582868138950704
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 1.903184876122
-  stderr: 0.05822473152058916
+  value: 0.9708759463503835
+  stderr: 0.04772047290279428
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 405.3650910767524
+  value: 160.78365522546255
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
-  value: 2.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 9.464308639490521e-89
+  value: 7.628368150117598e-37
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9755644523771134
-  stderr: 0.0013947267120580785
+  value: 0.9760942729257818
+  stderr: 0.0012434716707533237
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9740186857744563
-  stderr: 0.0011554127633690155
+  value: 0.9744891451136455
+  stderr: 0.0008509875440824879
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5018382071922597
-  stderr: 0.00013769608265517101
+  value: 0.5017374933741134
+  stderr: 0.0001553009872871232
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0018382071922596888
-  stderr: 0.00013769608265517101
+  value: 0.0017374933741134413
+  stderr: 0.0001553009872871232
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11313880312808308
-  stderr: 0.00007473519944624555
+  value: 0.11316144494267778
+  stderr: 0.00008880415992181554
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7140599397241466
-  stderr: 0.002285219096652008
+  value: 0.7153115635683592
+  stderr: 0.002704049715459568
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.077775
-  stderr: 0.00008135541594573593
+  value: 0.07762629629629629
+  stderr: 0.00008463735227894814
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: -0.015782368920011825
+  value: -1.3273343671304552
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -1.3778300954325804
+  value: -2.1686088947040356
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: -1.5961511245429902
+  value: -1.5452897878686733
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.7300818046810605
+  value: -0.9464351796941031
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -1.1417049367047616
+  value: -0.7298010885729252
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 1.2157976323059878
+  value: 0.4135963822692613
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 35.093273382997644
+  value: 37.3016044804133
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6965918998518215
-  stderr: 0.0011247650556259934
+  value: 0.694470726585277
+  stderr: 0.0006801770851983468
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6681791803636008
-  stderr: 0.0008233884079261159
+  value: 0.6667516406641494
+  stderr: 0.0006242117686153342
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5751090901596436
-  stderr: 0.0002768774906748049
+  value: 0.5754323584604721
+  stderr: 0.0002450171858263839
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07510909015964362
-  stderr: 0.0002768774906748049
+  value: 0.07543235846047214
+  stderr: 0.0002450171858263839
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13046622604396457
-  stderr: 0.00011943488522099995
+  value: 0.13045182252531706
+  stderr: 0.00011471122788686581
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9444687456412253
-  stderr: 0.004816599367174888
+  value: 0.9478890641576448
+  stderr: 0.00425386111729506
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08335791666666667
-  stderr: 0.00010342082989202685
+  value: 0.08330398148148148
+  stderr: 0.00011460425250823741
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: 1.7483164804150115
+  value: -0.13243196001784457
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: 1.9132415302924561
+  value: -0.04228926301381101
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.24581171441027683
+  value: 1.2092631813455976
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.03980004758310064
+  value: 0.16428611948958963
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9154519843752962
+  value: -0.48569563186353626
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: -1.449150139069376
+  value: -1.485079135683965
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9932854034376117
-  stderr: 0.0013077852557349882
+  value: 0.9937490992807755
+  stderr: 0.001768535967869432
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9908475623157752
-  stderr: 0.0010943110014726906
+  value: 0.991082097665781
+  stderr: 0.001016013869743354
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5013548863020081
-  stderr: 0.00031452733137574075
+  value: 0.5011716965214812
+  stderr: 0.00025103139123751724
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0013548863020080848
-  stderr: 0.00031452733137574075
+  value: 0.0011716965214811914
+  stderr: 0.00025103139123751724
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11449231027873115
-  stderr: 0.00010192714936108959
+  value: 0.11451999670990193
+  stderr: 0.00010534206844348182
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6864061702495846
-  stderr: 0.0024213399431776924
+  value: 0.6827731834190458
+  stderr: 0.0031303139097609515
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08163822916666667
-  stderr: 0.00007353581873979157
+  value: 0.08167430555555556
+  stderr: 0.000059780570751988904
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: 0.689894299989987
+  value: 1.0195275937778083
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -0.5659849057094748
+  value: 0.8747884922880645
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -0.020342573244110866
+  value: -1.2254254768679906
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: -0.07980849672946513
+  value: 0.2980838456999702
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 1.2987161832512246
+  value: -0.3537181700678362
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 1.3306225194073136
+  value: 0.14465294948576504
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 37.9978909044781
+  value: 44.20646343881208
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9244487499424333
-  stderr: 0.0013101436849764687
+  value: 0.9235646854085529
+  stderr: 0.001312205453740909
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9006638402975065
-  stderr: 0.0007812577412086423
+  value: 0.9008852739634373
+  stderr: 0.0008282656956047482
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5558896572346562
-  stderr: 0.00038633434441398844
+  value: 0.5550515228304852
+  stderr: 0.00035062196544294777
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05588965723465622
-  stderr: 0.00038633434441398844
+  value: 0.0550515228304852
+  stderr: 0.00035062196544294777
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.148448591097569
-  stderr: 0.00019458866164595703
+  value: 0.14810107584316742
+  stderr: 0.0002068599389897076
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.837402018511389
-  stderr: 0.003956978663515613
+  value: 0.8353110159197414
+  stderr: 0.0042531450419117465
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08520380208333334
-  stderr: 0.00006570002187755075
+  value: 0.08520240740740741
+  stderr: 0.00006068762539612543
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,46 +1055,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: -0.7154290529339908
+  value: 0.9173860020620503
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: -0.2391929402772887
+  value: 1.29452232027457
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.7449480911557089
+  value: 0.16299451180878202
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: -1.3707800457610764
+  value: 0.4859405369482354
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.36239689824870647
+  value: 1.620395354370212
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 1.3235491810731879
+  value: 1.8133584169255843
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9950977214132429
-  stderr: 0.0012703763274430938
+  value: 0.9963417751728089
+  stderr: 0.0011799002236076344
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9974896845061045
-  stderr: 0.0005655578868869405
+  value: 0.9984604304123581
+  stderr: 0.0005619013171894167
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.500953515904579
-  stderr: 0.00042231498731958126
+  value: 0.5005309650145356
+  stderr: 0.00042210696245206087
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.0009535159045790387
-  stderr: 0.00042231498731958126
+  value: 0.0005309650145356448
+  stderr: 0.00042210696245206087
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.1153119764299564
-  stderr: 0.00011902752663840374
+  value: 0.1153760193319741
+  stderr: 0.0000908765955920952
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6625693140100951
-  stderr: 0.0036107459465037775
+  value: 0.6665326710472982
+  stderr: 0.003787508869605658
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08376338541666667
-  stderr: 0.00003921471039399274
+  value: 0.08374189814814814
+  stderr: 0.00004280839376120185
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
@@ -1103,49 +1103,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: 0.1005811682533155
+  value: 1.4795608222822876
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.8183326315527945
+  value: 1.167148493191316
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.17812132961320995
+  value: 0.09127871835152901
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: -0.61114128572077
+  value: -0.544965686038502
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.2557653891262641
+  value: 0.5962158792689887
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: -0.45811556509166707
+  value: 1.7187959127417112
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 33.01311533870261
+  value: 41.62222997008366
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9928634197826988
-  stderr: 0.0012697529224454623
+  value: 0.9931676505001708
+  stderr: 0.001240050367821266
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9846762628234675
-  stderr: 0.0006476308707178919
+  value: 0.985334746894017
+  stderr: 0.0005148836392886762
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5305489543054227
-  stderr: 0.00036806778081457004
+  value: 0.5313356729279349
+  stderr: 0.0003693542452619292
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.030548954305422704
-  stderr: 0.00036806778081457004
+  value: 0.03133567292793493
+  stderr: 0.0003693542452619292
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.1608550666106769
-  stderr: 0.00029131975061596067
+  value: 0.16063871037364758
+  stderr: 0.0002996176238635545
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7107788492973306
-  stderr: 0.003362622331438978
+  value: 0.7139131444394992
+  stderr: 0.00400917648021447
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08602658854166667
-  stderr: 0.00006568216446277958
+  value: 0.08599983796296297
+  stderr: 0.000052862324125222074
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: -0.34499822932708035
+  value: 0.5797349478676667
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.23747582260538028
+  value: -0.6335713074507183
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.21108385607966318
+  value: 0.13777927708158064
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 1.5897342502501564
+  value: 0.49741486999183393
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.04308174865922344
+  value: 0.2344321171563087
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -0.7979788366310794
+  value: -1.582708827408252
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0013131247421234
-  stderr: 0.0012232055101129605
+  value: 1.0012699665216709
+  stderr: 0.0009618034371837256
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 1.000392207506002
-  stderr: 0.00042037556778761316
+  value: 1.000391368379309
+  stderr: 0.00038272495716681497
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.4999092359829437
-  stderr: 0.00046202705909214394
+  value: 0.5000949818723495
+  stderr: 0.0005165371131818411
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: -0.00009076401705632176
-  stderr: 0.00046202705909214394
+  value: 0.00009498187234946442
+  stderr: 0.0005165371131818411
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11575865584264428
-  stderr: 0.00012929096842354904
+  value: 0.11573212237774022
+  stderr: 0.00012446727703862217
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6585383762928806
-  stderr: 0.003832734277071054
+  value: 0.6564068628850558
+  stderr: 0.003463611364498563
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08473029947916667
-  stderr: 0.00002816287296185728
+  value: 0.08471765046296297
+  stderr: 0.00003509030718644018
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 1.251922457214431
+  value: 1.7315514925658528
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: -0.5702483520302863
+  value: 0.670196032447692
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.37929519845114174
+  value: 1.6005255011768555
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.02394261168467822
+  value: 0.08355803820977276
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 1.1320350656153675
+  value: 2.5670630821858436
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.5011498438531116
+  value: -1.0633592516920343
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 33.60863477297374
+  value: 35.71313043738727
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9971630094022785
-  stderr: 0.0011470147376708094
+  value: 0.9989499599836605
+  stderr: 0.001377699030741678
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9981279625835925
-  stderr: 0.00035382157556211293
+  value: 0.9976927859905057
+  stderr: 0.000591152406509723
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5148970400606777
-  stderr: 0.0005394379618495189
+  value: 0.5148784025611379
+  stderr: 0.0005200826393465953
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014897040060677713
-  stderr: 0.0005394379618495189
+  value: 0.014878402561137927
+  stderr: 0.0005200826393465953
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16790785410816503
-  stderr: 0.0003563967521980812
+  value: 0.16773958105282635
+  stderr: 0.00031750664571596817
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6679990809652333
-  stderr: 0.0025341484436098645
+  value: 0.6670918823626084
+  stderr: 0.003298143995009692
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.0861284375
-  stderr: 0.00003126714228901158
+  value: 0.08613598379629629
+  stderr: 0.000028041622789933382
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,35 +1253,35 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: -0.148203989272255
+  value: -0.25686917007096216
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -1.405378358892221
+  value: -2.216238351906089
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 1.33493643261993
+  value: 0.33300208107826007
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -1.1885329165806282
+  value: 0.10850251514666807
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: -0.5129288873104032
+  value: 1.3839764417879064
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -0.44984183459376453
+  value: -2.767381130165996
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.27897255252529196
-  stderr: 0.0017917474798881906
+  value: -0.2816235463405048
+  stderr: 0.0014173435233545118
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06883665349517842
-  stderr: 0.0018511560578194236
+  value: -0.07018441387222263
+  stderr: 0.002202181332786938
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.0022343016305441665
-  stderr: 0.0017961426717793313
+  value: -0.0031741246726381123
+  stderr: 0.0017116919852599073
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.004150115339844884
-  stderr: 0.0016768644931552292
+  value: -0.002320006538010344
+  stderr: 0.0016802144122358277
 - name: spread_fit.elastic.points
   value: 4.0
   stderr: 0.0
@@ -1289,88 +1289,88 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.005793319643090308
-  stderr: 0.0018291390684461006
+  value: 0.007255455933708998
+  stderr: 0.0018829795601313748
 - name: spread_fit.elastic.amplitude
-  value: -74.88363719949893
-  stderr: 11.002697090562132
+  value: -72.75505846689529
+  stderr: 11.680652615308006
 - name: spread_fit.elastic.exponent
-  value: 2.0091857254929604
-  stderr: 0.054301862078563405
+  value: 1.9938296991679967
+  stderr: 0.05948182999899965
 - name: spread_fit.elastic.chi2
-  value: 43.672103361459236
+  value: 34.47556978756447
   stderr: 0.0
 - name: spread_fit.elastic.dof
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 3.8826704408934165e-11
+  value: 4.3163501423764706e-9
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0011233356953528
-  stderr: 0.0018618588495580716
+  value: 1.002494510488185
+  stderr: 0.0020781839536425637
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -1.4252373413028494
-  stderr: 1.2784716453083393
+  value: -0.9060689033499486
+  stderr: 0.7904235621755924
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.4538002128741792
-  stderr: 0.340066862741991
+  value: 1.2776495750458683
+  stderr: 0.3361134648249878
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 6.8903721328151555
+  value: 3.8559361535290084
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.008666122539705848
+  value: 0.049570256487697126
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.005989920342448
-  stderr: 0.0012811880853544216
+  value: 1.0094432047583715
+  stderr: 0.001487112504107919
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -74.00187999430985
-  stderr: 6.848313053133515
+  value: -64.32457644004786
+  stderr: 5.892622116469365
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.9752179610195209
-  stderr: 0.03427912664600218
+  value: 1.9184090962228768
+  stderr: 0.03432784308672094
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 44.72300350361771
+  value: 36.85678444299326
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 2.2697495374237804e-11
+  value: 1.2713291694434975e-9
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9991050919464451
-  stderr: 0.0015752968416201745
+  value: 0.9990443647444357
+  stderr: 0.001347953183685997
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9996956583966738
-  stderr: 0.0008320633759572491
+  value: 0.9998021959354544
+  stderr: 0.000712361803876061
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.5001751028724948
-  stderr: 0.00036751769218903557
+  value: 0.5002089443674868
+  stderr: 0.0002692853589484586
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: 0.00017510287249478118
-  stderr: 0.00036751769218903557
+  value: 0.00020894436748675194
+  stderr: 0.0002692853589484586
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10572451794098393
-  stderr: 0.0000808265799364996
+  value: 0.10568926618829003
+  stderr: 0.00010524188531549855
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6565263457627875
-  stderr: 0.0022876085136213807
+  value: 0.6543252848510395
+  stderr: 0.0026457578377259727
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08279572916666667
-  stderr: 0.000060220412811711636
+  value: 0.08285402777777778
+  stderr: 0.00006025338539924306
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.7085553816706264
+  value: -0.13635951438791657
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -1.2143415061727478
+  value: -1.5908775404025555
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.10913805474488004
+  value: -1.3854729666240513
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: -0.2434696993183047
+  value: -0.6611157523583427
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 1.4802079071941696
+  value: -0.45633153483657235
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 1.2781094720139172
+  value: 0.6403458243386041
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 1.955636959340662
+  value: 1.7529046736613478
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.000119914174721
-  stderr: 0.0013693339591845208
+  value: 1.0002865399646723
+  stderr: 0.0012948663729090845
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0005430814869647
-  stderr: 0.0003663302398135778
+  value: 0.9998690602129972
+  stderr: 0.00032122386698959566
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.5004282583793127
-  stderr: 0.0005102398685274561
+  value: 0.5006963879727078
+  stderr: 0.0004944141963860489
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: 0.00042825837931270705
-  stderr: 0.0005102398685274561
+  value: 0.0006963879727077682
+  stderr: 0.0004944141963860489
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10358129655846958
-  stderr: 0.00013736016204409678
+  value: 0.10352322089307683
+  stderr: 0.00012612245884446226
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6573922623637015
-  stderr: 0.0037176060796026834
+  value: 0.6572610492529134
+  stderr: 0.004099453131394608
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08507291666666666
-  stderr: 0.00004293845101782533
+  value: 0.08512520833333333
+  stderr: 0.00003993014705673402
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -0.14634554547895365
+  value: 0.43318994655580845
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.486794108722551
+  value: 0.5417936520975132
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -0.22383570171666606
+  value: -0.04582127382213724
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.1783441480224744
+  value: -0.6046872704495574
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: -0.14606178815366577
+  value: -1.8701600180478928
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.6772597612623055
+  value: -0.1785222874209755
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 2.8215025649980934
+  value: 2.9101677133644803
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0733602613512017
-  stderr: 0.007609720671680092
+  value: 1.068279881834059
+  stderr: 0.008909753406775625
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2385287305614905
-  stderr: 0.008601245521533572
+  value: 1.2303441187581343
+  stderr: 0.007217776598106058
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5724468830996521
-  stderr: 0.00023492198256805721
+  value: 0.5723621641615636
+  stderr: 0.00023063815849483604
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.07244688309965208
-  stderr: 0.00023492198256805721
+  value: 0.0723621641615636
+  stderr: 0.00023063815849483604
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.31295428012917387
-  stderr: 0.002224393393988703
+  value: 0.31559653427412204
+  stderr: 0.001974833548169229
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 1.0110092213092308
-  stderr: 0.007052808933448794
+  value: 0.9988365155716147
+  stderr: 0.008104380474982308
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14696705729166668
-  stderr: 0.0001777513033757545
+  value: 0.1469000462962963
+  stderr: 0.0001735158296998258
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 0.8972399395587259
+  value: 0.9549076575713681
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.5515243496979545
+  value: 0.8931281910788984
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -0.3747412747351567
+  value: 0.33710691922068603
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -2.4176145894452943
+  value: -1.6418946961623628
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.1321833311439901
+  value: -0.36290607250256673
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.628719029260257
+  value: 0.13992915238153616
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 38.58012266746969
+  value: 60.4162514930407
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9709760845216813
-  stderr: 0.016350338058093293
+  value: 0.9748495330269872
+  stderr: 0.013345261647320262
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.130945490570285
-  stderr: 0.01202364272824811
+  value: 1.1371471909677415
+  stderr: 0.010412851190015483
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5844288466924408
-  stderr: 0.00046743106202322686
+  value: 0.5842411443315557
+  stderr: 0.00039504673477916343
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08442884669244077
-  stderr: 0.00046743106202322686
+  value: 0.08424114433155572
+  stderr: 0.00039504673477916343
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17482099644412252
-  stderr: 0.0019029750971461755
+  value: 0.1771758197073337
+  stderr: 0.0017186035081636457
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9560366923008558
-  stderr: 0.008585493813550813
+  value: 0.9729905368900548
+  stderr: 0.00892375126597392
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.144778203125
-  stderr: 0.00037884785268535264
+  value: 0.14468868055555556
+  stderr: 0.0003349876809380683
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9014112068467695
+  value: 1.2599146030538306
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 0.9763892191971898
+  value: 2.0815305436519917
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 1.1603878288653602
+  value: 1.908662882904573
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.9856436120375864
+  value: 0.7311142337976329
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.7823719381538934
+  value: -0.9483020222154992
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: -1.4522376319955428
+  value: -1.546043178332457
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.10238417682952039
-  stderr: 0.0180344504578024
+  value: -0.0934303488070719
+  stderr: 0.016046174441435784
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0087951606262822
-  stderr: 0.0030343110505611217
+  value: 1.0107683207695202
+  stderr: 0.004194138194587757
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0892028930556112
-  stderr: 0.0022044275054558084
+  value: 1.0870622151678855
+  stderr: 0.002984086939021158
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.558045992966147
-  stderr: 0.00023833113135107104
+  value: 0.5579755975413879
+  stderr: 0.00020617074703570306
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.058045992966146986
-  stderr: 0.00023833113135107104
+  value: 0.057975597541387924
+  stderr: 0.00020617074703570306
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3550902141816811
-  stderr: 0.0010980349403053563
+  value: 0.3559468535957142
+  stderr: 0.0012387727471030272
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 29.041770173003933
-  stderr: 0.9355538323840802
+  value: 28.404791536450084
+  stderr: 0.8155113506200634
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15643616536458332
-  stderr: 0.0002366410284527633
+  value: 0.15626642939814814
+  stderr: 0.00019681529617521272
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.7604233088131575
+  value: 0.7242305914719793
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.720135145440021
+  value: 2.402480798705427
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: -0.5172180690506406
+  value: -0.3484598865519412
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: -1.0357620987079494
+  value: -1.3820253431969203
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.5679106310126453
+  value: 0.42350860762646864
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 1.1656953991918215
+  value: 0.6553909316024651
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 47.21260014131586
+  value: 45.7479909900045
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9893332528207106
-  stderr: 0.004453066942448638
+  value: 0.9897387122122554
+  stderr: 0.0034606894188685677
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0335758063823148
-  stderr: 0.0038162708886741122
+  value: 1.0299387941789901
+  stderr: 0.0027045923759716722
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.570840732830399
-  stderr: 0.00024707386798543824
+  value: 0.5709269417966724
+  stderr: 0.0002595865803761598
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07084073283039904
-  stderr: 0.00024707386798543824
+  value: 0.07092694179667236
+  stderr: 0.0002595865803761598
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23145769692907878
-  stderr: 0.001388876824854751
+  value: 0.2328512113905555
+  stderr: 0.0017797425345900907
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.530880396934684
-  stderr: 0.8066774550387772
+  value: 44.819889280549056
+  stderr: 0.6226961787103306
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14883126302083333
-  stderr: 0.00022641778781079612
+  value: 0.14855688078703705
+  stderr: 0.00017590591635939154
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.6532286145265618
+  value: -0.6537309779842515
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.4558906636906341
+  value: -0.7904114713635259
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.1456250553358775
+  value: -0.9114605156930022
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -1.5915037534631549
+  value: -0.3400637017805977
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 0.4395135172183181
+  value: -1.6167376517502308
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: 1.4230267241354202
+  value: -0.7193944356410612
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.019461907805571554
-  stderr: 0.005388585041129647
+  value: -0.021029608557264767
+  stderr: 0.00543756990292251
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9081867522890963
-  stderr: 0.0012009839802400565
+  value: 0.9084039872965394
+  stderr: 0.0009555756577834097
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9207107204116645
-  stderr: 0.0007246683540128232
+  value: 0.9204716292027101
+  stderr: 0.0005791477825942606
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5244348434876119
-  stderr: 0.0003258304502101663
+  value: 0.5243737718297772
+  stderr: 0.00024301640797177334
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024434843487611935
-  stderr: 0.0003258304502101663
+  value: 0.02437377182977718
+  stderr: 0.00024301640797177334
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12589256715930602
-  stderr: 0.00009645269125216334
+  value: 0.1257234079466109
+  stderr: 0.00014748081839013058
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8705026830640394
-  stderr: 0.004656655437848601
+  value: 0.8788048113033002
+  stderr: 0.004612482060294022
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08876958333333333
-  stderr: 0.0000858337041523813
+  value: 0.08877583333333333
+  stderr: 0.00008142593794144562
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -0.21656909692959908
+  value: 0.03626030781934386
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.5086763391982739
+  value: -0.9855679456192754
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.318581202870845
+  value: -0.5591803272666398
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.39280310872984475
+  value: -0.8468393495207037
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.9480372213751727
+  value: -0.47711290890836533
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.1312798581239753
+  value: -0.8852308016137658
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 73.87497747741368
+  value: 98.7016308740795
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7890102369726129
-  stderr: 0.0008420749308652845
+  value: 0.7884313064351307
+  stderr: 0.0016237761719508147
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7552795200522163
-  stderr: 0.000652342945757986
+  value: 0.7551221361682885
+  stderr: 0.0007791096506240547
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5666557675387988
-  stderr: 0.00031242469616099035
+  value: 0.5665542200454019
+  stderr: 0.0002623709726708488
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06665576753879876
-  stderr: 0.00031242469616099035
+  value: 0.0665542200454019
+  stderr: 0.0002623709726708488
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.118010788069893
-  stderr: 0.00016841753242750584
+  value: 0.11797756057626631
+  stderr: 0.00017958757293250053
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1567718934883093
-  stderr: 0.007220495914380231
+  value: 1.1641430658894718
+  stderr: 0.005635708306943442
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09031765625
-  stderr: 0.00006764076623350073
+  value: 0.0902675462962963
+  stderr: 0.00006126701267376466
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,97 +1889,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -1.8529827215187673
+  value: -0.9919475739770695
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.6393561830640886
+  value: -1.6293005322363157
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -1.1416523777571028
+  value: 0.41808567002110775
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -1.2357271819352067
+  value: 0.06329060779682444
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.6618386492907716
+  value: -1.1429047791555238
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 2.0420747319736052
+  value: 0.054171041258372715
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9463869743148339
-  stderr: 0.005458908320812106
+  value: 0.9368012710758954
+  stderr: 0.00618462422681813
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0878888083837994
-  stderr: 0.0033606289974045358
+  value: 1.0788917722624192
+  stderr: 0.004245717723834989
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.560434674472217
-  stderr: 0.00021107268577112188
+  value: 0.5601574152308544
+  stderr: 0.000271053592606089
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.060434674472216954
-  stderr: 0.00021107268577112188
+  value: 0.06015741523085438
+  stderr: 0.000271053592606089
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3622546334770944
-  stderr: 0.0010500563588289736
+  value: 0.36583510329684304
+  stderr: 0.0012732654590320918
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.687208458072024
-  stderr: 0.11100257794735427
+  value: 5.647688582874207
+  stderr: 0.12434039036489168
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.1517762109375
-  stderr: 0.00012206312673294647
+  value: 0.1518517824074074
+  stderr: 0.0001147046919001303
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
   stderr: 0.0
 - name: stationary.maxwell.lz_128.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: 2.1218961791904163
+  value: 1.842719581713836
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: 2.590991249453548
+  value: 0.13215914464671794
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: -1.6831288821291082
+  value: -0.563389309611094
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: -3.82291983117651
+  value: -0.5006514479626786
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 1.3778668128827232
+  value: 1.5397813051344682
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: 2.6157369565584663
+  value: 1.1108753780114242
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 59.650798672550586
+  value: 40.862430266205955
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9375696513318481
-  stderr: 0.00590352952286313
+  value: 0.945639690587269
+  stderr: 0.005616998615019858
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0525232493387582
-  stderr: 0.005113652448822498
+  value: 1.0524826779113654
+  stderr: 0.0040473444642776975
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5759404270936006
-  stderr: 0.0002864288805882917
+  value: 0.5762526860368694
+  stderr: 0.0002635694572871554
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.0759404270936006
-  stderr: 0.0002864288805882917
+  value: 0.07625268603686941
+  stderr: 0.0002635694572871554
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.2097985498023962
-  stderr: 0.001116063382383639
+  value: 0.21268885373906418
+  stderr: 0.0012153135808896506
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.7957985770734695
-  stderr: 0.12841287178270053
+  value: 6.718693078495451
+  stderr: 0.07964439051858975
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14297505208333333
-  stderr: 0.0001436961346089814
+  value: 0.14270483796296296
+  stderr: 0.0001368975727702434
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,31 +1988,31 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -0.20891737504243074
+  value: -1.2667460617609143
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: 0.2041302509464872
+  value: -1.366353298911695
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 1.369467430656082
+  value: -0.04936178433353023
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.2904924928273779
+  value: 0.37272595854689855
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: -0.5222263040161007
+  value: 1.4317133016417383
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.20876329679493952
+  value: 0.26620668025931304
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11917651531648343
-  stderr: 0.0014667831162053313
+  value: -0.11997268086140866
+  stderr: 0.00188408436497505
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: -0.008817322982985765
-  stderr: 0.008040605753445956
+  value: 0.008838419511373652
+  stderr: 0.008354654407459399
 - name: spread_fit.maxwell.points
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0

@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9092786537162405
-  stderr: 0.001381228231844272
+  value: 0.910460227751651
+  stderr: 0.0011010075171133046
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.911666963459274
-  stderr: 0.0011050267706923837
+  value: 0.9127739857896391
+  stderr: 0.0008267024502193503
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5090698810169408
-  stderr: 0.00017710030760846064
+  value: 0.5086781695341653
+  stderr: 0.0001462877572508565
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.00906988101694084
-  stderr: 0.00017710030760846064
+  value: 0.008678169534165336
+  stderr: 0.0001462877572508565
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10747191901132935
-  stderr: 0.00006170815498881329
+  value: 0.1074280232101645
+  stderr: 0.00006076596162405014
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.8242411999158892
-  stderr: 0.003982035161030616
+  value: 0.8228041522091136
+  stderr: 0.004468171576730715
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08056583333333334
-  stderr: 0.00010856545644602307
+  value: 0.08056398148148149
+  stderr: 0.00008221285263794655
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: -1.6747113997918368
+  value: -0.32746562036340005
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: -2.011088278944061
+  value: -0.07457663686043278
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: -1.3273558016042375
+  value: -0.879244471442958
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: 0.46885309671962294
+  value: -0.5230844864485031
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.12150533228729718
+  value: 0.13643567321253208
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -1.1714448625763545
+  value: -0.949611719608254
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 69.36647178085154
+  value: 72.46326065854485
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7202951704393711
-  stderr: 0.000935848336411947
+  value: 0.71921185620797
+  stderr: 0.000903351355873681
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7026556615710225
-  stderr: 0.000676114187513773
+  value: 0.7018139504953756
+  stderr: 0.0006443942127337457
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5379105453630284
-  stderr: 0.00027740682170116355
+  value: 0.5376487559144966
+  stderr: 0.00023941358414378993
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.0379105453630284
-  stderr: 0.00027740682170116355
+  value: 0.03764875591449657
+  stderr: 0.00023941358414378993
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11107439671156695
-  stderr: 0.00009442600406975994
+  value: 0.11103703043893917
+  stderr: 0.00007480246709226173
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.9750028203374842
-  stderr: 0.0045611252314695745
+  value: 0.9824373481699998
+  stderr: 0.0035287526365143334
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.08424947916666667
-  stderr: 0.000107322389748995
+  value: 0.08414703703703703
+  stderr: 0.00010085244471793331
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: -0.07480060228262093
+  value: -0.24298535490108986
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: -0.05514123999468014
+  value: -0.035482115671173334
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.8318352307333865
+  value: -0.6787347036621312
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.8740233345224837
+  value: 0.9469555369457257
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.15093428909088577
+  value: 0.14935096790903832
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: -1.8814903452518457
+  value: -1.7942303713563459
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6048914141903833
-  stderr: 0.001159272194158204
+  value: 0.6030579861101308
+  stderr: 0.0011793324172587277
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5796612894366793
-  stderr: 0.000799719836778203
+  value: 0.5784921550426398
+  stderr: 0.0008836440376290268
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5722551550458361
-  stderr: 0.00024379398943954922
+  value: 0.5718163129431174
+  stderr: 0.00026001348937597786
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07225515504583613
-  stderr: 0.00024379398943954922
+  value: 0.07181631294311741
+  stderr: 0.00026001348937597786
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.1253000036236447
-  stderr: 0.00010947094070148248
+  value: 0.12527730471196635
+  stderr: 0.00009044355299718304
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.1313242230536367
-  stderr: 0.005532827037509666
+  value: 1.138045785173978
+  stderr: 0.005575141994679891
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08698510416666666
-  stderr: 0.00009958193499134453
+  value: 0.08711074074074074
+  stderr: 0.00008192272584924457
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: -0.9899435068461622
+  value: -0.6831132057131067
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: -0.6336815022571933
+  value: -0.5282109759261229
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.3687187184534632
+  value: -1.5195100374670771
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.6354608672855176
+  value: 0.687713088490602
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 0.46365109652853803
+  value: 0.16179461261691194
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.2622380355555491
+  value: 0.5155749876883465
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8994828134696977
-  stderr: 0.0011835033965318634
+  value: 0.8974268025685531
+  stderr: 0.001513010446262637
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9059655554518579
-  stderr: 0.0007907204051134951
+  value: 0.9055520837349716
+  stderr: 0.000645524098175733
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.5256144381772385
-  stderr: 0.0002924695212706025
+  value: 0.5254040454405623
+  stderr: 0.0001435829384733405
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.02561443817723852
-  stderr: 0.0002924695212706025
+  value: 0.025404045440562295
+  stderr: 0.0001435829384733405
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12019879609913912
-  stderr: 0.00010522347855935023
+  value: 0.12011984306450306
+  stderr: 0.00010588396740955192
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.917458954080529
-  stderr: 0.005014329221489006
+  value: 0.9297774445332746
+  stderr: 0.004684636472824841
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08706765625
-  stderr: 0.00004664125168246393
+  value: 0.08707851851851851
+  stderr: 0.000048981898470699516
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 0.32068431194432406
+  value: -0.036568307993993215
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: -0.07414213599750173
+  value: 0.052900528969137724
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.943799836470818
+  value: -1.3158889310394326
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: 0.3501105620859259
+  value: -0.706303677290359
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: -0.22430378161004508
+  value: -0.9910833687414993
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: -2.7406922531674978
+  value: 0.5186923983857059
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 87.32178855076602
+  value: 89.41515789881086
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8357750124813065
-  stderr: 0.0009592457431434984
+  value: 0.83734049518556
+  stderr: 0.0008066333336010184
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.8191871639334427
-  stderr: 0.0007229185050449482
+  value: 0.8204845743860412
+  stderr: 0.0005833242856175594
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428671315191165
-  stderr: 0.00033860437439710707
+  value: 0.5430944397336472
+  stderr: 0.00024465611112142136
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.042867131519116475
-  stderr: 0.00033860437439710707
+  value: 0.04309443973364724
+  stderr: 0.00024465611112142136
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11361351360811227
-  stderr: 0.00008935351502787387
+  value: 0.11354052348557818
+  stderr: 0.00011398013142731864
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0544484791822768
-  stderr: 0.00649720246192423
+  value: 1.0612923019943221
+  stderr: 0.006622543791475903
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08820213541666666
-  stderr: 0.00007350185689697398
+  value: 0.08828962962962963
+  stderr: 0.00007690229202802766
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 0.41768143866746976
+  value: 1.7787215792261801
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 0.7909560643131811
+  value: 1.30275744405081
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: -1.6224078094662702
+  value: 0.3143825473093131
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -1.9198935882718668
+  value: -1.0082234704155164
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 0.9842995689394974
+  value: 1.122968083363261
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: 0.9120791792660302
+  value: 0.41091317164555086
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7887291428252601
-  stderr: 0.0013284125566019227
+  value: 0.7863093623329159
+  stderr: 0.0011856270172290906
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7598249750416606
-  stderr: 0.0007544722591614413
+  value: 0.7590961219449801
+  stderr: 0.0006370909749231151
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5640804743904277
-  stderr: 0.00027129911404243773
+  value: 0.5637236163178275
+  stderr: 0.00024507974659087814
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06408047439042774
-  stderr: 0.00027129911404243773
+  value: 0.06372361631782753
+  stderr: 0.00024507974659087814
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.12427331430756246
-  stderr: 0.00014283848660391214
+  value: 0.12403462829568151
+  stderr: 0.00016627571349257008
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.21794975050784
-  stderr: 0.00508965975007369
+  value: 1.2081383764526532
+  stderr: 0.004500529833802907
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08942453125
-  stderr: 0.00006035571488397012
+  value: 0.0894587962962963
+  stderr: 0.00008003228237947327
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -0.8287420589992898
+  value: -0.08806391107473767
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -1.350349216929118
+  value: -0.9392412648008286
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: -0.3956357348682651
+  value: 1.1022216188105234
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 1.1251077410339525
+  value: 0.27858109805496173
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: -0.5258272105103133
+  value: -0.12861028340198302
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: 0.0735441564495941
+  value: -0.5990060938098857
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8743524157366303
-  stderr: 0.00164665785991066
+  value: 0.8737480847090516
+  stderr: 0.0014429386595089444
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9184296820915412
-  stderr: 0.0009072236699850493
+  value: 0.9175373529676748
+  stderr: 0.0008060992894862001
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5561724784808861
-  stderr: 0.00029359318024363743
+  value: 0.5564839488908045
+  stderr: 0.0002528007602400132
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.056172478480886134
-  stderr: 0.00029359318024363743
+  value: 0.05648394889080455
+  stderr: 0.0002528007602400132
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.17418471695546422
-  stderr: 0.0002455889392473105
+  value: 0.17398924091237078
+  stderr: 0.00020409361311395278
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.639498261899565
-  stderr: 0.016624460371176094
+  value: 1.643618705193884
+  stderr: 0.016313367767610203
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10037455729166667
-  stderr: 0.00005427407178370919
+  value: 0.1004025925925926
+  stderr: 0.00005463447598605922
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -1.7299895636576996
+  value: -0.360892984373254
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -1.1983717065894115
+  value: -0.27192212225913853
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: -0.043336365824301046
+  value: -0.45720730935526716
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: 1.10716073934172
+  value: 0.11741353983236465
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: -0.9270354918554228
+  value: 0.40319467131473247
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.4153643759226735
+  value: -0.259837661586737
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 96.51766283884704
+  value: 88.20214508320666
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.853088967220249
-  stderr: 0.0015521853677084119
+  value: 0.8506798529777977
+  stderr: 0.001257825839148516
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8690233915595786
-  stderr: 0.0010519919094966364
+  value: 0.8680198668095549
+  stderr: 0.0008014031060144112
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5638927559581333
-  stderr: 0.00030657347392026033
+  value: 0.5637743219717077
+  stderr: 0.0003068204329634393
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06389275595813326
-  stderr: 0.00030657347392026033
+  value: 0.06377432197170774
+  stderr: 0.0003068204329634393
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.1610459855611467
-  stderr: 0.000261830712852125
+  value: 0.16122864937156944
+  stderr: 0.00021015862093639803
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.7462807874209998
-  stderr: 0.015782094818952493
+  value: 1.7609837546784015
+  stderr: 0.0176748880381125
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.099106640625
-  stderr: 0.0000578533135308751
+  value: 0.09917599537037038
+  stderr: 0.00004473216888546962
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -1.0932162432215113
+  value: -1.4225841501367478
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: 0.07290317458389399
+  value: -0.39240646511361
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.6860196744489959
+  value: 0.08508293104074077
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: 0.08781725441936739
+  value: -0.4662878159367025
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -1.0391066219428642
+  value: -0.5989122336253495
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: 2.185492731122831
+  value: 1.2290476328327447
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8258642918851888
-  stderr: 0.001308635540163769
+  value: 0.8265170886482749
+  stderr: 0.0014339300185365904
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.8201919292519685
-  stderr: 0.0010095927493744702
+  value: 0.8197621072505777
+  stderr: 0.0006821367513747926
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5743091100451739
-  stderr: 0.0002231755422456984
+  value: 0.5740576089489453
+  stderr: 0.0002710727287039114
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07430911004517393
-  stderr: 0.0002231755422456984
+  value: 0.07405760894894531
+  stderr: 0.0002710727287039114
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.13562565625015918
-  stderr: 0.00021861776669493692
+  value: 0.13550616567919455
+  stderr: 0.00016959455634497277
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.677824747585225
-  stderr: 0.014957494633442042
+  value: 1.6575401756460646
+  stderr: 0.011477443101141797
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09553908854166666
-  stderr: 0.000055511369825509746
+  value: 0.09549618055555556
+  stderr: 0.00005583630298495412
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: 1.5190227161661602
+  value: -1.4033577380208029
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: 0.22419198243852895
+  value: -0.7864360307345668
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.07644223296902522
+  value: -1.473546553755055
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: -0.7168765145114838
+  value: 1.4950903379183405
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.9903121696678872
+  value: 0.7711786691723643
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: 0.25822964751705174
+  value: 0.025884389716431422
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.950290449729505
-  stderr: 0.003794129650230495
+  value: 0.9424648792372832
+  stderr: 0.004180302605478101
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.085619778755657
-  stderr: 0.004085773206521255
+  value: 1.0801775532181284
+  stderr: 0.0026711685037079397
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5631805015791873
-  stderr: 0.00023234797943602717
+  value: 0.5635170451113252
+  stderr: 0.00024399536832634902
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06318050157918731
-  stderr: 0.00023234797943602717
+  value: 0.06351704511132517
+  stderr: 0.00024399536832634902
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.3511833726416959
-  stderr: 0.0017059302582833609
+  value: 0.3533483379507558
+  stderr: 0.0012415728157947432
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.6424813931492475
-  stderr: 0.09984624833173569
+  value: 5.505760124855666
+  stderr: 0.141522945218727
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14997053385416667
-  stderr: 0.00011530638340815922
+  value: 0.14992701388888888
+  stderr: 0.00010699589602441554
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: 1.2615431673690767
+  value: 0.10117984208151257
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: 0.2500387500675157
+  value: -0.3069903519347041
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: -0.7474080627295097
+  value: -0.759593634175898
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: 0.8330242272774665
+  value: 0.43979839859310965
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: -0.4047283899196933
+  value: 0.20870826600004033
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.06924957227564327
+  value: 0.5590843387493307
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 35.483868546063675
+  value: 61.16134836272559
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9625424423508464
-  stderr: 0.006207847162163028
+  value: 0.9777243529912537
+  stderr: 0.004258483920809563
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.0846381771382576
-  stderr: 0.005233926329864814
+  value: 1.0982514697505277
+  stderr: 0.004804107281985433
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5675888398670885
-  stderr: 0.0002044175978187508
+  value: 0.5676937119629023
+  stderr: 0.00016757447644899715
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06758883986708852
-  stderr: 0.0002044175978187508
+  value: 0.0676937119629023
+  stderr: 0.00016757447644899715
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.3153403699131316
-  stderr: 0.002297891464181021
+  value: 0.30965419821211426
+  stderr: 0.0025922153054938534
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.195741432926903
-  stderr: 0.12849641452792976
+  value: 6.376296168612694
+  stderr: 0.11554149113671418
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.14892046875
-  stderr: 0.0001269593095003587
+  value: 0.14897395833333332
+  stderr: 0.00011283509110260057
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 0.8627893345296733
+  value: 0.4026463285979612
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: 0.3738117615829871
+  value: -1.7792359740754786
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 1.2738672251961303
+  value: 0.3686662741873866
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: -0.4069591693195136
+  value: 1.4953627105959604
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 0.06893037389476345
+  value: 0.3782482372435642
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.9126303489330239
+  value: -0.07456236318549106
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9279051335301673
-  stderr: 0.00596070058575776
+  value: 0.9308561656648047
+  stderr: 0.006656020337736589
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0449312845035277
-  stderr: 0.004123585366456643
+  value: 1.0525488152434994
+  stderr: 0.005718915600678492
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5766054700339427
-  stderr: 0.00028979872567038643
+  value: 0.5766043959958368
+  stderr: 0.00033854766204168967
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07660547003394269
-  stderr: 0.00028979872567038643
+  value: 0.0766043959958368
+  stderr: 0.00033854766204168967
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20146550393320956
-  stderr: 0.0016192153936437901
+  value: 0.20156369131024013
+  stderr: 0.0016170673623729012
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.832793708159751
-  stderr: 0.11997793592062454
+  value: 6.730478694545151
+  stderr: 0.10046676184542483
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.14228463541666667
-  stderr: 0.00018536070814063007
+  value: 0.14240447916666665
+  stderr: 0.000167529916707808
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: 0.5893354478585583
+  value: 0.7317000713060006
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: 0.5809864197615769
+  value: 0.8500623433305824
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 1.845625979807057
+  value: 0.21910268350788936
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: 0.09220544804450392
+  value: 1.1502324103886903
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: -0.6509973540916939
+  value: -1.2333463113246081
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: -0.011759847023693346
+  value: 0.4703662414202026
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.151739429100998
-  stderr: 0.08601974991702431
+  value: 3.091088061485966
+  stderr: 0.09859292603488379
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.692182409594613
-  stderr: 0.06958148695963286
+  value: 2.4710308668916316
+  stderr: 0.0936922291615389
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5459637180226494
-  stderr: 0.00016126296598166414
+  value: 0.5457897314325109
+  stderr: 0.00016088671568772187
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.045963718022649425
-  stderr: 0.00016126296598166414
+  value: 0.04578973143251086
+  stderr: 0.00016088671568772187
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.509778012310215
-  stderr: 0.013254942618314633
+  value: 0.5301831634554007
+  stderr: 0.01476694641557094
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.3422752882774787
-  stderr: 0.05085692856061939
+  value: 2.305879762323223
+  stderr: 0.05526375284397852
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19624268880208334
-  stderr: 0.0008513116741231544
+  value: 0.1954885300925926
+  stderr: 0.0008710173835166439
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: -0.8812381268864647
+  value: -1.9119847452686887
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: -0.9914000895881157
+  value: -2.08010310701755
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: -0.5977813517998993
+  value: -1.8286833324781275
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: 0.9747413590445136
+  value: 2.173064366779475
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: -0.36856348314049336
+  value: -0.10418993697058043
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.3515130027560648
+  value: -0.4994880913954613
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 31.146741198004378
+  value: 28.710990133760493
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.2651548005148685
-  stderr: 0.09325949091097467
+  value: 3.2615693641095675
+  stderr: 0.09672340942709655
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.581026082044591
-  stderr: 0.09304417994103435
+  value: 2.555649463777011
+  stderr: 0.09168787016537581
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5461759886477721
-  stderr: 0.00016134601014819187
+  value: 0.5461518942559271
+  stderr: 0.00016575394086094434
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04617598864777206
-  stderr: 0.00016134601014819187
+  value: 0.04615189425592714
+  stderr: 0.00016575394086094434
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5209786969904023
-  stderr: 0.016557580895336352
+  value: 0.5243592724450054
+  stderr: 0.014353795546851967
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.3968505170256944
-  stderr: 0.09489021904449722
+  value: 2.3146167534377815
+  stderr: 0.06324531073186158
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19515567057291666
-  stderr: 0.0007765460566628083
+  value: 0.19506346643518518
+  stderr: 0.0006389081327805175
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: -0.9154539649945289
+  value: 0.7497334473677097
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: -1.1021786669273166
+  value: 0.6379644772962114
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: -0.5025708709798165
+  value: 1.4503493239256555
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: 0.862511962478152
+  value: -0.7452156708951378
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -0.017016442022182044
+  value: -0.6683659100490659
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: 0.3503790023180859
+  value: -0.5138562704221634
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 3.2410225764496072
-  stderr: 0.17318755676545586
+  value: 3.107164665283271
+  stderr: 0.11646559809029353
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 3.31446799658549
-  stderr: 0.13406763101459462
+  value: 2.983143082522192
+  stderr: 0.1677625685978781
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5508385721954364
-  stderr: 0.0006873815204886336
+  value: 0.551202846123419
+  stderr: 0.0007401597037214898
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.050838572195436416
-  stderr: 0.0006873815204886336
+  value: 0.051202846123418966
+  stderr: 0.0007401597037214898
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3869435327538259
-  stderr: 0.016553669714685356
+  value: 0.3721384353400303
+  stderr: 0.016005881320621446
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.4891354491601625
-  stderr: 0.09168575385337321
+  value: 2.4358224796910033
+  stderr: 0.06618724134509664
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20134535807291667
-  stderr: 0.0011531964633005158
+  value: 0.20116114583333333
+  stderr: 0.0012022144196249867
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +754,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: 0.11987333259193408
+  value: -0.8277291303908004
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -1.1212470438624424
+  value: -1.7502566411946432
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: -1.975767827171571
+  value: -0.5286140770258905
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: 1.4214462323104329
+  value: 0.9612865421682698
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: -0.06570226058274863
+  value: -1.0463152197067365
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: -1.3181147706656484
+  value: -0.547993758723351
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.3043872395258572
-  stderr: 0.001803248027474876
+  value: -0.3074022416415202
+  stderr: 0.001613394713991997
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11075367064443764
-  stderr: 0.0017791459215421633
+  value: -0.11111744023563719
+  stderr: 0.0019222153975253175
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.04848812385144141
-  stderr: 0.0021033328515917956
+  value: -0.04723099606077674
+  stderr: 0.0020342633244410163
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.0223853161993377
-  stderr: 0.007065788793603378
+  value: -0.011608713572478502
+  stderr: 0.007859868739980973
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: 0.08928314734860932
-  stderr: 0.19337354315980093
+  value: 0.016076603797305022
+  stderr: 0.152593579821203
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -793,110 +793,110 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.017059753071796357
-  stderr: 0.004716595710678559
+  value: -0.012481908059930158
+  stderr: 0.00497188175097812
   headline: true
 - name: spread_fit.main.amplitude
-  value: -25.14023155646046
-  stderr: 4.312549731644291
+  value: -23.006820744220622
+  stderr: 3.9637935698573283
 - name: spread_fit.main.exponent
-  value: 1.6128328627343238
-  stderr: 0.06682374331892277
+  value: 1.5714695921894009
+  stderr: 0.06738897622401033
 - name: spread_fit.main.chi2
-  value: 0.9012326801021497
+  value: 2.9598903271535693
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.6372352769388736
+  value: 0.22765017156269618
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.89121994977997
-  stderr: 0.002596856408543626
+  value: 0.8832867810026033
+  stderr: 0.003000656759273827
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 4.634682222959619
-  stderr: 9.781036872548553
+  value: 3.3533488932543274
+  stderr: 4.771000935379448
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.99010537542384
-  stderr: 0.8007692655948075
+  value: 1.7314458510997208
+  stderr: 0.546289757870251
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 1059.9194830050924
+  value: 781.3117862552547
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 6.940785684114872e-231
+  value: 2.189279909606947e-170
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8724543185105575
-  stderr: 0.0027032542270356225
+  value: 0.8760742015543284
+  stderr: 0.0022171252720245777
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -38.41073396036404
-  stderr: 9.450277969922755
+  value: -32.91784845331366
+  stderr: 6.179077230306416
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 1.9953137315643887
-  stderr: 0.09432965315131495
+  value: 1.929103442389774
+  stderr: 0.07202137885553925
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 922.726470578121
+  value: 1354.1544127271563
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 4.290350377761255e-201
+  value: 8.894170567003623e-295
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8478426960695854
-  stderr: 0.0024966939904945006
+  value: 0.8510420706229721
+  stderr: 0.002775411159255718
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -58.47403134201289
-  stderr: 9.932196114344578
+  value: -47.53949207825882
+  stderr: 7.41667171806854
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 1.9780659324119507
-  stderr: 0.06429896822670537
+  value: 1.8960002235724953
+  stderr: 0.05963424072987005
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 416.8957287004109
+  value: 561.1859836552778
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 2.9664890403931424e-91
+  value: 1.3804223701056957e-122
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9760107943263902
-  stderr: 0.0010750810406827613
+  value: 0.9773244918865036
+  stderr: 0.001186602759435161
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9740256456905267
-  stderr: 0.0008151581364707114
+  value: 0.974237800913831
+  stderr: 0.001140379074214938
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5017529148328339
-  stderr: 0.00025643719883002285
+  value: 0.5016998430647986
+  stderr: 0.00031077632653514416
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.0017529148328339073
-  stderr: 0.00025643719883002285
+  value: 0.0016998430647986451
+  stderr: 0.00031077632653514416
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11326017715876474
-  stderr: 0.00010503641871842804
+  value: 0.1131924256060973
+  stderr: 0.00010464590881324914
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.7154462044506349
-  stderr: 0.003968796080102191
+  value: 0.7202383345793182
+  stderr: 0.0033567615903158966
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.0774053125
-  stderr: 0.00006759855951751186
+  value: 0.07756342592592592
+  stderr: 0.00008918002488074881
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: -0.6423583886922388
+  value: 1.1483392647887725
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -0.6974229053764488
+  value: 0.6436236810226679
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.34817853202392546
+  value: 0.17139116908789684
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.4997507938047519
+  value: 0.14156766674015592
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: -0.1520660487873872
+  value: 0.7855993569858695
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: -2.0198296405329925
+  value: 0.45810600384419553
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 45.06474947901423
+  value: 33.39706309248036
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6950506527719794
-  stderr: 0.0010024336110942913
+  value: 0.6959972854360896
+  stderr: 0.00113286133785704
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6668905722401982
-  stderr: 0.0008400033559359741
+  value: 0.6673751523845923
+  stderr: 0.0008745863133410618
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5754029742160256
-  stderr: 0.0002677749993493131
+  value: 0.5750183230120768
+  stderr: 0.0002748692700903817
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.0754029742160256
-  stderr: 0.0002677749993493131
+  value: 0.07501832301207678
+  stderr: 0.0002748692700903817
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13050286374268216
-  stderr: 0.0001172631982227861
+  value: 0.1305912875907062
+  stderr: 0.0001310829442759227
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9466875216646881
-  stderr: 0.004185089015717522
+  value: 0.9424582355887123
+  stderr: 0.004101813277577381
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.08332989583333333
-  stderr: 0.00011287893678278939
+  value: 0.08340759259259259
+  stderr: 0.00007597397385062022
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -1.4504289028861799
+  value: 0.0008227108285415738
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -1.1835386270667163
+  value: 0.5110490103790932
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 1.0370889821631557
+  value: -0.11898757049037828
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -0.4594977608171216
+  value: -0.3795260743160268
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.5358818158073295
+  value: 0.1721818265622923
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.4422411494019759
+  value: 1.725945604732077
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9937763113971763
-  stderr: 0.0019294301951921907
+  value: 0.9931290071525332
+  stderr: 0.0014353927308839076
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9912146236563513
-  stderr: 0.0008304427462058242
+  value: 0.9915169425376649
+  stderr: 0.0006880183158714891
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5011153770019031
-  stderr: 0.0003116961886960258
+  value: 0.501252531772858
+  stderr: 0.0003370489885136591
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0011153770019031173
-  stderr: 0.0003116961886960258
+  value: 0.001252531772858001
+  stderr: 0.0003370489885136591
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11446182965916701
-  stderr: 0.00010180948224424726
+  value: 0.11456544323106084
+  stderr: 0.0001045032910223097
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.685386026461174
-  stderr: 0.004495396391783874
+  value: 0.6873491600731634
+  stderr: 0.003459125117245779
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08164005208333333
-  stderr: 0.00006131102726692371
+  value: 0.0816762962962963
+  stderr: 0.000047111906045896014
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: 0.6594301264271392
+  value: 0.7635960468209702
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: 1.3408376694614939
+  value: 0.5608970467623711
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: -1.812840219084345
+  value: 0.0011056307389130486
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.1621570698722218
+  value: 0.3843006596728022
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.20863384972589974
+  value: -0.2955094760094308
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.22355446805144308
+  value: 0.6250503313047461
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 38.038056698526496
+  value: 43.45757825341532
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9257926634711718
-  stderr: 0.0017077192073357474
+  value: 0.9273467587424857
+  stderr: 0.001458891825185018
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.9017663516422625
-  stderr: 0.000989936161540953
+  value: 0.9020599653423383
+  stderr: 0.0007775212245535821
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5548319972232264
-  stderr: 0.00036573951218068227
+  value: 0.5556491089481755
+  stderr: 0.00036907347115286367
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.0548319972232264
-  stderr: 0.00036573951218068227
+  value: 0.05564910894817554
+  stderr: 0.00036907347115286367
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.148089741366394
-  stderr: 0.0001618659188904687
+  value: 0.14801934136983141
+  stderr: 0.00012799278170971145
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.834798523217898
-  stderr: 0.004608677279881965
+  value: 0.8303099962836843
+  stderr: 0.0042461426219581365
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08520041666666667
-  stderr: 0.00007053815128734972
+  value: 0.08516652777777778
+  stderr: 0.00009178810163057128
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,97 +1055,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: 1.094250020782667
+  value: 0.3183293142478656
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: 1.157502559421031
+  value: 1.386956663248963
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5052193938109975
+  value: 1.4319838549389436
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.41699090151425605
+  value: -0.4416758133894724
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 1.124005463107635
+  value: -0.2978647894166828
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.7955775867265883
+  value: -0.36951782935434474
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 0.9989185222723647
-  stderr: 0.0013891952642888156
+  value: 0.9999943147381636
+  stderr: 0.0011807807238962277
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9990544161744568
-  stderr: 0.000649130412071207
+  value: 0.9992483110786822
+  stderr: 0.0004657644722405866
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5003091510897826
-  stderr: 0.00037339659146622557
+  value: 0.5018327704234574
+  stderr: 0.00037457594106934857
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.00030915108978257777
-  stderr: 0.00037339659146622557
+  value: 0.0018327704234574194
+  stderr: 0.00037457594106934857
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11546168834152601
-  stderr: 0.00015564511551344646
+  value: 0.11519528734303107
+  stderr: 0.00010502797399749398
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6676846906098971
-  stderr: 0.0036477998087950493
+  value: 0.6685236554875331
+  stderr: 0.0025792450933003145
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.0836928125
-  stderr: 0.00004809746235942876
+  value: 0.08372432870370371
+  stderr: 0.00003905183153355074
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.elastic.lz_64.ratio_1
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: 0.31369136884902327
+  value: -2.2441108456511967
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.6300512533895524
+  value: -1.056332987674007
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: -0.6870835281361002
+  value: -0.3049103732468147
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: -0.08221056561222284
+  value: 1.3037230709849386
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 1.2925964670766266
+  value: 0.8011166704552943
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 1.917632871331405
+  value: 3.0604837115746757
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 42.65366752584516
+  value: 46.05540614713157
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9941420825197919
-  stderr: 0.0010814767786125304
+  value: 0.9972083377431339
+  stderr: 0.0011604125662864734
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9853625799572222
-  stderr: 0.0005612646456601958
+  value: 0.9866223711648242
+  stderr: 0.0008138412556769071
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5315613159805517
-  stderr: 0.0004405601545347472
+  value: 0.5314433178904622
+  stderr: 0.0003899188693755741
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.031561315980551674
-  stderr: 0.0004405601545347472
+  value: 0.031443317890462175
+  stderr: 0.0003899188693755741
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.160776416536344
-  stderr: 0.00026832987472911926
+  value: 0.16128108941358235
+  stderr: 0.0002482459490472363
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7166614880846935
-  stderr: 0.004007864251024552
+  value: 0.7137251911528054
+  stderr: 0.003879993966771107
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.0859721875
-  stderr: 0.00006868944618615811
+  value: 0.08603569444444445
+  stderr: 0.00006169472143440275
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 1.2631071374947545
+  value: 1.7624421834432413
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: -1.503173176890505
+  value: 0.5569719618736585
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.39474319887462866
+  value: -0.7274928801058491
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.5237324300874522
+  value: -1.0552479551455274
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.16881602305716756
+  value: -0.11691650345201107
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -1.1101981924438797
+  value: -0.05625848148504908
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0008629305502856
-  stderr: 0.0009840569127061828
+  value: 1.0004655282883164
+  stderr: 0.0008753138786601017
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.9995748525771929
-  stderr: 0.0004423172624080875
+  value: 0.9992643904184374
+  stderr: 0.0003655522626669458
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5003042859242438
-  stderr: 0.000547761990077092
+  value: 0.5003145084838443
+  stderr: 0.0005851828144739007
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.00030428592424380785
-  stderr: 0.000547761990077092
+  value: 0.0003145084838442891
+  stderr: 0.0005851828144739007
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11571075043141145
-  stderr: 0.00014629386497461857
+  value: 0.11580425301198528
+  stderr: 0.00010447025094137596
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6547288092630617
-  stderr: 0.003712266887365976
+  value: 0.6603840962177335
+  stderr: 0.0031732288026031998
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.08472970052083334
-  stderr: 0.00003847952934369141
+  value: 0.08468402777777778
+  stderr: 0.00003081208694323359
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 0.38683692220339433
+  value: 0.611965458726012
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: -0.0423118438750668
+  value: -1.2320887988735865
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 1.030448786793028
+  value: -1.0961583999015934
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: -0.25732953905456185
+  value: 0.9972441502049805
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 1.6034134574641226
+  value: 0.9243033032656166
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.3041066907595649
+  value: -0.8946975342087455
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 35.86661297477387
+  value: 36.477927943388
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 1.0004834696568041
-  stderr: 0.0016897416174318312
+  value: 1.000089788613439
+  stderr: 0.0016503501655430396
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9973850439273204
-  stderr: 0.0006705261570840366
+  value: 0.9971749331486028
+  stderr: 0.0004270854934383798
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5141829071006514
-  stderr: 0.0005994990768316158
+  value: 0.5139629367943914
+  stderr: 0.0004789764582144232
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014182907100651398
-  stderr: 0.0005994990768316158
+  value: 0.013962936794391423
+  stderr: 0.0004789764582144232
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16756489619859827
-  stderr: 0.00038083927700148843
+  value: 0.16777984675562208
+  stderr: 0.0003431397899873283
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6703525161996937
-  stderr: 0.003723204466141803
+  value: 0.6712368712589865
+  stderr: 0.004233803739022684
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08611493489583333
-  stderr: 0.00003398065961890455
+  value: 0.08609798611111111
+  stderr: 0.00003462310198662839
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,124 +1253,124 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: 0.2141869094130849
+  value: 0.9001731901061655
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -1.2036683023582504
+  value: -0.4394835440276123
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -0.1900710030862033
+  value: -0.9477744958807371
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.16850857097394456
+  value: -0.07520237757728733
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 1.6849313443512752
+  value: 0.8972963081414325
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -2.7061966891738427
+  value: -1.1136186698258046
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.28096014155441074
-  stderr: 0.0014699225791473067
+  value: -0.281327206450414
+  stderr: 0.001640548968946182
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06798364792600442
-  stderr: 0.0025766268199378054
+  value: -0.06578224841004743
+  stderr: 0.0020466356904603306
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.004776439752572803
-  stderr: 0.001760527053186235
+  value: -0.002785976995029693
+  stderr: 0.0016555363003934581
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.00037946089348150913
-  stderr: 0.0019554014271054333
+  value: -0.00037573967487736226
+  stderr: 0.001868108683958974
 - name: spread_fit.elastic.points
-  value: 4.0
+  value: 3.0
   stderr: 0.0
 - name: spread_fit.elastic.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.008236411410819211
-  stderr: 0.002151921660365963
+  value: 0.0037626602928065214
+  stderr: 0.0022387683999820942
 - name: spread_fit.elastic.amplitude
-  value: -74.60857500240094
-  stderr: 14.0064427389267
+  value: -80.50957603070349
+  stderr: 13.196637633122032
 - name: spread_fit.elastic.exponent
-  value: 2.002606075660004
-  stderr: 0.06961463659032938
+  value: 2.0353999551022333
+  stderr: 0.06075520973793397
 - name: spread_fit.elastic.chi2
-  value: 14.96066804224794
+  value: 5.654210965429407e-29
   stderr: 0.0
 - name: spread_fit.elastic.dof
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: 0.00010977563700501697
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0015777877970813
-  stderr: 0.0014718445028526522
+  value: 1.0014574276766914
+  stderr: 0.0014059321406491418
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -2.72141813436857
-  stderr: 3.248458018144733
+  value: -1.7013756148102963
+  stderr: 1.673581464043593
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.6835749771140234
-  stderr: 0.44512468991763315
+  value: 1.5348886100819112
+  stderr: 0.3665706378538166
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 0.02701047753320284
+  value: 4.557393295562586e-28
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
-  value: 1.0
+  value: 0.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: 0.8694566880970032
+  value: .nan
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0120077289246878
-  stderr: 0.0017116244816462345
+  value: 1.0130057263447332
+  stderr: 0.001647369439728022
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -68.67561229124152
-  stderr: 8.106530977579375
+  value: -70.11325938261326
+  stderr: 7.431389052427003
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.939680919334316
-  stderr: 0.04407003472185088
+  value: 1.9469894767846285
+  stderr: 0.03956290262817891
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 28.166005929102393
+  value: 48.22545025855869
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 1.1134305989706341e-7
+  value: 3.799251201649231e-12
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9994437975483386
-  stderr: 0.0012444149664885597
+  value: 0.9992093637178387
+  stderr: 0.001516272585460476
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9992518529701551
-  stderr: 0.0006812967322181131
+  value: 0.9987338280095772
+  stderr: 0.0007498761132150575
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.499818847059117
-  stderr: 0.0002735501559820691
+  value: 0.4997799885887863
+  stderr: 0.0003231881904150139
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: -0.00018115294088300038
-  stderr: 0.0002735501559820691
+  value: -0.00022001141121369416
+  stderr: 0.0003231881904150139
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.10567348764083394
-  stderr: 0.00012711003751943498
+  value: 0.10574686805703558
+  stderr: 0.0001046937588405903
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6506482768871209
-  stderr: 0.0023890684430041345
+  value: 0.6566082031969463
+  stderr: 0.0023274314907377426
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08287291666666667
-  stderr: 0.00006351458894820354
+  value: 0.08290953703703703
+  stderr: 0.00006378103364926628
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -1.518770295744771
+  value: -1.1371051158353243
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -1.5435780298195205
+  value: -0.4584596905952247
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.4467774193371476
+  value: 0.15855560156136153
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.09484816661640319
+  value: 2.347468682951882
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -2.387360373058589
+  value: -1.7858563750319012
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.28980982486444967
+  value: 1.3565420606738343
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 2.350913802316925
+  value: 2.901398846269467
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0012762987878596
-  stderr: 0.001258769544037006
+  value: 1.001517505578856
+  stderr: 0.0013241887429396935
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.000034708387285
-  stderr: 0.00045829037503256233
+  value: 1.0002342218785927
+  stderr: 0.0004382085134041299
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.4996948444744544
-  stderr: 0.0005669179159959968
+  value: 0.4996748669128681
+  stderr: 0.000713421151199551
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -0.00030515552554560843
-  stderr: 0.0005669179159959968
+  value: -0.00032513308713189026
+  stderr: 0.000713421151199551
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10357022113412345
-  stderr: 0.00011538150112580863
+  value: 0.10350275407103741
+  stderr: 0.00011553842223355556
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6526514117052682
-  stderr: 0.004035122892570345
+  value: 0.6509243939816622
+  stderr: 0.0030927904732551757
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.085103046875
-  stderr: 0.00004307908130932506
+  value: 0.08505538194444444
+  stderr: 0.000028151697215672666
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.7300907157357848
+  value: 1.3766679876348373
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 0.7647683591563962
+  value: 0.6935006440255488
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -0.3730493915135916
+  value: -0.2695197594005145
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -0.10725958910032561
+  value: 0.41336436213492
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: -1.7934452196600243
+  value: 0.12049788417054243
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.5660110915897001
+  value: -0.03151015538765526
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 2.882597563178441
+  value: 2.9327003702748633
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.0647320421260766
-  stderr: 0.011570247196462437
+  value: 1.0605289486082836
+  stderr: 0.010149005620170088
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2251939428004286
-  stderr: 0.006791596485744773
+  value: 1.2288899445658457
+  stderr: 0.00882570882950814
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.572386340900365
-  stderr: 0.00018000753077455542
+  value: 0.5723799658586031
+  stderr: 0.0003155279646659381
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.072386340900365
-  stderr: 0.00018000753077455542
+  value: 0.07237996585860307
+  stderr: 0.0003155279646659381
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.31650025762531003
-  stderr: 0.0018217178408251181
+  value: 0.3136949367220228
+  stderr: 0.0026246020358239044
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9992687677392068
-  stderr: 0.01136048866520825
+  value: 0.9918423730644549
+  stderr: 0.008205822847276575
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14681934895833335
-  stderr: 0.0001688491605465919
+  value: 0.146819375
+  stderr: 0.00014622312616589147
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: -0.43780024789759453
+  value: -0.3609067468649863
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: -1.172828774085336
+  value: -0.2704341686115737
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: -0.21402378061524824
+  value: -0.22042861030054176
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 1.2951816482870904
+  value: -0.15634042216904734
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9658887750511375
+  value: 2.914332825189994
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.2008716133297722
+  value: 0.7820821435271688
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 56.11262142175273
+  value: 42.14480435344959
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9722051818781088
-  stderr: 0.01279090205924517
+  value: 0.9742673236020647
+  stderr: 0.01566899235767177
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.139593600630195
-  stderr: 0.011599585080822497
+  value: 1.1305153615273997
+  stderr: 0.014498550896900454
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.5844032163387856
-  stderr: 0.00035257158867424784
+  value: 0.5840451515669282
+  stderr: 0.0003640344245015866
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08440321633878556
-  stderr: 0.00035257158867424784
+  value: 0.08404515156692816
+  stderr: 0.0003640344245015866
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17843451663934404
-  stderr: 0.0015894378381409128
+  value: 0.17662422901023128
+  stderr: 0.0017675469718281506
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9560067270217921
-  stderr: 0.010411733875812504
+  value: 0.9527463343454974
+  stderr: 0.006858411986065917
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.144550625
-  stderr: 0.00025846108232457145
+  value: 0.14482210648148147
+  stderr: 0.00030270339313881824
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.6214225273783277
+  value: 0.256087129942653
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.1944177248081114
+  value: 0.07454823089026415
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.359205671801857
+  value: -0.8682178832056283
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.8458306520968036
+  value: 1.9025239225217123
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: -1.0145801225885387
+  value: 0.2064745478006136
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: -1.1772972530070667
+  value: -0.828727542264274
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.09252686024796786
-  stderr: 0.01724754462746652
+  value: -0.08626162500621892
+  stderr: 0.018668680633162602
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0136377564463568
-  stderr: 0.005944816838311106
+  value: 1.004497892322241
+  stderr: 0.005468196353074653
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0852202838467844
-  stderr: 0.0029772432025903938
+  value: 1.084965857919997
+  stderr: 0.0024468743143938885
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5580164370973701
-  stderr: 0.0001672551556171834
+  value: 0.5580045935489588
+  stderr: 0.00019744609361211084
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.058016437097370144
-  stderr: 0.0001672551556171834
+  value: 0.058004593548958816
+  stderr: 0.00019744609361211084
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.3570561694297507
-  stderr: 0.00125299249745807
+  value: 0.35543340319175826
+  stderr: 0.0013687155393354042
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 28.57300129301139
-  stderr: 0.8444823725158714
+  value: 28.778934062572336
+  stderr: 0.727196939299845
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.15629854817708333
-  stderr: 0.00019097924224836113
+  value: 0.15649739583333333
+  stderr: 0.00018104407834041057
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.5562835241242414
+  value: 1.3745007494994108
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.4199238002582273
+  value: -0.04319288490745961
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: -0.3179732358154634
+  value: 0.8482660706745869
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: -0.926165775012275
+  value: -0.1395701160475311
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 0.8049360784425426
+  value: -0.6953365043179002
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.5496253862363619
+  value: -1.1388832454669349
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 42.9812671760648
+  value: 46.499387317776325
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9936895124102845
-  stderr: 0.0035910488426018324
+  value: 0.9864967379870607
+  stderr: 0.003730261023313611
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0311297739640597
-  stderr: 0.0027756108971803803
+  value: 1.029253131669651
+  stderr: 0.002557311454987943
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5712472212931431
-  stderr: 0.0002740799722600435
+  value: 0.5708139288175685
+  stderr: 0.000267510604332755
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07124722129314309
-  stderr: 0.0002740799722600435
+  value: 0.07081392881756854
+  stderr: 0.000267510604332755
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.23484341491791608
-  stderr: 0.0017910606037302448
+  value: 0.23438537023893616
+  stderr: 0.001313542667698386
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 45.2436742788099
-  stderr: 1.1783092891690155
+  value: 44.625810870692014
+  stderr: 1.175317320314
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14867360677083333
-  stderr: 0.00028011723543612755
+  value: 0.14857420138888888
+  stderr: 0.00027927445596937406
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: -1.1142575488219677
+  value: -0.14042168292182558
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: -0.6306421478437967
+  value: 1.2287144033218669
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.5430325811958371
+  value: 0.5042189881760453
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: -1.273363112456905
+  value: -0.3797825951508643
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -1.8395645278406465
+  value: -2.6849491110154142
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -1.0174045080306264
+  value: -2.0690638175733413
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.019948244036072316
-  stderr: 0.0069452486658880125
+  value: -0.018001154335180236
+  stderr: 0.006619366937844709
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9083802109402797
-  stderr: 0.001109898657666329
+  value: 0.9094127075810392
+  stderr: 0.0013301206614281795
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9204925798108603
-  stderr: 0.0006108072011589504
+  value: 0.9206160989459413
+  stderr: 0.0006449632062566216
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5244590833380135
-  stderr: 0.00021347413994430783
+  value: 0.5243500021186694
+  stderr: 0.00023279791091780237
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.0244590833380135
-  stderr: 0.00021347413994430783
+  value: 0.024350002118669445
+  stderr: 0.00023279791091780237
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12566474012498502
-  stderr: 0.0001449520443773597
+  value: 0.12570825658912888
+  stderr: 0.0001363667707163456
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8838319504232608
-  stderr: 0.003018065985093936
+  value: 0.8792727245847575
+  stderr: 0.005177128939001011
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08871088541666666
-  stderr: 0.0000627046403835998
+  value: 0.08862347222222222
+  stderr: 0.000058090423669284586
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.32532784592493835
+  value: 0.7016510915000075
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -1.4444416281093562
+  value: -0.07652468215214958
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -1.677524566685521
+  value: -0.5188042079539416
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.6319556657422913
+  value: -1.9966809145376223
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -1.392338950304087
+  value: 0.18864537295576028
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.5211640678137394
+  value: 2.2665782796792917
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 90.04720224540075
+  value: 87.2589747544743
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7896263957517039
-  stderr: 0.0018506380186714662
+  value: 0.7895615052020283
+  stderr: 0.001234057840326906
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7557774593811017
-  stderr: 0.0008026129735243509
+  value: 0.755433938849499
+  stderr: 0.0006417340365676332
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.566594545955667
-  stderr: 0.00026081758405594667
+  value: 0.5669089261264706
+  stderr: 0.0002292251736023798
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06659454595566705
-  stderr: 0.00026081758405594667
+  value: 0.06690892612647059
+  stderr: 0.0002292251736023798
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11802106292659517
-  stderr: 0.00013580456803540135
+  value: 0.1180430603889165
+  stderr: 0.00019875870912164898
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1739574506237458
-  stderr: 0.00672853905118015
+  value: 1.1794675536136554
+  stderr: 0.004840684431760403
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.0902265625
-  stderr: 0.000048439829693078444
+  value: 0.09031643518518519
+  stderr: 0.00004269524577917256
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.05636256293114135
+  value: -0.00507903798154524
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.08145777003926641
+  value: -0.43437846645368383
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 1.0950562205464578
+  value: -1.0508834962775506
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.12283843676067865
+  value: 0.9244653790419698
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.202339272268088
+  value: 0.05433125377391791
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: -1.3390844041477037
+  value: -0.2270063495049402
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9337862487566142
-  stderr: 0.005447152909304867
+  value: 0.9396410407770455
+  stderr: 0.0034342603608918704
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.075103531762085
-  stderr: 0.004316913812531264
+  value: 1.0791689721469837
+  stderr: 0.00352251664776155
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.56000560305829
-  stderr: 0.0003172233464351807
+  value: 0.5603768645032816
+  stderr: 0.00019808096731202996
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06000560305828995
-  stderr: 0.0003172233464351807
+  value: 0.06037686450328161
+  stderr: 0.00019808096731202996
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.36859019935069665
-  stderr: 0.0014494669304863557
+  value: 0.3671684824116737
+  stderr: 0.0016212039897040887
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.6649364903292385
-  stderr: 0.1387835566491814
+  value: 5.485801265035927
+  stderr: 0.10407154115317073
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15199580729166667
-  stderr: 0.00014492231550047857
+  value: 0.15191592592592593
+  stderr: 0.0001431607852928479
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: -0.5401720933412122
+  value: -1.6505131716903665
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: -2.091148338778034
+  value: -1.4615884144563898
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: -0.16666578464726764
+  value: -0.29977650597678945
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 1.9045749048793832
+  value: 1.0562595312929932
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 1.8376997747756865
+  value: 0.4881884373495145
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -0.1288504909027282
+  value: 0.25281551961763515
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 40.015247172745816
+  value: 54.63319612824565
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9444355592516889
-  stderr: 0.006009515050818284
+  value: 0.9377174569600301
+  stderr: 0.0051189399355283886
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0528081632577828
-  stderr: 0.0042460409233111744
+  value: 1.0515178574960138
+  stderr: 0.0055968792123724685
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5763853474040578
-  stderr: 0.0002632235302888023
+  value: 0.5755945313981371
+  stderr: 0.0003016100384544963
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07638534740405778
-  stderr: 0.0002632235302888023
+  value: 0.0755945313981371
+  stderr: 0.0003016100384544963
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.21236553384185614
-  stderr: 0.0017995608494909675
+  value: 0.20984091587719553
+  stderr: 0.0017783527378779243
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 6.805923824446675
-  stderr: 0.0983114087051723
+  value: 7.033195658457076
+  stderr: 0.08134208925476039
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14258125
-  stderr: 0.0001556801623008782
+  value: 0.1429704398148148
+  stderr: 0.0001400704924046519
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: -1.532198507038733
+  value: 0.05135360753855582
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: -1.9933374175664642
+  value: -0.3372434530994967
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: -0.9671787770134356
+  value: 0.03603706611078448
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: -1.111617729724253
+  value: -0.5285012776551773
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 1.9475334232693635
+  value: 1.253737347135847
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: 1.1642532396432892
+  value: 1.263804423754368
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11875381518857575
-  stderr: 0.002157947197324756
+  value: -0.11985120237901092
+  stderr: 0.0018144199423591125
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: 0.010649310495074671
-  stderr: 0.008110841261136847
+  value: -0.0019235838170154063
+  stderr: 0.006164226657898016
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

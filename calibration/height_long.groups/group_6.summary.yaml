@@ -2,8 +2,8 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
-replicas: 16
+code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+replicas: 18
 geometry:
   energy_ratios:
   - 1.0
@@ -22,29 +22,29 @@ statistics:
   stderr: 0.0
   headline: true
 - name: centre_gamma.main.lz_16.ratio_1
-  value: 0.9100552480945902
-  stderr: 0.0010267011012733672
+  value: 0.9102191053365322
+  stderr: 0.0011082798793122096
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_1
-  value: 0.9124730175134675
-  stderr: 0.0007740727239801471
+  value: 0.9125895092554539
+  stderr: 0.001077808822985101
 - name: heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.5086268132809411
-  stderr: 0.00014883247984842862
+  value: 0.5085999762687624
+  stderr: 0.00034110957593559655
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_1
-  value: 0.00862681328094106
-  stderr: 0.00014883247984842862
+  value: 0.00859997626876241
+  stderr: 0.00034110957593559655
 - name: peak_area_fraction.main.lz_16.ratio_1
-  value: 0.10753578257226505
-  stderr: 0.00009607765446092704
+  value: 0.10753268818958661
+  stderr: 0.00008135832166461586
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.822441782651404
-  stderr: 0.004413067334564675
+  value: 0.8285839237940923
+  stderr: 0.0036476587579568702
 - name: recollision_fraction.main.lz_16.ratio_1
-  value: 0.08043770833333333
-  stderr: 0.0000630306867870869
+  value: 0.0806
+  stderr: 0.00008309257159268365
 - name: sampled_collisions.main.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_1
   value: 0.0
@@ -53,50 +53,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_1
-  value: 1.2609740392509794
+  value: 0.951824594721944
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_1
-  value: 1.7954886984290592
+  value: 0.9566943671407699
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_1
-  value: 0.07431087816394095
+  value: 0.052539637242993834
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_1
-  value: -0.9032066132079882
+  value: 0.7272502801237376
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_1
-  value: 0.01281719776127486
+  value: 0.9002097194604908
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_1
-  value: -1.3241333062315428
+  value: 0.8224622977563003
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_16.ratio_1
-  value: 71.44938477771994
+  value: 78.37365029735845
   stderr: 0.0
 - name: centre_gamma.main.lz_16.ratio_5
-  value: 0.7190344301775231
-  stderr: 0.000994362969749554
+  value: 0.7201864518004557
+  stderr: 0.0008003448880072867
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_5
-  value: 0.7015205957849158
-  stderr: 0.000777194072255956
+  value: 0.7030566167999749
+  stderr: 0.0007451174649889472
 - name: heavy_share_of_central_half.main.lz_16.ratio_5
-  value: 0.5376414963748858
-  stderr: 0.0002208995751015826
+  value: 0.5379377560212987
+  stderr: 0.00019792431264271595
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_5
-  value: 0.037641496374885786
-  stderr: 0.0002208995751015826
+  value: 0.037937756021298674
+  stderr: 0.00019792431264271595
 - name: peak_area_fraction.main.lz_16.ratio_5
-  value: 0.11104000566689393
-  stderr: 0.00008484306972307169
+  value: 0.11101300419642013
+  stderr: 0.00008630418533511716
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.979684842366481
-  stderr: 0.003276205682346955
+  value: 0.9808586465360294
+  stderr: 0.0029984864432797925
 - name: recollision_fraction.main.lz_16.ratio_5
-  value: 0.084078125
-  stderr: 0.00009992484154770191
+  value: 0.08410768518518519
+  stderr: 0.00010513229025743162
 - name: sampled_collisions.main.lz_16.ratio_5
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_5
   value: 0.0
@@ -105,47 +105,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_5
-  value: 1.0361770202056846
+  value: 1.8651715373158266
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_5
-  value: 0.4586599580994383
+  value: 1.4380993466504115
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_5
-  value: -1.700407986752409
+  value: -0.7809860538048554
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_5
-  value: 0.49544703643654575
+  value: -0.3292204281611697
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_5
-  value: 0.6335687885012441
+  value: -0.9718210495633535
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_5
-  value: -2.329533858775221
+  value: 0.042424741173700764
   stderr: 1.0
 - name: centre_gamma.main.lz_16.ratio_25
-  value: 0.6025073428838409
-  stderr: 0.0011634140654209991
+  value: 0.6054402055257868
+  stderr: 0.0010652325695168921
   headline: true
 - name: bulk_gamma.main.lz_16.ratio_25
-  value: 0.5781895603766476
-  stderr: 0.0008968517838643561
+  value: 0.5799600049414722
+  stderr: 0.0007796931958393424
 - name: heavy_share_of_central_half.main.lz_16.ratio_25
-  value: 0.5716118685937214
-  stderr: 0.0002659093929761386
+  value: 0.5721461230381775
+  stderr: 0.00022428530558815066
 - name: heavy_share_of_central_half_minus_mixture.main.lz_16.ratio_25
-  value: 0.07161186859372137
-  stderr: 0.0002659093929761386
+  value: 0.07214612303817747
+  stderr: 0.00022428530558815066
 - name: peak_area_fraction.main.lz_16.ratio_25
-  value: 0.12523392320569693
-  stderr: 0.00014443293414337762
+  value: 0.12520219445127992
+  stderr: 0.00012196333751279564
 - name: transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.149234849903267
-  stderr: 0.005385115783182221
+  value: 1.141860306805272
+  stderr: 0.007038902280958452
 - name: recollision_fraction.main.lz_16.ratio_25
-  value: 0.08717895833333333
-  stderr: 0.00010001977524377275
+  value: 0.08715537037037037
+  stderr: 0.00009051590570629403
 - name: sampled_collisions.main.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.main.lz_16.ratio_25
   value: 0.0
@@ -154,47 +154,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_16.ratio_25
-  value: 0.07544164673992217
+  value: -0.8775607931980911
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_16.ratio_25
-  value: 0.1675869752912044
+  value: -0.7272898826752058
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_16.ratio_25
-  value: -0.3701621141815749
+  value: 2.465798658782398
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_16.ratio_25
-  value: 0.5635602664290672
+  value: 0.19079284440378513
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_16.ratio_25
-  value: 1.127604203284787
+  value: -0.10549167278351616
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_16.ratio_25
-  value: 0.8141013334960615
+  value: 0.14016077714589914
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_1
-  value: 0.8978604152839073
-  stderr: 0.0016588294769264743
+  value: 0.9005268535380858
+  stderr: 0.0010913840687979944
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_1
-  value: 0.9059354950709657
-  stderr: 0.0008289161364399764
+  value: 0.9064055548156229
+  stderr: 0.0008441284031166794
 - name: heavy_share_of_central_half.main.lz_32.ratio_1
-  value: 0.52538068891528
-  stderr: 0.00016177024980357192
+  value: 0.525130147261187
+  stderr: 0.00034478275133992373
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_1
-  value: 0.025380688915280003
-  stderr: 0.00016177024980357192
+  value: 0.025130147261187008
+  stderr: 0.00034478275133992373
 - name: peak_area_fraction.main.lz_32.ratio_1
-  value: 0.12003110453046313
-  stderr: 0.00010277941363055461
+  value: 0.12009218551123384
+  stderr: 0.0000846923886171779
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: 0.9319017335044278
-  stderr: 0.005088511038441367
+  value: 0.9222770597146576
+  stderr: 0.004737711906507633
 - name: recollision_fraction.main.lz_32.ratio_1
-  value: 0.08703796875
-  stderr: 0.00008244094999344536
+  value: 0.08690666666666666
+  stderr: 0.00007678755151887799
 - name: sampled_collisions.main.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_1
   value: 0.0
@@ -203,50 +203,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_1
-  value: 0.24743885593835604
+  value: 0.3258689235747771
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_1
-  value: -0.19153058059070224
+  value: -0.47929234874496457
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_1
-  value: -0.35065028539582194
+  value: 0.1785506154070697
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_1
-  value: -1.5423998770091234
+  value: 0.5461715820064769
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_1
-  value: -1.1447559515602268
+  value: 1.6998943733204537
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_1
-  value: 0.8495532443047793
+  value: -0.8563899418916276
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_32.ratio_1
-  value: 80.54992444153493
+  value: 75.77249668171983
   stderr: 0.0
 - name: centre_gamma.main.lz_32.ratio_5
-  value: 0.8366217068411014
-  stderr: 0.0011480124701090807
+  value: 0.8367767926106687
+  stderr: 0.001181485416788806
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_5
-  value: 0.82041510033403
-  stderr: 0.0007197077192026437
+  value: 0.8203626949976691
+  stderr: 0.000718548828436347
 - name: heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 0.5428567837219157
-  stderr: 0.00023471678348066172
+  value: 0.5431672401510179
+  stderr: 0.00024942999196016284
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_5
-  value: 0.0428567837219157
-  stderr: 0.00023471678348066172
+  value: 0.043167240151017916
+  stderr: 0.00024942999196016284
 - name: peak_area_fraction.main.lz_32.ratio_5
-  value: 0.11361505934487884
-  stderr: 0.00012067235609488799
+  value: 0.1137631526327155
+  stderr: 0.0000962340699153995
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 1.0699800390306802
-  stderr: 0.005935111624857354
+  value: 1.066284422701215
+  stderr: 0.005880483925988763
 - name: recollision_fraction.main.lz_32.ratio_5
-  value: 0.08823229166666667
-  stderr: 0.00006640632761433372
+  value: 0.08815787037037037
+  stderr: 0.0000514499382213812
 - name: sampled_collisions.main.lz_32.ratio_5
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_5
   value: 0.0
@@ -255,47 +255,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_5
-  value: 1.8691349094110503
+  value: -0.9702630612266382
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_5
-  value: 2.121800768230739
+  value: -0.7550070254117988
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_5
-  value: 1.5718666178900695
+  value: -0.8741192672812521
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_5
-  value: -0.07676607032463263
+  value: 1.213145723438037
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_5
-  value: 0.8269180259938996
+  value: 1.1561272605343829
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_5
-  value: -1.2532245028707665
+  value: -0.10428545207790652
   stderr: 1.0
 - name: centre_gamma.main.lz_32.ratio_25
-  value: 0.7870418704779367
-  stderr: 0.0014022089551843976
+  value: 0.7907251019154432
+  stderr: 0.0013274718223493134
   headline: true
 - name: bulk_gamma.main.lz_32.ratio_25
-  value: 0.7594152466885147
-  stderr: 0.0008339323490427004
+  value: 0.7613797372566933
+  stderr: 0.000749143061700481
 - name: heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.5637139827176691
-  stderr: 0.0003227368429594188
+  value: 0.5640444415939805
+  stderr: 0.0003107469830420068
 - name: heavy_share_of_central_half_minus_mixture.main.lz_32.ratio_25
-  value: 0.06371398271766915
-  stderr: 0.0003227368429594188
+  value: 0.06404444159398048
+  stderr: 0.0003107469830420068
 - name: peak_area_fraction.main.lz_32.ratio_25
-  value: 0.1240748236678419
-  stderr: 0.00019656672453190866
+  value: 0.12414440454988575
+  stderr: 0.0001903445406925502
 - name: transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 1.2113840558825248
-  stderr: 0.006404536337899626
+  value: 1.2166799256177743
+  stderr: 0.007631083236131432
 - name: recollision_fraction.main.lz_32.ratio_25
-  value: 0.08943333333333334
-  stderr: 0.00008403379225490625
+  value: 0.08934657407407408
+  stderr: 0.00010026448975220042
 - name: sampled_collisions.main.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.main.lz_32.ratio_25
   value: 0.0
@@ -304,47 +304,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_32.ratio_25
-  value: -0.24203004215431076
+  value: -0.7604170491639737
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_32.ratio_25
-  value: -0.5780406350400392
+  value: -0.20569869449928585
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_32.ratio_25
-  value: 0.6096881636885852
+  value: -0.42377664439372925
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_32.ratio_25
-  value: 0.7480442142801608
+  value: -0.7977292911517039
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_32.ratio_25
-  value: 0.6905405117956619
+  value: -0.24895495038113377
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_32.ratio_25
-  value: -0.505341990370279
+  value: -0.20141395247408284
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_1
-  value: 0.8738623381843723
-  stderr: 0.001599251840424393
+  value: 0.8752996536098103
+  stderr: 0.0012459704914092777
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_1
-  value: 0.9173990341618914
-  stderr: 0.0010017066262452369
+  value: 0.9176448335725618
+  stderr: 0.0007537159746044285
 - name: heavy_share_of_central_half.main.lz_64.ratio_1
-  value: 0.5566340308178325
-  stderr: 0.00018969858828545803
+  value: 0.556252631021145
+  stderr: 0.00021837777421169105
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_1
-  value: 0.05663403081783247
-  stderr: 0.00018969858828545803
+  value: 0.05625263102114497
+  stderr: 0.00021837777421169105
 - name: peak_area_fraction.main.lz_64.ratio_1
-  value: 0.1740470997153304
-  stderr: 0.00017849035424918026
+  value: 0.17407028772449362
+  stderr: 0.00010559529540563268
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.6473123359185964
-  stderr: 0.014996671762275825
+  value: 1.657626668350414
+  stderr: 0.015341260976521722
 - name: recollision_fraction.main.lz_64.ratio_1
-  value: 0.10045625
-  stderr: 0.00005333062059073186
+  value: 0.10037108796296296
+  stderr: 0.000054991253130407
 - name: sampled_collisions.main.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_1
   value: 0.0
@@ -353,50 +353,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_1
-  value: -0.13462125306011696
+  value: -1.0280385712813727
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_1
-  value: -0.14964697370733657
+  value: -0.9833544573825306
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_1
-  value: -0.6426378056600719
+  value: -0.009961328897449377
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_1
-  value: -0.6029621805819478
+  value: 0.1438130494814776
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_1
-  value: 1.817654973099215
+  value: 0.3953657599524746
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_1
-  value: 0.07070268126850582
+  value: 0.032491975640916236
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_64.ratio_1
-  value: 93.2202616807165
+  value: 124.40347477520375
   stderr: 0.0
 - name: centre_gamma.main.lz_64.ratio_5
-  value: 0.8511856893846798
-  stderr: 0.0016003601269761443
+  value: 0.8534619493774318
+  stderr: 0.0018104555157351485
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_5
-  value: 0.8685977644277026
-  stderr: 0.0007633727294582389
+  value: 0.8690691228007427
+  stderr: 0.0008367438940175524
 - name: heavy_share_of_central_half.main.lz_64.ratio_5
-  value: 0.5637806825394323
-  stderr: 0.0003191967630708146
+  value: 0.5633141044051486
+  stderr: 0.00022946060871886656
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_5
-  value: 0.06378068253943225
-  stderr: 0.0003191967630708146
+  value: 0.06331410440514862
+  stderr: 0.00022946060871886656
 - name: peak_area_fraction.main.lz_64.ratio_5
-  value: 0.1612446143485926
-  stderr: 0.00017263208189845125
+  value: 0.16098524516196494
+  stderr: 0.0001758839793837755
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: 1.767732763249511
-  stderr: 0.014491244316076235
+  value: 1.7422778467544737
+  stderr: 0.014754513721455993
 - name: recollision_fraction.main.lz_64.ratio_5
-  value: 0.099161796875
-  stderr: 0.00004282581603454725
+  value: 0.09919180555555555
+  stderr: 0.00006242211923267994
 - name: sampled_collisions.main.lz_64.ratio_5
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_5
   value: 0.0
@@ -405,47 +405,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_5
-  value: -0.7311294832352865
+  value: -0.14850553110370918
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_5
-  value: -0.3338475833109086
+  value: 0.4082554429194301
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_5
-  value: -0.48041172416188804
+  value: 1.7331178207944853
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_5
-  value: -0.20933457598066163
+  value: -0.8080623274882497
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_5
-  value: -0.7353744192288657
+  value: -0.06628604007578902
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_5
-  value: 0.7547361704629182
+  value: -0.23741260943882783
   stderr: 1.0
 - name: centre_gamma.main.lz_64.ratio_25
-  value: 0.8273276003247527
-  stderr: 0.0014996678835324764
+  value: 0.8229571597431016
+  stderr: 0.001282718112770214
   headline: true
 - name: bulk_gamma.main.lz_64.ratio_25
-  value: 0.819596918519534
-  stderr: 0.0006702152867880567
+  value: 0.818129474686206
+  stderr: 0.0006549819630910865
 - name: heavy_share_of_central_half.main.lz_64.ratio_25
-  value: 0.5738298106835403
-  stderr: 0.00030354343292180813
+  value: 0.5737415393895433
+  stderr: 0.0002432895798184229
 - name: heavy_share_of_central_half_minus_mixture.main.lz_64.ratio_25
-  value: 0.07382981068354033
-  stderr: 0.00030354343292180813
+  value: 0.07374153938954331
+  stderr: 0.0002432895798184229
 - name: peak_area_fraction.main.lz_64.ratio_25
-  value: 0.1356766832430756
-  stderr: 0.0001748578840875088
+  value: 0.13543292492245282
+  stderr: 0.00014063243825201125
 - name: transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 1.6577454054982186
-  stderr: 0.011857116123001105
+  value: 1.6868822457345054
+  stderr: 0.012146137407449138
 - name: recollision_fraction.main.lz_64.ratio_25
-  value: 0.09552515625
-  stderr: 0.0000619624320895443
+  value: 0.09563641203703703
+  stderr: 0.00008318884627476903
 - name: sampled_collisions.main.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.main.lz_64.ratio_25
   value: 0.0
@@ -454,47 +454,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_64.ratio_25
-  value: -1.64037027538971
+  value: 1.1033422099631962
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_64.ratio_25
-  value: -0.7479803287402786
+  value: -0.2002607435806502
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_64.ratio_25
-  value: -1.6544029289942899
+  value: 0.4936933662756655
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_64.ratio_25
-  value: 1.638893180685204
+  value: 0.6171596420529181
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_64.ratio_25
-  value: 0.3552961530183576
+  value: -0.009334740551143972
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_64.ratio_25
-  value: 0.5966029181635679
+  value: 0.2691014257550901
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_1
-  value: 0.9471522002606318
-  stderr: 0.005222845892702784
+  value: 0.9535493428017221
+  stderr: 0.00528963626530973
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_1
-  value: 1.0862093160676773
-  stderr: 0.0034240824095794673
+  value: 1.0887377553544142
+  stderr: 0.0044644006613792885
 - name: heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.5635817350046242
-  stderr: 0.00023918740704017774
+  value: 0.5634379881955619
+  stderr: 0.00020409949244306653
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_1
-  value: 0.06358173500462416
-  stderr: 0.00023918740704017774
+  value: 0.0634379881955619
+  stderr: 0.00020409949244306653
 - name: peak_area_fraction.main.lz_128.ratio_1
-  value: 0.35066078959726515
-  stderr: 0.0014260192127887163
+  value: 0.3496867230954255
+  stderr: 0.0017461852513125495
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 5.548646113785225
-  stderr: 0.14540349895639612
+  value: 5.613688141226148
+  stderr: 0.08512015682068184
 - name: recollision_fraction.main.lz_128.ratio_1
-  value: 0.14992295572916667
-  stderr: 0.0001023381142757565
+  value: 0.14986224537037038
+  stderr: 0.00010307000821842351
 - name: sampled_collisions.main.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_1
   value: 1.0
@@ -503,50 +503,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_1
-  value: -0.39025970368443846
+  value: 0.13419218430020274
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_1
-  value: 0.12391741188854151
+  value: 0.25227913073433056
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_1
-  value: 0.20040327474472655
+  value: 2.2070222048060106
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_1
-  value: -1.0587873513999215
+  value: -0.36162980697290953
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_1
-  value: 0.6971051885878069
+  value: -2.1893175182998275
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_1
-  value: 0.7859767017304672
+  value: -1.6043776390744589
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_128.ratio_1
-  value: 64.28990807216967
+  value: 36.69389987100033
   stderr: 0.0
 - name: centre_gamma.main.lz_128.ratio_5
-  value: 0.9820385291063041
-  stderr: 0.0055678505921569555
+  value: 0.977599155937597
+  stderr: 0.0057675115672989165
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_5
-  value: 1.1008600106524822
-  stderr: 0.005384508854856789
+  value: 1.0930809137166169
+  stderr: 0.003916301661343558
 - name: heavy_share_of_central_half.main.lz_128.ratio_5
-  value: 0.5677951083207295
-  stderr: 0.00019680237653520906
+  value: 0.5677171356788032
+  stderr: 0.00018494741365840753
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_5
-  value: 0.06779510832072955
-  stderr: 0.00019680237653520906
+  value: 0.06771713567880322
+  stderr: 0.00018494741365840753
 - name: peak_area_fraction.main.lz_128.ratio_5
-  value: 0.30829915545067016
-  stderr: 0.0029413753888609495
+  value: 0.3113221498842782
+  stderr: 0.001727234582403418
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: 6.277567988989943
-  stderr: 0.11125910771228846
+  value: 6.196548801357364
+  stderr: 0.09926507798765588
 - name: recollision_fraction.main.lz_128.ratio_5
-  value: 0.1488088671875
-  stderr: 0.00013082118547741306
+  value: 0.14865891203703704
+  stderr: 0.00009067788185459208
 - name: sampled_collisions.main.lz_128.ratio_5
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_5
   value: 1.0
@@ -555,47 +555,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_5
-  value: 0.22127538288230938
+  value: 1.0186632071789008
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_5
-  value: -1.242900389189998
+  value: 1.8908459873314027
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_5
-  value: -0.6678285417762622
+  value: 0.34128851629476986
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_5
-  value: 1.7999604713360566
+  value: 1.1946411819986424
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_5
-  value: -0.044402578817214405
+  value: -0.3464236751101598
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_5
-  value: 0.3713721963265085
+  value: 0.9847544640109629
   stderr: 1.0
 - name: centre_gamma.main.lz_128.ratio_25
-  value: 0.9277272846548785
-  stderr: 0.006827245879561351
+  value: 0.9266227611781462
+  stderr: 0.006290481950412822
   headline: true
 - name: bulk_gamma.main.lz_128.ratio_25
-  value: 1.0518396932620138
-  stderr: 0.006350621510526951
+  value: 1.0443404343907905
+  stderr: 0.0050469737920601256
 - name: heavy_share_of_central_half.main.lz_128.ratio_25
-  value: 0.5767605700991357
-  stderr: 0.00031685332604413285
+  value: 0.5768967998577609
+  stderr: 0.00026063763647045526
 - name: heavy_share_of_central_half_minus_mixture.main.lz_128.ratio_25
-  value: 0.07676057009913573
-  stderr: 0.00031685332604413285
+  value: 0.07689679985776088
+  stderr: 0.00026063763647045526
 - name: peak_area_fraction.main.lz_128.ratio_25
-  value: 0.20083819379365825
-  stderr: 0.001738096130728255
+  value: 0.2027664914209376
+  stderr: 0.0012743358681489509
 - name: transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: 6.803017941932191
-  stderr: 0.12738372788646524
+  value: 7.004571285061829
+  stderr: 0.10006643613166943
 - name: recollision_fraction.main.lz_128.ratio_25
-  value: 0.1424433203125
-  stderr: 0.00014543685249296555
+  value: 0.1421389236111111
+  stderr: 0.00009473051795140137
 - name: sampled_collisions.main.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.main.lz_128.ratio_25
   value: 1.0
@@ -604,47 +604,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_128.ratio_25
-  value: 0.7929954211273917
+  value: -0.5353350368186752
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_128.ratio_25
-  value: 0.7611213287551186
+  value: -0.6383049776463292
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_128.ratio_25
-  value: -0.289307505275788
+  value: 0.9361634508127296
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_128.ratio_25
-  value: 1.5813496396489348
+  value: 0.6569181546571795
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_128.ratio_25
-  value: -0.9886488861112909
+  value: -0.68530982239371
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_128.ratio_25
-  value: -0.08471396591370811
+  value: -1.9776296568980118
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_1
-  value: 3.1304801043140618
-  stderr: 0.10566510425763627
+  value: 3.0601522983077003
+  stderr: 0.09168933587788039
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_1
-  value: 2.3477141999072186
-  stderr: 0.0942853414491255
+  value: 2.397192910737301
+  stderr: 0.07460389127387758
 - name: heavy_share_of_central_half.main.lz_256.ratio_1
-  value: 0.5456326546645154
-  stderr: 0.00014762267967944579
+  value: 0.5458082367027267
+  stderr: 0.00014216670909480161
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_1
-  value: 0.04563265466451538
-  stderr: 0.00014762267967944579
+  value: 0.04580823670272671
+  stderr: 0.00014216670909480161
 - name: peak_area_fraction.main.lz_256.ratio_1
-  value: 0.5484725237162078
-  stderr: 0.01371041947767394
+  value: 0.534205958639128
+  stderr: 0.013307397650007715
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 2.26147356275466
-  stderr: 0.059560139865070784
+  value: 2.367298726566419
+  stderr: 0.06972200474897601
 - name: recollision_fraction.main.lz_256.ratio_1
-  value: 0.19472186848958334
-  stderr: 0.0008726088902081218
+  value: 0.19629355324074074
+  stderr: 0.0008121397017990435
 - name: sampled_collisions.main.lz_256.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_1
   value: 2.0
@@ -653,50 +653,50 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_1
-  value: -1.2027012655132925
+  value: -2.3609597265643285
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_1
-  value: -1.3795401526590871
+  value: -2.3756767560965777
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_1
-  value: -0.6985523056219585
+  value: -0.6691411018730196
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_1
-  value: 1.2699968423790506
+  value: 0.9416178924276017
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_1
-  value: 0.3371399301598863
+  value: 0.9857006658948073
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_1
-  value: -0.6680986197493457
+  value: 0.7229114428222833
   stderr: 1.0
 - name: equipartition_max_abs_z.main.lz_256.ratio_1
-  value: 24.62360663880931
+  value: 23.9067664036144
   stderr: 0.0
 - name: centre_gamma.main.lz_256.ratio_5
-  value: 3.29386770757899
-  stderr: 0.11106462150887383
+  value: 3.2471908406035634
+  stderr: 0.09736979868555265
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_5
-  value: 2.6194622246850816
-  stderr: 0.0892790793196067
+  value: 2.568150349825155
+  stderr: 0.0905047339889739
 - name: heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.5461087903501315
-  stderr: 0.00015613437589577197
+  value: 0.5459908917455784
+  stderr: 0.0001276551913274786
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_5
-  value: 0.04610879035013149
-  stderr: 0.00015613437589577197
+  value: 0.045990891745578355
+  stderr: 0.0001276551913274786
 - name: peak_area_fraction.main.lz_256.ratio_5
-  value: 0.5226069578271584
-  stderr: 0.010897864296470515
+  value: 0.5290176894056358
+  stderr: 0.012482482540873495
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: 2.347294214623386
-  stderr: 0.0624314893535326
+  value: 2.3838263135123614
+  stderr: 0.06403531645871396
 - name: recollision_fraction.main.lz_256.ratio_5
-  value: 0.19502232421875
-  stderr: 0.00070760700836527
+  value: 0.195198125
+  stderr: 0.0007555047462682636
 - name: sampled_collisions.main.lz_256.ratio_5
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_5
   value: 2.0
@@ -705,47 +705,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_5
-  value: 0.8724930860366924
+  value: -0.9517197176582487
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_5
-  value: 1.2248277982098932
+  value: -1.0012391734716564
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_5
-  value: 0.6213777793328872
+  value: -1.2113289713543764
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_5
-  value: -0.3698157705883231
+  value: 1.3245826432410535
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_5
-  value: -1.4944870026307848
+  value: -0.49320695432113276
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_5
-  value: -0.9281380768335157
+  value: -1.6586678553552099
   stderr: 1.0
 - name: centre_gamma.main.lz_256.ratio_25
-  value: 2.996442359251269
-  stderr: 0.10705333966487293
+  value: 2.984370391886182
+  stderr: 0.14587950890194995
   headline: true
 - name: bulk_gamma.main.lz_256.ratio_25
-  value: 2.9882524260162215
-  stderr: 0.20643863797625311
+  value: 2.8460746596549917
+  stderr: 0.10915215078174176
 - name: heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.5524105352421316
-  stderr: 0.0007227902603713162
+  value: 0.5516316124241524
+  stderr: 0.0007621739861156819
 - name: heavy_share_of_central_half_minus_mixture.main.lz_256.ratio_25
-  value: 0.05241053524213157
-  stderr: 0.0007227902603713162
+  value: 0.05163161242415237
+  stderr: 0.0007621739861156819
 - name: peak_area_fraction.main.lz_256.ratio_25
-  value: 0.3395547311051597
-  stderr: 0.014081257108059837
+  value: 0.3505061990264905
+  stderr: 0.01780176745974691
 - name: transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: 2.470666069807178
-  stderr: 0.05330225776970545
+  value: 2.4042685511960555
+  stderr: 0.04996051219644277
 - name: recollision_fraction.main.lz_256.ratio_25
-  value: 0.20273459635416666
-  stderr: 0.0011961030253965705
+  value: 0.20183423611111112
+  stderr: 0.001100746250372298
 - name: sampled_collisions.main.lz_256.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.main.lz_256.ratio_25
   value: 1.0
@@ -754,38 +754,38 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.main.lz_256.ratio_25
-  value: -1.3369892242793233
+  value: -0.2669568648785489
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.main.lz_256.ratio_25
-  value: -0.8828679449367643
+  value: -0.6706274814195375
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.main.lz_256.ratio_25
-  value: 0.6935286257672535
+  value: 0.5663032009541266
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.main.lz_256.ratio_25
-  value: -0.9081753953186318
+  value: -0.681947814095857
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.main.lz_256.ratio_25
-  value: -1.1559453039667018
+  value: 0.2521865875110709
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.main.lz_256.ratio_25
-  value: 0.5410834732231473
+  value: 0.7321684010963824
   stderr: 1.0
 - name: centre_gamma_spread.main.lz_16.ratio_25_minus_ratio_1
-  value: -0.30754790521074926
-  stderr: 0.001551659575736689
+  value: -0.30477889981074535
+  stderr: 0.001537206790919116
 - name: centre_gamma_spread.main.lz_32.ratio_25_minus_ratio_1
-  value: -0.11081854480597053
-  stderr: 0.0021720739369366503
+  value: -0.10980175162264261
+  stderr: 0.001718516984134132
 - name: centre_gamma_spread.main.lz_64.ratio_25_minus_ratio_1
-  value: -0.04653473785961959
-  stderr: 0.002192398278141904
+  value: -0.05234249386670875
+  stderr: 0.0017882416565697871
 - name: centre_gamma_spread.main.lz_128.ratio_25_minus_ratio_1
-  value: -0.019424915605753323
-  stderr: 0.008595894689845252
+  value: -0.026926581623575863
+  stderr: 0.00821890594834552
 - name: centre_gamma_spread.main.lz_256.ratio_25_minus_ratio_1
-  value: -0.13403774506279298
-  stderr: 0.1504178572882216
+  value: -0.07578190642151839
+  stderr: 0.17230137965553513
 - name: spread_fit.main.points
   value: 5.0
   stderr: 0.0
@@ -793,110 +793,110 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: spread_fit.main.limit
-  value: -0.013890871556084344
-  stderr: 0.005326635380960991
+  value: -0.026946154594826494
+  stderr: 0.00394103215101776
   headline: true
 - name: spread_fit.main.amplitude
-  value: -24.507996605581468
-  stderr: 4.738389804693887
+  value: -34.7425892843099
+  stderr: 6.163581541343601
 - name: spread_fit.main.exponent
-  value: 1.5957637075556652
-  stderr: 0.07546631150844495
+  value: 1.7416157647259722
+  stderr: 0.0682955079261503
 - name: spread_fit.main.chi2
-  value: 1.016237052329214
+  value: 1.0069544010766707
   stderr: 0.0
 - name: spread_fit.main.dof
   value: 2.0
   stderr: 0.0
 - name: spread_fit.main.p_value
-  value: 0.6016264590592637
+  value: 0.604425293487767
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.limit
-  value: 0.8816302365443747
-  stderr: 0.004102290597045988
+  value: 0.8722775812942132
+  stderr: 0.008819818705339901
 - name: centre_gamma_fit.main.ratio_1.amplitude
-  value: 1.8658663959028075
-  stderr: 2.589219591597971
+  value: 0.35184215573897387
+  stderr: 0.21470956028851973
 - name: centre_gamma_fit.main.ratio_1.exponent
-  value: 1.5046793504164042
-  stderr: 0.5462322490743118
+  value: 0.7910246085819783
+  stderr: 0.29555393167866445
 - name: centre_gamma_fit.main.ratio_1.chi2
-  value: 668.0565497611719
+  value: 854.1573159693168
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_1.p_value
-  value: 8.577553187477507e-146
+  value: 3.3273271107427024e-186
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.limit
-  value: 0.8789308322718393
-  stderr: 0.0030669098617375446
+  value: 0.8889374806167883
+  stderr: 0.0038661524572666866
 - name: centre_gamma_fit.main.ratio_5.amplitude
-  value: -24.133240301706003
-  stderr: 5.618249985860293
+  value: -14.199359654575309
+  stderr: 3.0131347781644315
 - name: centre_gamma_fit.main.ratio_5.exponent
-  value: 1.8101163962366347
-  stderr: 0.0899730025742685
+  value: 1.5991831169328157
+  stderr: 0.08402843295386032
 - name: centre_gamma_fit.main.ratio_5.chi2
-  value: 934.1990884911103
+  value: 955.3572438600936
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_5.p_value
-  value: 1.384348500526267e-203
+  value: 3.522170478226196e-208
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.limit
-  value: 0.8524768679442651
-  stderr: 0.0029866128075702572
+  value: 0.8396482174898318
+  stderr: 0.0021978516365745177
 - name: centre_gamma_fit.main.ratio_25.amplitude
-  value: -45.87298893166644
-  stderr: 7.876587049748414
+  value: -104.20798484074467
+  stderr: 20.231782534518604
 - name: centre_gamma_fit.main.ratio_25.exponent
-  value: 1.8802270974848105
-  stderr: 0.06556505079924783
+  value: 2.1995640500542306
+  stderr: 0.07277011524140838
 - name: centre_gamma_fit.main.ratio_25.chi2
-  value: 562.8453137474775
+  value: 439.5957211541267
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.dof
   value: 2.0
   stderr: 0.0
 - name: centre_gamma_fit.main.ratio_25.p_value
-  value: 6.021338426117215e-123
+  value: 3.491419371934766e-96
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_1
-  value: 0.9782781658658024
-  stderr: 0.0011966948551223628
+  value: 0.9750777690510054
+  stderr: 0.0014399014829051943
 - name: bulk_gamma.elastic.lz_16.ratio_1
-  value: 0.9750658607852332
-  stderr: 0.001263540603880837
+  value: 0.9732394053464939
+  stderr: 0.0011218343488214075
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: 0.5015784135244894
-  stderr: 0.0002993276222518474
+  value: 0.5018028063897796
+  stderr: 0.0002717268576987297
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_1
-  value: 0.001578413524489397
-  stderr: 0.0002993276222518474
+  value: 0.0018028063897795876
+  stderr: 0.0002717268576987297
 - name: peak_area_fraction.elastic.lz_16.ratio_1
-  value: 0.11313280061364976
-  stderr: 0.00010061593138304074
+  value: 0.11311898209684514
+  stderr: 0.00008806891203214433
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.718279878508778
-  stderr: 0.0029316379088128817
+  value: 0.7174717906677357
+  stderr: 0.0025435468286485814
 - name: recollision_fraction.elastic.lz_16.ratio_1
-  value: 0.07767447916666667
-  stderr: 0.00008816634094011454
+  value: 0.07761648148148148
+  stderr: 0.00007017561342172672
 - name: sampled_collisions.elastic.lz_16.ratio_1
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_1
   value: 0.0
@@ -905,49 +905,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_1
-  value: -0.07062255442140727
+  value: -0.3044709311576608
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_1
-  value: -0.45269563763968934
+  value: -0.19392287829905397
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_1
-  value: -0.6953989721218107
+  value: -0.10039587426630867
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_1
-  value: -0.16758476812778655
+  value: -0.5871952169492679
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_1
-  value: 0.2620565690471023
+  value: -0.3971619578937072
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_1
-  value: 1.5010833508898394
+  value: -0.246203124835519
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_16.ratio_1
-  value: 46.86263913967209
+  value: 45.08942515805349
   stderr: 0.0
 - name: centre_gamma.elastic.lz_16.ratio_25
-  value: 0.6969948924946975
-  stderr: 0.0012839549275305894
+  value: 0.6969799630948307
+  stderr: 0.0011278621375814517
 - name: bulk_gamma.elastic.lz_16.ratio_25
-  value: 0.6683548691628394
-  stderr: 0.0010016631324497726
+  value: 0.6679295528329415
+  stderr: 0.0008531088821341023
 - name: heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: 0.5751360214643287
-  stderr: 0.00028600440473452993
+  value: 0.5749697959302413
+  stderr: 0.0002659458576112845
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_16.ratio_25
-  value: 0.07513602146432874
-  stderr: 0.00028600440473452993
+  value: 0.07496979593024133
+  stderr: 0.0002659458576112845
 - name: peak_area_fraction.elastic.lz_16.ratio_25
-  value: 0.13067267485799458
-  stderr: 0.00014446190437139808
+  value: 0.13055040757376818
+  stderr: 0.0001283781301094549
 - name: transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: 0.9445518219016299
-  stderr: 0.004712235377646921
+  value: 0.9475554038026918
+  stderr: 0.005372935516245839
 - name: recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.0834296875
-  stderr: 0.00007873452504478438
+  value: 0.08337324074074073
+  stderr: 0.00008695010549991055
 - name: sampled_collisions.elastic.lz_16.ratio_25
-  value: 9600000.0
+  value: 10800000.0
   stderr: 0.0
 - name: regime.elastic.lz_16.ratio_25
   value: 0.0
@@ -956,46 +956,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_16.ratio_25
-  value: -0.5148637168871876
+  value: -0.6008613361148635
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_16.ratio_25
-  value: -0.14401059525389703
+  value: -0.7974555064299923
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_16.ratio_25
-  value: -1.308806817096002
+  value: -1.8637290848755121
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_16.ratio_25
-  value: -0.18627642543399056
+  value: 0.38339743987232067
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_16.ratio_25
-  value: -0.14250863484670084
+  value: -0.09670985181594559
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_16.ratio_25
-  value: 0.7797738525282439
+  value: -0.5040100207525282
   stderr: 1.0
 - name: centre_gamma.elastic.lz_32.ratio_1
-  value: 0.9936748991796918
-  stderr: 0.0014842363847300422
+  value: 0.9947736843016902
+  stderr: 0.001374923698665313
 - name: bulk_gamma.elastic.lz_32.ratio_1
-  value: 0.9918613778621627
-  stderr: 0.0007637226869245384
+  value: 0.9915000432299147
+  stderr: 0.0009134709724506518
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.5011896518695322
-  stderr: 0.00030989759923042375
+  value: 0.5014149562753099
+  stderr: 0.0003685396135212032
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_1
-  value: 0.0011896518695322378
-  stderr: 0.00030989759923042375
+  value: 0.0014149562753098532
+  stderr: 0.0003685396135212032
 - name: peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.11459800877227222
-  stderr: 0.00011128381436072158
+  value: 0.11453100440041553
+  stderr: 0.00011597579470235962
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: 0.6844614873112916
-  stderr: 0.002632246475858254
+  value: 0.6828534843819003
+  stderr: 0.0036148292215274964
 - name: recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.08169145833333333
-  stderr: 0.00005484598068429648
+  value: 0.08164796296296296
+  stderr: 0.00007027991620859244
 - name: sampled_collisions.elastic.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_1
   value: 0.0
@@ -1004,49 +1004,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_1
-  value: 0.16442460204127393
+  value: -1.3476982777322748
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_1
-  value: -0.5181679993720644
+  value: -1.1247225502672555
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_1
-  value: 0.12471961237583319
+  value: -0.3711280736388385
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_1
-  value: 0.2046625466097808
+  value: 0.24976231907691274
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_1
-  value: -0.977353108394194
+  value: -0.5127215576219099
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_1
-  value: 0.061151038048168425
+  value: -0.4218781909758361
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_32.ratio_1
-  value: 47.272588863462424
+  value: 39.462040457514625
   stderr: 0.0
 - name: centre_gamma.elastic.lz_32.ratio_25
-  value: 0.9268306054900949
-  stderr: 0.0011946492543341786
+  value: 0.9281200342817858
+  stderr: 0.0012637793858624232
 - name: bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.901921884131354
-  stderr: 0.0006612100861871833
+  value: 0.9033732997677404
+  stderr: 0.0008267939609236919
 - name: heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 0.5558174234283803
-  stderr: 0.0003854036335231534
+  value: 0.5560950216550361
+  stderr: 0.0002810815631145976
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_32.ratio_25
-  value: 0.05581742342838025
-  stderr: 0.0003854036335231534
+  value: 0.056095021655036104
+  stderr: 0.0002810815631145976
 - name: peak_area_fraction.elastic.lz_32.ratio_25
-  value: 0.14805307257294434
-  stderr: 0.00024880364107968816
+  value: 0.14834806164208
+  stderr: 0.0001678570935738888
 - name: transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: 0.8314648415299511
-  stderr: 0.004986184364496642
+  value: 0.8435166993980328
+  stderr: 0.003977031432684239
 - name: recollision_fraction.elastic.lz_32.ratio_25
-  value: 0.08520796875
-  stderr: 0.00010119660139535275
+  value: 0.08527555555555555
+  stderr: 0.0000551320458867629
 - name: sampled_collisions.elastic.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic.lz_32.ratio_25
   value: 0.0
@@ -1055,97 +1055,97 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_32.ratio_25
-  value: 0.3973535247244556
+  value: -0.9612569040399624
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_32.ratio_25
-  value: 0.7367318007140651
+  value: -1.0646113860872628
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_32.ratio_25
-  value: 1.2797439989228734
+  value: 1.04368262589141
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_32.ratio_25
-  value: -0.18631876509985099
+  value: -1.0855067230082271
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_32.ratio_25
-  value: -0.48341437480806215
+  value: 0.029360796019300014
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_32.ratio_25
-  value: -0.26651640582072395
+  value: 0.1556656117252203
   stderr: 1.0
 - name: centre_gamma.elastic.lz_64.ratio_1
-  value: 1.0002363632773892
-  stderr: 0.0009941309687715228
+  value: 0.997862331941713
+  stderr: 0.001404050879172654
 - name: bulk_gamma.elastic.lz_64.ratio_1
-  value: 0.9998712604847372
-  stderr: 0.00047817485929532445
+  value: 0.9981913396556686
+  stderr: 0.0007245079346085978
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: 0.5021213692370317
-  stderr: 0.0003931989197921836
+  value: 0.5011686831279917
+  stderr: 0.00039070112305294893
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_1
-  value: 0.002121369237031656
-  stderr: 0.0003931989197921836
+  value: 0.0011686831279916765
+  stderr: 0.00039070112305294893
 - name: peak_area_fraction.elastic.lz_64.ratio_1
-  value: 0.11515638040235723
-  stderr: 0.00013138346255090846
+  value: 0.11531689815413868
+  stderr: 0.00012271788995147246
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.6676282015172499
-  stderr: 0.003174038893191584
+  value: 0.6638541769932571
+  stderr: 0.0024669737345003793
 - name: recollision_fraction.elastic.lz_64.ratio_1
-  value: 0.08373932291666666
-  stderr: 0.00003942693655484201
+  value: 0.08380828703703704
+  stderr: 0.00004320489713502389
 - name: sampled_collisions.elastic.lz_64.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_1
   value: 0.0
   stderr: 0.0
 - name: stationary.elastic.lz_64.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_1
-  value: -2.008434272340509
+  value: 0.145802811501933
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_1
-  value: -0.3605318187928728
+  value: 1.3056533298621584
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_1
-  value: -0.899586913804345
+  value: -0.533401271397707
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_1
-  value: 1.0398098017408721
+  value: -0.11163854051440268
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_1
-  value: 0.1386993977242787
+  value: 0.7968838622292027
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_1
-  value: 3.5886630268662976
+  value: -0.4627660600577284
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_64.ratio_1
-  value: 40.71161747007655
+  value: 41.90335571290546
   stderr: 0.0
 - name: centre_gamma.elastic.lz_64.ratio_25
-  value: 0.9964404486124286
-  stderr: 0.0015956466093479547
+  value: 0.9942411210818218
+  stderr: 0.0014773241587785375
 - name: bulk_gamma.elastic.lz_64.ratio_25
-  value: 0.9864252058836512
-  stderr: 0.0008266890145275128
+  value: 0.9859803573987026
+  stderr: 0.0006045207932788997
 - name: heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: 0.5312702251377708
-  stderr: 0.00035715808837067856
+  value: 0.5304615457291203
+  stderr: 0.0003191209047696277
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_64.ratio_25
-  value: 0.03127022513777078
-  stderr: 0.00035715808837067856
+  value: 0.0304615457291203
+  stderr: 0.0003191209047696277
 - name: peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.16138252069724687
-  stderr: 0.00031020345134922763
+  value: 0.16093749745271452
+  stderr: 0.00028565014790424276
 - name: transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: 0.7137148278753448
-  stderr: 0.00421509496696995
+  value: 0.716764909922721
+  stderr: 0.0036488023109238015
 - name: recollision_fraction.elastic.lz_64.ratio_25
-  value: 0.08609541666666666
-  stderr: 0.00005860335569411628
+  value: 0.0860980324074074
+  stderr: 0.00005613789771017223
 - name: sampled_collisions.elastic.lz_64.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.elastic.lz_64.ratio_25
   value: 0.0
@@ -1154,46 +1154,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_64.ratio_25
-  value: 0.07173863626844047
+  value: -1.1076330156201089
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_64.ratio_25
-  value: 1.0954267567773976
+  value: -0.33995259789460824
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_64.ratio_25
-  value: -0.42468679267999493
+  value: -1.1610481110401583
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_64.ratio_25
-  value: 0.009030806264035124
+  value: -0.6549381049542826
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_64.ratio_25
-  value: -0.8947117459216223
+  value: -1.2233831426503463
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_64.ratio_25
-  value: -0.1903316817971262
+  value: -1.0067211394167048
   stderr: 1.0
 - name: centre_gamma.elastic.lz_128.ratio_1
-  value: 1.0009653326395573
-  stderr: 0.0009042811523911555
+  value: 1.0002058291751406
+  stderr: 0.0011473537143204583
 - name: bulk_gamma.elastic.lz_128.ratio_1
-  value: 0.999347914675714
-  stderr: 0.0005111670565014863
+  value: 0.9993630061373584
+  stderr: 0.0005585801315913021
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: 0.5006839457542628
-  stderr: 0.0006464399684083206
+  value: 0.5003142429558626
+  stderr: 0.0005382456283925938
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_1
-  value: 0.0006839457542627825
-  stderr: 0.0006464399684083206
+  value: 0.0003142429558625759
+  stderr: 0.0005382456283925938
 - name: peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.11564516496355906
-  stderr: 0.000144307649494314
+  value: 0.11563745942949862
+  stderr: 0.00013125484185766529
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: 0.6612573314883312
-  stderr: 0.003460743232870154
+  value: 0.6579064362357462
+  stderr: 0.003993595469576047
 - name: recollision_fraction.elastic.lz_128.ratio_1
-  value: 0.0847062109375
-  stderr: 0.00003396585858779015
+  value: 0.08475711805555555
+  stderr: 0.000027281947547214335
 - name: sampled_collisions.elastic.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_1
   value: 0.0
@@ -1202,49 +1202,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_1
-  value: 0.5662782488550463
+  value: 0.8557189155462419
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_1
-  value: -0.6410214631821656
+  value: -0.05523953784494796
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_1
-  value: -0.6613651087114572
+  value: -0.785918857656039
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_1
-  value: 0.5421363381095128
+  value: -0.971725454581711
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_1
-  value: -0.02653793106826535
+  value: -0.2239801364294193
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_1
-  value: -1.0551303958664615
+  value: 1.7492069800923917
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic.lz_128.ratio_1
-  value: 44.23151773731084
+  value: 47.12029486585181
   stderr: 0.0
 - name: centre_gamma.elastic.lz_128.ratio_25
-  value: 0.9989220207491303
-  stderr: 0.0017564097656846628
+  value: 0.9967355430908189
+  stderr: 0.0014818032884894355
 - name: bulk_gamma.elastic.lz_128.ratio_25
-  value: 0.9961651990356017
-  stderr: 0.00041031903728585564
+  value: 0.9968718733306655
+  stderr: 0.0004938524550689478
 - name: heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: 0.5143688298362065
-  stderr: 0.0005420392820970807
+  value: 0.5145329770169492
+  stderr: 0.0007339402869666596
 - name: heavy_share_of_central_half_minus_mixture.elastic.lz_128.ratio_25
-  value: 0.014368829836206465
-  stderr: 0.0005420392820970807
+  value: 0.014532977016949222
+  stderr: 0.0007339402869666596
 - name: peak_area_fraction.elastic.lz_128.ratio_25
-  value: 0.16834417996525067
-  stderr: 0.00026706422416211174
+  value: 0.16787362190300725
+  stderr: 0.0003487714995252799
 - name: transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.6720583664055116
-  stderr: 0.00517911229491962
+  value: 0.6744340968566195
+  stderr: 0.003899489936005762
 - name: recollision_fraction.elastic.lz_128.ratio_25
-  value: 0.08610403645833334
-  stderr: 0.000031835810575468416
+  value: 0.08611505787037037
+  stderr: 0.000022176997777538275
 - name: sampled_collisions.elastic.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic.lz_128.ratio_25
   value: 0.0
@@ -1253,124 +1253,124 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic.lz_128.ratio_25
-  value: -0.16436206519960486
+  value: 0.9925427497725885
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic.lz_128.ratio_25
-  value: -1.9861020999521832
+  value: -1.5574834201876606
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic.lz_128.ratio_25
-  value: -0.7260033316934804
+  value: -0.059681579098209155
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic.lz_128.ratio_25
-  value: -0.8462138251867671
+  value: -0.5907732664128417
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic.lz_128.ratio_25
-  value: 0.14194796963062212
+  value: 0.45010767885808284
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic.lz_128.ratio_25
-  value: -0.8485159177754876
+  value: 0.4221285326928928
   stderr: 1.0
 - name: centre_gamma_spread.elastic.lz_16.ratio_25_minus_ratio_1
-  value: -0.2812832733711049
-  stderr: 0.001755169174810911
+  value: -0.2780978059561747
+  stderr: 0.0018290405358718485
 - name: centre_gamma_spread.elastic.lz_32.ratio_25_minus_ratio_1
-  value: -0.06684429368959688
-  stderr: 0.0019052938058571741
+  value: -0.06665365001990442
+  stderr: 0.0018674992672775826
 - name: centre_gamma_spread.elastic.lz_64.ratio_25_minus_ratio_1
-  value: -0.0037959146649605424
-  stderr: 0.0018799958736641501
+  value: -0.0036212108598911996
+  stderr: 0.002038098511214857
 - name: centre_gamma_spread.elastic.lz_128.ratio_25_minus_ratio_1
-  value: -0.0020433118904270575
-  stderr: 0.0019755251624725837
+  value: -0.00347028608432165
+  stderr: 0.0018740761808269848
 - name: spread_fit.elastic.points
-  value: 3.0
+  value: 4.0
   stderr: 0.0
 - name: spread_fit.elastic.fitted
   value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.limit
-  value: 0.0020265860047384843
-  stderr: 0.00235461248334058
+  value: 0.005282701685680027
+  stderr: 0.0020054738157104456
 - name: spread_fit.elastic.amplitude
-  value: -81.12709432324998
-  stderr: 13.072813288454892
+  value: -79.00605467636387
+  stderr: 12.271274349641219
 - name: spread_fit.elastic.exponent
-  value: 2.0404147994167086
-  stderr: 0.05987916773877518
+  value: 2.030436251161159
+  stderr: 0.057509827955719586
 - name: spread_fit.elastic.chi2
-  value: 5.999346475564059e-29
+  value: 23.588554706215767
   stderr: 0.0
 - name: spread_fit.elastic.dof
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: spread_fit.elastic.p_value
-  value: .nan
+  value: 1.1929497654512865e-6
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.limit
-  value: 1.0019870081682025
-  stderr: 0.0014802939767464653
+  value: 1.0000537971212957
+  stderr: 0.0012185279434933794
 - name: centre_gamma_fit.elastic.ratio_1.amplitude
-  value: -1.5693030676627577
-  stderr: 1.606674819298431
+  value: -9.885865957996053
+  stderr: 13.182436192699516
 - name: centre_gamma_fit.elastic.ratio_1.exponent
-  value: 1.5121387419354768
-  stderr: 0.3823182586509514
+  value: 2.157664648964227
+  stderr: 0.48945977592983336
 - name: centre_gamma_fit.elastic.ratio_1.chi2
-  value: 1.7311825461319332e-27
+  value: 0.6405770052999226
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.dof
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_1.p_value
-  value: .nan
+  value: 0.42350193241616063
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.fitted
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.limit
-  value: 1.0104393265079048
-  stderr: 0.0018082344216989673
+  value: 1.0059991242659418
+  stderr: 0.0015372717963661664
 - name: centre_gamma_fit.elastic.ratio_25.amplitude
-  value: -67.17843993209766
-  stderr: 6.510334831778106
+  value: -84.67258261248438
+  stderr: 8.493736092446765
 - name: centre_gamma_fit.elastic.ratio_25.exponent
-  value: 1.9356627607567976
-  stderr: 0.03634419824076479
+  value: 2.0243228963153577
+  stderr: 0.03735911436113498
 - name: centre_gamma_fit.elastic.ratio_25.chi2
-  value: 34.90588439882815
+  value: 34.13400031361235
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.dof
   value: 1.0
   stderr: 0.0
 - name: centre_gamma_fit.elastic.ratio_25.p_value
-  value: 3.460334895313006e-9
+  value: 5.144448868514854e-9
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.9998060366378416
-  stderr: 0.001699019688741845
+  value: 1.0024197099048313
+  stderr: 0.0014082221514870397
 - name: bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.999950384559607
-  stderr: 0.001035380015585782
+  value: 1.0019001853718508
+  stderr: 0.0007830134259937605
 - name: heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: 0.5001172234829618
-  stderr: 0.000320233092738874
+  value: 0.5003248190264614
+  stderr: 0.00027742585253627056
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_32.ratio_1
-  value: 0.00011722348296183682
-  stderr: 0.000320233092738874
+  value: 0.00032481902646142036
+  stderr: 0.00027742585253627056
 - name: peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.1056615417471252
-  stderr: 0.00011704027899366105
+  value: 0.10563072989745785
+  stderr: 0.00009875958605010881
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: 0.6578801535149104
-  stderr: 0.002793985364582825
+  value: 0.6550403067747622
+  stderr: 0.0036099505455879245
 - name: recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.08288421875
-  stderr: 0.00006628530107497088
+  value: 0.08271564814814815
+  stderr: 0.00007179390196188175
 - name: sampled_collisions.elastic_maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_32.ratio_1
   value: 0.0
@@ -1379,49 +1379,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_32.ratio_1
-  value: -0.23563052603038076
+  value: -0.8081091767962534
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_32.ratio_1
-  value: 0.10746828117592969
+  value: 1.3787806388020725
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_32.ratio_1
-  value: -0.016405812669650334
+  value: 2.6801302255316024
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 2.9127407452518193
+  value: -0.772056272096772
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_32.ratio_1
-  value: -1.1662857322343045
+  value: -0.8113314845459395
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_32.ratio_1
-  value: 0.25693276842267326
+  value: -1.1646872588731267
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_32.ratio_1
-  value: 1.5853380391486287
+  value: 2.945322142106876
   stderr: 0.0
 - name: centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0029351203209418
-  stderr: 0.0017123943786023577
+  value: 1.0029061066714022
+  stderr: 0.001221619322848447
 - name: bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: 1.0006780223706173
-  stderr: 0.0005090460646110182
+  value: 1.0001656843668911
+  stderr: 0.0005263860347791525
 - name: heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: 0.49999326539407024
-  stderr: 0.000858382854613725
+  value: 0.5002410073244181
+  stderr: 0.0005425237595458061
 - name: heavy_share_of_central_half_minus_mixture.elastic_maxwell.lz_128.ratio_1
-  value: -6.734605929759052e-6
-  stderr: 0.000858382854613725
+  value: 0.00024100732441811878
+  stderr: 0.0005425237595458061
 - name: peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.10348602690910158
-  stderr: 0.00011783987692872459
+  value: 0.1035371016407578
+  stderr: 0.000107763104758073
 - name: transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 0.6525045507463092
-  stderr: 0.0036958687216905673
+  value: 0.6534651547386559
+  stderr: 0.003529843880046247
 - name: recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: 0.08503252604166667
-  stderr: 0.000035041233539361446
+  value: 0.08507047453703703
+  stderr: 0.0000398242646334021
 - name: sampled_collisions.elastic_maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.elastic_maxwell.lz_128.ratio_1
   value: 0.0
@@ -1430,25 +1430,25 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -1.1546513584071671
+  value: -0.566125428205967
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.elastic_maxwell.lz_128.ratio_1
-  value: -0.21556181338519775
+  value: -0.7868943823002962
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.elastic_maxwell.lz_128.ratio_1
-  value: -0.22310605857373203
+  value: 0.10180758613345711
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -0.06238859099221464
+  value: 0.2575414433687986
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.elastic_maxwell.lz_128.ratio_1
-  value: 1.1853829465480017
+  value: 0.26163531328107636
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.elastic_maxwell.lz_128.ratio_1
-  value: -1.4251799505221572
+  value: -1.5972778547566095
   stderr: 1.0
 - name: equipartition_max_abs_z.elastic_maxwell.lz_128.ratio_1
-  value: 3.8737352178106073
+  value: 3.3766594724613612
   stderr: 0.0
 - name: centre_gamma_fit.elastic_maxwell.ratio_1.fitted
   value: 0.0
@@ -1472,28 +1472,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_1
-  value: 1.05661193959821
-  stderr: 0.009974157808080418
+  value: 1.0571797139138726
+  stderr: 0.007355837056767803
 - name: bulk_gamma.lx_24.lz_128.ratio_1
-  value: 1.2291450241955264
-  stderr: 0.009941211028176944
+  value: 1.2281547262468415
+  stderr: 0.006698695683140076
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.5720602191040568
-  stderr: 0.00034123786036941757
+  value: 0.5727871720121188
+  stderr: 0.0001930818421620651
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_1
-  value: 0.0720602191040568
-  stderr: 0.00034123786036941757
+  value: 0.07278717201211882
+  stderr: 0.0001930818421620651
 - name: peak_area_fraction.lx_24.lz_128.ratio_1
-  value: 0.3120486687007649
-  stderr: 0.003100469996228501
+  value: 0.31302984192534794
+  stderr: 0.0019737825949314356
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.9923367762127506
-  stderr: 0.006626020240442287
+  value: 0.9939154784326767
+  stderr: 0.008650001732747803
 - name: recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.14706296875
-  stderr: 0.00014418238050099212
+  value: 0.14694
+  stderr: 0.0001227342124672219
 - name: sampled_collisions.lx_24.lz_128.ratio_1
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_1
   value: 1.0
@@ -1502,49 +1502,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_1
-  value: 0.9534002285980042
+  value: -0.8737164292522905
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_1
-  value: 0.9775072347409746
+  value: -1.197441009436989
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_1
-  value: 0.41704535340963833
+  value: -0.3406618450513338
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_1
-  value: -0.7192979745123915
+  value: 1.0110255892565756
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_1
-  value: 0.7131252209112334
+  value: -1.271769103953148
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_1
-  value: 0.5502453765282941
+  value: 0.7835325208714068
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_24.lz_128.ratio_1
-  value: 47.1234085754941
+  value: 49.68938727931666
   stderr: 0.0
 - name: centre_gamma.lx_24.lz_128.ratio_25
-  value: 0.9717765643130536
-  stderr: 0.015896124717452397
+  value: 0.9671427343317862
+  stderr: 0.010338632455681332
 - name: bulk_gamma.lx_24.lz_128.ratio_25
-  value: 1.122632145010501
-  stderr: 0.014456987673148123
+  value: 1.118770895110386
+  stderr: 0.009299488467808191
 - name: heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: 0.583943698032484
-  stderr: 0.0004936877989053632
+  value: 0.5839474664532432
+  stderr: 0.0004719707973185847
 - name: heavy_share_of_central_half_minus_mixture.lx_24.lz_128.ratio_25
-  value: 0.08394369803248403
-  stderr: 0.0004936877989053632
+  value: 0.08394746645324325
+  stderr: 0.0004719707973185847
 - name: peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.17598933162005886
-  stderr: 0.0020670879009312628
+  value: 0.17614142372112274
+  stderr: 0.0022624453691487225
 - name: transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: 0.9634471901637555
-  stderr: 0.009299297813913148
+  value: 0.9585582950823806
+  stderr: 0.009731659514368721
 - name: recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.14498309895833333
-  stderr: 0.0003558335975489155
+  value: 0.1448523148148148
+  stderr: 0.000338902198626688
 - name: sampled_collisions.lx_24.lz_128.ratio_25
-  value: 38400000.0
+  value: 43200000.0
   stderr: 0.0
 - name: regime.lx_24.lz_128.ratio_25
   value: 0.0
@@ -1553,26 +1553,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_24.lz_128.ratio_25
-  value: -0.6088763075036855
+  value: -0.4213348388121876
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_24.lz_128.ratio_25
-  value: -0.5548351142522165
+  value: 0.11801107697540666
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_24.lz_128.ratio_25
-  value: -1.5331026283168425
+  value: -1.0064675079977845
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_24.lz_128.ratio_25
-  value: 0.796011477352289
+  value: -1.3671903375078487
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_24.lz_128.ratio_25
-  value: -0.03921326290729838
+  value: -1.2637855931919741
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_24.lz_128.ratio_25
-  value: 0.09860080609224406
+  value: 0.9174041816718741
   stderr: 1.0
 - name: centre_gamma_spread.lx_24.lz_128.ratio_25_minus_ratio_1
-  value: -0.0848353752851565
-  stderr: 0.01876620912739951
+  value: -0.09003697958208634
+  stderr: 0.012688406513797774
 - name: spread_fit.lx_24.points
   value: 1.0
   stderr: 0.0
@@ -1640,28 +1640,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_1
-  value: 1.0017768902333097
-  stderr: 0.0042274281004138475
+  value: 1.006968925954368
+  stderr: 0.0028092782956985907
 - name: bulk_gamma.lx_96.lz_128.ratio_1
-  value: 1.0852863222014268
-  stderr: 0.0025074534917460412
+  value: 1.088870061535849
+  stderr: 0.0016835383651280836
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.5582185232707321
-  stderr: 0.00028143366070154023
+  value: 0.5583396308153851
+  stderr: 0.00027667424768787686
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_1
-  value: 0.05821852327073207
-  stderr: 0.00028143366070154023
+  value: 0.05833963081538507
+  stderr: 0.00027667424768787686
 - name: peak_area_fraction.lx_96.lz_128.ratio_1
-  value: 0.35535512080596426
-  stderr: 0.0014093588949338142
+  value: 0.35548977515871594
+  stderr: 0.0007604228468113005
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: 28.36413291183776
-  stderr: 0.7509457253134515
+  value: 27.95392537354943
+  stderr: 0.8334830602759199
 - name: recollision_fraction.lx_96.lz_128.ratio_1
-  value: 0.1563568359375
-  stderr: 0.00019787350449378818
+  value: 0.15615277199074074
+  stderr: 0.00024863327950552805
 - name: sampled_collisions.lx_96.lz_128.ratio_1
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_1
   value: 2.0
@@ -1670,49 +1670,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_1
-  value: 0.04732929691923958
+  value: 1.7202264646689118
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_1
-  value: -0.29566698694337634
+  value: 1.2373397901966192
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_1
-  value: 0.2501249224996468
+  value: -0.07907760036651333
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_1
-  value: -0.7112931779615059
+  value: -0.0946735755545156
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_1
-  value: -1.3895866355123845
+  value: -0.055355480976250024
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_1
-  value: -1.3473053401030486
+  value: -0.6576336539980827
   stderr: 1.0
 - name: equipartition_max_abs_z.lx_96.lz_128.ratio_1
-  value: 45.8464772464825
+  value: 51.5252212744945
   stderr: 0.0
 - name: centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.9822059097366631
-  stderr: 0.003831045085593293
+  value: 0.9799647485921142
+  stderr: 0.003497985590421079
 - name: bulk_gamma.lx_96.lz_128.ratio_25
-  value: 1.0273523428421496
-  stderr: 0.002444902734232449
+  value: 1.0286701738335398
+  stderr: 0.003678159138996335
 - name: heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: 0.5704633458686172
-  stderr: 0.0002492272841235521
+  value: 0.5705751150002569
+  stderr: 0.0002715892769758605
 - name: heavy_share_of_central_half_minus_mixture.lx_96.lz_128.ratio_25
-  value: 0.07046334586861724
-  stderr: 0.0002492272841235521
+  value: 0.07057511500025693
+  stderr: 0.0002715892769758605
 - name: peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.2353241694462448
-  stderr: 0.0015460717417872813
+  value: 0.23404776628901894
+  stderr: 0.0016563250713434769
 - name: transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: 44.043597853258305
-  stderr: 0.937376110388064
+  value: 43.78064906603575
+  stderr: 0.980135054804243
 - name: recollision_fraction.lx_96.lz_128.ratio_25
-  value: 0.14850083333333333
-  stderr: 0.00021799115982304275
+  value: 0.14840500578703703
+  stderr: 0.000181337367598909
 - name: sampled_collisions.lx_96.lz_128.ratio_25
-  value: 153600000.0
+  value: 172800000.0
   stderr: 0.0
 - name: regime.lx_96.lz_128.ratio_25
   value: 2.0
@@ -1721,26 +1721,26 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.lx_96.lz_128.ratio_25
-  value: 0.13496517723824444
+  value: -0.2866904201864087
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.lx_96.lz_128.ratio_25
-  value: 0.7312976245232168
+  value: 0.4189822747215351
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.lx_96.lz_128.ratio_25
-  value: -0.27353583035306794
+  value: -1.6992647307391455
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.lx_96.lz_128.ratio_25
-  value: 0.8226215384360778
+  value: -0.9488640330408132
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.lx_96.lz_128.ratio_25
-  value: -2.204979389505629
+  value: 1.9573581342253223
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.lx_96.lz_128.ratio_25
-  value: -1.7440220936211963
+  value: 2.2691481721188818
   stderr: 1.0
 - name: centre_gamma_spread.lx_96.lz_128.ratio_25_minus_ratio_1
-  value: -0.01957098049664663
-  stderr: 0.005705090252749482
+  value: -0.02700417736225369
+  stderr: 0.0044864181407306076
 - name: spread_fit.lx_96.points
   value: 1.0
   stderr: 0.0
@@ -1808,28 +1808,28 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9107147274735332
-  stderr: 0.0014879985647657129
+  value: 0.9089493626750365
+  stderr: 0.0012235717613403713
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9212235066662728
-  stderr: 0.0008230022129076921
+  value: 0.9207813809169038
+  stderr: 0.0008018057816883416
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5243968736655088
-  stderr: 0.0002809635233900099
+  value: 0.5244226766200327
+  stderr: 0.0002612062844314263
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.0243968736655088
-  stderr: 0.0002809635233900099
+  value: 0.024422676620032724
+  stderr: 0.0002612062844314263
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12577080442615
-  stderr: 0.00014024558666334325
+  value: 0.12573056990946346
+  stderr: 0.00007598766410069156
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8826979681545865
-  stderr: 0.0058458131105964635
+  value: 0.8756248771055373
+  stderr: 0.005255362486439875
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.0886734375
-  stderr: 0.00006193344485361028
+  value: 0.08876037037037036
+  stderr: 0.00005977631773424631
 - name: sampled_collisions.maxwell.lz_32.ratio_1
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_1
   value: 0.0
@@ -1838,49 +1838,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -0.20811860622348757
+  value: -1.0230357253284528
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.2499142197550464
+  value: -0.02144769544617161
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.557495205847801
+  value: 0.17154572821899747
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.1717939017823364
+  value: -1.4524348124157709
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.014044263600729875
+  value: -1.1915843131549335
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 1.5942380385991706
+  value: -0.562883723676841
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 69.98555914904388
+  value: 72.82248076379068
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7894816837413574
-  stderr: 0.0014383698527627728
+  value: 0.790257662247328
+  stderr: 0.0012186384562770565
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7558864948268882
-  stderr: 0.0007469989103644494
+  value: 0.7569876984329535
+  stderr: 0.0005457633251265855
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5668482417283757
-  stderr: 0.0002807150503083768
+  value: 0.5668032517427469
+  stderr: 0.0002150917707394121
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06684824172837567
-  stderr: 0.0002807150503083768
+  value: 0.06680325174274693
+  stderr: 0.0002150917707394121
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11807563818173779
-  stderr: 0.0002417639487110209
+  value: 0.11805541624655949
+  stderr: 0.0001432471274159412
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.172752098933026
-  stderr: 0.006449295941274734
+  value: 1.1732293190500935
+  stderr: 0.007509611913924634
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09036130208333333
-  stderr: 0.00006238985520193211
+  value: 0.09029944444444445
+  stderr: 0.00007208644224912565
 - name: sampled_collisions.maxwell.lz_32.ratio_25
-  value: 19200000.0
+  value: 21600000.0
   stderr: 0.0
 - name: regime.maxwell.lz_32.ratio_25
   value: 0.0
@@ -1889,46 +1889,46 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.023361694463178626
+  value: -0.27420550513722475
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.2373044079310205
+  value: 1.041440036104264
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.7460806340148783
+  value: 0.6699544625467513
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.3788550627650067
+  value: 0.1083753519137492
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.20114706369753518
+  value: -0.311453075802487
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: -0.6121052976636749
+  value: 0.023273084978734232
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
-  value: 0.9355100538613077
-  stderr: 0.0036020266915890585
+  value: 0.94077820667122
+  stderr: 0.004958993270397877
 - name: bulk_gamma.maxwell.lz_128.ratio_1
-  value: 1.0735477507202438
-  stderr: 0.0028406643538598604
+  value: 1.0777383844486084
+  stderr: 0.0037123483887394814
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.5602888285457757
-  stderr: 0.0001821559094640518
+  value: 0.5599048580528251
+  stderr: 0.00015880844390976537
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_1
-  value: 0.06028882854577566
-  stderr: 0.0001821559094640518
+  value: 0.05990485805282508
+  stderr: 0.00015880844390976537
 - name: peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.3688803970508558
-  stderr: 0.0015887239716466934
+  value: 0.3675261415025683
+  stderr: 0.001543211578966158
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: 5.449408547814066
-  stderr: 0.0908101519474152
+  value: 5.618154797353901
+  stderr: 0.11403991236432076
 - name: recollision_fraction.maxwell.lz_128.ratio_1
-  value: 0.15191606770833332
-  stderr: 0.0001269988845593764
+  value: 0.15204135416666667
+  stderr: 0.00010510900454932592
 - name: sampled_collisions.maxwell.lz_128.ratio_1
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_1
   value: 1.0
@@ -1937,49 +1937,49 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_1
-  value: -0.30087088923062005
+  value: 0.10283301170223574
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_1
-  value: -0.307516301689534
+  value: 0.4534529484233001
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_1
-  value: 0.4225868237917882
+  value: 2.7684521934237893
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_1
-  value: 0.4829583687187998
+  value: -0.17823439256271162
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_1
-  value: -0.7615543478353782
+  value: -1.234626520432389
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_1
-  value: -0.08506283504451224
+  value: -2.2722007235155117
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_128.ratio_1
-  value: 46.75782963790143
+  value: 40.558982793678695
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_128.ratio_25
-  value: 0.9355377150358057
-  stderr: 0.004848168691538886
+  value: 0.9354197800659759
+  stderr: 0.0036679316524361617
 - name: bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0508457207677273
-  stderr: 0.00655153184671135
+  value: 1.0542372897231307
+  stderr: 0.004706139286891388
 - name: heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.5757176685536154
-  stderr: 0.00039196118300878285
+  value: 0.5761861308494348
+  stderr: 0.00036892931041624695
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_128.ratio_25
-  value: 0.07571766855361539
-  stderr: 0.00039196118300878285
+  value: 0.07618613084943482
+  stderr: 0.00036892931041624695
 - name: peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 0.20790091214099718
-  stderr: 0.0016818028532173204
+  value: 0.20623591160807406
+  stderr: 0.0016889815110664073
 - name: transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 7.097500832870059
-  stderr: 0.08892152428474696
+  value: 7.14558908626182
+  stderr: 0.09102183493186372
 - name: recollision_fraction.maxwell.lz_128.ratio_25
-  value: 0.14304938802083333
-  stderr: 0.00013217370132639805
+  value: 0.1429954050925926
+  stderr: 0.00012150207883299123
 - name: sampled_collisions.maxwell.lz_128.ratio_25
-  value: 76800000.0
+  value: 86400000.0
   stderr: 0.0
 - name: regime.maxwell.lz_128.ratio_25
   value: 1.0
@@ -1988,29 +1988,29 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_128.ratio_25
-  value: 1.9311088073415024
+  value: 1.3077749363689146
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_128.ratio_25
-  value: 1.0570404087035106
+  value: 0.9487549796637624
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_128.ratio_25
-  value: 0.9463141665110121
+  value: 1.3100739225269171
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_128.ratio_25
-  value: 1.504655176110598
+  value: 0.8608644378241023
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_128.ratio_25
-  value: 0.5214326320060847
+  value: -1.0342868776274678
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_128.ratio_25
-  value: -0.19288904600634818
+  value: -1.4861226092392792
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.1212330437321758
-  stderr: 0.0020695525028569875
+  value: -0.11869170042770849
+  stderr: 0.0017269069292428314
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
-  value: 0.000027661174498039287
-  stderr: 0.00603981257561341
+  value: -0.005358426605244104
+  stderr: 0.006168090211953332
 - name: spread_fit.maxwell.points
   value: 2.0
   stderr: 0.0

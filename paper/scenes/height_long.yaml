@@ -2,8 +2,8 @@
 # (paper/CONVENTIONS.md, "The box-height study"): heights 16 to 256 at the
 # area fraction of Figs. 1-2 (1600 discs at 256), with the controls of
 # the same family. `make height-long` runs it in shards and merges them.
-# Lz = 512 runs from this scene with one override (its cost is in
-# paper/ENGINEERING.md):
+# Lz = 512 runs from this scene with two overrides (its cost is in
+# paper/ENGINEERING.md, "The cost of taller boxes"):
 #   repro run height_long --set 'boxes.heights=[512]' --set 'controls=[]'
 target: height_long
 seed: 2007103206
@@ -54,11 +54,13 @@ quality:
     replicas: 3
     warmup_collisions_per_disc_per_lz2: 0.02
     sample_collisions_per_disc: 100
-  # 112 replicas for a relative error of centre gamma of 0.35 % at
-  # Lz = 128 and 0.6 % in the controls (56 gave up to 0.47 % and 0.78 %);
-  # a warm-up of 0.5 Lz^2 because at Lz = 256 the cluster of 0.1 Lz^2 was
-  # still forming (paper/ENGINEERING.md, "The cost of taller boxes").
+  # 216 replicas: the 2 core-hours a case the study allows at Lz = 256
+  # (216 x 33.5 core-seconds a job there); one count for every point, so
+  # the set grows by whole replicas (paper/ENGINEERING.md, "The cost of
+  # taller boxes"). A warm-up of 0.5 Lz^2 because at Lz = 256
+  # the cluster of 0.1 Lz^2 was still forming (paper/ENGINEERING.md, "The
+  # cost of taller boxes").
   paper:
-    replicas: 112
+    replicas: 216
     warmup_collisions_per_disc_per_lz2: 0.5
     sample_collisions_per_disc: 12000
