@@ -35,7 +35,10 @@ calibrate: $(REPRO)
 ## groups of its replicas (calibration/height_long.*), then the report. The
 ## shards are kept: they are the calibration's input. Shards computed by
 ## earlier code are vouched for in the merge by recomputing one replica of
-## each code version (about 3 core-minutes each).
+## each code version (about 3 core-minutes each). After an edit of the
+## scene the kept shards stay: the merge computes, for every replica, only
+## the jobs the edit changed (a point's `reruns` entry, say) and takes the
+## rest from the shards.
 LONG_REPLICAS := 216
 LONG_SHARD := 4
 LONG_GROUPS := 12
@@ -46,7 +49,7 @@ height-long: $(REPRO)
 	  test -f figures/height_long.parts/height_long.partial-$$a-$$b.json && continue; \
 	  $(REPRO) run height_long --replicas $$a..$$b --out figures/height_long.parts $(JOBSFLAG) || exit 1; \
 	done
-	$(REPRO) merge --out figures figures/height_long.parts
+	$(REPRO) merge --rerun-changed --out figures figures/height_long.parts
 	$(REPRO) calibrate height_long --from-parts figures/height_long.parts --groups $(LONG_GROUPS)
 	$(REPRO) report
 

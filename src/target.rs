@@ -92,6 +92,14 @@ pub trait Figure: Sync + 'static {
     fn work(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> u64;
     /// Runs one job.
     fn run(scene: &Self::Scene, quality: Quality, job: &Self::Job) -> Result<Self::Outcome>;
+    /// Everything that decides the job's outcome, as text: two scenes
+    /// giving a job the same key give it the same outcome, so a merge
+    /// under an edited scene reuses the jobs the edit left alone
+    /// (`pipeline::partial`). `None`, the default, keys a job by the whole
+    /// scene: any edit reruns every job.
+    fn job_key(_scene: &Self::Scene, _quality: Quality, _job: &Self::Job) -> Option<String> {
+        None
+    }
     /// The statistics and figure from the records of every replica, in
     /// index order; a record is its replica's outcomes in [`Figure::jobs`] order.
     fn finish(
@@ -234,7 +242,22 @@ pub trait LoadedScene: Sync {
         quality: Quality,
         replicas: Range<u64>,
         progress: &ProgressBar,
+    ) -> Result<Vec<Value>> {
+        self.simulate_jobs(quality, replicas, None, progress)
+    }
+    /// As [`LoadedScene::simulate`], each record holding only the outcomes
+    /// of the jobs at positions `which` (ascending) of its replica's job
+    /// list, when given.
+    fn simulate_jobs(
+        &self,
+        quality: Quality,
+        replicas: Range<u64>,
+        which: Option<&[usize]>,
+        progress: &ProgressBar,
     ) -> Result<Vec<Value>>;
+    /// The [`Figure::job_key`] of each job of `replica`, in record order;
+    /// `None` when the figure keys its jobs by the whole scene.
+    fn job_keys(&self, quality: Quality, replica: u64) -> Option<Vec<String>>;
     /// The statistics and figure from the records of the complete replica set.
     fn finish(&self, quality: Quality, records: &[Value]) -> Result<(Vec<Statistic>, FigureData)>;
     /// The scene's geometry, as [`Figure::geometry`].
@@ -422,16 +445,29 @@ impl<F: Figure> LoadedScene for Loaded<F> {
         }
     }
 
-    fn simulate(
+    fn simulate_jobs(
         &self,
         quality: Quality,
         replicas: Range<u64>,
+        which: Option<&[usize]>,
         progress: &ProgressBar,
     ) -> Result<Vec<Value>> {
         let scene = &self.0;
+        let chosen = |r| -> Vec<F::Job> {
+            let all = F::jobs(scene, quality, r);
+            match which {
+                None => all,
+                Some(w) => all
+                    .into_iter()
+                    .enumerate()
+                    .filter(|(i, _)| w.binary_search(i).is_ok())
+                    .map(|(_, j)| j)
+                    .collect(),
+            }
+        };
         fan_out(
             replicas,
-            |r| F::jobs(scene, quality, r),
+            chosen,
             |j| F::work(scene, quality, j),
             |j| F::run(scene, quality, j),
             progress,
@@ -439,6 +475,13 @@ impl<F: Figure> LoadedScene for Loaded<F> {
         .into_iter()
         .map(|outcomes| serde_json::to_value(outcomes).context("encoding a replica record"))
         .collect()
+    }
+
+    fn job_keys(&self, quality: Quality, replica: u64) -> Option<Vec<String>> {
+        F::jobs(&self.0, quality, replica)
+            .iter()
+            .map(|j| F::job_key(&self.0, quality, j))
+            .collect()
     }
 
     fn finish(&self, quality: Quality, records: &[Value]) -> Result<(Vec<Statistic>, FigureData)> {

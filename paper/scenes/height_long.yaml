@@ -49,6 +49,16 @@ controls:
     wall: maxwell
     heights: [32, 128]
     energy_ratios: [1, 25]
+# A point whose first run failed its stationarity check is rerun with a
+# longer warm-up, not reported (paper/CONVENTIONS.md, "The box-height
+# study"): between the flux-weighted walls at Lz = 32 the band's peak area
+# fraction still drifted after 0.5 Lz^2 (z = 3.11 at E_b/E_a = 1), so both
+# cases there warm up four times as long. `make height-long` computes only
+# these jobs when the other parts are kept (`repro merge --rerun-changed`).
+reruns:
+  - study: maxwell
+    height: 32
+    warmup_factor: 4
 quality:
   quick:
     replicas: 3

@@ -25,58 +25,46 @@ impl Calibration {
 
     /// The title and what the table is of.
     fn preamble(&self, md: &mut String) {
-        if self.grouped() {
-            self.groups_preamble(md);
-            return;
-        }
-        let _ = writeln!(md, "# Error bars of `{}` across seeds\n", self.target);
+        let first = self.files.first().map(String::as_str).unwrap_or("?");
+        let (of, flag, unit, members) = if self.grouped() {
+            (
+                "independent groups of its replicas",
+                " --from-parts",
+                "group",
+                format!(
+                    "The replicas of the committed run in {} groups of consecutive replicas, \
+                     each aggregated alone as an independent run (CONVENTIONS.md, \"Estimators \
+                     and errors\"): {first} to {}.",
+                    self.seeds.len(),
+                    self.files.last().map(String::as_str).unwrap_or("?"),
+                ),
+            )
+        } else {
+            (
+                "seeds",
+                "",
+                "seed",
+                format!(
+                    "The target at {} base seeds: k = 0 is the committed seed ({first}), \
+                     k = 1..{} the derived ones (CONVENTIONS.md, \"Seeds and determinism\").",
+                    self.seeds.len(),
+                    self.further_seeds(),
+                ),
+            )
+        };
+        let _ = writeln!(md, "# Error bars of `{}` across {of}\n", self.target);
         let _ = writeln!(
             md,
-            "Written by `repro calibrate {}` ({} quality{}; code `{}`). The \
-             target at {} base seeds: k = 0 is the committed seed ({}), k = 1..{} \
-             the derived ones (CONVENTIONS.md, \"Seeds and determinism\"). For \
-             each statistic with a quoted standard error, `ratio` = \
-             sqrt(chi2/dof) of the seeds' values about their weighted mean, in \
-             units of the quoted errors (about 1 when they are right), chi2 on \
-             dof = {} and `p` its upper tail.\n",
+            "Written by `repro calibrate {}{flag}` ({} quality{}; code `{}`). {members} For \
+             each statistic with a quoted standard error, `ratio` = sqrt(chi2/dof) of the \
+             {unit}s' values about their weighted mean, in units of the quoted errors (about 1 \
+             when they are right), chi2 on dof = {} and `p` its upper tail.\n",
             self.target,
             self.quality,
             self.replicas
-                .map(|r| format!(", {r} replicas a seed"))
+                .map(|r| format!(", {r} replicas a {unit}"))
                 .unwrap_or_default(),
             self.code_version,
-            self.seeds.len(),
-            self.files.first().map(String::as_str).unwrap_or("?"),
-            self.further_seeds(),
-            self.further_seeds(),
-        );
-    }
-
-    /// The title and what the table is of, for groups of one run.
-    fn groups_preamble(&self, md: &mut String) {
-        let _ = writeln!(
-            md,
-            "# Error bars of `{}` across independent groups of its replicas\n",
-            self.target
-        );
-        let _ = writeln!(
-            md,
-            "Written by `repro calibrate {} --from-parts` ({} quality{}; code `{}`). \
-             The replicas of the committed run in {} groups of consecutive replicas, each \
-             aggregated alone as an independent run (CONVENTIONS.md, \"Estimators and \
-             errors\"): {} to {}. For each statistic with a quoted standard error, \
-             `ratio` = sqrt(chi2/dof) of the groups' values about their weighted mean, in \
-             units of the quoted errors (about 1 when they are right), chi2 on dof = {} \
-             and `p` its upper tail.\n",
-            self.target,
-            self.quality,
-            self.replicas
-                .map(|r| format!(", {r} replicas a group"))
-                .unwrap_or_default(),
-            self.code_version,
-            self.seeds.len(),
-            self.files.first().map(String::as_str).unwrap_or("?"),
-            self.files.last().map(String::as_str).unwrap_or("?"),
             self.further_seeds(),
         );
     }

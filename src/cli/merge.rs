@@ -12,13 +12,43 @@ pub(crate) struct MergeArgs {
     /// Partial-results files, or directories holding them.
     #[arg(required = true)]
     partials: Vec<PathBuf>,
+    /// Where a target's committed scene is not the one its parts ran,
+    /// first compute the jobs the edit changed, for every replica, and
+    /// write them beside the parts (<id>.partial-0-<count>.rerun.json);
+    /// the merge then takes the other jobs from the parts.
+    #[arg(long)]
+    rerun_changed: bool,
     #[command(flatten)]
     out: OutDir,
 }
 
 pub(crate) fn merge(root: &Path, a: &MergeArgs) -> Result<ExitCode> {
+    let mut parts = partial::read_all(&a.partials)?;
+    if a.rerun_changed {
+        let progress = super::progress_bar("rerunning");
+        let written = partial::rerun_changed(&parts, root, &progress)?;
+        progress.finish_and_clear();
+        for f in &written {
+            eprintln!(
+                "rerun of the jobs the scene's edit changed -> {}",
+                f.display()
+            );
+        }
+        if !written.is_empty() {
+            // The directories given now hold the new reruns; files given
+            // name none of them, and may name a rerun they replaced.
+            let mut paths: Vec<PathBuf> =
+                a.partials.iter().filter(|p| p.exists()).cloned().collect();
+            for f in written {
+                if !paths.iter().any(|p| p.is_dir() && f.parent() == Some(p)) {
+                    paths.push(f);
+                }
+            }
+            parts = partial::read_all(&paths)?;
+        }
+    }
     let progress = super::progress_bar("rechecking");
-    let merged = partial::merge(partial::read_all(&a.partials)?, root, &progress)?;
+    let merged = partial::merge(parts, root, &progress)?;
     progress.finish_and_clear();
     let out = a.out.create(root)?;
     for m in merged {

@@ -9,8 +9,17 @@
 //! exactly once, recomputes a replica of every part this binary did not
 //! compute under that scene, then hands the records to the target's
 //! aggregation in replica order, so the merged outputs are bit-identical
-//! to those of a single run. Floats survive
-//! the JSON text exactly: serde_json writes the shortest representation that
+//! to those of a single run.
+//!
+//! A scene edited after its shards ran keeps them: `repro merge
+//! --rerun-changed` computes, for every replica, only the jobs whose key
+//! ([`crate::target::Figure::job_key`]) the edit changed, into one rerun
+//! file (`<id>.partial-0-<count>.rerun.json`), and the merge takes the
+//! other jobs from the parts by key. One replica of every part is then
+//! recomputed whole under the edited scene, so that a key missing an input
+//! stops the merge rather than reusing a stale job.
+//!
+//! Floats survive the JSON text exactly: serde_json writes the shortest representation that
 //! reads back to the same value, and the crate enables serde_json's
 //! `float_roundtrip` parser, without which some values read back one unit in
 //! the last place off (see the test below).
@@ -64,6 +73,12 @@ pub struct Partial {
     pub replicas: [u64; 2],
     /// One record per replica, in index order (the target's own type).
     pub records: Vec<Value>,
+    /// When given, a rerun: each record holds only the outcomes of these
+    /// jobs (ascending positions in its replica's job list), the jobs an
+    /// edit of the scene changed; the others come from the parts of the
+    /// scene before the edit ([`rerun_changed`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub jobs: Option<Vec<usize>>,
 }
 
 /// The hash of a scene text recorded in partial results and cache keys.
@@ -74,6 +89,14 @@ pub fn scene_hash(text: &str) -> String {
 /// The file name of target `id`'s records of `replicas`.
 pub(crate) fn file_name(id: &str, replicas: &Range<u64>) -> String {
     format!("{id}.partial-{}-{}.json", replicas.start, replicas.end)
+}
+
+/// The file name of target `id`'s rerun of `replicas`.
+fn rerun_name(id: &str, replicas: &Range<u64>) -> String {
+    format!(
+        "{id}.partial-{}-{}.rerun.json",
+        replicas.start, replicas.end
+    )
 }
 
 /// Whether `name` is a partial-results file name.
@@ -183,6 +206,7 @@ pub fn compute(
         replica_count: set.count,
         replicas: [replicas.start, replicas.end],
         records,
+        jobs: None,
     };
     let path = dir.join(file_name(target.id, &replicas));
     write_atomic(&path, &serde_json::to_vec(&partial)?)
@@ -281,6 +305,103 @@ pub struct Recheck {
     pub replica: u64,
 }
 
+/// For each target among `parts` whose committed scene below `root` is
+/// not the scene its parts ran, the rerun of the jobs the edit changed
+/// ([`crate::target::Figure::job_key`]): every replica of the parts' set,
+/// only those jobs, computed under the committed scene and written beside
+/// the parts as `<id>.partial-0-<count>.rerun.json`, replacing the
+/// target's earlier reruns. Returns the files written.
+pub fn rerun_changed(
+    parts: &[(PathBuf, Partial)],
+    root: &Path,
+    progress: &ProgressBar,
+) -> Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    let mut ids: Vec<&str> = parts.iter().map(|(_, p)| p.target.as_str()).collect();
+    ids.dedup();
+    for id in ids {
+        let of_id = |rerun: bool| {
+            parts
+                .iter()
+                .filter(move |(_, p)| p.target == id && p.jobs.is_some() == rerun)
+        };
+        let Some((file, base)) = of_id(false).max_by_key(|(_, p)| p.replica_count) else {
+            continue;
+        };
+        let target = targets::find(id).with_context(|| format!("{}", file.display()))?;
+        let scene_file = scene::path(root, id);
+        let text = scene::read(&scene_file)?;
+        if scene::same_scene(&text, &base.scene_text)
+            || of_id(true).any(|(_, r)| scene::same_scene(&text, &r.scene_text))
+        {
+            continue;
+        }
+        let (old, new) = (
+            target.load(&base.scene_text, &base.scene_file)?,
+            target.load(&text, &scene_file)?,
+        );
+        let set = new.replica_set(base.quality);
+        if set.count != base.replica_count || set.seed != base.seed {
+            bail!(
+                "{}: {id}'s committed scene asks for {} replicas of seed {}, the parts hold {} \
+                 of seed {}: a rerun edits the jobs of one set; run the shards of the scene instead",
+                scene_file.display(),
+                set.count,
+                set.seed,
+                base.replica_count,
+                base.seed
+            );
+        }
+        let whole = || {
+            anyhow::anyhow!(
+                "{id}: its jobs are keyed by the whole scene, so an edit reruns them all; \
+                 run the shards of the edited scene instead"
+            )
+        };
+        let changed = |r: u64| -> Result<Vec<usize>> {
+            let was = old.job_keys(base.quality, r).ok_or_else(whole)?;
+            let now = new.job_keys(base.quality, r).ok_or_else(whole)?;
+            Ok((0..now.len()).filter(|&i| !was.contains(&now[i])).collect())
+        };
+        let jobs = changed(0)?;
+        for r in 1..set.count {
+            if changed(r)? != jobs {
+                bail!(
+                    "{id}: the edit changes other jobs in replica {r} than in replica 0; \
+                     run the shards of the edited scene instead"
+                );
+            }
+        }
+        let records = new.simulate_jobs(base.quality, 0..set.count, Some(&jobs), progress)?;
+        let rerun = Partial {
+            format: FORMAT,
+            target: id.into(),
+            quality: base.quality,
+            seed: set.seed,
+            code_version: provenance::code_version(),
+            scene_file: scene_file.clone(),
+            scene_hash: scene_hash(&text),
+            scene_text: text,
+            overrides: Vec::new(),
+            custom: false,
+            replica_count: set.count,
+            replicas: [0, set.count],
+            records,
+            jobs: Some(jobs),
+        };
+        let dir = file.parent().unwrap_or(Path::new("."));
+        let path = dir.join(rerun_name(id, &(0..set.count)));
+        write_atomic(&path, &serde_json::to_vec(&rerun)?)
+            .with_context(|| format!("writing {}", path.display()))?;
+        for (earlier, _) in of_id(true).filter(|(f, _)| *f != path) {
+            std::fs::remove_file(earlier)
+                .with_context(|| format!("removing the replaced rerun {}", earlier.display()))?;
+        }
+        written.push(path);
+    }
+    Ok(written)
+}
+
 /// Groups partial results by target and checks each group: one quality,
 /// seed and scene apart from its replica count, and every replica of the
 /// largest set exactly once. A set may so grow: shards of more replicas
@@ -324,36 +445,64 @@ fn by_target(parts: Vec<(PathBuf, Partial)>) -> impl Iterator<Item = Vec<(PathBu
 
 /// The replicas of one target's partial results, checked to belong
 /// together (one target, quality, seed and scene apart from its replica
-/// count) and to cover the largest set once, in replica order; beside
-/// them, the replicas [`recheck`] must recompute before they are used.
-fn merge_one(mut parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec<Recheck>)> {
-    let id = parts[0].1.target.clone();
-    let target = targets::find(&id).with_context(|| format!("{}", parts[0].0.display()))?;
-    for (f, p) in &parts {
+/// count) and to cover the largest set once, in replica order, reruns
+/// assembled in ([`assemble`]); beside them, the replicas [`recheck`] must
+/// recompute before they are used.
+fn merge_one(group: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec<Recheck>)> {
+    let id = group[0].1.target.clone();
+    let target = targets::find(&id).with_context(|| format!("{}", group[0].0.display()))?;
+    for (f, p) in &group {
         if scene_hash(&p.scene_text) != p.scene_hash {
             bail!("{}: scene text does not match its scene hash", f.display());
         }
     }
+    let (mut reruns, mut parts): (Vec<_>, Vec<_>) =
+        group.into_iter().partition(|(_, p)| p.jobs.is_some());
+    if parts.is_empty() {
+        bail!(
+            "{id}: only reruns ({}), none of the parts they edit",
+            reruns[0].0.display()
+        );
+    }
     check_belong_together(&id, &parts)?;
     check_record_counts(&parts)?;
     parts.sort_by_key(|(_, p)| p.replicas);
-    // The first part of the largest set gives the scene.
-    let (_, set) = parts.iter().fold(&parts[0], |best, p| {
-        if p.1.replica_count > best.1.replica_count {
-            p
-        } else {
-            best
-        }
-    });
-    check_cover_once(&id, &parts, set.replica_count)?;
-    let context = context_of(root, &id, set)?;
+    let largest = parts
+        .iter()
+        .map(|(_, p)| p.replica_count)
+        .max()
+        .unwrap_or(0);
+    check_cover_once(&id, &parts, largest)?;
+    // The first part of the largest set gives the scene, or the reruns'.
+    let set = parts
+        .iter()
+        .position(|(_, p)| p.replica_count == largest)
+        .unwrap_or(0);
+    let scene_of = if reruns.is_empty() {
+        &parts[set]
+    } else {
+        check_reruns(&id, &parts[set], &mut reruns)?;
+        &reruns[0]
+    };
+    let context = context_of(root, &id, &scene_of.1)?;
+    let mut todo = recheckable(&parts, largest, !reruns.is_empty());
+    todo.extend(recheckable(&reruns, largest, false));
     let mut code_versions: Vec<String> = Vec::new();
-    for (_, p) in &parts {
+    for (_, p) in parts.iter().chain(&reruns) {
         if !code_versions.contains(&p.code_version) {
             code_versions.push(p.code_version.clone());
         }
     }
-    let records = parts.iter().flat_map(|(_, p)| p.records.clone()).collect();
+    let base = (
+        parts[set].1.scene_text.clone(),
+        parts[set].1.scene_file.clone(),
+    );
+    let records: Vec<Value> = parts.into_iter().flat_map(|(_, p)| p.records).collect();
+    let records = if reruns.is_empty() {
+        records
+    } else {
+        assemble(target, &base, &context, records, reruns)?
+    };
     let merged = Merged {
         target,
         context,
@@ -361,7 +510,117 @@ fn merge_one(mut parts: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged,
         rechecked: Vec::new(),
         code_versions,
     };
-    Ok((merged, recheckable(&parts)))
+    Ok((merged, todo))
+}
+
+/// An error unless `reruns` (sorted here) share one scene, the quality and
+/// seed of the parts, of which `base` is one of the largest set, and cover
+/// that set once.
+fn check_reruns(
+    id: &str,
+    base: &(PathBuf, Partial),
+    reruns: &mut [(PathBuf, Partial)],
+) -> Result<()> {
+    check_record_counts(reruns)?;
+    reruns.sort_by_key(|(_, p)| p.replicas);
+    let (f, p) = &base;
+    for (g, r) in reruns.iter() {
+        let apart = |what: String| {
+            anyhow::anyhow!(
+                "{id}: the rerun {} does not belong to the parts: it and {} {what}",
+                g.display(),
+                f.display()
+            )
+        };
+        if r.quality != p.quality {
+            return Err(apart(format!(
+                "have quality {} and {}",
+                r.quality, p.quality
+            )));
+        }
+        if r.seed != p.seed {
+            return Err(apart(format!("have seed {} and {}", r.seed, p.seed)));
+        }
+        if r.replica_count != p.replica_count {
+            return Err(apart(format!(
+                "have sets of {} and {} replicas",
+                r.replica_count, p.replica_count
+            )));
+        }
+        if r.scene_text != reruns[0].1.scene_text {
+            bail!(
+                "{id}: the reruns {} and {} ran different scenes",
+                reruns[0].0.display(),
+                g.display()
+            );
+        }
+    }
+    check_cover_once(id, reruns, p.replica_count)
+}
+
+/// The records of the reruns' scene: each replica's jobs, in its job list's
+/// order, from the rerun that holds them or else from the parts' record
+/// `records` of the job with the same key ([`crate::target::Figure::job_key`]),
+/// or an error naming a job that is in neither.
+fn assemble(
+    target: &Target,
+    (base_text, base_file): &(String, PathBuf),
+    ctx: &RunContext,
+    records: Vec<Value>,
+    reruns: Vec<(PathBuf, Partial)>,
+) -> Result<Vec<Value>> {
+    let old = target.load(base_text, base_file)?;
+    let new = target.load(&ctx.scene_text, &ctx.scene_file)?;
+    let mut out = Vec::with_capacity(records.len());
+    let mut records = records.into_iter();
+    for (f, part) in reruns {
+        let jobs = part.jobs.unwrap_or_default();
+        for (rerun, r) in part.records.into_iter().zip(part.replicas[0]..) {
+            let keys = |scene: &dyn crate::target::LoadedScene| {
+                scene.job_keys(ctx.quality, r).with_context(|| {
+                    format!(
+                        "{}: {}'s jobs are keyed by the whole scene, so no rerun can be merged \
+                         with parts of another scene; rerun its shards",
+                        f.display(),
+                        target.id
+                    )
+                })
+            };
+            let (was, now) = (keys(&*old)?, keys(&*new)?);
+            let held = array(records.next().unwrap_or_default(), &f, r)?;
+            let rerun = array(rerun, &f, r)?;
+            let mut record = Vec::with_capacity(now.len());
+            for (i, key) in now.iter().enumerate() {
+                let outcome = match jobs.binary_search(&i) {
+                    Ok(k) => rerun.get(k).cloned(),
+                    Err(_) => was
+                        .iter()
+                        .position(|k| k == key)
+                        .and_then(|j| held.get(j).cloned()),
+                };
+                record.push(outcome.with_context(|| {
+                    format!(
+                        "{}: job {i} of replica {r} changed since the parts were computed and \
+                         is not rerun; run `repro merge --rerun-changed`",
+                        f.display()
+                    )
+                })?);
+            }
+            out.push(Value::Array(record));
+        }
+    }
+    Ok(out)
+}
+
+/// Record `v` of replica `r` in `file` as its list of outcomes.
+fn array(v: Value, file: &Path, r: u64) -> Result<Vec<Value>> {
+    match v {
+        Value::Array(a) => Ok(a),
+        _ => bail!(
+            "{}: the record of replica {r} is not a list of job outcomes",
+            file.display()
+        ),
+    }
 }
 
 /// The context of part `set`'s scene: the committed scene of `id` below
@@ -386,15 +645,16 @@ fn context_of(root: &Path, id: &str, set: &Partial) -> Result<RunContext> {
 }
 
 /// The first replica of the first part of each (code version, scene) that
-/// is not (this binary's, the merged scene), for [`recheck`] to recompute.
-fn recheckable(parts: &[(PathBuf, Partial)]) -> Vec<Recheck> {
+/// is not this binary's under the merged scene, for [`recheck`] to
+/// recompute: parts of another code, of a set of other than `largest`
+/// replicas, or, when `edited` (reruns replace some of their jobs), all.
+fn recheckable(parts: &[(PathBuf, Partial)], largest: u64, edited: bool) -> Vec<Recheck> {
     let here = provenance::code_version();
-    let largest = parts.iter().map(|(_, p)| p.replica_count).max();
     let mut seen: Vec<(&str, &str)> = Vec::new();
     let mut out = Vec::new();
     for (f, p) in parts {
         let key = (p.code_version.as_str(), p.scene_hash.as_str());
-        let native = p.code_version == here && Some(p.replica_count) == largest;
+        let native = p.code_version == here && p.replica_count == largest && !edited;
         if native || seen.contains(&key) {
             continue;
         }
@@ -430,6 +690,16 @@ fn recheck(m: &Merged, todo: Vec<Recheck>, progress: &ProgressBar) -> Result<Vec
             continue;
         }
         let merged = m.records.len();
+        if c.code_version == here && c.replica_count == merged as u64 {
+            bail!(
+                "{}: replica {r}, computed by this code under the scene before its edit, is not \
+                 what it computes under the edited scene: the record was altered, or a job the \
+                 edit changed kept its key ({}'s `job_key` misses an input); run the shards of \
+                 the edited scene",
+                c.file.display(),
+                m.target.id
+            );
+        }
         if c.code_version == here {
             bail!(
                 "{}: replica {r}, computed by this code in a set of {}, is not what it computes \
@@ -483,7 +753,7 @@ fn check_belong_together(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
 }
 
 /// An error unless each part holds one record for each replica of a
-/// non-empty range within its replica set.
+/// non-empty range within its replica set, and a rerun's jobs ascend.
 fn check_record_counts(parts: &[(PathBuf, Partial)]) -> Result<()> {
     for (f, p) in parts {
         let [a, b] = p.replicas;
@@ -494,6 +764,11 @@ fn check_record_counts(parts: &[(PathBuf, Partial)]) -> Result<()> {
                 p.records.len(),
                 p.replica_count
             );
+        }
+        if let Some(jobs) = &p.jobs
+            && !jobs.windows(2).all(|w| w[0] < w[1])
+        {
+            bail!("{}: its rerun jobs {jobs:?} do not ascend", f.display());
         }
     }
     Ok(())

@@ -439,3 +439,32 @@ fn verdicts_of_a_missing_directory_or_a_malformed_summary() {
     assert_eq!(o.code, 2, "{}", o.stderr);
     assert!(o.stderr.contains("fig1.summary.yaml"), "{}", o.stderr);
 }
+
+#[test]
+fn a_rerun_of_a_point_the_study_does_not_have() {
+    for (name, entry, expected) in [
+        (
+            "rerun-study",
+            "{study: nope, height: 16, warmup_factor: 2}",
+            ["reruns[0].study", "main or the name of a control"],
+        ),
+        (
+            "rerun-height",
+            "{study: elastic, height: 128, warmup_factor: 2}",
+            ["reruns[0].height", "one of the study's heights"],
+        ),
+        (
+            "rerun-factor",
+            "{study: main, height: 16, warmup_factor: 0.5}",
+            ["reruns[0].warmup_factor", "1000"],
+        ),
+    ] {
+        expect_error_in(
+            "height",
+            name,
+            "\nquality:\n",
+            &format!("\nreruns: [{entry}]\nquality:\n"),
+            &expected,
+        );
+    }
+}

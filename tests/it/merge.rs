@@ -234,3 +234,93 @@ fn a_replica_set_grows_by_later_shards_of_other_code() {
     let gap = failed_merge(&s, &[&early, &late, &other]);
     assert!(gap.contains("replicas 4..5 of 0..5 are missing"), "{gap}");
 }
+
+/// The quick height study on two heights with one control, before
+/// (`rerun` false) and after the edit that reruns the control at Lz = 16
+/// with three times the warm-up.
+fn height_scene(text: &str, rerun: bool) -> String {
+    let head = &text[..text.find("controls:").unwrap()];
+    let tail = &text[text.find("quality:").unwrap()..];
+    let mut t = head.replace("heights: [16, 32, 64, 128]", "heights: [16, 32]");
+    t.push_str("controls:\n  - name: elastic\n    eta: 1.0\n    heights: [16]\n");
+    if rerun {
+        t.push_str("reruns:\n  - study: elastic\n    height: 16\n    warmup_factor: 3\n");
+    }
+    t + tail
+}
+
+#[test]
+fn an_edited_scene_merges_from_the_reruns_of_the_jobs_it_changed() {
+    let s = Scratch::new("merge-rerun");
+    let before = s.root("before", "height", |t| height_scene(t, false));
+    let after = s.root("after", "height", |t| height_scene(t, true));
+    let dir = |d: &str| s.join(d).to_str().unwrap().to_string();
+    let run = |root: &Path, extra: &[&str]| {
+        let mut a = vec!["--root", root.to_str().unwrap(), "run", "height"];
+        a.extend(["--quality", "quick"]);
+        a.extend(extra);
+        repro_ok(&a)
+    };
+    run(&after, &["--out", &dir("single")]);
+    for range in ["0..1", "1..4"] {
+        run(&before, &["--replicas", range, "--out", &dir("parts")]);
+    }
+    let merge = |extra: &[&str]| {
+        let mut a = vec![
+            "--root",
+            after.to_str().unwrap(),
+            "merge",
+            &*dir("parts").leak(),
+        ];
+        a.extend(extra);
+        repro(&a)
+    };
+    let o = merge(&["--rerun-changed", "--out", &dir("merged")]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let first = s.join("parts/height.partial-0-1.json");
+    let said = format!("replica 0 of {}", first.display());
+    assert!(o.stderr.contains(&said), "{said}: {}", o.stderr);
+    for ext in TargetOutput::FILES.iter().chain(&["hash"]) {
+        let name = format!("height.{ext}");
+        assert!(
+            bytes(&s.join("single"), &name) == bytes(&s.join("merged"), &name),
+            "{name} differs between the single run and the merge"
+        );
+    }
+    // Only the control's three cases at Lz = 16, after the main study's
+    // two heights of three cases, were rerun.
+    let rerun = s.join("parts/height.partial-0-4.rerun.json");
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&rerun).unwrap()).unwrap();
+    assert_eq!(v["jobs"], serde_json::json!([6, 7, 8]));
+    assert_eq!(v["records"][0].as_array().unwrap().len(), 3);
+
+    // A reused job the merging code does not reproduce stops the merge.
+    let held = std::fs::read(&first).unwrap();
+    edit_partial(&first, |v| {
+        let x = first_number(&mut v["records"][0][0]).unwrap();
+        *x = (x.as_f64().unwrap() * 1.5).into();
+    });
+    let refused = failed_merge(
+        &s,
+        &[&first, &s.join("parts/height.partial-1-4.json"), &rerun],
+    );
+    assert!(
+        refused.contains("is not what it computes under the edited scene"),
+        "{refused}"
+    );
+    std::fs::write(&first, held).unwrap();
+    // Nor does a merge fill a changed job that no rerun holds.
+    edit_partial(&rerun, |v| {
+        v["jobs"] = serde_json::json!([6, 7]);
+        for r in v["records"].as_array_mut().unwrap() {
+            r.as_array_mut().unwrap().pop();
+        }
+    });
+    let o = merge(&["--out", &dir("merged-again")]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("job 8 of replica 0 changed") && o.stderr.contains("--rerun-changed"),
+        "{}",
+        o.stderr
+    );
+}

@@ -338,6 +338,20 @@ pub mod height {
         Range::Words,
         "a list; names of lower-case letters, digits and _, not main, each once",
     );
+    /// Reruns.
+    pub const RERUNS: Key = key_with(
+        "reruns",
+        "points (a study's name and one of its heights) rerun with a longer warm-up",
+        Range::Words,
+        "a list of {study, height, warmup_factor in [1, 1000]}, each study and height once",
+    );
+    /// A rerun's warm-up factor: an element's field, checked by [`RERUNS`]'s
+    /// range words rather than listed on its own.
+    pub const WARMUP_FACTOR: Key = key(
+        "reruns.warmup_factor",
+        "factor on the warm-up of a rerun point",
+        closed(1.0, 1000.0),
+    );
 
     /// The table.
     pub const TABLE: &[&Key] = &[
@@ -350,6 +364,7 @@ pub mod height {
         &SNAPSHOT_INTERVAL,
         &X_BINS_PER_DIAMETER,
         &CONTROLS,
+        &RERUNS,
     ];
 }
 

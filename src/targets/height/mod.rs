@@ -49,7 +49,23 @@ pub(crate) struct Scene {
     /// Runs beside the study, each differing from it in the fields given.
     #[serde(default)]
     controls: Vec<Control>,
+    /// Points rerun with a longer warm-up after failing their stationarity
+    /// check (CONVENTIONS.md, "The box-height study").
+    #[serde(default)]
+    reruns: Vec<Rerun>,
     quality: ByQuality<RunLengths>,
+}
+
+/// A point of the family, every heating case of one height of one study,
+/// run with its warm-up multiplied by `warmup_factor`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Rerun {
+    /// `main` or a control's name.
+    study: String,
+    /// One of that study's heights.
+    height: f64,
+    warmup_factor: f64,
 }
 
 /// The boxes: one width and area fraction, several heights; each box holds
@@ -155,6 +171,46 @@ impl Scene {
         }
     }
 
+    /// Warm-up and sampled collisions of `study` at height `lz`: the
+    /// quality's, the warm-up multiplied by the point's rerun factor.
+    pub(crate) fn collisions(&self, quality: Quality, study: &Study, lz: f64) -> (u64, u64) {
+        let mut lengths = self.quality.get(quality).clone();
+        if let Some(r) = self
+            .reruns
+            .iter()
+            .find(|r| r.study == study.name && r.height == lz)
+        {
+            lengths.warmup_collisions_per_disc_per_lz2 *= r.warmup_factor;
+        }
+        lengths.collisions(&self.system(study, lz))
+    }
+
+    /// Everything that decides job `job`'s numbers, and nothing else: two
+    /// scenes whose keys of a job agree give it the same outcome, so a
+    /// merge reuses it (`pipeline::partial`, which vouches for the key by
+    /// recomputing a whole replica). The other heights and cases of the
+    /// study, and the other studies, are not in it.
+    fn job_key(&self, quality: Quality, job: &Job) -> String {
+        let study = &self.studies()[job.study];
+        let lz = study.heights[job.height];
+        let ratio = study.ratios()[job.case];
+        let physics = Physics {
+            energy_ratios: vec![ratio],
+            ..study.physics.clone()
+        };
+        let b = &self.boxes;
+        format!(
+            "{:?}",
+            (
+                (self.seed, &study.name, study.wall, study.lx, lz),
+                (physics, job.case, job.replica),
+                (b.area_fraction, b.heavy_fraction, b.cell_size),
+                &self.profile,
+                self.collisions(quality, study, lz),
+            )
+        )
+    }
+
     pub(crate) fn bins(&self, lz: f64) -> usize {
         (lz * self.profile.bins_per_diameter).round() as usize
     }
@@ -216,7 +272,28 @@ impl Validate for Scene {
                 check_heights(&format!("{at}.heights"), h)?;
             }
         }
-        for (k, study) in self.studies().iter().enumerate() {
+        let studies = self.studies();
+        for (k, r) in self.reruns.iter().enumerate() {
+            let at = format!("reruns[{k}]");
+            let study = studies.iter().find(|s| s.name == r.study);
+            check(
+                &format!("{at}.study"),
+                &r.study,
+                study.is_some(),
+                "main or the name of a control",
+            )?;
+            check(
+                &format!("{at}.height"),
+                r.height,
+                study.is_some_and(|s| s.heights.contains(&r.height))
+                    && self.reruns[..k]
+                        .iter()
+                        .all(|o| (o.study.as_str(), o.height) != (r.study.as_str(), r.height)),
+                "one of the study's heights, each study and height once",
+            )?;
+            keys::WARMUP_FACTOR.check_at(&format!("{at}.warmup_factor"), r.warmup_factor)?;
+        }
+        for (k, study) in studies.iter().enumerate() {
             // The control's fields are checked as the study's would be, and
             // reported under the control.
             let at = if k == 0 {
@@ -298,11 +375,12 @@ impl<const LONG: bool> Figure for Height<LONG> {
 
     fn work(scene: &Scene, quality: Quality, job: &Job) -> u64 {
         let study = &scene.studies()[job.study];
-        let (warm, sample) = scene
-            .quality
-            .get(quality)
-            .collisions(&scene.system(study, study.heights[job.height]));
+        let (warm, sample) = scene.collisions(quality, study, study.heights[job.height]);
         warm + sample
+    }
+
+    fn job_key(scene: &Scene, quality: Quality, job: &Job) -> Option<String> {
+        Some(scene.job_key(quality, job))
     }
 
     fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<HeightRun> {
@@ -325,5 +403,108 @@ impl<const LONG: bool> Figure for Height<LONG> {
             ("heights", scene.boxes.heights.clone().into()),
             ("energy_ratios", scene.physics.energy_ratios.clone().into()),
         ])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene;
+    use crate::target::Figure;
+
+    fn scene_of(edit: impl Fn(&str) -> String) -> Scene {
+        let path = scene::path(&scene::project_root(), "height_long");
+        let text = scene::read(&path).unwrap();
+        scene::parse(&edit(&text), &path).unwrap()
+    }
+
+    /// (study, height, ratio) of every job of replica 3 whose key differs
+    /// between the committed scene edited by `before` and by `after`.
+    fn changed_between(
+        before: impl Fn(&str) -> String,
+        after: impl Fn(&str) -> String,
+    ) -> Vec<(String, f64, f64)> {
+        let (a, b) = (scene_of(before), scene_of(after));
+        let keys = |s: &Scene| -> Vec<String> {
+            Height::<true>::jobs(s, Quality::Paper, 3)
+                .iter()
+                .map(|j| s.job_key(Quality::Paper, j))
+                .collect()
+        };
+        let was = keys(&a);
+        let studies = b.studies();
+        Height::<true>::jobs(&b, Quality::Paper, 3)
+            .iter()
+            .zip(keys(&b))
+            .filter(|(_, k)| !was.contains(k))
+            .map(|(j, _)| {
+                let s = &studies[j.study];
+                (s.name.clone(), s.heights[j.height], s.ratios()[j.case])
+            })
+            .collect()
+    }
+
+    /// As [`changed_between`], from the committed scene to its edit.
+    fn changed(edit: impl Fn(&str) -> String) -> Vec<(String, f64, f64)> {
+        changed_between(|t| t.into(), edit)
+    }
+
+    #[test]
+    fn a_rerun_changes_the_keys_of_its_point_alone() {
+        let rerun = "reruns:\n  - study: maxwell\n    height: 32\n    warmup_factor: 4\n";
+        let without = |t: &str| {
+            assert!(t.contains(rerun), "the committed scene has no `{rerun}`");
+            t.replace(rerun, "")
+        };
+        let m = |r| ("maxwell".to_string(), 32.0, r);
+        assert_eq!(changed_between(without, |t| t.into()), [m(1.0), m(25.0)]);
+    }
+
+    #[test]
+    fn a_new_control_or_height_leaves_the_other_keys_alone() {
+        let control = |t: &str| {
+            t.replace(
+                "controls:\n",
+                "controls:\n  - name: extra\n    eta: 0.9\n    heights: [16]\n",
+            )
+        };
+        let extra: Vec<_> = [1.0, 5.0, 25.0]
+            .map(|r| ("extra".to_string(), 16.0, r))
+            .into();
+        assert_eq!(changed(control), extra);
+        let height = |t: &str| {
+            t.replace(
+                "heights: [16, 32, 64, 128, 256]",
+                "heights: [16, 24, 32, 64, 128, 256]",
+            )
+        };
+        let extra: Vec<_> = [1.0, 5.0, 25.0]
+            .map(|r| ("main".to_string(), 24.0, r))
+            .into();
+        assert_eq!(changed(height), extra);
+    }
+
+    #[test]
+    fn what_decides_every_job_changes_every_key() {
+        let all = Height::<true>::jobs(&scene_of(|t| t.into()), Quality::Paper, 3).len();
+        for edit in [
+            ("seed: 2007103206", "seed: 7"),
+            ("area_fraction: 0.102265", "area_fraction: 0.1"),
+            ("cell_size: 1.0", "cell_size: 1.5"),
+            ("snapshot_interval: 1.0", "snapshot_interval: 2.0"),
+            ("x_bins_per_diameter: 0.5", "x_bins_per_diameter: 1.0"),
+            (
+                "sample_collisions_per_disc: 12000",
+                "sample_collisions_per_disc: 11000",
+            ),
+            ("mass_b: 5.0", "mass_b: 4.0"),
+        ] {
+            let n = changed(|t| {
+                assert!(t.contains(edit.0), "{}", edit.0);
+                t.replace(edit.0, edit.1)
+            })
+            .len();
+            assert_eq!(n, all, "{edit:?}");
+        }
     }
 }

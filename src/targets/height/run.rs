@@ -60,7 +60,7 @@ pub(super) fn run(scene: &Scene, quality: Quality, job: &Job) -> Result<HeightRu
             job.replica,
         ],
     );
-    let (warm, sample) = scene.quality.get(quality).collisions(&system);
+    let (warm, sample) = scene.collisions(quality, study, lz);
     let mut sim = warmed_up(&cfg, rng, warm)?;
     let first = sample / 2;
     let mut half = |n: u64| -> Result<HalfRecord> {
