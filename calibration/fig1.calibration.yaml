@@ -1,6 +1,6 @@
 target: fig1
 quality: paper
-code_version: 0.1.0+31537f6d2aa0.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 16
 seeds:
 - 2007103201

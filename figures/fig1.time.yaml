@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 8.07461483
+seconds: 9.344167313
 threads: 2

@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 18.012491232
+seconds: 21.103145534
 threads: 2

@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 3.968480254
+seconds: 4.5672742379999995
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 6.863487016
+seconds: 7.791941234
 threads: 2

@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 69.947307226
+seconds: 74.172298484
 threads: 2

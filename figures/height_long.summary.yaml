@@ -2,11 +2,12 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 records_from:
 - 0.1.0+d55532ec08bd.src-83bbb8e2e9998111
 - 0.1.0+5efdf7f4c542.src-8ac7dcb6e0edaf40
 - 0.1.0+edc15070fe5c.src-bb39925e383b3276
+- 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 216
 geometry:
   energy_ratios:
@@ -1812,26 +1813,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9090101499370244
-  stderr: 0.00032467662053003917
+  value: 0.9091923189497529
+  stderr: 0.0003223667617326631
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9209402538924297
-  stderr: 0.00020985118827888442
+  value: 0.9211436347019292
+  stderr: 0.00021162420966747798
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5244072604801221
-  stderr: 0.00007451486034861371
+  value: 0.5245018569012189
+  stderr: 0.00006861763268612113
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024407260480122095
-  stderr: 0.00007451486034861371
+  value: 0.024501856901218866
+  stderr: 0.00006861763268612113
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12571798837294354
-  stderr: 0.000029562175559671153
+  value: 0.12568079984533012
+  stderr: 0.000029836054774447145
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8751861798400291
-  stderr: 0.0014260840181763855
+  value: 0.8768186698414173
+  stderr: 0.0014313659352764804
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08873484567901234
-  stderr: 0.000016973482531695287
+  value: 0.08870354166666666
+  stderr: 0.000018875285839061315
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 259200000.0
   stderr: 0.0
@@ -1839,50 +1840,50 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: stationary.maxwell.lz_32.ratio_1
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.6172558213190787
+  value: -1.039151539022607
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.3574142520306422
+  value: -1.6270779800477404
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.6408744638129525
+  value: -0.3510293386173189
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -3.1128013516302433
+  value: -1.0880894440209568
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8458361009452081
+  value: -0.6115519517128024
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.7796779131751364
+  value: -0.6219769646773946
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 213.9845543586093
+  value: 211.5189980952594
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7891625205437134
-  stderr: 0.0003120964811370836
+  value: 0.7894293237189789
+  stderr: 0.00030718220540623697
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7560252956691866
-  stderr: 0.00018132020243649832
+  value: 0.7563824222624821
+  stderr: 0.00019342058806753168
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5668859438098955
-  stderr: 0.00007409999928221006
+  value: 0.566921718733299
+  stderr: 0.00007313654925963525
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06688594380989554
-  stderr: 0.00007409999928221006
+  value: 0.066921718733299
+  stderr: 0.00007313654925963525
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11795980024232132
-  stderr: 0.00005005218313696693
+  value: 0.1179788238756268
+  stderr: 0.000048764304839052244
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1689121329607672
-  stderr: 0.0017899288975338032
+  value: 1.169361763703013
+  stderr: 0.0019106449150063677
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09032310956790124
-  stderr: 0.000018150893044762734
+  value: 0.09029082175925926
+  stderr: 0.00002018347886625038
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 259200000.0
   stderr: 0.0
@@ -1893,22 +1894,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.7296339128055119
+  value: 1.850134838723408
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.666004104549732
+  value: 1.5954695057810093
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.16964742527229745
+  value: -1.2665213557487023
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.20467001132608373
+  value: 1.0797228804703065
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.02359920756933912
+  value: -0.2753600223572882
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 1.946290604047275
+  value: -0.6363610283618465
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9436476098671204
@@ -2010,13 +2011,13 @@ statistics:
   value: 0.16098375906651605
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11984762939331106
-  stderr: 0.00045035443981041983
+  value: -0.11976299523077405
+  stderr: 0.0004452878129796987
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.0025005427534365854
   stderr: 0.0022502872452661487
 - name: spread_fit.maxwell.points
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0

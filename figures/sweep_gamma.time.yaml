@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 46.886690573
+seconds: 51.602216696
 threads: 2

@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 0.866345814
+seconds: 0.985784284
 threads: 2

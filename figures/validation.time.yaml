@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 12.724531037
+seconds: 14.073487881
 threads: 2

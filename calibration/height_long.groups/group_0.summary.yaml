@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9102068825319052
-  stderr: 0.0012224797424983881
+  value: 0.9100309522866953
+  stderr: 0.0010470513830210613
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.921396703696317
-  stderr: 0.0007810038270319815
+  value: 0.9210195845756609
+  stderr: 0.000650224797057954
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5247620514862338
-  stderr: 0.00028704824750859715
+  value: 0.5243451062002684
+  stderr: 0.0001981847100850657
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024762051486233783
-  stderr: 0.00028704824750859715
+  value: 0.024345106200268418
+  stderr: 0.0001981847100850657
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.1258513958527556
-  stderr: 0.00014019756232784553
+  value: 0.1257011722269788
+  stderr: 0.00010853729505392839
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8728081168699836
-  stderr: 0.0035194566151540417
+  value: 0.8765094160726613
+  stderr: 0.004590019415487471
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08876814814814815
-  stderr: 0.00005870081709431088
+  value: 0.08863601851851852
+  stderr: 0.00005755517211762037
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -0.08714461936917084
+  value: -0.957110471968743
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.07255230981222854
+  value: -1.8468961621118054
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.9229551180054005
+  value: 0.357939402404739
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.5904610631684585
+  value: 0.745980264532759
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -1.754209012193743
+  value: -0.06257919464677517
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.5982583823090508
+  value: 0.7416903899772712
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 84.83088484661131
+  value: 79.6007843631339
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7902315259981694
-  stderr: 0.0008842491499959189
+  value: 0.7875234819955254
+  stderr: 0.0012398382678299202
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7561653830687127
-  stderr: 0.0006786511603919977
+  value: 0.7555807259657931
+  stderr: 0.000568790201686184
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5672204640527363
-  stderr: 0.0002522848799394668
+  value: 0.5669163470331079
+  stderr: 0.0002717684708750728
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.0672204640527363
-  stderr: 0.0002522848799394668
+  value: 0.06691634703310789
+  stderr: 0.0002717684708750728
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11827783389306584
-  stderr: 0.00017444691678302686
+  value: 0.11803298730522833
+  stderr: 0.00017254938093475616
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1739337431538261
-  stderr: 0.005687257483306724
+  value: 1.1694645482996353
+  stderr: 0.00826862544531444
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09040268518518518
-  stderr: 0.000041760708446466496
+  value: 0.0902962037037037
+  stderr: 0.00008182763420951379
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 2.4721116760309476
+  value: 0.9121338757533083
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 1.2665829524034957
+  value: 0.4214527211188525
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 1.6115946701690256
+  value: -1.9389710369834736
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -1.4296748333707874
+  value: 0.17154016772167544
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.48181178162204236
+  value: -0.9830777678340306
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 1.1262939323520942
+  value: 0.2960928026856017
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9480740721381044
@@ -2006,8 +2006,8 @@ statistics:
   value: 0.1595868911597955
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11997535653373581
-  stderr: 0.0015087588541869209
+  value: -0.12250747029116993
+  stderr: 0.0016228109960996118
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.0014492825321116287
   stderr: 0.00858722312843728

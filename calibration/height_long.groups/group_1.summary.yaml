@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9086443027977894
-  stderr: 0.0008231056536960343
+  value: 0.9079653600862885
+  stderr: 0.0009607996600112032
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9212117350458405
-  stderr: 0.0006468313165435256
+  value: 0.9204361197811939
+  stderr: 0.0008349713318367878
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5246111060264552
-  stderr: 0.00018871628370926717
+  value: 0.5243452914773256
+  stderr: 0.00027767248960814544
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02461110602645522
-  stderr: 0.00018871628370926717
+  value: 0.02434529147732556
+  stderr: 0.00027767248960814544
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12568961179192917
-  stderr: 0.00008638309690685335
+  value: 0.12576561637449526
+  stderr: 0.00010077337987723745
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8749838998475284
-  stderr: 0.004375266798848448
+  value: 0.8729112709861554
+  stderr: 0.006286942782723769
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08873333333333333
-  stderr: 0.00006110004356108351
+  value: 0.08866787037037037
+  stderr: 0.0000671644076391215
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -0.2988140702643069
+  value: -0.29822544855058264
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.1478888562824033
+  value: -0.9166648698342509
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -1.349804414440377
+  value: -0.8786362234188309
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.16593192929241898
+  value: 0.10740405116417606
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 2.280502567601658
+  value: -0.8076549226641746
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.9151590890916
+  value: -2.197336586095157
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 86.16542506751334
+  value: 79.75381872835985
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7893732453513576
-  stderr: 0.0008935655654918965
+  value: 0.7923800067358413
+  stderr: 0.0007141535893126552
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7561308398338956
-  stderr: 0.00045363163161128646
+  value: 0.7573574585886071
+  stderr: 0.0006983782122575366
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5670016441340919
-  stderr: 0.00019518123343857945
+  value: 0.5668939189562622
+  stderr: 0.00028279742918792066
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06700164413409193
-  stderr: 0.00019518123343857945
+  value: 0.06689391895626218
+  stderr: 0.00028279742918792066
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11819429980436735
-  stderr: 0.00015571359302027604
+  value: 0.11807564706314869
+  stderr: 0.00014568720601850694
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1718782552479263
-  stderr: 0.004424482920330786
+  value: 1.1730109751653601
+  stderr: 0.006073473597323645
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.0902925
-  stderr: 0.00006568693907575243
+  value: 0.09016722222222222
+  stderr: 0.00006172732252154643
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1886,25 +1886,25 @@ statistics:
   value: 0.0
   stderr: 0.0
 - name: stationary.maxwell.lz_32.ratio_25
-  value: 0.0
+  value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -1.7980785019333367
+  value: -0.2840392524760714
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -3.336322461530756
+  value: -0.584274401421915
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -0.28420698641800257
+  value: 0.7839336445676598
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.3622304038455309
+  value: 0.8695086912522865
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.7459503753717227
+  value: 1.203143506135116
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: -0.7842776447824523
+  value: -1.1412333711018054
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9461017691088008
@@ -2006,13 +2006,13 @@ statistics:
   value: -2.1039948132175224
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11927105744643185
-  stderr: 0.0012148919034133156
+  value: -0.11558535335044717
+  stderr: 0.00119714298887217
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.008098488683983551
   stderr: 0.008153432051469272
 - name: spread_fit.maxwell.points
-  value: 1.0
+  value: 2.0
   stderr: 0.0
 - name: spread_fit.maxwell.fitted
   value: 0.0

@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9094394404099919
-  stderr: 0.001012712208237771
+  value: 0.9115293169344851
+  stderr: 0.0009030404072391622
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9203488454755278
-  stderr: 0.00046933768161418665
+  value: 0.9217080229521668
+  stderr: 0.0007827057020905946
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.523922436889187
-  stderr: 0.00029533266862388216
+  value: 0.524626057175268
+  stderr: 0.00022573073662537227
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02392243688918705
-  stderr: 0.00029533266862388216
+  value: 0.024626057175268
+  stderr: 0.00022573073662537227
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12575412177140746
-  stderr: 0.0000858744970503644
+  value: 0.12577326085107224
+  stderr: 0.00008919330564856317
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.86117124028775
-  stderr: 0.005636064927328562
+  value: 0.8848668823839982
+  stderr: 0.005357500153739025
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08877597222222222
-  stderr: 0.00006163100489479928
+  value: 0.08865587962962963
+  stderr: 0.00004399597427768388
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.12397729354290755
+  value: -1.1449497707438139
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -2.3874677743117867
+  value: -0.42145881463615736
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -1.3732343615506095
+  value: -0.20235895511053978
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.7921669752198542
+  value: -0.9518733340471587
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 1.1279172798960995
+  value: -0.49420704636169466
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.8853796522834442
+  value: 0.1914157116906799
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 76.65080439796239
+  value: 75.40514083267875
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7894549865679583
-  stderr: 0.0010651266676687436
+  value: 0.78769453027879
+  stderr: 0.0009152771686028661
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7564899180149403
-  stderr: 0.0006194075776509724
+  value: 0.7557412857221899
+  stderr: 0.0005073317362610735
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5665250896025711
-  stderr: 0.00027353430813344923
+  value: 0.5667131604625534
+  stderr: 0.00018028595344136132
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06652508960257109
-  stderr: 0.00027353430813344923
+  value: 0.06671316046255338
+  stderr: 0.00018028595344136132
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11795060470569943
-  stderr: 0.0001687357055000093
+  value: 0.11789683844014795
+  stderr: 0.0001811343982474075
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1611342361115091
-  stderr: 0.006771698410836937
+  value: 1.1640479373316506
+  stderr: 0.0053039944792266465
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09037736111111111
-  stderr: 0.00006740826124246753
+  value: 0.0902888425925926
+  stderr: 0.00007529342681831332
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -1.314428747308423
+  value: 0.7096082911323861
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -0.289180419637036
+  value: 1.4972425946638668
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -0.3631755821947369
+  value: -1.7815964110664284
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.17162339327151838
+  value: -0.6586138755582999
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -1.0621942808807487
+  value: -0.3665917529832021
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.6029527590764565
+  value: -1.3700978504048669
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9363936351428093
@@ -2006,8 +2006,8 @@ statistics:
   value: -0.1457620689930836
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.1199844538420336
-  stderr: 0.0014697213460016646
+  value: -0.12383478665569514
+  stderr: 0.0012857738029966046
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: 0.0011132517650577212
   stderr: 0.009097314194785414

@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9100359367269748
-  stderr: 0.0009432316360208766
+  value: 0.9077462378409251
+  stderr: 0.0012701322973992792
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.921169499534448
-  stderr: 0.0007031704876446116
+  value: 0.920941280535152
+  stderr: 0.0008918850354417786
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5242788487433475
-  stderr: 0.0002511773256061746
+  value: 0.5247225632502948
+  stderr: 0.00030837589044190825
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024278848743347514
-  stderr: 0.0002511773256061746
+  value: 0.02472256325029476
+  stderr: 0.00030837589044190825
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12574873249193239
-  stderr: 0.00007880494818824914
+  value: 0.12579785526532325
+  stderr: 0.0000774826622922207
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.872983985197805
-  stderr: 0.006214872434365001
+  value: 0.8762262181526089
+  stderr: 0.0044340877663493275
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08869166666666667
-  stderr: 0.000050442306539591666
+  value: 0.0887300462962963
+  stderr: 0.00007325999849418088
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.12421471074769358
+  value: -0.6448305755077729
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 1.0198666585210314
+  value: -0.9976904679218074
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.8846330931505844
+  value: -0.3695949342250051
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.2229562138513068
+  value: -0.9840299150973687
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 1.0276617823394603
+  value: -1.1333273596528624
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.20177764589293795
+  value: 0.1772009069442855
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 87.0175193394871
+  value: 79.82391138477288
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7880189615746926
-  stderr: 0.001060749944405599
+  value: 0.7887318531860361
+  stderr: 0.0009565872554891892
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7564253420923902
-  stderr: 0.0006050201534413955
+  value: 0.7560720728637378
+  stderr: 0.0004987982021689155
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5672893503782062
-  stderr: 0.00022547159670264423
+  value: 0.5670607624648055
+  stderr: 0.00021172471317432103
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06728935037820616
-  stderr: 0.00022547159670264423
+  value: 0.06706076246480552
+  stderr: 0.00021172471317432103
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11816635997554578
-  stderr: 0.00011908128450513106
+  value: 0.11806340096688869
+  stderr: 0.0002399349807297797
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1633639048513433
-  stderr: 0.005488657801357614
+  value: 1.1761173110028882
+  stderr: 0.0060390245451327675
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09031662037037037
-  stderr: 0.00006220294228253883
+  value: 0.09030074074074074
+  stderr: 0.00005793510540520272
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.37140307858925775
+  value: 1.4585245825448223
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.22855087129055937
+  value: 0.9632909091994989
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.001891076848962055
+  value: -2.63235728097087
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.35292871341291976
+  value: 0.6031609379110755
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.1347837382706182
+  value: -0.04025748710601959
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.6258598751024612
+  value: -0.4838187246054417
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9470661529423942
@@ -2006,8 +2006,8 @@ statistics:
   value: 0.8099787209500895
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12201697515228216
-  stderr: 0.0014194634069771227
+  value: -0.119014384654889
+  stderr: 0.001590061391978659
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: 0.0004683527691552447
   stderr: 0.008977132343967601

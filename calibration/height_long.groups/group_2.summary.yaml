@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9072278594603957
-  stderr: 0.0015383773754259653
+  value: 0.90898261417506
+  stderr: 0.0011946441823262484
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9202233622194653
-  stderr: 0.0007732355210563621
+  value: 0.9208127637787162
+  stderr: 0.000809468726297845
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5243949849924948
-  stderr: 0.0002586314308642878
+  value: 0.5244244682153119
+  stderr: 0.00026252612097659047
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024394984992494817
-  stderr: 0.0002586314308642878
+  value: 0.024424468215311856
+  stderr: 0.00026252612097659047
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12572311169147327
-  stderr: 0.0000966794844612682
+  value: 0.1256318523565023
+  stderr: 0.00009080573445300373
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8819334541610735
-  stderr: 0.005558927084560877
+  value: 0.876213153479887
+  stderr: 0.00396970549334762
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08869467592592592
-  stderr: 0.0000456754131698014
+  value: 0.08856597222222222
+  stderr: 0.00005864835766304338
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 1.1107817234547732
+  value: -1.0093192877782908
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.4572030421406878
+  value: 0.06068439322523481
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.11696682476283585
+  value: 1.214087104705193
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.0981485121414587
+  value: -0.294889596521941
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.9477226415980156
+  value: 2.1219701860933435
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.9477605404244706
+  value: -0.9928315102292926
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 71.46790037624248
+  value: 74.81964649761751
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7874822064633924
-  stderr: 0.0009289209644971219
+  value: 0.7906206412514676
+  stderr: 0.00115401899426745
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7550936087919856
-  stderr: 0.0004596725306486903
+  value: 0.7577650011191072
+  stderr: 0.0005591097209936337
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5667532521864027
-  stderr: 0.00026221674716609127
+  value: 0.5670448011920474
+  stderr: 0.00022743093846509555
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06675325218640271
-  stderr: 0.00026221674716609127
+  value: 0.06704480119204737
+  stderr: 0.00022743093846509555
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11813370120520866
-  stderr: 0.00016381056452782397
+  value: 0.11793707936414072
+  stderr: 0.00013160004045144634
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.170908379489627
-  stderr: 0.00810132586644511
+  value: 1.1550744864462925
+  stderr: 0.0056607240772427
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09040537037037037
-  stderr: 0.00006859325474230673
+  value: 0.09020504629629629
+  stderr: 0.00006105971071511535
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.23838450679058745
+  value: 0.0726309519845767
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.3435015786100408
+  value: -0.14788133682110755
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.1956103553731015
+  value: 0.2689345104375915
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.011232979865701292
+  value: 0.05578988037423743
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.3635806105310066
+  value: 0.8037797640975728
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.1539962788104554
+  value: 0.0537775918767725
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9385384477815321
@@ -2006,8 +2006,8 @@ statistics:
   value: 1.260109244356186
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11974565299700335
-  stderr: 0.001797080718138377
+  value: -0.1183619729235924
+  stderr: 0.0016610040823237032
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: 0.0011039737626762358
   stderr: 0.00985310417761145

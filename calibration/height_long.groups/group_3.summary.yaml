@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9106382931655261
-  stderr: 0.0013551364415870886
+  value: 0.9073887959727002
+  stderr: 0.0011836500856752701
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.922035029506161
-  stderr: 0.0009544949689936344
+  value: 0.9204981458531452
+  stderr: 0.0008295573650855873
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5246149452306804
-  stderr: 0.00028232957242968937
+  value: 0.5243291035062168
+  stderr: 0.00021132318052724178
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02461494523068042
-  stderr: 0.00028232957242968937
+  value: 0.024329103506216754
+  stderr: 0.00021132318052724178
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12585073404115366
-  stderr: 0.00009432318999403721
+  value: 0.12572400043199905
+  stderr: 0.00008970625744786531
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8775105523560709
-  stderr: 0.0040990761679853445
+  value: 0.874459638159533
+  stderr: 0.004143110859510862
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08883185185185186
-  stderr: 0.000056196004325237985
+  value: 0.08870199074074074
+  stderr: 0.00006437976170207486
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.01390649547431067
+  value: 1.085753794290668
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.07520486326873153
+  value: 0.7000403104507746
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.5190989106330427
+  value: 0.39794702248279884
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.8621172394002113
+  value: -1.2712035786046367
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.46761964175436266
+  value: -0.7668805092619966
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 1.578879926589513
+  value: -0.35893887176207434
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 58.28752515795249
+  value: 71.1016626481514
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7892625801872557
-  stderr: 0.0009127567641058075
+  value: 0.7897742065463628
+  stderr: 0.0011962328248268607
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7558949074552179
-  stderr: 0.0006578601969796706
+  value: 0.7563812755719547
+  stderr: 0.0007235953288987729
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5666064414503456
-  stderr: 0.0002980725266118876
+  value: 0.5669991367044956
+  stderr: 0.00025789495375267384
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06660644145034555
-  stderr: 0.0002980725266118876
+  value: 0.06699913670449564
+  stderr: 0.00025789495375267384
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11806340246112648
-  stderr: 0.0001699338897972292
+  value: 0.1179531667796808
+  stderr: 0.0002240236128532999
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.167090789131698
-  stderr: 0.008624663838433425
+  value: 1.1835707985975263
+  stderr: 0.00702555298658491
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.0903125925925926
-  stderr: 0.00006971395053167734
+  value: 0.09033597222222223
+  stderr: 0.000060122358065539395
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.5854941885240055
+  value: 0.0014721443545045692
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.292512882446131
+  value: -0.18360968799868196
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.06705171564141037
+  value: 1.6125303894939902
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.5047488072812677
+  value: -0.740989914561064
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.9672863511424487
+  value: 1.639603554643439
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 1.1785450206232015
+  value: -1.2863588386191538
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9482034741254747
@@ -2006,8 +2006,8 @@ statistics:
   value: 0.7714788334887972
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12137571297827043
-  stderr: 0.0016338664834490673
+  value: -0.1176145894263374
+  stderr: 0.0016828548649578563
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.009158493104799215
   stderr: 0.006718407488843999

@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9084039872965394
-  stderr: 0.0009555756577834097
+  value: 0.9102964219984441
+  stderr: 0.0011021979855951594
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9204716292027101
-  stderr: 0.0005791477825942606
+  value: 0.9218877929535381
+  stderr: 0.000690671809517117
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5243737718297772
-  stderr: 0.00024301640797177334
+  value: 0.5245520717996657
+  stderr: 0.00013850280190784014
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02437377182977718
-  stderr: 0.00024301640797177334
+  value: 0.024552071799665676
+  stderr: 0.00013850280190784014
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.1257234079466109
-  stderr: 0.00014748081839013058
+  value: 0.12559216206641202
+  stderr: 0.00013128046011463295
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8788048113033002
-  stderr: 0.004612482060294022
+  value: 0.8747365116403466
+  stderr: 0.00546044573050374
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08877583333333333
-  stderr: 0.00008142593794144562
+  value: 0.08894222222222223
+  stderr: 0.00006921012756413412
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.03626030781934386
+  value: 0.7319323930481253
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.9855679456192754
+  value: -0.6883686679423917
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.5591803272666398
+  value: -0.41157118494696665
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.8468393495207037
+  value: -0.37763337596373475
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.47711290890836533
+  value: -0.9177480478007315
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.8852308016137658
+  value: 0.07928522375645512
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 98.7016308740795
+  value: 72.58569957465438
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7884313064351307
-  stderr: 0.0016237761719508147
+  value: 0.7895928733050547
+  stderr: 0.0007799452261954445
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7551221361682885
-  stderr: 0.0007791096506240547
+  value: 0.7561991361678022
+  stderr: 0.0007259604362340753
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5665542200454019
-  stderr: 0.0002623709726708488
+  value: 0.5668283461370349
+  stderr: 0.00020781027344104574
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.0665542200454019
-  stderr: 0.0002623709726708488
+  value: 0.06682834613703492
+  stderr: 0.00020781027344104574
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11797756057626631
-  stderr: 0.00017958757293250053
+  value: 0.11801593161535438
+  stderr: 0.00010923454423546628
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1641430658894718
-  stderr: 0.005635708306943442
+  value: 1.1705903984248125
+  stderr: 0.006571242491109336
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.0902675462962963
-  stderr: 0.00006126701267376466
+  value: 0.09035421296296296
+  stderr: 0.00008687047826359926
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.9919475739770695
+  value: -0.27777769422692195
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.6293005322363157
+  value: -0.5198150659919929
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.41808567002110775
+  value: -1.4331639592347787
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.06329060779682444
+  value: 0.5186694497359037
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -1.1429047791555238
+  value: -0.1922952118605271
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.054171041258372715
+  value: 1.1384412181762869
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9368012710758954
@@ -2006,8 +2006,8 @@ statistics:
   value: 0.26620668025931304
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11997268086140866
-  stderr: 0.00188408436497505
+  value: -0.1207035486933894
+  stderr: 0.0013502425542527869
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: 0.008838419511373652
   stderr: 0.008354654407459399

@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9094127075810392
-  stderr: 0.0013301206614281795
+  value: 0.9087026183224953
+  stderr: 0.0011917845192660472
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9206160989459413
-  stderr: 0.0006449632062566216
+  value: 0.9209024027387314
+  stderr: 0.0007052902277035482
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5243500021186694
-  stderr: 0.00023279791091780237
+  value: 0.5247103485293123
+  stderr: 0.00017964185097589833
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024350002118669445
-  stderr: 0.00023279791091780237
+  value: 0.02471034852931231
+  stderr: 0.00017964185097589833
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12570825658912888
-  stderr: 0.0001363667707163456
+  value: 0.12574396387871709
+  stderr: 0.00011465032651257938
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8792727245847575
-  stderr: 0.005177128939001011
+  value: 0.8695314470778713
+  stderr: 0.004010391118832381
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08862347222222222
-  stderr: 0.000058090423669284586
+  value: 0.08871962962962963
+  stderr: 0.00005800182890268062
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.7016510915000075
+  value: 0.17240647599638395
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.07652468215214958
+  value: -0.07306195454334213
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.5188042079539416
+  value: -0.1860342843041879
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.9966809145376223
+  value: -0.04448185053539483
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.18864537295576028
+  value: -0.0005335444285312119
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 2.2665782796792917
+  value: 0.6068621294242537
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 87.2589747544743
+  value: 76.53887341459117
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7895615052020283
-  stderr: 0.001234057840326906
+  value: 0.7889498898901406
+  stderr: 0.001130826196084401
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.755433938849499
-  stderr: 0.0006417340365676332
+  value: 0.7560991215384116
+  stderr: 0.000644209382263973
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5669089261264706
-  stderr: 0.0002292251736023798
+  value: 0.5666343122823335
+  stderr: 0.00023748346045556802
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06690892612647059
-  stderr: 0.0002292251736023798
+  value: 0.06663431228233352
+  stderr: 0.00023748346045556802
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.1180430603889165
-  stderr: 0.00019875870912164898
+  value: 0.11814802710195803
+  stderr: 0.00020230801771739946
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1794675536136554
-  stderr: 0.004840684431760403
+  value: 1.1663650463503894
+  stderr: 0.006761364064843613
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09031643518518519
-  stderr: 0.00004269524577917256
+  value: 0.09025805555555555
+  stderr: 0.00005542652499663509
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.00507903798154524
+  value: 0.8402787460377246
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -0.43437846645368383
+  value: 0.05493818783879888
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -1.0508834962775506
+  value: -2.0842634045490303
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.9244653790419698
+  value: -0.04254387796497272
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.05433125377391791
+  value: -0.8501001615540142
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: -0.2270063495049402
+  value: 0.39273674114472884
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9396410407770455
@@ -2006,8 +2006,8 @@ statistics:
   value: 1.263804423754368
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11985120237901092
-  stderr: 0.0018144199423591125
+  value: -0.11975272843235474
+  stderr: 0.0016428993353559188
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.0019235838170154063
   stderr: 0.006164226657898016

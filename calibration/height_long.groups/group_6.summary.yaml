@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9089493626750365
-  stderr: 0.0012235717613403713
+  value: 0.9101597576820497
+  stderr: 0.0009546886034361997
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9207813809169038
-  stderr: 0.0008018057816883416
+  value: 0.920759381836813
+  stderr: 0.0005018346333329846
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5244226766200327
-  stderr: 0.0002612062844314263
+  value: 0.5242506574602218
+  stderr: 0.00019954961726346957
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024422676620032724
-  stderr: 0.0002612062844314263
+  value: 0.024250657460221814
+  stderr: 0.00019954961726346957
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12573056990946346
-  stderr: 0.00007598766410069156
+  value: 0.12571991034717536
+  stderr: 0.00009685797991502293
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8756248771055373
-  stderr: 0.005255362486439875
+  value: 0.8779772548722613
+  stderr: 0.005568461303754467
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08876037037037036
-  stderr: 0.00005977631773424631
+  value: 0.08878115740740741
+  stderr: 0.00007562083093440295
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -1.0230357253284528
+  value: -0.34623631594872295
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.02144769544617161
+  value: -0.31911213088963736
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.17154572821899747
+  value: -0.40298768291928094
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -1.4524348124157709
+  value: 0.1533280097126411
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -1.1915843131549335
+  value: 0.18552898764727319
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.562883723676841
+  value: -0.5534139055979036
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 72.82248076379068
+  value: 74.00128724921699
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.790257662247328
-  stderr: 0.0012186384562770565
+  value: 0.7898783159087952
+  stderr: 0.0011831535511037023
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7569876984329535
-  stderr: 0.0005457633251265855
+  value: 0.7566109076110954
+  stderr: 0.0007748644649284959
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5668032517427469
-  stderr: 0.0002150917707394121
+  value: 0.5667605081078979
+  stderr: 0.00032020825159392223
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06680325174274693
-  stderr: 0.0002150917707394121
+  value: 0.06676050810789791
+  stderr: 0.00032020825159392223
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11805541624655949
-  stderr: 0.0001432471274159412
+  value: 0.11804517135380604
+  stderr: 0.00018672150643780783
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1732293190500935
-  stderr: 0.007509611913924634
+  value: 1.174959107162236
+  stderr: 0.006646607022234874
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09029944444444445
-  stderr: 0.00007208644224912565
+  value: 0.09028287037037037
+  stderr: 0.00005427278118631002
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.27420550513722475
+  value: 0.2428228694632189
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 1.041440036104264
+  value: 0.10095478158521441
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.6699544625467513
+  value: -0.5434551644788548
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.1083753519137492
+  value: -0.0674005497169616
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -0.311453075802487
+  value: 0.2048911486620097
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.023273084978734232
+  value: -0.7408522560032275
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.94077820667122
@@ -2006,8 +2006,8 @@ statistics:
   value: -1.4861226092392792
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11869170042770849
-  stderr: 0.0017269069292428314
+  value: -0.1202814417732545
+  stderr: 0.0015202903193207089
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.005358426605244104
   stderr: 0.006168090211953332

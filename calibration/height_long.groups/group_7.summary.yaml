@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9064866546938817
-  stderr: 0.0010827027508380637
+  value: 0.9102544303027149
+  stderr: 0.000860667317895204
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9198467946276041
-  stderr: 0.0007803776887951891
+  value: 0.921834827645509
+  stderr: 0.0005154854729908571
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5240567147771616
-  stderr: 0.00024782986220696666
+  value: 0.5246455103722124
+  stderr: 0.00026183150307439857
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024056714777161647
-  stderr: 0.00024782986220696666
+  value: 0.02464551037221241
+  stderr: 0.00026183150307439857
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12580555483293798
-  stderr: 0.00008993207752967098
+  value: 0.12584361443451553
+  stderr: 0.00010762883661473357
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8708895270199485
-  stderr: 0.005924528008258425
+  value: 0.8784544815726186
+  stderr: 0.004985474495508643
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08871550925925926
-  stderr: 0.000060149223586672834
+  value: 0.08873050925925927
+  stderr: 0.00005393162255524993
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.06829115714391712
+  value: -0.4669758912984462
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: -0.40364810661941847
+  value: -0.07252878267903774
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -1.2338094989538422
+  value: -0.12587302706713682
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.39090166615316363
+  value: -0.9368019140130445
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 1.233674142715765
+  value: 0.5880973662706913
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.500021601399819
+  value: -0.6721033353094699
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 78.77063215598848
+  value: 79.75611499549478
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7881885731136432
-  stderr: 0.0008365016791687252
+  value: 0.7891042844247569
+  stderr: 0.0010189358317430567
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7552870697699046
-  stderr: 0.0006325362977681575
+  value: 0.7560362513449124
+  stderr: 0.0005668118063293598
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5670741129678438
-  stderr: 0.00030822059550170426
+  value: 0.5665969217099187
+  stderr: 0.0003363691788052043
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06707411296784382
-  stderr: 0.00030822059550170426
+  value: 0.06659692170991871
+  stderr: 0.0003363691788052043
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11804860517782641
-  stderr: 0.0001853049428689182
+  value: 0.11809690821920348
+  stderr: 0.00011323912323042725
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.16158386259503
-  stderr: 0.004224774871486289
+  value: 1.1645712329809863
+  stderr: 0.007614324425909757
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09022083333333333
-  stderr: 0.0000569209659872172
+  value: 0.09043046296296296
+  stderr: 0.00008555802831028436
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: 1.4171287687026726
+  value: 0.3287757522142208
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.8560011431410252
+  value: 0.9117043901456312
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -0.33886967000946455
+  value: 0.31676908746493493
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.7351338768386102
+  value: 0.9528328456709837
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 0.7895030041144844
+  value: -0.8076408416038616
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.3694696367543574
+  value: -0.5013183124973167
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9446853328286694
@@ -2006,8 +2006,8 @@ statistics:
   value: 0.8646418625106808
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11829808158023847
-  stderr: 0.0013682033130804818
+  value: -0.12115014587795803
+  stderr: 0.00133378351365686
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.002756743934333117
   stderr: 0.005624672505064186

@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9093564324341394
-  stderr: 0.0007463087138694529
+  value: 0.9100529434382958
+  stderr: 0.0010563146159137521
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9215297750182424
-  stderr: 0.0006770713031504123
+  value: 0.9217635420698669
+  stderr: 0.0007468513135423508
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.5246893103654553
-  stderr: 0.00021122199992414965
+  value: 0.5247177105477485
+  stderr: 0.000294761149228451
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.024689310365455297
-  stderr: 0.00021122199992414965
+  value: 0.024717710547748517
+  stderr: 0.000294761149228451
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12557545145898233
-  stderr: 0.00013198900254194178
+  value: 0.12559571936327518
+  stderr: 0.00009833436200572905
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8736719878008644
-  stderr: 0.004330250796890004
+  value: 0.8880729184767828
+  stderr: 0.0050390813660015415
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08869416666666667
-  stderr: 0.00005906355125134073
+  value: 0.08866958333333333
+  stderr: 0.00006427957591499172
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: -0.36840813199659006
+  value: -1.5892202577679542
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.5137921337391705
+  value: -1.32960967495537
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 1.954692621260753
+  value: -0.28832740847070254
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: -0.444639068491094
+  value: 1.334516257778969
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: -0.02765601393252953
+  value: -1.4785190492211409
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: -0.5742342852759409
+  value: 0.9534766823109805
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 106.0247713607791
+  value: 92.58202311150723
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.7888283230141412
-  stderr: 0.0012036352940418976
+  value: 0.7895881258127836
+  stderr: 0.001120752232421915
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7559098463042231
-  stderr: 0.000784028755550709
+  value: 0.7568683880672454
+  stderr: 0.0006337072927268144
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.567057288318205
-  stderr: 0.00028187250184059145
+  value: 0.5673599990822218
+  stderr: 0.00024045463924928127
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.06705728831820501
-  stderr: 0.00028187250184059145
+  value: 0.06735999908222179
+  stderr: 0.00024045463924928127
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11811543082313829
-  stderr: 0.00016853465396974245
+  value: 0.11829297079677549
+  stderr: 0.000171785816836583
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.1672392861932723
-  stderr: 0.007081290390875699
+  value: 1.160828093615881
+  stderr: 0.005679614294482273
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.0903262037037037
-  stderr: 0.00007907373923997825
+  value: 0.09025162037037036
+  stderr: 0.00007533158582134983
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.7815588581096947
+  value: 1.3812648736425246
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -1.6089489552980827
+  value: 2.078141821553236
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: -1.1396254317927186
+  value: 0.8151183712031178
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 1.101696988983139
+  value: 0.17933835645570637
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: -1.0790906234219728
+  value: -0.9136218843767366
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 1.5960461642440225
+  value: 1.2836939976602544
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.9517266982655368
@@ -2006,8 +2006,8 @@ statistics:
   value: -1.4297623154986563
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.12052810941999825
-  stderr: 0.0014162325435678994
+  value: -0.1204648176255122
+  stderr: 0.0015400928979356161
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.008825643393679417
   stderr: 0.009376851764214204

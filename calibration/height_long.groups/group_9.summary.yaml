@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+edc15070fe5c.src-bb39925e383b3276
+code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
 replicas: 18
 geometry:
   energy_ratios:
@@ -1808,26 +1808,26 @@ statistics:
   value: .nan
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_1
-  value: 0.9093296324274973
-  stderr: 0.0009332881728276717
+  value: 0.9072198169818761
+  stderr: 0.0013532739174318361
 - name: bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.9216638352257426
-  stderr: 0.0008299704480644914
+  value: 0.9211802452058565
+  stderr: 0.0008341183743915798
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: 0.524410692021606
-  stderr: 0.0003173246664239768
+  value: 0.5243538739101221
+  stderr: 0.00026724214509735747
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_1
-  value: 0.02441069202160595
-  stderr: 0.0003173246664239768
+  value: 0.024353873910122115
+  stderr: 0.00026724214509735747
 - name: peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.12565621421824816
-  stderr: 0.00010352155665025153
+  value: 0.12560563822143292
+  stderr: 0.00011056136665233924
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 0.8825928676281444
-  stderr: 0.002836258513163745
+  value: 0.8718830300067929
+  stderr: 0.004931200751033466
 - name: recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.08875314814814815
-  stderr: 0.00004841569289982729
+  value: 0.08864162037037036
+  stderr: 0.00006897825455598023
 - name: sampled_collisions.maxwell.lz_32.ratio_1
   value: 21600000.0
   stderr: 0.0
@@ -1838,47 +1838,47 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_1
-  value: 1.498287087422001
+  value: 0.31413805117505234
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_1
-  value: 0.5203598886452795
+  value: 0.25035469256255727
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_1
-  value: -0.7020628084587364
+  value: -0.16805565874571246
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_1
-  value: 0.3755269990923957
+  value: -1.1364296042714068
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_1
-  value: 1.1348761110029657
+  value: 1.2070470456349565
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_1
-  value: 0.8718146911508977
+  value: -0.2765419023642493
   stderr: 1.0
 - name: equipartition_max_abs_z.maxwell.lz_32.ratio_1
-  value: 87.04626516033598
+  value: 63.94535948546565
   stderr: 0.0
 - name: centre_gamma.maxwell.lz_32.ratio_25
-  value: 0.79087934541927
-  stderr: 0.0008834294002383974
+  value: 0.7893416286337649
+  stderr: 0.001054569315922317
 - name: bulk_gamma.maxwell.lz_32.ratio_25
-  value: 0.7573864501013012
-  stderr: 0.0005037157863972063
+  value: 0.7558997815186987
+  stderr: 0.000988907065220701
 - name: heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.5668370752111529
-  stderr: 0.00025537178243129955
+  value: 0.567251619211193
+  stderr: 0.0002315338563562992
 - name: heavy_share_of_central_half_minus_mixture.maxwell.lz_32.ratio_25
-  value: 0.0668370752111529
-  stderr: 0.00025537178243129955
+  value: 0.06725161921119305
+  stderr: 0.0002315338563562992
 - name: peak_area_fraction.maxwell.lz_32.ratio_25
-  value: 0.11814889139435006
-  stderr: 0.00013355598112155487
+  value: 0.1179011441941194
+  stderr: 0.00018635192053239528
 - name: transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.172993574271307
-  stderr: 0.004214495946496719
+  value: 1.1737497344594297
+  stderr: 0.006436334555108703
 - name: recollision_fraction.maxwell.lz_32.ratio_25
-  value: 0.09033972222222222
-  stderr: 0.00006196821695719532
+  value: 0.09031861111111111
+  stderr: 0.0000731157335587024
 - name: sampled_collisions.maxwell.lz_32.ratio_25
   value: 21600000.0
   stderr: 0.0
@@ -1889,22 +1889,22 @@ statistics:
   value: 1.0
   stderr: 0.0
 - name: stationarity_z.centre_gamma.maxwell.lz_32.ratio_25
-  value: -0.4793176999357334
+  value: 0.4956489473163752
   stderr: 1.0
 - name: stationarity_z.bulk_gamma.maxwell.lz_32.ratio_25
-  value: -0.7362662122022485
+  value: 0.9939126692953912
   stderr: 1.0
 - name: stationarity_z.heavy_share_of_central_half.maxwell.lz_32.ratio_25
-  value: 0.9655520179024082
+  value: 1.201281017106836
   stderr: 1.0
 - name: stationarity_z.peak_area_fraction.maxwell.lz_32.ratio_25
-  value: -0.671200706557325
+  value: 0.027181801999828753
   stderr: 1.0
 - name: stationarity_z.transverse_mode_power_per_disc.maxwell.lz_32.ratio_25
-  value: 1.5920328673226156
+  value: -0.2350883151643723
   stderr: 1.0
 - name: stationarity_z.recollision_fraction.maxwell.lz_32.ratio_25
-  value: 2.231206422188639
+  value: 0.4411782827961027
   stderr: 1.0
 - name: centre_gamma.maxwell.lz_128.ratio_1
   value: 0.945807199664768
@@ -2006,8 +2006,8 @@ statistics:
   value: 0.4375317076637073
   stderr: 1.0
 - name: centre_gamma_spread.maxwell.lz_32.ratio_25_minus_ratio_1
-  value: -0.11845028700822735
-  stderr: 0.0012850970075233964
+  value: -0.11787818834811126
+  stderr: 0.0017156534433521741
 - name: centre_gamma_spread.maxwell.lz_128.ratio_25_minus_ratio_1
   value: -0.0036732341669425406
   stderr: 0.005295515549598034
