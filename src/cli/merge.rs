@@ -35,15 +35,11 @@ pub(crate) fn merge(root: &Path, a: &MergeArgs) -> Result<ExitCode> {
             );
         }
         if !written.is_empty() {
-            // The directories given now hold the new reruns; files given
-            // name none of them, and may name a rerun they replaced.
+            // The new reruns beside what was given, less the reruns they
+            // replaced; a file reached twice is read once.
             let mut paths: Vec<PathBuf> =
                 a.partials.iter().filter(|p| p.exists()).cloned().collect();
-            for f in written {
-                if !paths.iter().any(|p| p.is_dir() && f.parent() == Some(p)) {
-                    paths.push(f);
-                }
-            }
+            paths.extend(written);
             parts = partial::read_all(&paths)?;
         }
     }

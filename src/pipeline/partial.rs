@@ -257,6 +257,14 @@ pub fn read_all(paths: &[PathBuf]) -> Result<Vec<(PathBuf, Partial)>> {
             files.push(p.clone());
         }
     }
+    // A file named twice, or by name and through its directory, is read once.
+    let mut seen = Vec::new();
+    files.retain(|f| {
+        let id = same_file_id(f);
+        let new = !seen.contains(&id);
+        seen.push(id);
+        new
+    });
     files
         .into_iter()
         .map(|f| read(&f).map(|p| (f, p)))
@@ -277,6 +285,8 @@ pub struct Merged {
     pub rechecked: Vec<Recheck>,
     /// The code versions that computed the records, in part order, each once.
     pub code_versions: Vec<String>,
+    /// Whether reruns replaced some jobs of the parts ([`rerun_changed`]).
+    pub edited: bool,
 }
 
 impl Merged {
@@ -309,97 +319,163 @@ pub struct Recheck {
 /// not the scene its parts ran, the rerun of the jobs the edit changed
 /// ([`crate::target::Figure::job_key`]): every replica of the parts' set,
 /// only those jobs, computed under the committed scene and written beside
-/// the parts as `<id>.partial-0-<count>.rerun.json`, replacing the
-/// target's earlier reruns. Returns the files written.
+/// the parts of the largest set as `<id>.partial-0-<count>.rerun.json`,
+/// replacing the target's earlier reruns. A rerun already there of the
+/// committed scene and the same jobs is kept. Every target is checked
+/// before any is computed. Returns the files written.
 pub fn rerun_changed(
     parts: &[(PathBuf, Partial)],
     root: &Path,
     progress: &ProgressBar,
 ) -> Result<Vec<PathBuf>> {
-    let mut written = Vec::new();
     let mut ids: Vec<&str> = parts.iter().map(|(_, p)| p.target.as_str()).collect();
+    ids.sort_unstable();
     ids.dedup();
+    let mut todo = Vec::new();
     for id in ids {
-        let of_id = |rerun: bool| {
-            parts
-                .iter()
-                .filter(move |(_, p)| p.target == id && p.jobs.is_some() == rerun)
-        };
-        let Some((file, base)) = of_id(false).max_by_key(|(_, p)| p.replica_count) else {
-            continue;
-        };
-        let target = targets::find(id).with_context(|| format!("{}", file.display()))?;
-        let scene_file = scene::path(root, id);
-        let text = scene::read(&scene_file)?;
-        if scene::same_scene(&text, &base.scene_text)
-            || of_id(true).any(|(_, r)| scene::same_scene(&text, &r.scene_text))
-        {
-            continue;
+        if let Some(r) = plan_rerun(parts, id, root)? {
+            todo.push(r);
         }
-        let (old, new) = (
-            target.load(&base.scene_text, &base.scene_file)?,
-            target.load(&text, &scene_file)?,
-        );
-        let set = new.replica_set(base.quality);
-        if set.count != base.replica_count || set.seed != base.seed {
-            bail!(
-                "{}: {id}'s committed scene asks for {} replicas of seed {}, the parts hold {} \
-                 of seed {}: a rerun edits the jobs of one set; run the shards of the scene instead",
-                scene_file.display(),
-                set.count,
-                set.seed,
-                base.replica_count,
-                base.seed
-            );
-        }
-        let whole = || {
-            anyhow::anyhow!(
-                "{id}: its jobs are keyed by the whole scene, so an edit reruns them all; \
-                 run the shards of the edited scene instead"
-            )
-        };
-        let changed = |r: u64| -> Result<Vec<usize>> {
-            let was = old.job_keys(base.quality, r).ok_or_else(whole)?;
-            let now = new.job_keys(base.quality, r).ok_or_else(whole)?;
-            Ok((0..now.len()).filter(|&i| !was.contains(&now[i])).collect())
-        };
-        let jobs = changed(0)?;
-        for r in 1..set.count {
-            if changed(r)? != jobs {
-                bail!(
-                    "{id}: the edit changes other jobs in replica {r} than in replica 0; \
-                     run the shards of the edited scene instead"
-                );
-            }
-        }
-        let records = new.simulate_jobs(base.quality, 0..set.count, Some(&jobs), progress)?;
+    }
+    let mut written = Vec::new();
+    for r in todo {
+        let records = r
+            .scene
+            .simulate_jobs(r.quality, 0..r.count, Some(&r.jobs), progress)?;
         let rerun = Partial {
             format: FORMAT,
-            target: id.into(),
-            quality: base.quality,
-            seed: set.seed,
+            target: r.id.clone(),
+            quality: r.quality,
+            seed: r.seed,
             code_version: provenance::code_version(),
-            scene_file: scene_file.clone(),
-            scene_hash: scene_hash(&text),
-            scene_text: text,
+            scene_hash: scene_hash(&r.text),
+            scene_file: r.scene_file,
+            scene_text: r.text,
             overrides: Vec::new(),
             custom: false,
-            replica_count: set.count,
-            replicas: [0, set.count],
+            replica_count: r.count,
+            replicas: [0, r.count],
             records,
-            jobs: Some(jobs),
+            jobs: Some(r.jobs),
         };
-        let dir = file.parent().unwrap_or(Path::new("."));
-        let path = dir.join(rerun_name(id, &(0..set.count)));
-        write_atomic(&path, &serde_json::to_vec(&rerun)?)
-            .with_context(|| format!("writing {}", path.display()))?;
-        for (earlier, _) in of_id(true).filter(|(f, _)| *f != path) {
-            std::fs::remove_file(earlier)
-                .with_context(|| format!("removing the replaced rerun {}", earlier.display()))?;
+        write_atomic(&r.path, &serde_json::to_vec(&rerun)?)
+            .with_context(|| format!("writing {}", r.path.display()))?;
+        let written_id = same_file_id(&r.path);
+        for earlier in &r.replaced {
+            if same_file_id(earlier) != written_id {
+                std::fs::remove_file(earlier).with_context(|| {
+                    format!("removing the replaced rerun {}", earlier.display())
+                })?;
+            }
         }
-        written.push(path);
+        written.push(r.path);
     }
     Ok(written)
+}
+
+/// A rerun to compute: target `id`'s changed `jobs` of every replica of
+/// its `count`, under the committed scene `text`, into `path`.
+struct PlannedRerun {
+    id: String,
+    scene: Box<dyn crate::target::LoadedScene>,
+    scene_file: PathBuf,
+    text: String,
+    quality: Quality,
+    seed: u64,
+    count: u64,
+    jobs: Vec<usize>,
+    path: PathBuf,
+    /// The target's earlier reruns, removed once the new one is written.
+    replaced: Vec<PathBuf>,
+}
+
+/// The canonical path of `f` where it exists, so that two spellings of
+/// one file compare equal.
+fn same_file_id(f: &Path) -> PathBuf {
+    std::fs::canonicalize(f).unwrap_or_else(|_| f.to_path_buf())
+}
+
+/// The rerun target `id`'s parts need under its committed scene, if any.
+fn plan_rerun(parts: &[(PathBuf, Partial)], id: &str, root: &Path) -> Result<Option<PlannedRerun>> {
+    let of_id = |rerun: bool| {
+        parts
+            .iter()
+            .filter(move |(_, p)| p.target == id && p.jobs.is_some() == rerun)
+    };
+    let Some((file, base)) = of_id(false).max_by_key(|(_, p)| p.replica_count) else {
+        return Ok(None);
+    };
+    let target = targets::find(id).with_context(|| format!("{}", file.display()))?;
+    let scene_file = scene::path(root, id);
+    let text = scene::read(&scene_file)?;
+    let reruns: Vec<&(PathBuf, Partial)> = of_id(true).collect();
+    if scene::same_scene(&text, &base.scene_text) {
+        if let Some((f, _)) = reruns.first() {
+            bail!(
+                "{}: {id}'s committed scene is again the one its parts ran, and this rerun \
+                 edits it into another; remove it to merge the parts alone",
+                f.display()
+            );
+        }
+        return Ok(None);
+    }
+    let (old, new) = (
+        target.load(&base.scene_text, &base.scene_file)?,
+        target.load(&text, &scene_file)?,
+    );
+    let set = new.replica_set(base.quality);
+    if set.count != base.replica_count || set.seed != base.seed {
+        bail!(
+            "{}: {id}'s committed scene asks for {} replicas of seed {}, the parts hold {} \
+             of seed {}: a rerun edits the jobs of one set; run the shards of the scene instead",
+            scene_file.display(),
+            set.count,
+            set.seed,
+            base.replica_count,
+            base.seed
+        );
+    }
+    let whole = || {
+        anyhow::anyhow!(
+            "{id}: its jobs are keyed by the whole scene, so an edit reruns them all; \
+             run the shards of the edited scene instead"
+        )
+    };
+    let changed = |r: u64| -> Result<Vec<usize>> {
+        let was = old.job_keys(base.quality, r).ok_or_else(whole)?;
+        let now = new.job_keys(base.quality, r).ok_or_else(whole)?;
+        Ok((0..now.len()).filter(|&i| !was.contains(&now[i])).collect())
+    };
+    let jobs = changed(0)?;
+    for r in 1..set.count {
+        if changed(r)? != jobs {
+            bail!(
+                "{id}: the edit changes other jobs in replica {r} than in replica 0; \
+                 run the shards of the edited scene instead"
+            );
+        }
+    }
+    let done = reruns.iter().any(|(_, r)| {
+        scene::same_scene(&text, &r.scene_text)
+            && r.replica_count == set.count
+            && r.jobs.as_ref() == Some(&jobs)
+    });
+    if done {
+        return Ok(None);
+    }
+    let dir = file.parent().unwrap_or(Path::new("."));
+    Ok(Some(PlannedRerun {
+        id: id.into(),
+        scene: new,
+        scene_file,
+        text,
+        quality: base.quality,
+        seed: set.seed,
+        count: set.count,
+        jobs,
+        path: dir.join(rerun_name(id, &(0..set.count))),
+        replaced: reruns.iter().map(|(f, _)| f.clone()).collect(),
+    }))
 }
 
 /// Groups partial results by target and checks each group: one quality,
@@ -493,6 +569,7 @@ fn merge_one(group: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec
             code_versions.push(p.code_version.clone());
         }
     }
+    let edited = !reruns.is_empty();
     let base = (
         parts[set].1.scene_text.clone(),
         parts[set].1.scene_file.clone(),
@@ -509,6 +586,7 @@ fn merge_one(group: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec
         records,
         rechecked: Vec::new(),
         code_versions,
+        edited,
     };
     Ok((merged, todo))
 }
@@ -587,21 +665,33 @@ fn assemble(
                 })
             };
             let (was, now) = (keys(&*old)?, keys(&*new)?);
-            let held = array(records.next().unwrap_or_default(), &f, r)?;
+            let held = match records.next() {
+                Some(Value::Array(a)) if a.len() == was.len() => a,
+                _ => bail!(
+                    "{}: replica {r} of the parts is not a list of the {} job outcomes of their scene",
+                    target.id,
+                    was.len()
+                ),
+            };
             let rerun = array(rerun, &f, r)?;
+            if rerun.len() != jobs.len() || jobs.last().is_some_and(|&j| j >= now.len()) {
+                bail!(
+                    "{}: replica {r} holds {} outcomes for the rerun jobs {jobs:?} of its {} jobs",
+                    f.display(),
+                    rerun.len(),
+                    now.len()
+                );
+            }
             let mut record = Vec::with_capacity(now.len());
             for (i, key) in now.iter().enumerate() {
                 let outcome = match jobs.binary_search(&i) {
-                    Ok(k) => rerun.get(k).cloned(),
-                    Err(_) => was
-                        .iter()
-                        .position(|k| k == key)
-                        .and_then(|j| held.get(j).cloned()),
+                    Ok(k) => Some(rerun[k].clone()),
+                    Err(_) => was.iter().position(|k| k == key).map(|j| held[j].clone()),
                 };
                 record.push(outcome.with_context(|| {
                     format!(
                         "{}: job {i} of replica {r} changed since the parts were computed and \
-                         is not rerun; run `repro merge --rerun-changed`",
+                         is not rerun; `repro merge --rerun-changed` reruns it",
                         f.display()
                     )
                 })?);
@@ -675,8 +765,12 @@ fn recheck(m: &Merged, todo: Vec<Recheck>, progress: &ProgressBar) -> Result<Vec
     let ctx = &m.context;
     let scene = m.target.load(&ctx.scene_text, &ctx.scene_file)?;
     let here = provenance::code_version();
+    let mut done: Vec<u64> = Vec::new();
     for c in &todo {
         let r = c.replica;
+        if done.contains(&r) {
+            continue;
+        }
         let again = scene.simulate(ctx.quality, r..r + 1, progress)?;
         let [again] = again.as_slice() else {
             bail!(
@@ -687,16 +781,19 @@ fn recheck(m: &Merged, todo: Vec<Recheck>, progress: &ProgressBar) -> Result<Vec
         };
         let held = &m.records[r as usize];
         if serde_json::to_string(again)? == serde_json::to_string(held)? {
+            done.push(r);
             continue;
         }
         let merged = m.records.len();
-        if c.code_version == here && c.replica_count == merged as u64 {
+        if m.edited {
             bail!(
-                "{}: replica {r}, computed by this code under the scene before its edit, is not \
-                 what it computes under the edited scene: the record was altered, or a job the \
-                 edit changed kept its key ({}'s `job_key` misses an input); run the shards of \
-                 the edited scene",
+                "{}: replica {r}, computed by code version {} and merged with reruns of the \
+                 jobs an edit of the scene changed, is not what this repro ({here}) computes \
+                 under the edited scene: the code changed its numbers, a record was altered, or \
+                 a job the edit changed kept its key ({}'s `job_key` misses an input); run the \
+                 shards of the edited scene",
                 c.file.display(),
+                c.code_version,
                 m.target.id
             );
         }

@@ -305,7 +305,7 @@ fn an_edited_scene_merges_from_the_reruns_of_the_jobs_it_changed() {
         &[&first, &s.join("parts/height.partial-1-4.json"), &rerun],
     );
     assert!(
-        refused.contains("is not what it computes under the edited scene"),
+        refused.contains("is not what this repro") && refused.contains("under the edited scene"),
         "{refused}"
     );
     std::fs::write(&first, held).unwrap();
@@ -320,6 +320,40 @@ fn an_edited_scene_merges_from_the_reruns_of_the_jobs_it_changed() {
     assert_eq!(o.code, 2, "{}", o.stderr);
     assert!(
         o.stderr.contains("job 8 of replica 0 changed") && o.stderr.contains("--rerun-changed"),
+        "{}",
+        o.stderr
+    );
+    // As the message says, --rerun-changed replaces that rerun, here named
+    // twice, once through a detour, beside the directory that holds it.
+    let detour = s.join("parts/../parts/height.partial-0-4.rerun.json");
+    let mut a = vec![
+        "--root",
+        after.to_str().unwrap(),
+        "merge",
+        "--rerun-changed",
+    ];
+    let parts = dir("parts");
+    a.extend([parts.as_str(), detour.to_str().unwrap()]);
+    let again = dir("merged-again");
+    a.extend(["--out", again.as_str()]);
+    let o = repro(&a);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    assert!(o.stderr.contains("rerun of the jobs"), "{}", o.stderr);
+    let name = "height.summary.yaml";
+    assert!(bytes(&s.join("single"), name) == bytes(&s.join("merged-again"), name));
+    // A rerun of a scene the committed one no longer is stops a merge that
+    // would rerun against the committed scene.
+    let mut a = vec![
+        "--root",
+        before.to_str().unwrap(),
+        "merge",
+        "--rerun-changed",
+    ];
+    a.extend([parts.as_str(), "--out", again.as_str()]);
+    let o = repro(&a);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains(&rerun.display().to_string()) && o.stderr.contains("remove it"),
         "{}",
         o.stderr
     );

@@ -462,26 +462,20 @@ mod tests {
 
     #[test]
     fn a_new_control_or_height_leaves_the_other_keys_alone() {
-        let control = |t: &str| {
-            t.replace(
-                "controls:\n",
-                "controls:\n  - name: extra\n    eta: 0.9\n    heights: [16]\n",
-            )
-        };
-        let extra: Vec<_> = [1.0, 5.0, 25.0]
-            .map(|r| ("extra".to_string(), 16.0, r))
-            .into();
-        assert_eq!(changed(control), extra);
-        let height = |t: &str| {
-            t.replace(
-                "heights: [16, 32, 64, 128, 256]",
-                "heights: [16, 24, 32, 64, 128, 256]",
-            )
-        };
-        let extra: Vec<_> = [1.0, 5.0, 25.0]
-            .map(|r| ("main".to_string(), 24.0, r))
-            .into();
-        assert_eq!(changed(height), extra);
+        let control = "controls:\n  - name: extra\n    eta: 0.9\n    heights: [16]\n";
+        for ((from, to), (study, lz)) in [
+            (("controls:\n", control), ("extra", 16.0)),
+            (
+                (
+                    "heights: [16, 32, 64, 128, 256]",
+                    "heights: [16, 24, 32, 64, 128, 256]",
+                ),
+                ("main", 24.0),
+            ),
+        ] {
+            let added: Vec<_> = [1.0, 5.0, 25.0].map(|r| (study.to_string(), lz, r)).into();
+            assert_eq!(changed(|t| t.replace(from, to)), added, "{to}");
+        }
     }
 
     #[test]
