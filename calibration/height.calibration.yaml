@@ -1,6 +1,6 @@
 target: height
 quality: paper
-code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
+code_version: 0.1.0+e2cd0f4de19b.src-c96f3bb9ac53678d
 replicas: 16
 seeds:
 - 2007103205

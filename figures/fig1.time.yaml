@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 9.344167313
+seconds: 9.272407425
 threads: 2

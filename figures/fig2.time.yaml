@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 21.103145534
+seconds: 20.226445717
 threads: 2

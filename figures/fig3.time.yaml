@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 4.5672742379999995
+seconds: 4.47071821
 threads: 2

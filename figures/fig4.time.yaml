@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 7.791941234
+seconds: 7.6449849
 threads: 2

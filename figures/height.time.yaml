@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 74.172298484
+seconds: 75.471987847
 threads: 2

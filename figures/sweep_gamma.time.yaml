@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 51.602216696
+seconds: 63.425131883
 threads: 2

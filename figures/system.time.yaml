@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 0.985784284
+seconds: 0.971871444
 threads: 2

@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 14.073487881
+seconds: 14.153360278
 threads: 2

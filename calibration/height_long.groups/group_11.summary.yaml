@@ -2,7 +2,7 @@ target: height_long
 quality: paper
 seed: 2007103206
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+633c9c24a9ef.src-72a31a4f2deff86e
+code_version: 0.1.0+e2cd0f4de19b.src-c96f3bb9ac53678d
 replicas: 18
 geometry:
   energy_ratios:
