@@ -26,21 +26,13 @@ pub(crate) fn merge(root: &Path, a: &MergeArgs) -> Result<ExitCode> {
     let mut parts = partial::read_all(&a.partials)?;
     if a.rerun_changed {
         let progress = super::progress_bar("rerunning");
-        let written = partial::rerun_changed(&parts, root, &progress)?;
+        let written = partial::rerun_changed(&mut parts, root, &progress)?;
         progress.finish_and_clear();
         for f in &written {
             eprintln!(
                 "rerun of the jobs the scene's edit changed -> {}",
                 f.display()
             );
-        }
-        if !written.is_empty() {
-            // The new reruns beside what was given, less the reruns they
-            // replaced; a file reached twice is read once.
-            let mut paths: Vec<PathBuf> =
-                a.partials.iter().filter(|p| p.exists()).cloned().collect();
-            paths.extend(written);
-            parts = partial::read_all(&paths)?;
         }
     }
     let progress = super::progress_bar("rechecking");

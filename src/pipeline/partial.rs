@@ -320,11 +320,11 @@ pub struct Recheck {
 /// ([`crate::target::Figure::job_key`]): every replica of the parts' set,
 /// only those jobs, computed under the committed scene and written beside
 /// the parts of the largest set as `<id>.partial-0-<count>.rerun.json`,
-/// replacing the target's earlier reruns. A rerun already there of the
-/// committed scene and the same jobs is kept. Every target is checked
-/// before any is computed. Returns the files written.
+/// replacing the target's earlier reruns, on disk and in `parts`. A rerun
+/// already there of the committed scene and the same jobs is kept. Every
+/// target is checked before any is computed. Returns the files written.
 pub fn rerun_changed(
-    parts: &[(PathBuf, Partial)],
+    parts: &mut Vec<(PathBuf, Partial)>,
     root: &Path,
     progress: &ProgressBar,
 ) -> Result<Vec<PathBuf>> {
@@ -368,6 +368,8 @@ pub fn rerun_changed(
                 })?;
             }
         }
+        parts.retain(|(f, _)| !r.replaced.contains(f));
+        parts.push((r.path.clone(), rerun));
         written.push(r.path);
     }
     Ok(written)
@@ -561,7 +563,8 @@ fn merge_one(group: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec
         &reruns[0]
     };
     let context = context_of(root, &id, &scene_of.1)?;
-    let mut todo = recheckable(&parts, largest, !reruns.is_empty());
+    let edited = !reruns.is_empty();
+    let mut todo = recheckable(&parts, largest, edited);
     todo.extend(recheckable(&reruns, largest, false));
     let mut code_versions: Vec<String> = Vec::new();
     for (_, p) in parts.iter().chain(&reruns) {
@@ -569,16 +572,15 @@ fn merge_one(group: Vec<(PathBuf, Partial)>, root: &Path) -> Result<(Merged, Vec
             code_versions.push(p.code_version.clone());
         }
     }
-    let edited = !reruns.is_empty();
     let base = (
         parts[set].1.scene_text.clone(),
         parts[set].1.scene_file.clone(),
     );
     let records: Vec<Value> = parts.into_iter().flat_map(|(_, p)| p.records).collect();
-    let records = if reruns.is_empty() {
-        records
-    } else {
+    let records = if edited {
         assemble(target, &base, &context, records, reruns)?
+    } else {
+        records
     };
     let merged = Merged {
         target,
@@ -610,14 +612,8 @@ fn check_reruns(
                 f.display()
             )
         };
-        if r.quality != p.quality {
-            return Err(apart(format!(
-                "have quality {} and {}",
-                r.quality, p.quality
-            )));
-        }
-        if r.seed != p.seed {
-            return Err(apart(format!("have seed {} and {}", r.seed, p.seed)));
+        if let Some(what) = other_run(r, p) {
+            return Err(apart(what));
         }
         if r.replica_count != p.replica_count {
             return Err(apart(format!(
@@ -820,11 +816,6 @@ fn recheck(m: &Merged, todo: Vec<Recheck>, progress: &ProgressBar) -> Result<Vec
 /// An error unless every part of target `id` has the first part's quality
 /// and seed, and its scene apart from the replica count.
 fn check_belong_together(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
-    type Field = (&'static str, fn(&Partial) -> String);
-    let fields: [Field; 2] = [
-        ("quality", |p| p.quality.to_string()),
-        ("seed", |p| p.seed.to_string()),
-    ];
     let (first_file, first) = &parts[0];
     for (f, p) in &parts[1..] {
         let apart = |what: String| {
@@ -834,10 +825,8 @@ fn check_belong_together(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
                 f.display()
             )
         };
-        for (name, get) in &fields {
-            if get(p) != get(first) {
-                return Err(apart(format!("have {name} {} and {}", get(first), get(p))));
-            }
+        if let Some(what) = other_run(first, p) {
+            return Err(apart(what));
         }
         if !scene::same_apart_from_replicas(&first.scene_text, &p.scene_text) {
             return Err(apart(format!(
@@ -847,6 +836,20 @@ fn check_belong_together(id: &str, parts: &[(PathBuf, Partial)]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// How `b` differs from `a` in quality or seed (`have seed 1 and 2`), if
+/// it does: parts of one replica set agree in both.
+fn other_run(a: &Partial, b: &Partial) -> Option<String> {
+    type Field = (&'static str, fn(&Partial) -> String);
+    let fields: [Field; 2] = [
+        ("quality", |p| p.quality.to_string()),
+        ("seed", |p| p.seed.to_string()),
+    ];
+    fields
+        .iter()
+        .find(|(_, get)| get(a) != get(b))
+        .map(|(name, get)| format!("have {name} {} and {}", get(a), get(b)))
 }
 
 /// An error unless each part holds one record for each replica of a
