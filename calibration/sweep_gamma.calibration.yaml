@@ -1,6 +1,6 @@
 target: sweep_gamma
 quality: paper
-code_version: 0.1.0+e2cd0f4de19b.src-c96f3bb9ac53678d
+code_version: 0.1.0+d8990b71e7c8.src-1118c6c8484f05f9
 replicas: 16
 seeds:
 - 2007103210

@@ -1,4 +1,4 @@
 target: fig1
 quality: paper
-seconds: 9.272407425
+seconds: 13.042425655
 threads: 2

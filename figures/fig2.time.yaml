@@ -1,4 +1,4 @@
 target: fig2
 quality: paper
-seconds: 20.226445717
+seconds: 26.954407196
 threads: 2

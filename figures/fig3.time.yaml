@@ -1,4 +1,4 @@
 target: fig3
 quality: paper
-seconds: 4.47071821
+seconds: 6.260603466
 threads: 2

@@ -1,4 +1,4 @@
 target: fig4
 quality: paper
-seconds: 7.6449849
+seconds: 13.1698779
 threads: 2

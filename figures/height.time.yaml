@@ -1,4 +1,4 @@
 target: height
 quality: paper
-seconds: 75.471987847
+seconds: 102.72389017
 threads: 2

@@ -1,4 +1,4 @@
 target: sweep_gamma
 quality: paper
-seconds: 63.425131883
+seconds: 75.724642393
 threads: 2

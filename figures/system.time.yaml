@@ -1,4 +1,4 @@
 target: system
 quality: paper
-seconds: 0.971871444
+seconds: 1.5166383570000002
 threads: 2

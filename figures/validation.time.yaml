@@ -1,4 +1,4 @@
 target: validation
 quality: paper
-seconds: 14.153360278
+seconds: 19.622147486
 threads: 2

@@ -2,7 +2,7 @@ target: height
 quality: paper
 seed: 17996534563672330186
 seeds: 'PCG64Mcg seeded with SplitMix64 of the base seed and the job''s coordinates (per target: CONVENTIONS.md, "Seeds and determinism"); one stream per job'
-code_version: 0.1.0+e2cd0f4de19b.src-c96f3bb9ac53678d
+code_version: 0.1.0+d8990b71e7c8.src-1118c6c8484f05f9
 replicas: 16
 scene: paper/scenes/height.yaml
 overrides:
